@@ -1,0 +1,13 @@
+# The shared core linked by every program. The encoder never links Vulkan.
+add_library(wtex_core STATIC
+  core/result.cpp
+  core/atomic_file.cpp
+  core/parallel.cpp
+)
+target_link_libraries(wtex_core PUBLIC Threads::Threads)
+
+foreach(part tensor wavelet container image mesh brdf session)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

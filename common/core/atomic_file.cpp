@@ -1,0 +1,107 @@
+#include "common/core/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace wtex {
+
+namespace fs = std::filesystem;
+
+AtomicFileWriter::AtomicFileWriter(fs::path target) : target_(std::move(target)) {
+  // Same directory as the target, so rename() is atomic (same file system).
+  temp_ = target_;
+  temp_ += ".tmp." + std::to_string(::getpid());
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temp_, ec);
+  }
+}
+
+Status AtomicFileWriter::open() {
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    return make_error(ErrorCode::Io, target_.string() + ": cannot create temporary file " +
+                                         temp_.string() + ": " + std::strerror(errno));
+  return ok_status();
+}
+
+Status AtomicFileWriter::write(const void* data, size_t size) {
+  if (fd_ < 0) return make_error(ErrorCode::Io, target_.string() + ": write before open");
+  const char* p = static_cast<const char*>(data);
+  size_t left = size;
+  while (left > 0) {
+    ssize_t n = ::write(fd_, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return make_error(ErrorCode::Io, target_.string() + ": write failed: " + std::strerror(errno));
+    }
+    p += n;
+    left -= static_cast<size_t>(n);
+  }
+  position_ += size;
+  return ok_status();
+}
+
+Status AtomicFileWriter::pad_to(uint64_t alignment) {
+  if (alignment <= 1) return ok_status();
+  uint64_t rem = position_ % alignment;
+  if (rem == 0) return ok_status();
+  std::vector<char> zeros(alignment - rem, 0);
+  return write(zeros.data(), zeros.size());
+}
+
+Status AtomicFileWriter::commit() {
+  if (fd_ < 0) return make_error(ErrorCode::Io, target_.string() + ": commit before open");
+  if (::fsync(fd_) != 0)
+    return make_error(ErrorCode::Io, target_.string() + ": fsync failed: " + std::strerror(errno));
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    return make_error(ErrorCode::Io, target_.string() + ": close failed: " + std::strerror(errno));
+  }
+  fd_ = -1;
+  if (::rename(temp_.c_str(), target_.c_str()) != 0)
+    return make_error(ErrorCode::Io, target_.string() + ": rename failed: " + std::strerror(errno));
+  committed_ = true;
+  return ok_status();
+}
+
+Status write_file_atomic(const fs::path& target, const void* data, size_t size) {
+  AtomicFileWriter w(target);
+  WTEX_TRY(w.open());
+  WTEX_TRY(w.write(data, size));
+  return w.commit();
+}
+
+Status write_file_atomic(const fs::path& target, const std::string& text) {
+  return write_file_atomic(target, text.data(), text.size());
+}
+
+Result<std::string> read_file(const fs::path& path, uint64_t max_bytes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    return make_error(ErrorCode::NotFound, path.string() + ": no such file");
+  uint64_t size = fs::file_size(path, ec);
+  if (ec) return make_error(ErrorCode::Io, path.string() + ": cannot stat: " + ec.message());
+  if (size > max_bytes)
+    return make_error(ErrorCode::LimitExceeded, path.string() + ": file is " + std::to_string(size) +
+                                                    " bytes, above the limit of " +
+                                                    std::to_string(max_bytes));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(ErrorCode::Io, path.string() + ": cannot open for reading");
+  std::string data(size, '\0');
+  in.read(data.data(), static_cast<std::streamsize>(size));
+  if (static_cast<uint64_t>(in.gcount()) != size)
+    return make_error(ErrorCode::Io, path.string() + ": short read");
+  return data;
+}
+
+}  // namespace wtex

@@ -1,0 +1,47 @@
+// Crash-safe output: data goes to a temporary file beside the target, which is
+// flushed and renamed over the target only when complete. A crash, a kill or
+// a full disk leaves the previous file (if any) untouched and no partial file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "common/core/result.h"
+
+namespace wtex {
+
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::filesystem::path target);
+  ~AtomicFileWriter();  // removes the temporary file unless commit() succeeded
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  Status open();
+  Status write(const void* data, size_t size);
+  // Zero bytes until the file size is a multiple of `alignment`.
+  Status pad_to(uint64_t alignment);
+  uint64_t position() const { return position_; }
+  // fsync + rename over the target.
+  Status commit();
+
+  const std::filesystem::path& temp_path() const { return temp_; }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  int fd_ = -1;
+  uint64_t position_ = 0;
+  bool committed_ = false;
+};
+
+// Write a whole buffer atomically.
+Status write_file_atomic(const std::filesystem::path& target, const void* data, size_t size);
+Status write_file_atomic(const std::filesystem::path& target, const std::string& text);
+
+// Read a whole file, refusing files above max_bytes.
+Result<std::string> read_file(const std::filesystem::path& path, uint64_t max_bytes);
+
+}  // namespace wtex

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# wtex_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
+function(wtex_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    WTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WTEX_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    WTEX_SYSTEM_PYTHON="${WTEX_SYSTEM_PYTHON}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+wtex_add_test(test_core SOURCES common/core/atomic_file_test.cpp common/core/parallel_test.cpp LIBS wtex_core)
+
+file(GLOB wtex_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/*)
+foreach(dir ${wtex_test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

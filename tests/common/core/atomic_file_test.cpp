@@ -1,0 +1,74 @@
+#include "common/core/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch_dir(const char* name) {
+  fs::path d = fs::temp_directory_path() / ("wtex_core_test_" + std::string(name));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+}  // namespace
+
+TEST(AtomicFile, WritesAndRenames) {
+  fs::path d = scratch_dir("writes");
+  ASSERT_TRUE(wtex::write_file_atomic(d / "a.txt", std::string("hello")).ok());
+  EXPECT_EQ(slurp(d / "a.txt"), "hello");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(AtomicFile, AbandonedWriteKeepsPreviousFileAndLeavesNoTemp) {
+  fs::path d = scratch_dir("abandon");
+  ASSERT_TRUE(wtex::write_file_atomic(d / "a.txt", std::string("old")).ok());
+  {
+    wtex::AtomicFileWriter w(d / "a.txt");
+    ASSERT_TRUE(w.open().ok());
+    ASSERT_TRUE(w.write("new-partial", 11).ok());
+    EXPECT_TRUE(fs::exists(w.temp_path()));
+    // No commit: the destructor must discard the temporary.
+  }
+  EXPECT_EQ(slurp(d / "a.txt"), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(AtomicFile, PadToAlignsPosition) {
+  fs::path d = scratch_dir("pad");
+  wtex::AtomicFileWriter w(d / "p.bin");
+  ASSERT_TRUE(w.open().ok());
+  ASSERT_TRUE(w.write("abc", 3).ok());
+  ASSERT_TRUE(w.pad_to(64).ok());
+  EXPECT_EQ(w.position(), 64u);
+  ASSERT_TRUE(w.commit().ok());
+  EXPECT_EQ(fs::file_size(d / "p.bin"), 64u);
+}
+
+TEST(AtomicFile, UnwritableDirectoryIsNamedError) {
+  auto st = wtex::write_file_atomic("/nonexistent-dir/x.bin", std::string("x"));
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().code(), wtex::ErrorCode::Io);
+  EXPECT_NE(st.error().message().find("/nonexistent-dir/x.bin"), std::string::npos);
+}
+
+TEST(ReadFile, RefusesAboveLimitAndMissing) {
+  fs::path d = scratch_dir("read");
+  ASSERT_TRUE(wtex::write_file_atomic(d / "big", std::string(100, 'x')).ok());
+  auto r = wtex::read_file(d / "big", 10);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), wtex::ErrorCode::LimitExceeded);
+  auto m = wtex::read_file(d / "missing", 10);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().code(), wtex::ErrorCode::NotFound);
+  auto ok = wtex::read_file(d / "big", 100);
+  ASSERT_TRUE(ok.ok());
+  EXPECT_EQ(ok->size(), 100u);
+}
