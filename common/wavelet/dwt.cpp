@@ -1,0 +1,43 @@
+#include "common/wavelet/dwt.h"
+
+#include "common/wavelet/dwt_fast.h"
+#include "common/wavelet/dwt_reference.h"
+#include "common/wavelet/padding.h"
+
+namespace wtex::wavelet {
+
+template <typename T>
+Result<Tensor<T>> forward(const Tensor<T>& x, const TransformSpec& spec, Wavelet wavelet, Implementation impl,
+                          int threads) {
+  WTEX_TRY(validate_spec(spec));
+  if (x.shape() != spec.shape) {
+    return make_error(ErrorCode::InvalidArgument, "forward: tensor shape " + shape_to_string(x.shape()) +
+                                                      " differs from the spec's " + shape_to_string(spec.shape));
+  }
+  Tensor<T> c = pad_to_spec(x, spec);
+  if (impl == Implementation::Reference) WTEX_TRY(forward_reference(c.data(), c.shape(), spec.levels, wavelet));
+  else WTEX_TRY(forward_fast(c.data(), c.shape(), spec.levels, wavelet, threads));
+  return c;
+}
+
+template <typename T>
+Result<Tensor<T>> inverse(const Tensor<T>& coeffs, const TransformSpec& spec, Wavelet wavelet, Implementation impl,
+                          int threads) {
+  WTEX_TRY(validate_spec(spec));
+  const Shape padded = padded_shape(spec);
+  if (coeffs.shape() != padded) {
+    return make_error(ErrorCode::InvalidArgument, "inverse: coefficient shape " + shape_to_string(coeffs.shape()) +
+                                                      " differs from the spec's padded " + shape_to_string(padded));
+  }
+  Tensor<T> x = coeffs;
+  if (impl == Implementation::Reference) WTEX_TRY(inverse_reference(x.data(), x.shape(), spec.levels, wavelet));
+  else WTEX_TRY(inverse_fast(x.data(), x.shape(), spec.levels, wavelet, threads));
+  return crop_to_spec(x, spec);
+}
+
+template Result<Tensor<float>> forward(const Tensor<float>&, const TransformSpec&, Wavelet, Implementation, int);
+template Result<Tensor<double>> forward(const Tensor<double>&, const TransformSpec&, Wavelet, Implementation, int);
+template Result<Tensor<float>> inverse(const Tensor<float>&, const TransformSpec&, Wavelet, Implementation, int);
+template Result<Tensor<double>> inverse(const Tensor<double>&, const TransformSpec&, Wavelet, Implementation, int);
+
+}  // namespace wtex::wavelet

@@ -1,0 +1,159 @@
+#include "common/wavelet/tool/dwt_commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include "common/tensor/npy.h"
+#include "common/wavelet/dwt.h"
+#include "common/wavelet/sparse_selection.h"
+
+namespace wtex::wavelet::tool {
+namespace {
+
+// Errors about the input's shape get the file name in front.
+Error about_file(const std::string& file, const Error& e) { return Error(e.code(), file + ": " + e.detail()); }
+
+struct Plan {
+  Wavelet wavelet;
+  TransformSpec spec;
+  Implementation impl;
+};
+
+// pywt-compatible plan: every listed axis gets `levels`, periodization with no
+// padding, so each length must be divisible by 2^levels.
+Result<Plan> make_plan(const CommonArgs& args, const Shape& shape) {
+  auto w = parse_wavelet(args.wavelet);
+  if (!w) return w.error();
+  std::vector<int> axes;
+  if (args.axes.empty()) {
+    for (size_t a = 0; a < shape.size(); ++a) axes.push_back(static_cast<int>(a));
+  } else {
+    auto list = parse_int_list(args.axes, "--axes");
+    if (!list) return list.error();
+    axes = *list;
+  }
+  if (args.levels < 1) return make_error(ErrorCode::InvalidArgument, "--levels must be at least 1");
+  std::vector<int> periodic;
+  Padding padding = Padding::Zero;
+  const bool pad = !args.padding.empty();
+  if (pad) {
+    auto p = parse_padding(args.padding);
+    if (!p) return p.error();
+    padding = *p;
+    if (!args.periodic_axes.empty()) {
+      auto list = parse_int_list(args.periodic_axes, "--periodic-axes");
+      if (!list) return list.error();
+      periodic = *list;
+    }
+  } else if (!args.periodic_axes.empty()) {
+    return make_error(ErrorCode::InvalidArgument, "--periodic-axes only makes sense with --padding");
+  }
+  auto spec = make_spec(shape, axes, args.levels, pad, periodic, padding);
+  if (!spec) return about_file(args.input, spec.error());
+  return Plan{*w, *spec, args.reference ? Implementation::Reference : Implementation::Fast};
+}
+
+template <typename T>
+Status forward_typed(const CommonArgs& args, const Tensor<T>& x, const std::string& output) {
+  auto plan = make_plan(args, x.shape());
+  if (!plan) return plan.error();
+  auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!c) return about_file(args.input, c.error());
+  return write_npy(output, *c);
+}
+
+template <typename T>
+Status inverse_typed(const CommonArgs& args, const Tensor<T>& c, const std::string& output) {
+  auto plan = make_plan(args, c.shape());
+  if (!plan) return plan.error();
+  auto x = inverse(c, plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!x) return about_file(args.input, x.error());
+  return write_npy(output, *x);
+}
+
+template <typename T>
+double squared_difference(const Tensor<T>& a, const Tensor<T>& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double d = static_cast<double>(a[i]) - static_cast<double>(b[i]);
+    s += d * d;
+  }
+  return s;
+}
+
+template <typename T>
+Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::vector<double>& keeps) {
+  auto plan = make_plan(args, x.shape());
+  if (!plan) return plan.error();
+  auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!c) return about_file(args.input, c.error());
+  auto back = inverse(*c, plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!back) return about_file(args.input, back.error());
+  double max_err = 0, peak = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    max_err = std::max(max_err, std::fabs(static_cast<double>(x[i]) - static_cast<double>((*back)[i])));
+    peak = std::max(peak, std::fabs(static_cast<double>(x[i])));
+  }
+  std::string axes;
+  for (size_t a = 0; a < plan->spec.levels.size(); ++a) {
+    if (plan->spec.levels[a] == 0) continue;
+    if (!axes.empty()) axes += ',';
+    axes += std::to_string(a);
+  }
+  std::printf("input     %s\n", args.input.c_str());
+  std::printf("shape     %s %s\n", shape_to_string(x.shape()).c_str(), sizeof(T) == 4 ? "float32" : "float64");
+  std::printf("transform %s, %d level(s) on axes %s, periodization, %s implementation\n", wavelet_name(plan->wavelet),
+              args.levels, axes.c_str(), args.reference ? "reference" : "fast");
+  if (!args.padding.empty()) {
+    std::printf("padding   %s: coefficients %s\n", padding_name(plan->spec.padding),
+                shape_to_string(c->shape()).c_str());
+  }
+  std::printf("full round trip: max abs error %.3e (peak %.6g)\n", max_err, peak);
+  std::printf("%8s %12s %16s %16s %10s\n", "keep", "kept", "dropped_energy", "squared_error", "psnr_db");
+  // Blocks along axis 0 stand in for the encoder's shards.
+  const size_t blocks = x.rank() > 0 && x.shape()[0] > 0 ? x.shape()[0] : 1;
+  const size_t per_block = c->size() / blocks;  // blocks >= 1 by construction
+  for (double keep : keeps) {
+    Tensor<T> sparse = *c;
+    std::vector<std::span<T>> spans;
+    for (size_t b = 0; b < blocks; ++b) spans.emplace_back(sparse.data() + b * per_block, per_block);
+    const auto k = static_cast<uint64_t>(std::llround(keep * static_cast<double>(sparse.size())));
+    auto sel = keep_largest<T>(spans, k);
+    if (!sel) return about_file(args.input, sel.error());
+    auto y = inverse(sparse, plan->spec, plan->wavelet, plan->impl, args.threads);
+    if (!y) return about_file(args.input, y.error());
+    const double err = squared_difference(x, *y);
+    std::printf("%8.4f %12llu %16.6e %16.6e %10.2f\n", keep, static_cast<unsigned long long>(sel->stats.kept),
+                sel->stats.dropped_energy, err, psnr_db(err, peak, x.size()));
+  }
+  return ok_status();
+}
+
+}  // namespace
+
+Status run_forward(const CommonArgs& args, const std::string& output) {
+  auto x = read_npy(args.input);
+  if (!x) return x.error();
+  return std::visit([&](const auto& t) { return forward_typed(args, t, output); }, *x);
+}
+
+Status run_inverse(const CommonArgs& args, const std::string& output) {
+  auto c = read_npy(args.input);
+  if (!c) return c.error();
+  return std::visit([&](const auto& t) { return inverse_typed(args, t, output); }, *c);
+}
+
+Status run_roundtrip(const CommonArgs& args, const std::vector<double>& keeps) {
+  for (double k : keeps) {
+    if (!(k > 0 && k <= 1)) {
+      return make_error(ErrorCode::InvalidArgument, "--keep fractions must be in (0, 1], got " + std::to_string(k));
+    }
+  }
+  auto x = read_npy(args.input);
+  if (!x) return x.error();
+  return std::visit([&](const auto& t) { return roundtrip_typed(args, t, keeps); }, *x);
+}
+
+}  // namespace wtex::wavelet::tool

@@ -1,0 +1,1 @@
+wtex_add_test(test_tensor SOURCES npy_test.cpp LIBS wtex_tensor)
