@@ -1,0 +1,2 @@
+add_executable(bench_container bench_container.cpp)
+target_link_libraries(bench_container PRIVATE wtex_container benchmark::benchmark)

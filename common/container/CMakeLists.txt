@@ -1,0 +1,34 @@
+# wtex_container: the .wtex format (docs/container.md), its validating reader
+# and its atomic writer; wtex-inspect prints what a container holds.
+add_library(wtex_container STATIC
+  format.cpp
+  byte_io.cpp
+  checksum.cpp
+  metadata_section.cpp
+  mesh_section.cpp
+  atlas_section.cpp
+  diffuse_section.cpp
+  specular_section.cpp
+  coefficients_section.cpp
+  container_layout.cpp
+  container_reader.cpp
+  container_writer.cpp
+  container_report.cpp
+)
+target_link_libraries(wtex_container
+  PUBLIC wtex_core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::XXHASH)
+
+add_executable(wtex-inspect inspect/wtex_inspect_main.cpp)
+target_link_libraries(wtex-inspect PRIVATE wtex_container CLI11::CLI11)
+
+# libFuzzer target: configure a separate build with clang and -DENABLE_FUZZING=ON.
+if(ENABLE_FUZZING)
+  # The reader itself carries the coverage and sanitizer instrumentation.
+  target_compile_options(wtex_container PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(wtex_container INTERFACE -fsanitize=address,undefined)
+  add_executable(fuzz_container fuzz/fuzz_container.cpp)
+  target_compile_options(fuzz_container PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_container PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_container PRIVATE wtex_container)
+endif()

@@ -1,0 +1,333 @@
+#include "common/container/coefficients_section.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numeric>
+
+#include "common/container/byte_io.h"
+#include "common/container/format.h"
+#include "common/container/limits.h"
+
+namespace wtex::container {
+
+namespace {
+
+Error bad(ErrorCode code, const std::string& where, const std::string& what) {
+  return make_error(code, where + ": " + what);
+}
+
+bool known_wavelet(uint8_t w) {
+  return w == uint8_t(WaveletId::None) || w == uint8_t(WaveletId::Haar) || w == uint8_t(WaveletId::Db2) ||
+         w == uint8_t(WaveletId::Db4);
+}
+
+Status validate_axes(const std::vector<CoefficientAxis>& axes, const std::string& where) {
+  if (axes.size() < 2 || axes.size() > kMaxRank)
+    return bad(ErrorCode::InvalidData, where, "rank " + std::to_string(axes.size()) + " is not in 2..8");
+  for (size_t i = 0; i < axes.size(); ++i) {
+    const CoefficientAxis& a = axes[i];
+    std::string at = "axis " + std::to_string(i) + ": ";
+    if (a.length == 0 || a.original_length == 0) return bad(ErrorCode::InvalidData, where, at + "zero length");
+    if (a.length > limits::kMaxAxisLength)
+      return bad(ErrorCode::LimitExceeded, where, at + "length " + std::to_string(a.length) +
+                                                      " is above the limit of " + std::to_string(limits::kMaxAxisLength));
+    if (a.original_length > a.length)
+      return bad(ErrorCode::InvalidData, where, at + "original length is above the transform length");
+    if (!known_wavelet(static_cast<uint8_t>(a.wavelet)))
+      return bad(ErrorCode::Unsupported, where, at + "unknown wavelet id " + std::to_string(uint32_t(a.wavelet)));
+    if (static_cast<uint8_t>(a.padding) > static_cast<uint8_t>(PaddingMode::Smooth))
+      return bad(ErrorCode::Unsupported, where, at + "unknown padding mode " + std::to_string(uint32_t(a.padding)));
+    if (a.levels > limits::kMaxLevels)
+      return bad(ErrorCode::LimitExceeded, where, at + std::to_string(a.levels) + " levels, above the limit of " +
+                                                      std::to_string(limits::kMaxLevels));
+    if (a.levels > 0 && a.wavelet == WaveletId::None)
+      return bad(ErrorCode::InvalidData, where, at + "has levels but no wavelet");
+    // Periodization needs the length divisible by 2^levels at every level.
+    if (a.length % (uint32_t{1} << a.levels) != 0)
+      return bad(ErrorCode::InvalidData, where, at + "length " + std::to_string(a.length) +
+                                                    " is not a multiple of 2^" + std::to_string(a.levels));
+    if (a.periodic && (a.length != a.original_length || a.padding != PaddingMode::None))
+      return bad(ErrorCode::InvalidData, where, at + "periodic axis is padded");
+    if (a.length != a.original_length && a.padding == PaddingMode::None)
+      return bad(ErrorCode::InvalidData, where, at + "padded axis has padding mode none");
+  }
+  return ok_status();
+}
+
+// |stored value| of an entry in a form that orders correctly for either
+// encoding: doubles hold every float32 and every int32 magnitude exactly
+// (|INT32_MIN| included). NaN is reported through `finite`.
+double stored_magnitude(EntryEncoding e, uint32_t bits, bool& finite) {
+  if (e == EntryEncoding::Float32) {
+    float v = std::bit_cast<float>(bits);
+    finite = std::isfinite(v);
+    return std::fabs(static_cast<double>(v));
+  }
+  finite = true;
+  return std::fabs(static_cast<double>(std::bit_cast<int32_t>(bits)));
+}
+
+}  // namespace
+
+const char* entry_encoding_name(EntryEncoding encoding) {
+  switch (encoding) {
+    case EntryEncoding::Float32: return "float32";
+    case EntryEncoding::QuantizedInt32: return "int32-quantized";
+  }
+  return "unknown";
+}
+
+Result<IndexLayout> make_index_layout(const std::vector<CoefficientAxis>& axes) {
+  if (axes.size() < 2) return make_error(ErrorCode::InvalidData, "coefficient blocks need at least x and y axes");
+  IndexLayout l;
+  l.x_length = axes[0].length;
+  l.y_length = axes[1].length;
+  // bit_width(n - 1) bits hold 0..n-1; a length-1 axis needs none.
+  l.x_bits = l.x_length == 0 ? 0 : static_cast<uint32_t>(std::bit_width(l.x_length - 1));
+  l.y_bits = l.y_length == 0 ? 0 : static_cast<uint32_t>(std::bit_width(l.y_length - 1));
+  const uint32_t spatial = l.x_bits + l.y_bits;  // <= 32 since lengths are <= 2^16
+  const uint64_t capacity = spatial >= 32 ? 1 : (uint64_t{1} << (32 - spatial));
+  l.sample_count = 1;
+  for (size_t i = 2; i < axes.size(); ++i) {
+    // Lengths are <= 2^16 and the product is cut off at capacity (<= 2^32),
+    // so the running product stays far below 2^64.
+    l.sample_count *= axes[i].length;
+    if (l.sample_count > capacity) break;
+  }
+  if (l.sample_count > capacity || spatial > 32)
+    return make_error(ErrorCode::LimitExceeded,
+                      "coefficient block shape needs more than 32 index bits: " + std::to_string(spatial) +
+                          " spatial bits and " + std::to_string(l.sample_count) + "+ samples");
+  return l;
+}
+
+uint32_t pack_index(const IndexLayout& l, uint32_t x, uint32_t y, uint32_t sample) {
+  const uint32_t spatial = l.x_bits + l.y_bits;
+  uint64_t packed = uint64_t{x} | (uint64_t{y} << l.x_bits) | (uint64_t{sample} << spatial);
+  return static_cast<uint32_t>(packed);
+}
+
+UnpackedIndex unpack_index(const IndexLayout& l, uint32_t packed) {
+  UnpackedIndex u;
+  const uint64_t p = packed;
+  u.x = static_cast<uint32_t>(p & ((uint64_t{1} << l.x_bits) - 1));
+  u.y = static_cast<uint32_t>((p >> l.x_bits) & ((uint64_t{1} << l.y_bits) - 1));
+  u.sample = static_cast<uint32_t>(p >> (l.x_bits + l.y_bits));
+  return u;
+}
+
+uint32_t flat_sample_index(const std::vector<CoefficientAxis>& axes, std::span<const uint32_t> per_axis) {
+  uint64_t flat = 0;
+  for (size_t i = 2; i < axes.size() && i - 2 < per_axis.size(); ++i) flat = flat * axes[i].length + per_axis[i - 2];
+  return static_cast<uint32_t>(flat);
+}
+
+// ------------------------------------------------------------------ view
+
+BlockInfo CoefficientsView::block(size_t i) const {
+  BlockRecord r = load_record<BlockRecord>(blocks_.data() + i * sizeof(BlockRecord));
+  return BlockInfo{r.face, r.channel, r.first_entry, r.entry_count, r.scale};
+}
+
+std::optional<size_t> CoefficientsView::find_block(uint32_t face, uint32_t channel) const {
+  size_t lo = 0;
+  size_t hi = block_count_;
+  const uint64_t key = (uint64_t{face} << 32) | channel;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    BlockInfo b = block(mid);
+    uint64_t k = (uint64_t{b.face} << 32) | b.channel;
+    if (k == key) return mid;
+    if (k < key) lo = mid + 1;
+    else hi = mid;
+  }
+  return std::nullopt;
+}
+
+uint32_t CoefficientsView::entry_index(uint64_t i) const {
+  return load_record<EntryRecord>(entries_.data() + i * sizeof(EntryRecord)).index;
+}
+
+int32_t CoefficientsView::entry_quantized(uint64_t i) const {
+  return std::bit_cast<int32_t>(load_record<EntryRecord>(entries_.data() + i * sizeof(EntryRecord)).value_bits);
+}
+
+float CoefficientsView::entry_stored_value(uint64_t i) const {
+  uint32_t bits = load_record<EntryRecord>(entries_.data() + i * sizeof(EntryRecord)).value_bits;
+  if (encoding_ == EntryEncoding::Float32) return std::bit_cast<float>(bits);
+  return static_cast<float>(std::bit_cast<int32_t>(bits));
+}
+
+// ---------------------------------------------------------------- parse
+
+Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, const std::string& where) {
+  auto hr = load_payload_header<CoefficientsHeader>(payload, where);
+  if (!hr) return hr.error();
+  const CoefficientsHeader& h = *hr;
+  if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::QuantizedInt32))
+    return bad(ErrorCode::Unsupported, where, "unknown entry encoding " + std::to_string(h.entry_encoding));
+  if (h.channels == 0 || h.channels > limits::kMaxChannels)
+    return bad(ErrorCode::InvalidData, where, "channel count " + std::to_string(h.channels) + " is not in 1..4");
+  if (h.rank < 2 || h.rank > kMaxRank)
+    return bad(ErrorCode::InvalidData, where, "rank " + std::to_string(h.rank) + " is not in 2..8");
+  if (h.block_count > limits::kMaxBlocks)
+    return bad(ErrorCode::LimitExceeded, where, std::to_string(h.block_count) + " blocks, above the limit of " +
+                                                    std::to_string(limits::kMaxBlocks));
+  if (h.entry_count > limits::kMaxEntries)
+    return bad(ErrorCode::LimitExceeded, where, std::to_string(h.entry_count) + " entries, above the limit of " +
+                                                    std::to_string(limits::kMaxEntries));
+  CoefficientsView v;
+  v.encoding_ = static_cast<EntryEncoding>(h.entry_encoding);
+  v.channels_ = h.channels;
+  for (uint32_t i = 0; i < h.rank; ++i) {
+    const CoefficientAxisRecord& r = h.axes[i];
+    v.axes_.push_back(CoefficientAxis{r.length, r.original_length, r.levels, static_cast<WaveletId>(r.wavelet),
+                                      (r.flags & kAxisPeriodic) != 0, static_cast<PaddingMode>(r.padding)});
+    if ((r.flags & ~kAxisPeriodic) != 0)
+      return bad(ErrorCode::Unsupported, where, "axis " + std::to_string(i) + " has unknown flags");
+  }
+  WTEX_TRY(validate_axes(v.axes_, where));
+  auto layout = make_index_layout(v.axes_);
+  if (!layout) return bad(layout.error().code(), where, layout.error().detail());
+  v.layout_ = *layout;
+
+  WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.block_count, sizeof(BlockRecord), where,
+                       "block table"));
+  WTEX_TRY(check_array(payload, h.header_bytes, h.entries_offset, h.entry_count, sizeof(EntryRecord), where,
+                       "entries"));
+  v.block_count_ = h.block_count;
+  v.entry_count_ = h.entry_count;
+  v.blocks_ = payload.subspan(h.block_table_offset, uint64_t{h.block_count} * sizeof(BlockRecord));
+  v.entries_ = payload.subspan(h.entries_offset, h.entry_count * sizeof(EntryRecord));
+
+  uint64_t previous_key = 0;
+  uint64_t previous_end = 0;
+  for (size_t bi = 0; bi < v.block_count_; ++bi) {
+    BlockInfo b = v.block(bi);
+    std::string at = "block " + std::to_string(bi) + " (face " + std::to_string(b.face) + ", channel " +
+                     std::to_string(b.channel) + "): ";
+    if (b.channel >= v.channels_)
+      return bad(ErrorCode::OutOfBounds, where, at + "channel is not below the channel count " + std::to_string(v.channels_));
+    uint64_t key = (uint64_t{b.face} << 32) | b.channel;
+    if (bi > 0 && key <= previous_key)
+      return bad(ErrorCode::InvalidData, where, at + "blocks are not sorted by (face, channel) without repeats");
+    previous_key = key;
+    uint64_t end = 0;
+    if (!checked_add(b.first_entry, b.entry_count, end) || end > v.entry_count_)
+      return bad(ErrorCode::OutOfBounds, where, at + "entry range [" + std::to_string(b.first_entry) + ", +" +
+                                                    std::to_string(b.entry_count) + ") is past the " +
+                                                    std::to_string(v.entry_count_) + " entries");
+    if (b.first_entry < previous_end)
+      return bad(ErrorCode::InvalidData, where, at + "entry range overlaps the previous block's");
+    previous_end = end;
+    // The scale multiplies every stored value; 0, negative or NaN would
+    // silently erase or flip the block.
+    if (!std::isfinite(b.scale) || b.scale <= 0.f)
+      return bad(ErrorCode::InvalidData, where, at + "scale is not a positive number");
+    double previous = 0;
+    for (uint64_t e = b.first_entry; e < end; ++e) {
+      EntryRecord r = load_record<EntryRecord>(v.entries_.data() + e * sizeof(EntryRecord));
+      UnpackedIndex u = unpack_index(v.layout_, r.index);
+      if (u.x >= v.layout_.x_length || u.y >= v.layout_.y_length || u.sample >= v.layout_.sample_count)
+        return bad(ErrorCode::OutOfBounds, where,
+                   at + "entry " + std::to_string(e) + " index " + std::to_string(r.index) + " = (x " +
+                       std::to_string(u.x) + ", y " + std::to_string(u.y) + ", sample " + std::to_string(u.sample) +
+                       ") is outside the block shape");
+      bool finite = true;
+      const double magnitude = stored_magnitude(v.encoding_, r.value_bits, finite);
+      if (!finite)
+        return bad(ErrorCode::InvalidData, where, at + "entry " + std::to_string(e) + " value is not finite");
+      if (e > b.first_entry && magnitude > previous)
+        return bad(ErrorCode::InvalidData, where,
+                   at + "entry " + std::to_string(e) + " is larger in magnitude than the one before it");
+      previous = magnitude;
+    }
+  }
+  return v;
+}
+
+// ------------------------------------------------------------ serialize
+
+Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
+  const std::string where = "coefficients (writing)";
+  if (set.axes.size() < 2 || set.axes.size() > kMaxRank)
+    return bad(ErrorCode::InvalidArgument, where, "rank " + std::to_string(set.axes.size()) + " is not in 2..8");
+  const bool f32 = set.encoding == EntryEncoding::Float32;
+  if (!f32 && set.encoding != EntryEncoding::QuantizedInt32)
+    return bad(ErrorCode::InvalidArgument, where, "unknown entry encoding");
+
+  std::vector<size_t> order(set.blocks.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const auto& x = set.blocks[a];
+    const auto& y = set.blocks[b];
+    return x.face != y.face ? x.face < y.face : x.channel < y.channel;
+  });
+
+  std::vector<BlockRecord> records;
+  std::vector<EntryRecord> entries;
+  records.reserve(set.blocks.size());
+  for (size_t bi : order) {
+    const CoefficientBlock& b = set.blocks[bi];
+    const size_t n = b.indices.size();
+    if ((f32 ? b.values.size() : b.quantized.size()) != n || (f32 ? !b.quantized.empty() : !b.values.empty()))
+      return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) +
+                                                        " has values that do not match its indices or encoding");
+    if (n > UINT32_MAX) return bad(ErrorCode::LimitExceeded, where, "block has more than 2^32-1 entries");
+    // NaN would break the sort's ordering below; the reader refuses it anyway.
+    if (f32)
+      for (float x : b.values)
+        if (!std::isfinite(x))
+          return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) +
+                                                            " has a value that is not finite");
+    // Duplicate positions would be summed by a decoder; refuse them here, where
+    // a sort is cheap, rather than in the reader.
+    std::vector<uint32_t> sorted_indices = b.indices;
+    std::sort(sorted_indices.begin(), sorted_indices.end());
+    if (std::adjacent_find(sorted_indices.begin(), sorted_indices.end()) != sorted_indices.end())
+      return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) + " channel " +
+                                                        std::to_string(b.channel) + " repeats a position");
+    std::vector<uint32_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0u);
+    auto mag = [&](uint32_t i) -> double {
+      return f32 ? std::fabs(static_cast<double>(b.values[i])) : std::fabs(static_cast<double>(b.quantized[i]));
+    };
+    std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t c) {
+      double ma = mag(a);
+      double mc = mag(c);
+      return ma != mc ? ma > mc : b.indices[a] < b.indices[c];
+    });
+    records.push_back(BlockRecord{b.face, b.channel, entries.size(), static_cast<uint32_t>(n), b.scale, 0});
+    for (uint32_t i : perm)
+      entries.push_back(EntryRecord{b.indices[i], f32 ? std::bit_cast<uint32_t>(b.values[i])
+                                                      : std::bit_cast<uint32_t>(b.quantized[i])});
+  }
+
+  CoefficientsHeader h{};
+  h.header_bytes = sizeof(CoefficientsHeader);
+  h.entry_encoding = static_cast<uint32_t>(set.encoding);
+  h.rank = static_cast<uint32_t>(set.axes.size());
+  h.channels = set.channels;
+  if (records.size() > limits::kMaxBlocks)
+    return bad(ErrorCode::LimitExceeded, where, "too many blocks");
+  h.block_count = static_cast<uint32_t>(records.size());
+  h.entry_count = entries.size();
+  for (size_t i = 0; i < set.axes.size(); ++i) {
+    const CoefficientAxis& a = set.axes[i];
+    h.axes[i] = CoefficientAxisRecord{a.length, a.original_length, a.levels, static_cast<uint8_t>(a.wavelet),
+                                      static_cast<uint8_t>(a.periodic ? kAxisPeriodic : 0u),
+                                      static_cast<uint8_t>(a.padding), 0};
+  }
+  PayloadBuilder builder(sizeof(CoefficientsHeader));
+  h.block_table_offset = builder.append_array(records);
+  h.entries_offset = builder.append_array(entries);
+  builder.set_header(h);
+  std::vector<uint8_t> out = builder.take();
+  // The writer never emits what the reader would refuse.
+  auto check = parse_coefficients(out, where);
+  if (!check) return check.error();
+  return out;
+}
+
+}  // namespace wtex::container

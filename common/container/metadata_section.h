@@ -1,0 +1,44 @@
+// The metadata section: one UTF-8 JSON object describing how the container
+// was made and what its sampling axes mean (docs/container.md, "metadata").
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/core/result.h"
+
+namespace wtex::container {
+
+inline constexpr int kMetadataSchemaVersion = 1;
+
+// One sampling axis of the residual tensor (axis 2 + i of the coefficient
+// blocks): e.g. {"turntable", "deg", periodic, [0, 10, ..., 350]}.
+struct SamplingAxis {
+  std::string name;
+  std::string units;
+  bool periodic = false;
+  std::vector<double> values;  // one per sample, finite
+  bool operator==(const SamplingAxis&) const = default;
+};
+
+struct Metadata {
+  std::string method;  // e.g. "wavelet-texture", "model-only"
+  std::vector<SamplingAxis> sampling_axes;
+  nlohmann::json encoder = nlohmann::json::object();     // encoder settings
+  nlohmann::json provenance = nlohmann::json::object();  // tool versions, inputs, dates
+  nlohmann::json extra = nlohmann::json::object();       // unknown top-level keys, kept as is
+  bool operator==(const Metadata&) const = default;
+};
+
+// JSON text of the payload (validated first: InvalidArgument on bad values).
+Result<std::vector<uint8_t>> serialize_metadata(const Metadata& metadata);
+
+// Parses and validates the payload; `where` ("file: section metadata") starts
+// every message. Size and nesting depth are capped before parsing.
+Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::string& where);
+
+}  // namespace wtex::container
