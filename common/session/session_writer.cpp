@@ -1,0 +1,235 @@
+// SessionWriter: build a session in a hidden sibling folder, then rename it
+// into place, so the target path only ever holds a complete session.
+#include <unistd.h>
+
+#include <atomic>
+#include <map>
+#include <string>
+#include <system_error>
+#include <utility>
+
+#include "common/core/atomic_file.h"
+#include "common/mesh/gltf_io.h"
+#include "common/session/session_io.h"
+
+namespace wtex {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Distinguishes writers of one process, so two writers never share a folder.
+std::atomic<unsigned> g_writer_serial{0};
+
+fs::path normalised_target(const fs::path& target) {
+  fs::path p = fs::absolute(target).lexically_normal();
+  // "out/" normalises to "out/" with an empty filename; drop the slash.
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// May `dir` be replaced? Only an empty folder or one holding a session.
+bool replaceable(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  if (fs::is_empty(dir, ec) && !ec) return true;
+  return fs::is_regular_file(dir / kSessionFileName, ec);
+}
+
+Status check_relative(const std::string& relative, const fs::path& where) {
+  const fs::path p(relative);
+  if (relative.empty() || p.is_absolute())
+    return make_error(ErrorCode::InvalidArgument,
+                      where.string() + ": '" + relative + "' must be a relative path");
+  for (const fs::path& part : p)
+    if (part == "..")
+      return make_error(ErrorCode::InvalidArgument,
+                        where.string() + ": '" + relative + "' must not contain '..'");
+  return ok_status();
+}
+
+}  // namespace
+
+SessionWriter::SessionWriter(fs::path target, fs::path temp, const Options& options)
+    : target_dir_(std::move(target)),
+      temp_dir_(std::move(temp)),
+      overwrite_(options.overwrite),
+      image_compression_(options.image_compression) {}
+
+SessionWriter::SessionWriter(SessionWriter&& other) noexcept
+    : target_dir_(std::move(other.target_dir_)),
+      temp_dir_(std::move(other.temp_dir_)),
+      overwrite_(other.overwrite_),
+      image_compression_(other.image_compression_),
+      finished_(other.finished_),
+      image_sizes_(std::move(other.image_sizes_)) {
+  other.temp_dir_.clear();
+  other.finished_ = true;
+}
+
+SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
+  if (this != &other) {
+    discard();
+    target_dir_ = std::move(other.target_dir_);
+    temp_dir_ = std::move(other.temp_dir_);
+    overwrite_ = other.overwrite_;
+    image_compression_ = other.image_compression_;
+    finished_ = other.finished_;
+    image_sizes_ = std::move(other.image_sizes_);
+    other.temp_dir_.clear();
+    other.finished_ = true;
+  }
+  return *this;
+}
+
+SessionWriter::~SessionWriter() { discard(); }
+
+void SessionWriter::discard() {
+  if (!finished_ && !temp_dir_.empty()) {
+    std::error_code ec;
+    fs::remove_all(temp_dir_, ec);
+  }
+  temp_dir_.clear();
+}
+
+Result<SessionWriter> SessionWriter::begin(const fs::path& target_dir, const Options& options) {
+  const fs::path target = normalised_target(target_dir);
+  if (target.filename().empty() || target == target.root_path())
+    return make_error(ErrorCode::InvalidArgument,
+                      target_dir.string() + ": not a usable session folder path");
+  std::error_code ec;
+  if (fs::exists(target, ec)) {
+    if (!options.overwrite)
+      return make_error(ErrorCode::InvalidArgument,
+                        target.string() + ": already exists (pass overwrite to replace it)");
+    if (!replaceable(target))
+      return make_error(ErrorCode::InvalidArgument,
+                        target.string() + ": exists and is neither empty nor a session folder; "
+                                          "refusing to replace it");
+  }
+  const fs::path parent = target.parent_path();
+  fs::create_directories(parent, ec);
+  if (ec)
+    return make_error(ErrorCode::Io, parent.string() + ": cannot create folder: " + ec.message());
+  // Appending piece by piece (rather than "." + name + ...) also avoids a
+  // GCC 12 -Wrestrict false positive.
+  std::string hidden = ".";
+  hidden += target.filename().string();
+  hidden += ".partial-";
+  hidden += std::to_string(::getpid());
+  hidden += "-";
+  hidden += std::to_string(g_writer_serial.fetch_add(1));
+  const fs::path temp = parent / hidden;
+  fs::remove_all(temp, ec);  // a leftover of an earlier process with the same pid
+  if (!fs::create_directory(temp, ec) || ec)
+    return make_error(ErrorCode::Io, temp.string() + ": cannot create temporary session folder: " +
+                                         (ec ? ec.message() : std::string("already exists")));
+  return SessionWriter(target, temp, options);
+}
+
+Result<fs::path> SessionWriter::path_for(const std::string& relative) {
+  if (finished_ || temp_dir_.empty())
+    return make_error(ErrorCode::InvalidArgument, target_dir_.string() + ": writer already finished");
+  WTEX_TRY(check_relative(relative, target_dir_));
+  const fs::path full = temp_dir_ / fs::path(relative);
+  std::error_code ec;
+  fs::create_directories(full.parent_path(), ec);
+  if (ec)
+    return make_error(ErrorCode::Io, full.parent_path().string() + ": cannot create folder: " + ec.message());
+  return full;
+}
+
+Status SessionWriter::add_image(const ImageEntry& entry, const ImageF& image) {
+  auto format = image_format_from_path(entry.file);
+  if (!format) return format.error();
+  if (*format != entry.format)
+    return make_error(ErrorCode::InvalidArgument, target_dir_.string() + ": '" + entry.file +
+                                                      "' does not match the entry's format " +
+                                                      image_format_name(entry.format));
+  auto path = path_for(entry.file);
+  if (!path) return path.error();
+  WTEX_TRY(write_image(image, *path, entry.bit_depth, entry.transfer, image_compression_));
+  image_sizes_[entry.file] = {image.width, image.height};
+  return ok_status();
+}
+
+Status SessionWriter::write_image_file(const std::string& relative, const ImageF& image,
+                                       int bit_depth, TransferFunction tf) {
+  auto path = path_for(relative);
+  if (!path) return path.error();
+  WTEX_TRY(write_image(image, *path, bit_depth, tf));
+  image_sizes_[relative] = {image.width, image.height};
+  return ok_status();
+}
+
+Status SessionWriter::write_mesh(const std::string& relative, const Mesh& mesh) {
+  auto path = path_for(relative);
+  if (!path) return path.error();
+  return write_gltf(mesh, *path);
+}
+
+Status SessionWriter::finish(const Session& session) {
+  if (finished_ || temp_dir_.empty())
+    return make_error(ErrorCode::InvalidArgument, target_dir_.string() + ": writer already finished");
+  const std::string what = (target_dir_ / kSessionFileName).string();
+  WTEX_TRY(validate_session(session, temp_dir_, what));
+  // Sizes of the images this writer wrote must match the camera; checking
+  // here costs nothing, while load_session only checks when decoding.
+  if (session.camera) {
+    const Intrinsics& k = session.camera->intrinsics;
+    for (size_t i = 0; i < session.images.size(); ++i) {
+      auto it = image_sizes_.find(session.images[i].file);
+      if (it != image_sizes_.end() && (it->second.first != k.width || it->second.second != k.height))
+        return make_error(ErrorCode::InvalidData,
+                          what + ": images[" + std::to_string(i) + "] ('" + session.images[i].file +
+                              "'): size " + std::to_string(it->second.first) + "x" +
+                              std::to_string(it->second.second) + " differs from the camera's " +
+                              std::to_string(k.width) + "x" + std::to_string(k.height));
+    }
+  }
+  WTEX_TRY(write_file_atomic(temp_dir_ / kSessionFileName, session_to_json(session).dump(2) + "\n"));
+
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(target_dir_, ec)) {
+    if (!overwrite_ || !replaceable(target_dir_))
+      return make_error(ErrorCode::InvalidArgument,
+                        target_dir_.string() + ": appeared while writing and may not be replaced");
+    old = temp_dir_;
+    old += ".old";
+    fs::rename(target_dir_, old, ec);
+    if (ec)
+      return make_error(ErrorCode::Io, target_dir_.string() + ": cannot move the old session aside: " +
+                                           ec.message());
+  }
+  fs::rename(temp_dir_, target_dir_, ec);
+  if (ec) {
+    std::error_code restore;
+    if (!old.empty()) fs::rename(old, target_dir_, restore);
+    return make_error(ErrorCode::Io, target_dir_.string() + ": cannot rename the finished session into "
+                                                            "place: " + ec.message());
+  }
+  finished_ = true;
+  temp_dir_.clear();
+  if (!old.empty()) fs::remove_all(old, ec);
+  return ok_status();
+}
+
+Status write_session(const Session& session, const fs::path& dir, const Mesh* mesh,
+                     const std::vector<ImageF>& images, const SessionWriter::Options& options) {
+  if (images.size() != session.images.size())
+    return make_error(ErrorCode::InvalidArgument,
+                      dir.string() + ": " + std::to_string(images.size()) + " images given for " +
+                          std::to_string(session.images.size()) + " image entries");
+  auto writer = SessionWriter::begin(dir, options);
+  if (!writer) return writer.error();
+  if (mesh) {
+    if (session.mesh_file.empty())
+      return make_error(ErrorCode::InvalidArgument, dir.string() + ": a mesh was given but session.mesh is empty");
+    WTEX_TRY(writer->write_mesh(session.mesh_file, *mesh));
+  }
+  for (size_t i = 0; i < images.size(); ++i) WTEX_TRY(writer->add_image(session.images[i], images[i]));
+  return writer->finish(session);
+}
+
+}  // namespace wtex
