@@ -8,6 +8,10 @@
 
 namespace wtex {
 
+const char* light_falloff_name(LightFalloff falloff) {
+  return falloff == LightFalloff::InverseSquare ? "inverse-square" : "none";
+}
+
 const char* session_kind_name(SessionKind kind) {
   return kind == SessionKind::Texel ? "texel" : "image";
 }

@@ -74,12 +74,20 @@ enum class LightFrame {
 };
 const char* light_frame_name(LightFrame frame);  // "object" / "camera"
 
+enum class LightFalloff {
+  None,           // the paper's convention: the light's strength does not depend on distance
+  InverseSquare,  // a physical point light: strength / d^2
+};
+const char* light_falloff_name(LightFalloff falloff);  // "none" / "inverse-square"
+
 struct PointLight {
   glm::dvec3 position{0.0};
   LightFrame frame = LightFrame::Camera;
-  // Radiant intensity per colour channel (linear units; irradiance at
-  // distance d on a facing surface is intensity / d^2).
+  // Per colour channel, linear units. With falloff None a surface facing the
+  // light receives `intensity` whatever its distance (the paper's K_d and K_s
+  // include the light); with InverseSquare it receives intensity / d^2.
   glm::dvec3 intensity{1.0};
+  LightFalloff falloff = LightFalloff::None;
 };
 
 struct SamplingAxis {

@@ -102,7 +102,7 @@ Result<Camera> parse_camera(const FieldReader& r, const json& v, const std::stri
 }
 
 Result<PointLight> parse_light(const FieldReader& r, const json& v, const std::string& path) {
-  WTEX_TRY(r.object(v, path, {"position", "frame", "intensity"}));
+  WTEX_TRY(r.object(v, path, {"position", "frame", "intensity", "falloff"}));
   PointLight l;
   const json* m = nullptr;
   WTEX_ASSIGN(m, r.member(v, path, "position", true));
@@ -119,6 +119,18 @@ Result<PointLight> parse_light(const FieldReader& r, const json& v, const std::s
                    "unknown frame '" + frame + "' (expected 'object' or 'camera')");
   WTEX_ASSIGN(m, r.member(v, path, "intensity", true));
   WTEX_ASSIGN(l.intensity, r.vec3(*m, join(path, "intensity")));
+  WTEX_ASSIGN(m, r.member(v, path, "falloff", false));
+  if (m) {
+    std::string falloff;
+    WTEX_ASSIGN(falloff, r.string(*m, join(path, "falloff")));
+    if (falloff == "none")
+      l.falloff = LightFalloff::None;
+    else if (falloff == "inverse-square")
+      l.falloff = LightFalloff::InverseSquare;
+    else
+      return r.error(ErrorCode::InvalidData, join(path, "falloff"),
+                     "unknown falloff '" + falloff + "' (expected 'none' or 'inverse-square')");
+  }
   return l;
 }
 
@@ -355,7 +367,8 @@ json session_to_json(const Session& s) {
   for (const PointLight& l : s.lights)
     j["lights"].push_back({{"position", vec3_to_json(l.position)},
                            {"frame", light_frame_name(l.frame)},
-                           {"intensity", vec3_to_json(l.intensity)}});
+                           {"intensity", vec3_to_json(l.intensity)},
+                           {"falloff", light_falloff_name(l.falloff)}});
   j["axes"] = json::array();
   for (const SamplingAxis& a : s.axes)
     j["axes"].push_back(

@@ -1,0 +1,14 @@
+#include "common/brdf/lambert.h"
+
+#include <glm/geometric.hpp>
+
+namespace wtex::brdf {
+
+float lambert(const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float k_d) {
+  const float n_dot_l = glm::dot(n, l);
+  const float n_dot_v = glm::dot(n, v);
+  if (!(n_dot_l > 0.0f) || !(n_dot_v > 0.0f)) return 0.0f;
+  return k_d * n_dot_l;
+}
+
+}  // namespace wtex::brdf
