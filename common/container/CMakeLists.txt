@@ -1,5 +1,7 @@
 # wtex_container: the .wtex format (docs/container.md), its validating reader
 # and its atomic writer; wtex-inspect prints what a container holds.
+# zstd codes the compact coefficient and albedo encodings.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_library(wtex_container STATIC
   format.cpp
   byte_io.cpp
@@ -10,6 +12,8 @@ add_library(wtex_container STATIC
   diffuse_section.cpp
   specular_section.cpp
   coefficients_section.cpp
+  compact_coefficients.cpp
+  zstd_frame.cpp
   container_layout.cpp
   container_reader.cpp
   container_writer.cpp
@@ -17,7 +21,7 @@ add_library(wtex_container STATIC
 )
 target_link_libraries(wtex_container
   PUBLIC wtex_core nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::XXHASH)
+  PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD)
 
 add_executable(wtex-inspect inspect/wtex_inspect_main.cpp)
 target_link_libraries(wtex-inspect PRIVATE wtex_container CLI11::CLI11)

@@ -6,6 +6,8 @@
 #include <numeric>
 
 #include "common/container/byte_io.h"
+#include "common/container/compact_coefficients.h"
+#include "common/container/zstd_frame.h"
 #include "common/container/format.h"
 #include "common/container/limits.h"
 
@@ -74,6 +76,7 @@ const char* entry_encoding_name(EntryEncoding encoding) {
   switch (encoding) {
     case EntryEncoding::Float32: return "float32";
     case EntryEncoding::QuantizedInt32: return "int32-quantized";
+    case EntryEncoding::Compact: return "compact-zstd";
   }
   return "unknown";
 }
@@ -165,7 +168,7 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
   auto hr = load_payload_header<CoefficientsHeader>(payload, where);
   if (!hr) return hr.error();
   const CoefficientsHeader& h = *hr;
-  if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::QuantizedInt32))
+  if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::Compact))
     return bad(ErrorCode::Unsupported, where, "unknown entry encoding " + std::to_string(h.entry_encoding));
   if (h.channels == 0 || h.channels > limits::kMaxChannels)
     return bad(ErrorCode::InvalidData, where, "channel count " + std::to_string(h.channels) + " is not in 1..4");
@@ -192,14 +195,48 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
   if (!layout) return bad(layout.error().code(), where, layout.error().detail());
   v.layout_ = *layout;
 
-  WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.block_count, sizeof(BlockRecord), where,
-                       "block table"));
-  WTEX_TRY(check_array(payload, h.header_bytes, h.entries_offset, h.entry_count, sizeof(EntryRecord), where,
-                       "entries"));
   v.block_count_ = h.block_count;
   v.entry_count_ = h.entry_count;
-  v.blocks_ = payload.subspan(h.block_table_offset, uint64_t{h.block_count} * sizeof(BlockRecord));
-  v.entries_ = payload.subspan(h.entries_offset, h.entry_count * sizeof(EntryRecord));
+  if (v.encoding_ == EntryEncoding::Compact) {
+    // Caps first: nothing is allocated for a size the header has not
+    // justified against the limits and the stream's own length.
+    if (h.compact_raw_bytes > limits::kMaxCompactRawBytes)
+      return bad(ErrorCode::LimitExceeded, where, "compact stream declares " + std::to_string(h.compact_raw_bytes) +
+                                                      " decompressed bytes, above the limit of " +
+                                                      std::to_string(limits::kMaxCompactRawBytes));
+    if (h.compact_raw_bytes < min_compact_raw_bytes(h.block_count, h.entry_count))
+      return bad(ErrorCode::InvalidData, where, "compact stream of " + std::to_string(h.compact_raw_bytes) +
+                                                    " bytes cannot hold " + std::to_string(h.block_count) + " blocks and " +
+                                                    std::to_string(h.entry_count) + " entries");
+    const uint64_t expanded = uint64_t{h.block_count} * sizeof(BlockRecord) + h.entry_count * sizeof(EntryRecord);
+    if (expanded > limits::kMaxCompactExpandedBytes)
+      return bad(ErrorCode::LimitExceeded, where, "compact coefficients expand to " + std::to_string(expanded) +
+                                                      " bytes, above the limit of " +
+                                                      std::to_string(limits::kMaxCompactExpandedBytes));
+    if (h.entries_offset != 0)
+      return bad(ErrorCode::InvalidData, where, "compact coefficients have a separate entries array");
+    WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.compact_frame_bytes, 1, where,
+                         "compact zstd frame"));
+    auto raw = zstd_decompress(payload.subspan(h.block_table_offset, h.compact_frame_bytes), h.compact_raw_bytes, where);
+    if (!raw) return raw.error();
+    auto ex = expand_compact_stream(*raw, h.block_count, h.entry_count, where);
+    if (!ex) return ex.error();
+    const uint64_t entries_offset = ex->entries_offset;
+    auto owned = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
+    const std::span<const uint8_t> all(*owned);
+    v.blocks_ = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
+    v.entries_ = all.subspan(entries_offset, h.entry_count * sizeof(EntryRecord));
+    v.expanded_ = std::move(owned);
+    v.stored_bytes_ = h.compact_frame_bytes;
+  } else {
+    WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.block_count, sizeof(BlockRecord), where,
+                         "block table"));
+    WTEX_TRY(check_array(payload, h.header_bytes, h.entries_offset, h.entry_count, sizeof(EntryRecord), where,
+                         "entries"));
+    v.blocks_ = payload.subspan(h.block_table_offset, uint64_t{h.block_count} * sizeof(BlockRecord));
+    v.entries_ = payload.subspan(h.entries_offset, h.entry_count * sizeof(EntryRecord));
+    v.stored_bytes_ = h.entry_count * sizeof(EntryRecord);
+  }
 
   uint64_t previous_key = 0;
   uint64_t previous_end = 0;
@@ -254,7 +291,8 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   if (set.axes.size() < 2 || set.axes.size() > kMaxRank)
     return bad(ErrorCode::InvalidArgument, where, "rank " + std::to_string(set.axes.size()) + " is not in 2..8");
   const bool f32 = set.encoding == EntryEncoding::Float32;
-  if (!f32 && set.encoding != EntryEncoding::QuantizedInt32)
+  const bool compact = set.encoding == EntryEncoding::Compact;
+  if (!f32 && !compact && set.encoding != EntryEncoding::QuantizedInt32)
     return bad(ErrorCode::InvalidArgument, where, "unknown entry encoding");
 
   std::vector<size_t> order(set.blocks.size());
@@ -320,8 +358,20 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
                                       static_cast<uint8_t>(a.padding), 0};
   }
   PayloadBuilder builder(sizeof(CoefficientsHeader));
-  h.block_table_offset = builder.append_array(records);
-  h.entries_offset = builder.append_array(entries);
+  if (compact) {
+    const std::vector<uint8_t> raw = compact_raw_stream(records, entries);
+    auto frame = zstd_compress(raw, set.zstd_level);
+    if (!frame) return bad(frame.error().code(), where, frame.error().detail());
+    h.block_table_offset = builder.append_array(*frame);
+    h.entries_offset = 0;
+    h.compact_frame_bytes = frame->size();
+    h.compact_raw_bytes = raw.size();
+    if (h.compact_raw_bytes > limits::kMaxCompactRawBytes)
+      return bad(ErrorCode::LimitExceeded, where, "compact stream is above the reader's limit");
+  } else {
+    h.block_table_offset = builder.append_array(records);
+    h.entries_offset = builder.append_array(entries);
+  }
   builder.set_header(h);
   std::vector<uint8_t> out = builder.take();
   // The writer never emits what the reader would refuse.

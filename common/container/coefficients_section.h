@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -27,7 +28,9 @@ namespace wtex::container {
 enum class EntryEncoding : uint32_t {
   Float32 = 0,         // uint32 index + float32 value (8 bytes)
   QuantizedInt32 = 1,  // uint32 index + int32 value, coefficient = value * block scale (the paper's 4 bytes)
-  // 2 is reserved for the compact zstd encoding of the encoder issue.
+  // Block table and int32 entries as one zstd-coded varint stream
+  // (compact_coefficients.h); the reader expands it to the QuantizedInt32 layout.
+  Compact = 2,
 };
 const char* entry_encoding_name(EntryEncoding encoding);
 
@@ -76,7 +79,7 @@ struct CoefficientBlock {
   float scale = 1.f;               // coefficient = stored value * scale
   std::vector<uint32_t> indices;   // packed
   std::vector<float> values;       // EntryEncoding::Float32
-  std::vector<int32_t> quantized;  // EntryEncoding::QuantizedInt32
+  std::vector<int32_t> quantized;  // EntryEncoding::QuantizedInt32 and Compact
 };
 
 struct CoefficientSet {
@@ -84,6 +87,7 @@ struct CoefficientSet {
   uint32_t channels = 3;
   std::vector<CoefficientAxis> axes;  // rank 2..8
   std::vector<CoefficientBlock> blocks;
+  int zstd_level = 15;  // EntryEncoding::Compact only
 };
 
 // Sorts blocks by (face, channel) and entries by descending magnitude (ties by
@@ -114,14 +118,20 @@ class CoefficientsView {
 
   uint64_t entry_count() const { return entry_count_; }
   uint32_t entry_index(uint64_t i) const;
-  int32_t entry_quantized(uint64_t i) const;  // QuantizedInt32 only
+  // True when entries hold int32 values (QuantizedInt32, or Compact after expansion).
+  bool entries_are_int32() const { return encoding_ != EntryEncoding::Float32; }
+  int32_t entry_quantized(uint64_t i) const;  // entries_are_int32() only
   float entry_stored_value(uint64_t i) const;  // float value, or the int32 as float
   // Dequantized coefficient of entry i, which belongs to block b.
   float entry_value(const BlockInfo& b, uint64_t i) const { return entry_stored_value(i) * b.scale; }
 
-  // The raw arrays, ready for a GPU upload as they are.
+  // The arrays, ready for a GPU upload as they are: BlockRecord[block_count]
+  // and EntryRecord[entry_count] (format.h). For Compact they are the expanded
+  // arrays the view owns, in the QuantizedInt32 layout (int32 value bits).
   std::span<const uint8_t> block_table_bytes() const { return blocks_; }
   std::span<const uint8_t> entry_bytes() const { return entries_; }
+  // Bytes the entries (and, for Compact, the block table) take in the file.
+  uint64_t stored_bytes() const { return stored_bytes_; }
 
  private:
   friend Result<CoefficientsView> parse_coefficients(std::span<const uint8_t>, const std::string&);
@@ -133,10 +143,15 @@ class CoefficientsView {
   uint64_t entry_count_ = 0;
   std::span<const uint8_t> blocks_;
   std::span<const uint8_t> entries_;
+  uint64_t stored_bytes_ = 0;
+  // Compact only: the expanded arrays. Shared, so copies of the view (and
+  // the Container/ContainerView holding it) keep the spans valid.
+  std::shared_ptr<const std::vector<uint8_t>> expanded_;
 };
 
 // Validates everything (shape, block table, every entry) in O(entries); the
-// view points into `payload`, which must outlive it.
+// view points into `payload`, which must outlive it (Compact: the view owns
+// the expanded arrays, which are checked exactly like stored ones).
 Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, const std::string& where);
 
 }  // namespace wtex::container

@@ -99,7 +99,8 @@ json describe_summary(const ContainerView& v) {
                          {"levels", levels},
                          {"blocks", c.block_count()},
                          {"entries", c.entry_count()},
-                         {"entry_bytes", c.entry_bytes().size()}};
+                         {"entry_bytes", c.entry_bytes().size()},  // as decoded (expanded for compact)
+                         {"stored_bytes", c.stored_bytes()}};
   }
   return s;
 }

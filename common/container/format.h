@@ -197,13 +197,15 @@ struct CoefficientsHeader {
   uint32_t block_count;
   uint32_t reserved0;
   uint64_t entry_count;         // total entries of all blocks
-  uint64_t block_table_offset;  // block_count * BlockRecord
-  uint64_t entries_offset;      // entry_count * EntryRecord
-  uint64_t reserved1[2];
+  uint64_t block_table_offset;  // block_count * BlockRecord; EntryEncoding::Compact: the zstd frame
+  uint64_t entries_offset;      // entry_count * EntryRecord; EntryEncoding::Compact: 0
+  uint64_t compact_frame_bytes;  // EntryEncoding::Compact: size of the zstd frame, else 0
+  uint64_t compact_raw_bytes;    // EntryEncoding::Compact: its decompressed size, else 0
   CoefficientAxisRecord axes[kMaxRank];  // the first `rank` are used, the rest zero
 };
 static_assert(sizeof(CoefficientsHeader) == 192);
 static_assert(offsetof(CoefficientsHeader, entry_count) == 24);
+static_assert(offsetof(CoefficientsHeader, compact_frame_bytes) == 48);
 static_assert(offsetof(CoefficientsHeader, axes) == 64);
 
 struct BlockRecord {

@@ -32,5 +32,12 @@ inline constexpr uint32_t kMaxAxisLength = 1u << 16;
 inline constexpr uint32_t kMaxLevels = 16;
 inline constexpr uint32_t kMaxBlocks = 1u << 26;  // kMaxFaces x kMaxChannels
 inline constexpr uint64_t kMaxEntries = 1ull << 31;
+// EntryEncoding::Compact: the declared decompressed stream, and the expanded
+// block table + entries the reader builds from it, are checked against these
+// before anything is allocated.
+inline constexpr uint64_t kMaxCompactRawBytes = 1ull << 30;
+inline constexpr uint64_t kMaxCompactExpandedBytes = 4ull << 30;
+// DiffuseCodec::Coded: the decompressed quantized albedo coefficients.
+inline constexpr uint64_t kMaxCodedAlbedoRawBytes = 1ull << 30;
 
 }  // namespace wtex::container::limits

@@ -1,0 +1,41 @@
+#include "common/container/zstd_frame.h"
+
+#include <zstd.h>
+#include <zstd_errors.h>
+
+namespace wtex::container {
+
+Result<std::vector<uint8_t>> zstd_compress(std::span<const uint8_t> raw, int level) {
+  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
+  if (ZSTD_isError(n)) return make_error(ErrorCode::InvalidArgument, std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+Result<std::vector<uint8_t>> zstd_decompress(std::span<const uint8_t> frame, uint64_t declared_size,
+                                             const std::string& where) {
+  // The frame must end exactly where the payload says it does: a shorter
+  // frame is a cut file, trailing bytes would be unchecked data.
+  const size_t frame_size = ZSTD_findFrameCompressedSize(frame.data(), frame.size());
+  if (ZSTD_isError(frame_size))
+    return make_error(ZSTD_getErrorCode(frame_size) == ZSTD_error_srcSize_wrong ? ErrorCode::Truncated : ErrorCode::InvalidData,
+                      where + ": zstd stream is truncated or corrupt (" + ZSTD_getErrorName(frame_size) + ")");
+  if (frame_size != frame.size())
+    return make_error(ErrorCode::InvalidData, where + ": zstd frame ends " + std::to_string(frame.size() - frame_size) +
+                                                  " bytes before the stream the header declares");
+  const unsigned long long content = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != declared_size)
+    return make_error(ErrorCode::InvalidData, where + ": zstd frame holds " + std::to_string(content) +
+                                                  " bytes, the header declares " + std::to_string(declared_size));
+  std::vector<uint8_t> out(declared_size);
+  const size_t n = ZSTD_decompress(out.data(), out.size(), frame.data(), frame.size());
+  if (ZSTD_isError(n))
+    return make_error(ErrorCode::InvalidData, where + ": zstd stream is corrupt (" + ZSTD_getErrorName(n) + ")");
+  if (n != declared_size)
+    return make_error(ErrorCode::InvalidData, where + ": zstd stream holds " + std::to_string(n) +
+                                                  " bytes, the header declares " + std::to_string(declared_size));
+  return out;
+}
+
+}  // namespace wtex::container
