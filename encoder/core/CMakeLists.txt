@@ -1,0 +1,30 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+# The encoder pipeline (docs/encoder.md): atlas, sampling, separation,
+# fitting, residual, wavelet selection and container assembly.
+add_library(wtex_encoder_core STATIC
+  atlas.cpp
+  texel_geometry.cpp
+  separation.cpp
+  lambert_fit.cpp
+  specular_fit.cpp
+  reflection_model.cpp
+  capture_grid.cpp
+  texel_sampler.cpp
+  depth_map.cpp
+  sample_cache.cpp
+  session_sampling.cpp
+  residual_fill.cpp
+  residual_blocks.cpp
+  block_transform.cpp
+  coefficient_passes.cpp
+  compact_budget.cpp
+  container_assembly.cpp
+  encode_options.cpp
+  encoder.cpp
+  evaluation.cpp
+  image_space_score.cpp
+)
+target_link_libraries(wtex_encoder_core
+  PUBLIC wtex_core wtex_mesh wtex_session wtex_brdf wtex_wavelet wtex_container wtex_decode Eigen3::Eigen glm::glm
+  PRIVATE wtex_simulate)

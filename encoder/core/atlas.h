@@ -1,0 +1,55 @@
+// Texel atlas: every triangle owns an m×m patch. The triangle covers the
+// patch's upper-left half (texels with x + y <= m − 1, paper §3.1 / Fig. 4):
+// texel (x, y) sits at barycentric offsets s = (x + ½)/m along v0→v1 and
+// t = (y + ½)/m along v0→v2, so P = v0 + s (v1 − v0) + t (v2 − v0). The
+// lower-right half carries no measurement; it is filled by mirroring the
+// used half across the anti-diagonal (see mirror_texel) so that it adds no
+// edges for the wavelet to pay for.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec2.hpp>
+
+#include "common/core/result.h"
+
+namespace wtex::encoder {
+
+struct AtlasLayout {
+  int patch_size = 16;  // m
+  size_t faces = 0;
+  int columns = 0;  // patches per atlas row
+  int rows = 0;
+
+  int width() const { return columns * patch_size; }
+  int height() const { return rows * patch_size; }
+  // Top-left atlas texel of a face's patch (row-major packing).
+  glm::ivec2 patch_origin(size_t face) const;
+  size_t texels_per_patch() const { return static_cast<size_t>(patch_size) * patch_size; }
+};
+
+// A near-square grid of patches. InvalidArgument for m < 2 or no faces.
+Result<AtlasLayout> make_atlas_layout(size_t faces, int patch_size);
+
+// True for texels in the triangle's half of the patch.
+inline bool texel_in_triangle(int x, int y, int m) { return x + y <= m - 1; }
+
+// Barycentric offsets (s, t) of a texel centre: P = v0 + s e1 + t e2.
+inline glm::vec2 texel_barycentric(int x, int y, int m) {
+  return {(static_cast<float>(x) + 0.5f) / static_cast<float>(m),
+          (static_cast<float>(y) + 0.5f) / static_cast<float>(m)};
+}
+
+// The used texel that an unused texel (x + y >= m) copies: its reflection
+// across the anti-diagonal x + y = m − 1, i.e. (m − 1 − y, m − 1 − x).
+// Used texels map to themselves.
+inline glm::ivec2 mirror_texel(int x, int y, int m) {
+  if (texel_in_triangle(x, y, m)) return {x, y};
+  return {m - 1 - y, m - 1 - x};
+}
+
+// Number of used texels in one patch: m(m + 1)/2.
+inline size_t used_texels_per_patch(int m) { return static_cast<size_t>(m) * (m + 1) / 2; }
+
+}  // namespace wtex::encoder

@@ -1,0 +1,67 @@
+#include "encoder/core/block_transform.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "common/wavelet/dwt.h"
+
+namespace wtex::encoder {
+
+namespace {
+int floor_log2(size_t n) { return n == 0 ? 0 : static_cast<int>(std::bit_width(n)) - 1; }
+
+container::WaveletId wavelet_id(wavelet::Wavelet w) {
+  switch (w) {
+    case wavelet::Wavelet::Db1: return container::WaveletId::Haar;
+    case wavelet::Wavelet::Db2: return container::WaveletId::Db2;
+    case wavelet::Wavelet::Db4: return container::WaveletId::Db4;
+  }
+  return container::WaveletId::None;
+}
+}  // namespace
+
+Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const EncodeOptions& o) {
+  BlockTransform t;
+  t.wavelet = o.wavelet;
+  t.spec.shape = {static_cast<size_t>(m), static_cast<size_t>(m)};
+  t.spec.padding = o.padding;
+  const int spatial = std::min(o.levels, wavelet::max_periodic_levels(static_cast<size_t>(m)));
+  t.spec.levels = {spatial, spatial};
+  // The patch axes are transformed periodically at their natural length (m is
+  // a power of two in practice; other m get the levels their factors allow).
+  t.spec.periodic = {true, true};
+  for (size_t a = 0; a < grid.axis_sizes.size(); ++a) {
+    const size_t n = grid.axis_sizes[a];
+    t.spec.shape.push_back(n);
+    int lv = 0;
+    if (n > 1) lv = grid.periodic[a] ? std::min(o.levels, wavelet::max_periodic_levels(n)) : std::min(o.levels, floor_log2(n));
+    t.spec.levels.push_back(lv);
+    t.spec.periodic.push_back(grid.periodic[a]);
+  }
+  WTEX_TRY(wavelet::validate_spec(t.spec));
+  t.padded = wavelet::padded_shape(t.spec);
+  for (size_t a = 0; a < t.padded.size(); ++a) {
+    container::CoefficientAxis ax;
+    ax.length = static_cast<uint32_t>(t.padded[a]);
+    ax.original_length = static_cast<uint32_t>(t.spec.shape[a]);
+    ax.levels = static_cast<uint8_t>(t.spec.levels[a]);
+    ax.wavelet = ax.levels > 0 ? wavelet_id(o.wavelet) : container::WaveletId::None;
+    ax.periodic = t.spec.periodic[a];
+    ax.padding = (ax.periodic || ax.length == ax.original_length)
+                     ? container::PaddingMode::None
+                     : (o.padding == wavelet::Padding::Zero ? container::PaddingMode::Zero : container::PaddingMode::Smooth);
+    t.axes.push_back(ax);
+  }
+  return t;
+}
+
+Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block) {
+  Tensor<float> x(t.spec.shape, block);
+  return wavelet::forward(x, t.spec, t.wavelet, wavelet::Implementation::Fast, 1);
+}
+
+Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients) {
+  return wavelet::inverse(coefficients, t.spec, t.wavelet, wavelet::Implementation::Fast, 1);
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,37 @@
+// The n-D wavelet transform of one residual block (x, y, sampling axes…):
+// which axes, how many levels each, where padding applies, and the matching
+// description stored in the container.
+#pragma once
+
+#include <vector>
+
+#include "common/container/coefficients_section.h"
+#include "common/tensor/tensor.h"
+#include "common/wavelet/transform_spec.h"
+#include "encoder/core/capture_grid.h"
+#include "encoder/core/encode_options.h"
+
+namespace wtex::encoder {
+
+struct BlockTransform {
+  wavelet::TransformSpec spec;   // original shape (m, m, axes…)
+  wavelet::Wavelet wavelet = wavelet::Wavelet::Db2;
+  Shape padded;                  // coefficient shape
+  std::vector<container::CoefficientAxis> axes;  // for the container
+  size_t original_elements() const { return element_count(spec.shape); }
+  size_t padded_elements() const { return element_count(padded); }
+};
+
+// Levels per axis: the spatial axes get min(levels, log2 m); a periodic
+// sampling axis gets what its factors of two allow (36 → 2), never padding;
+// an open sampling axis gets min(levels, floor(log2 n)) and is padded to a
+// multiple of 2^L with the chosen policy.
+Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const EncodeOptions& options);
+
+// Forward transform of one block (values in [x][y][g] order, original
+// shape). One thread: callers run many blocks in parallel.
+Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block);
+// Inverse of a coefficient tensor back to the original shape.
+Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients);
+
+}  // namespace wtex::encoder

@@ -1,0 +1,106 @@
+#include "encoder/core/compact_budget.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace wtex::encoder {
+
+double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_t keep) {
+  const wavelet::BoundaryBin b = wavelet::boundary_for_keep_count(hist, keep);
+  if (b.bin < 0) return b.keep_all ? 0.0 : std::numeric_limits<double>::infinity();
+  // A bin is bits 19..30 of the float32 magnitude (MagnitudeHistogram::bin_of).
+  const double lo = std::bit_cast<float>(static_cast<uint32_t>(b.bin) << 19);
+  const double hi = std::bit_cast<float>(static_cast<uint32_t>(b.bin + 1) << 19);
+  const uint64_t in_bin = hist.count(b.bin);
+  // need <= in_bin by construction; in_bin > 0 since the bin holds the threshold.
+  const double kept_share = in_bin > 0 ? static_cast<double>(b.need) / static_cast<double>(in_bin) : 1.0;
+  // Geometric interpolation (magnitudes are spread roughly log-uniformly
+  // inside a bin); lo = 0 only for the lowest bin, where linear is all we have.
+  if (!(lo > 0) || !std::isfinite(hi)) return lo + (1.0 - kept_share) * (hi - lo);
+  return lo * std::pow(hi / lo, 1.0 - kept_share);
+}
+
+Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
+                               double target_bytes, const EncodeOptions& o,
+                               const std::function<double(double)>& step_for, int& iterations,
+                               double* bytes_per_coefficient) {
+  const double fixed = static_cast<double>(parts.fixed_bytes_without_entries);
+  const double room = target_bytes - fixed;
+  if (!(room > 0))
+    return make_error(ErrorCode::LimitExceeded, "the fixed parts (" + std::to_string(parts.fixed_bytes_without_entries) +
+                                                    " bytes) leave no room for coefficients");
+  const uint64_t total = hist.total_count();
+  // A first guess of 1 byte per compact coefficient unless the caller
+  // measured one; the loop corrects it.
+  const double seed = bytes_per_coefficient && *bytes_per_coefficient > 0 ? *bytes_per_coefficient : 1.0;
+  double request = std::min(room / seed, static_cast<double>(total));
+  // Two latest (request, coefficient bytes) points for a log-log secant.
+  double prev_request = 0, prev_bytes = 0;
+  CompactFit best;
+  std::string tries;
+  for (int it = 0; it < 8; ++it) {
+    ++iterations;
+    const double thr = threshold_from_histogram(hist, static_cast<uint64_t>(std::max(1.0, request)));
+    auto ap = apply_pass(ctx, thr, Quantization::Compact, step_for(thr));
+    if (!ap.ok()) return ap.error();
+    ContainerParts trial = parts;
+    WTEX_TRY(attach_coefficients(*ctx.transform, ap->blocks, trial));
+    auto built = build_container_bytes(trial);
+    if (!built.ok()) return built.error();
+    const uint64_t bytes = built->file.size() - built->mesh_bytes;
+    const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > fixed > 0
+    tries += (tries.empty() ? "" : ", ") + std::to_string(bytes);
+    const double psnr = wavelet::psnr_db(ap->valid_squared_error, 1.0, ap->valid_values);
+    const uint64_t kept = ap->stats.kept;
+    const bool inside = std::fabs(rel) <= o.size_tolerance;
+    if (std::getenv("WTEX_DEBUG_SIZE"))
+      std::fprintf(stderr, "size fit: request %.0f thr %.6g kept %llu bytes %llu (%+.2f%%) psnr %.3f\n", request, thr,
+                   static_cast<unsigned long long>(kept), static_cast<unsigned long long>(bytes), rel * 100, psnr);
+    // Below the target with everything kept is as good as the budget gets.
+    const bool all_kept = kept >= total && rel < 0;
+    if ((inside || all_kept) && (!best.applied || psnr > best.psnr_db)) {
+      best.parts = std::move(trial);
+      best.applied = std::move(ap.value());
+      best.psnr_db = psnr;
+      best.container_bytes = bytes;
+    }
+    if ((inside && std::fabs(rel) <= o.size_tolerance / 2) || all_kept) break;
+    // Correct the request by the measured cost per kept coefficient, and by
+    // how far the histogram's count was from the count actually kept.
+    if (kept == 0 || !(bytes > fixed)) {
+      request = std::min(request * 4.0, static_cast<double>(total));
+      continue;
+    }
+    const double coef_bytes = static_cast<double>(bytes) - fixed;  // > 0 here
+    const double per_coefficient = coef_bytes / static_cast<double>(kept);
+    if (bytes_per_coefficient) *bytes_per_coefficient = per_coefficient;
+    double next = request * (room / per_coefficient) / static_cast<double>(kept);
+    // Bytes per coefficient fall as more are kept, so the proportional step
+    // overshoots; once two points exist, interpolate log bytes over log request.
+    if (prev_request > 0 && prev_bytes > 0 && prev_request != request && prev_bytes != coef_bytes) {
+      const double slope = std::log(coef_bytes / prev_bytes) / std::log(request / prev_request);  // both ratios != 1
+      if (slope > 0.2 && slope < 5) next = request * std::pow(room / coef_bytes, 1.0 / slope);
+    }
+    prev_request = request;
+    prev_bytes = coef_bytes;
+    request = std::min(next, static_cast<double>(total));
+  }
+  if (!best.applied)
+    return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
+                                                    std::to_string(o.size_tolerance * 100) + "% of " +
+                                                    std::to_string(static_cast<uint64_t>(target_bytes)) +
+                                                    " bytes (tried " + tries + ")");
+  return best;
+}
+
+std::vector<float> albedo_step_candidates(const EncodeOptions& o) {
+  if (o.albedo_step > 0) return {o.albedo_step};
+  std::vector<float> steps;
+  for (float s : {1.f, 2.f, 4.f, 8.f, 16.f, 32.f, 64.f, 128.f}) steps.push_back(s / 255.0f);
+  return steps;
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,46 @@
+// Compact storage under a byte budget (--ratio): the residual threshold that
+// makes the serialized container land on raw / R. zstd sizes are not
+// predictable, so the size is measured on the real file bytes and the
+// request corrected until it is within the tolerance.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "common/wavelet/sparse_selection.h"
+#include "encoder/core/coefficient_passes.h"
+#include "encoder/core/container_assembly.h"
+#include "encoder/core/encode_options.h"
+
+namespace wtex::encoder {
+
+struct CompactFit {
+  ContainerParts parts;                // with the chosen coefficients attached
+  std::optional<ApplyResult> applied;  // empty until a fit succeeded
+  double psnr_db = 0;                  // measured after quantization
+  uint64_t container_bytes = 0;        // serialized, mesh excluded
+};
+
+// Threshold that keeps about `keep` coefficients according to the histogram,
+// interpolated inside the boundary bin (no pass over the data).
+double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_t keep);
+
+// Iterates apply_pass (Quantization::Compact, step = step_for(threshold))
+// until container bytes are within options.size_tolerance of target_bytes.
+// `hist` only seeds the requests, so a histogram of a slightly different
+// residual (another albedo step) still converges. LimitExceeded when it does
+// not land in the tolerance. Adds the passes it ran to `iterations`.
+// `bytes_per_coefficient`, when given and > 0, seeds the first request and
+// receives the cost measured on the last try (for the next albedo step).
+Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
+                               double target_bytes, const EncodeOptions& options,
+                               const std::function<double(double)>& step_for, int& iterations,
+                               double* bytes_per_coefficient = nullptr);
+
+// Albedo steps the byte split tries, finest first: options.albedo_step alone
+// when it is set.
+std::vector<float> albedo_step_candidates(const EncodeOptions& options);
+
+}  // namespace wtex::encoder

@@ -1,0 +1,260 @@
+#include "encoder/core/evaluation.h"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include "common/container/container_reader.h"
+#include "common/core/parallel.h"
+#include "common/decode/block_decoder.h"
+#include "common/decode/decoded_parameters.h"
+#include "common/image/sample.h"
+#include "common/session/session_io.h"
+#include "common/wavelet/sparse_selection.h"
+#include "encoder/core/image_space_score.h"
+#include "encoder/core/residual_blocks.h"
+
+namespace wtex::encoder {
+
+namespace fs = std::filesystem;
+
+nlohmann::json EvaluationReport::to_json() const {
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json("inf"); };
+  nlohmann::json views_json = nlohmann::json::array();
+  for (const GridScore& v : views)
+    views_json.push_back({{"grid", v.grid},
+                          {"view", v.view},
+                          {"values", v.values},
+                          {"psnr_db", finite(v.psnr_db)},
+                          {"psnr_image_db", finite(v.psnr_image_db)}});
+  nlohmann::json j = {{"method", method},     {"ratio", ratio},           {"raw_bytes", raw_bytes},
+                      {"bytes", bytes},       {"file_bytes", file_bytes}, {"section_bytes", section_bytes},
+                      {"psnr_db", finite(psnr_db)}, {"psnr_image_db", finite(psnr_image_db)},
+                      {"valid_samples", valid_samples}, {"views", views_json}};
+  if (albedo_psnr_db) j["albedo_psnr_db"] = finite(*albedo_psnr_db);
+  if (!ground_truth.empty()) j["ground_truth"] = ground_truth;
+  return j;
+}
+
+namespace {
+
+SpecularModel model_from_container(container::SpecularModel m) {
+  switch (m) {
+    case container::SpecularModel::None: return SpecularModel::None;
+    case container::SpecularModel::SimplifiedTorranceSparrow: return SpecularModel::TorranceSparrowSimple;
+    case container::SpecularModel::TorranceSparrow: return SpecularModel::TorranceSparrowFull;
+  }
+  return SpecularModel::None;
+}
+
+// Albedo and lobe against the simulator's truth. The true albedo map is in
+// the mesh's texture space; a texel's texture coordinate interpolates the
+// triangle's corner texcoords at the texel's barycentric offsets.
+Status score_ground_truth(const SampledSession& s, const std::vector<glm::vec3>& albedo, const SpecularLobe& lobe,
+                          bool has_albedo, EvaluationReport& r) {
+  if (!s.session.ground_truth) return ok_status();
+  const GroundTruth& gt = *s.session.ground_truth;
+  if (gt.specular) {
+    r.ground_truth["specular_true"] = {{"model", gt.specular->model},
+                                       {"ks", {gt.specular->ks.x, gt.specular->ks.y, gt.specular->ks.z}},
+                                       {"sigma", gt.specular->sigma}};
+    r.ground_truth["specular_decoded"] = {{"model", specular_model_name(lobe.model)},
+                                          {"ks", {lobe.ks.r, lobe.ks.g, lobe.ks.b}},
+                                          {"sigma", lobe.sigma}};
+  }
+  if (gt.albedo_file.empty() || !has_albedo || !s.mesh.has_texcoords()) return ok_status();
+  auto truth = load_session_albedo(s.session);
+  if (!truth.ok()) return truth.error();
+  const int m = s.geometry.atlas.patch_size;
+  const size_t per = s.geometry.atlas.texels_per_patch();
+  double err = 0;
+  uint64_t n = 0;
+  std::vector<char> measured(per);
+  for (size_t f = 0; f < s.geometry.atlas.faces; ++f) {
+    std::fill(measured.begin(), measured.end(), 0);
+    for (const CachedSample& c : s.cache.faces[f]) measured[c.texel] = 1;
+    const glm::vec2 t0 = s.mesh.texcoords[s.mesh.indices[3 * f]], t1 = s.mesh.texcoords[s.mesh.indices[3 * f + 1]],
+                    t2 = s.mesh.texcoords[s.mesh.indices[3 * f + 2]];
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) {
+        const size_t t = static_cast<size_t>(y) * m + x;
+        if (!measured[t]) continue;
+        const glm::vec2 st = texel_barycentric(x, y, m);
+        const glm::vec2 uv = t0 + st.x * (t1 - t0) + st.y * (t2 - t0);
+        const auto rgb = sample_rgb_bilinear_repeat(truth.value(), uv.x, uv.y);
+        const glm::vec3 a = albedo[s.geometry.index(f, x, y)];
+        for (int c = 0; c < 3; ++c) {
+          const double d = static_cast<double>(a[c]) - rgb[c];
+          err += d * d;
+          ++n;
+        }
+      }
+  }
+  if (n > 0) r.albedo_psnr_db = wavelet::psnr_db(err, 1.0, n);
+  return ok_status();
+}
+
+}  // namespace
+
+Result<EvaluationReport> evaluate_container(const fs::path& container_path, const fs::path& session_dir,
+                                            const EvaluationOptions& options, const StageProgress& progress) {
+  auto c = container::read_container(container_path);
+  if (!c.ok()) return c.error();
+  const container::ContainerView& v = c->view();
+  const std::string name = container_path.string();
+
+  SamplingOptions so;
+  so.patch_size = static_cast<int>(v.atlas.patch_size);
+  so.shadow_test = false;  // only the fits use shadow tests
+  so.threads = options.threads;
+  const nlohmann::json& sampling = v.metadata.encoder.contains("sampling") ? v.metadata.encoder["sampling"] : nlohmann::json();
+  if (sampling.is_object()) {
+    so.min_cos_view = sampling.value("min_cos_view", so.min_cos_view);
+    so.depth_tolerance_px = sampling.value("depth_tolerance_px", so.depth_tolerance_px);
+  }
+  auto sampled = sample_session(session_dir, so, progress);
+  if (!sampled.ok()) return sampled.error();
+  SampledSession& s = *sampled.value();
+  if (s.geometry.atlas.faces != v.atlas.face_count())
+    return make_error(ErrorCode::InvalidData, name + ": the container has " + std::to_string(v.atlas.face_count()) +
+                                                  " faces but the session's mesh has " +
+                                                  std::to_string(s.geometry.atlas.faces) + ": not the same object");
+
+  // Decoded reflection parameters, per face texel.
+  const int m = so.patch_size;
+  std::vector<glm::vec3> albedo(s.geometry.position.size(), glm::vec3(0.0f));
+  SpecularLobe lobe;
+  lobe.model = SpecularModel::None;
+  if (v.diffuse) {
+    auto a = decode::decode_albedo(*v.diffuse);
+    if (!a.ok()) return make_error(a.error().code(), name + ": " + a.error().detail());
+    for (size_t f = 0; f < v.atlas.face_count(); ++f) {
+      const container::PatchOrigin o = v.atlas.origins[f];
+      for (int y = 0; y < m; ++y)
+        for (int x = 0; x < m; ++x)
+          for (uint32_t ch = 0; ch < 3; ++ch)
+            albedo[s.geometry.index(f, x, y)][ch] = a->at(o.x + static_cast<uint32_t>(x), o.y + static_cast<uint32_t>(y), ch);
+    }
+  }
+  if (v.specular) {
+    const decode::Lobe l = decode::decode_lobe(*v.specular);
+    lobe.model = model_from_container(l.model);
+    lobe.ks = glm::vec3(l.ks[0], l.ks[1], l.ks[2]);
+    lobe.sigma = l.sigma;
+    lobe.eta = l.fresnel_ior > 1 ? l.fresnel_ior : 1.5f;
+  }
+  ResidualContext rctx;
+  rctx.setup = &s.setup;
+  rctx.albedo = &albedo;
+  rctx.lobe = lobe;
+
+  std::optional<decode::BlockDecoder> decoder;
+  if (v.coefficients) {
+    auto d = decode::BlockDecoder::make(*v.coefficients);
+    if (!d.ok()) return make_error(d.error().code(), name + ": " + d.error().detail());
+    if (d->spec().shape.size() != 2 + s.grid.axis_sizes.size() || d->spec().shape[0] != static_cast<size_t>(m))
+      return make_error(ErrorCode::InvalidData, name + ": coefficient blocks do not match the session's sampling grid");
+    for (size_t a = 0; a < s.grid.axis_sizes.size(); ++a)
+      if (d->spec().shape[2 + a] != s.grid.axis_sizes[a])
+        return make_error(ErrorCode::InvalidData, name + ": coefficient axis " + std::to_string(2 + a) +
+                                                      " has length " + std::to_string(d->spec().shape[2 + a]) +
+                                                      " but the session's axis has " + std::to_string(s.grid.axis_sizes[a]));
+    decoder = std::move(d.value());
+  }
+
+  const size_t G = s.grid.size();
+  const size_t faces = s.geometry.atlas.faces;
+  std::vector<std::vector<double>> err(faces, std::vector<double>(G, 0.0));
+  std::mutex err_mutex;
+  std::optional<Error> first_error;
+  wtex::parallel_for(
+      faces,
+      [&](size_t b, size_t e) {
+        ObservationGeometry geo;
+        std::vector<float> residual[3];
+        for (size_t f = b; f < e; ++f) {
+          for (uint32_t ch = 0; ch < 3; ++ch) {
+            residual[ch].clear();
+            if (!decoder) continue;
+            auto blk = v.coefficients->find_block(static_cast<uint32_t>(f), ch);
+            if (!blk) continue;  // no block: a zero residual
+            auto r = decoder->decode(*v.coefficients, *blk, options.budget);
+            if (!r.ok()) {
+              std::lock_guard<std::mutex> lock(err_mutex);
+              if (!first_error) first_error = r.error();
+              return;
+            }
+            residual[ch] = std::move(r.value().storage());
+          }
+          for (const CachedSample& cs : s.cache.faces[f]) {
+            const glm::vec3 pred_model = model_at(rctx, f, cs, geo);
+            const uint32_t x = cs.texel % static_cast<uint32_t>(m), y = cs.texel / static_cast<uint32_t>(m);
+            const size_t o = (static_cast<size_t>(x) * m + y) * G + cs.grid;
+            const glm::vec3 truth = cs.total();
+            for (int ch = 0; ch < 3; ++ch) {
+              const float pred = pred_model[ch] + (residual[ch].empty() ? 0.0f : residual[ch][o]);
+              const double d = static_cast<double>(pred) - truth[ch];
+              err[f][cs.grid] += d * d;
+            }
+          }
+        }
+      },
+      options.threads);
+  if (first_error) return make_error(first_error->code(), name + ": " + first_error->detail());
+
+  EvaluationReport r;
+  r.method = v.metadata.method;
+  r.valid_samples = s.cache.valid_samples();
+  r.raw_bytes = r.valid_samples * 3;
+  r.file_bytes = c->bytes().size();
+  uint64_t mesh_bytes = 0;
+  const uint64_t align = v.layout.header.alignment;
+  for (const container::SectionInfo& si : v.layout.sections) {
+    const uint64_t padded = align > 0 ? (si.record.size + align - 1) / align * align : si.record.size;
+    r.section_bytes[container::section_type_name(si.record.type)] = si.record.size;
+    if (si.record.type == static_cast<uint32_t>(container::SectionType::Mesh)) mesh_bytes = padded;
+  }
+  r.bytes = r.file_bytes - mesh_bytes;
+  r.ratio = r.bytes > 0 ? static_cast<double>(r.raw_bytes) / static_cast<double>(r.bytes) : 0.0;
+  std::vector<uint64_t> per_grid(G, 0);
+  for (const auto& face : s.cache.faces)
+    for (const CachedSample& cs : face) per_grid[cs.grid] += 3;
+  double total = 0;
+  for (size_t g = 0; g < G; ++g) {
+    GridScore gs;
+    gs.grid = g;
+    gs.view = s.grid.points[g].view;
+    gs.values = per_grid[g];
+    for (size_t f = 0; f < faces; ++f) gs.squared_error += err[f][g];
+    gs.psnr_db = wavelet::psnr_db(gs.squared_error, 1.0, gs.values);
+    total += gs.squared_error;
+    r.views.push_back(gs);
+  }
+  r.psnr_db = wavelet::psnr_db(total, 1.0, r.raw_bytes);
+  WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), r));
+  if (options.image_space) {
+    auto source = [&](size_t face, uint32_t ch) -> Result<std::vector<float>> {
+      if (!decoder) return std::vector<float>{};
+      auto blk = v.coefficients->find_block(static_cast<uint32_t>(face), ch);
+      if (!blk) return std::vector<float>{};
+      auto t = decoder->decode(*v.coefficients, *blk, options.budget);
+      if (!t.ok()) return t.error();
+      return std::move(t.value().storage());
+    };
+    auto img = score_image_space(s, albedo, lobe, source, options.render_dir, options.threads);
+    if (!img.ok()) return make_error(img.error().code(), name + ": " + img.error().detail());
+    double e = 0;
+    uint64_t n = 0;
+    for (size_t g = 0; g < G; ++g) {
+      r.views[g].image_values = img.value()[g].values;
+      r.views[g].psnr_image_db = wavelet::psnr_db(img.value()[g].squared_error, 1.0, img.value()[g].values);
+      e += img.value()[g].squared_error;
+      n += img.value()[g].values;
+    }
+    r.psnr_image_db = wavelet::psnr_db(e, 1.0, n);
+  }
+  return r;
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,59 @@
+// Scoring a container against the session it came from (wtex-eval): the
+// container is decoded with the CPU reference decoder (common/decode), the
+// session is re-sampled exactly as the encoder sampled it, and every valid
+// texel sample is compared with model + residual (docs/results.md,
+// "Definitions").
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/core/result.h"
+#include "encoder/core/session_sampling.h"
+
+namespace wtex::encoder {
+
+struct GridScore {
+  size_t grid = 0;
+  size_t view = 0;
+  uint64_t values = 0;      // valid samples × 3
+  double squared_error = 0;
+  double psnr_db = 0;
+  uint64_t image_values = 0;  // covered pixels × 3
+  double psnr_image_db = 0;
+};
+
+struct EvaluationReport {
+  std::string method;
+  double ratio = 0;
+  uint64_t raw_bytes = 0;
+  uint64_t bytes = 0;        // container bytes without the mesh section
+  uint64_t file_bytes = 0;
+  nlohmann::json section_bytes = nlohmann::json::object();
+  double psnr_db = 0;        // texel space, all valid samples, MAX = 255 on 8-bit-scaled values
+  double psnr_image_db = 0;  // image space, covered pixels of the re-rendered input views
+  uint64_t valid_samples = 0;
+  std::vector<GridScore> views;
+  // Against the session's ground truth, when it has one (simulated sessions):
+  // the decoded albedo of every measured texel against the true albedo map
+  // sampled at the texel's texture coordinate (MAX = 1), and the lobe.
+  std::optional<double> albedo_psnr_db;
+  nlohmann::json ground_truth = nlohmann::json::object();
+  nlohmann::json to_json() const;
+};
+
+struct EvaluationOptions {
+  double budget = 1.0;  // share of each block's entries decoded (a prefix)
+  bool image_space = true;
+  std::filesystem::path render_dir;  // write the re-rendered views here (EXR), when set
+  int threads = 0;
+};
+
+Result<EvaluationReport> evaluate_container(const std::filesystem::path& container, const std::filesystem::path& session,
+                                            const EvaluationOptions& options, const StageProgress& progress = {});
+
+}  // namespace wtex::encoder

@@ -1,0 +1,50 @@
+#include "encoder/core/residual_blocks.h"
+
+#include <algorithm>
+
+#include "encoder/core/residual_fill.h"
+
+namespace wtex::encoder {
+
+glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
+  const SamplerSetup& su = *ctx.setup;
+  const size_t gi = face * su.geometry->atlas.texels_per_patch() + s.texel;
+  const GridPoint& gp = su.grid->points[s.grid];
+  observation_geometry(su.geometry->position[gi], su.geometry->normal[gi], su.view_centres[gp.view],
+                       su.lights[s.grid], nullptr, ctx.lobe.model, ctx.lobe.eta, g);
+  return evaluate_reflection((*ctx.albedo)[gi], ctx.lobe, g);
+}
+
+void build_face_blocks(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
+                       std::vector<float> (&out)[3], std::vector<uint8_t>& present) {
+  const SamplerSetup& su = *ctx.setup;
+  const int m = su.geometry->atlas.patch_size;
+  const size_t G = su.grid->size();
+  const size_t n = static_cast<size_t>(m) * m * G;
+  for (auto& b : out) b.assign(n, 0.0f);
+  present.assign(n, 0);
+  ObservationGeometry geo;
+  for (const CachedSample& s : samples) {
+    const int x = static_cast<int>(s.texel % static_cast<uint32_t>(m));
+    const int y = static_cast<int>(s.texel / static_cast<uint32_t>(m));
+    const size_t o = (static_cast<size_t>(x) * m + y) * G + s.grid;
+    glm::vec3 v = s.total();
+    if (ctx.content == BlockContent::Residual) v -= model_at(ctx, face, s, geo);
+    for (int c = 0; c < 3; ++c) out[c][o] = v[c];
+    present[o] = 1;
+  }
+  std::vector<uint8_t> mask(G);
+  for (int x = 0; x < m; ++x)
+    for (int y = 0; y < m; ++y) {
+      if (!texel_in_triangle(x, y, m)) continue;
+      const size_t base = (static_cast<size_t>(x) * m + y) * G;
+      for (int c = 0; c < 3; ++c) {
+        std::copy(present.begin() + static_cast<std::ptrdiff_t>(base),
+                  present.begin() + static_cast<std::ptrdiff_t>(base + G), mask.begin());
+        fill_sampling_gaps(out[c].data() + base, mask, su.grid->axis_sizes, su.grid->periodic);
+      }
+    }
+  for (int c = 0; c < 3; ++c) mirror_unused_half(out[c].data(), m, G);
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,23 @@
+#include "encoder/core/sample_cache.h"
+
+namespace wtex::encoder {
+
+size_t SampleCache::valid_samples() const {
+  size_t n = 0;
+  for (const auto& f : faces) n += f.size();
+  return n;
+}
+
+void cache_face_samples(const FaceSamples& s, std::vector<CachedSample>& slot) {
+  slot.clear();
+  const size_t texels = static_cast<size_t>(s.m) * s.m;
+  for (size_t t = 0; t < texels; ++t)
+    for (size_t g = 0; g < s.grid; ++g) {
+      const size_t i = s.at(t, g);
+      if (!(s.flags[i] & kSampleValid)) continue;
+      slot.push_back({static_cast<uint32_t>(t), static_cast<uint32_t>(g), s.diffuse[i], s.specular[i],
+                      (s.flags[i] & kSampleShadowFree) != 0});
+    }
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,146 @@
+#include "encoder/core/session_sampling.h"
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <mutex>
+#include <optional>
+
+#include <glm/geometric.hpp>
+
+#include "common/core/parallel.h"
+#include "common/session/session_io.h"
+#include "encoder/simulate/raycaster.h"
+
+namespace wtex::encoder {
+
+namespace fs = std::filesystem;
+
+SampledSession::SampledSession() = default;
+SampledSession::~SampledSession() = default;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Status load_images(SampledSession& s, int threads, const StageProgress& progress) {
+  s.images.resize(s.session.images.size());
+  std::mutex err_mutex;
+  std::optional<Error> err;
+  std::atomic<size_t> done{0};
+  wtex::parallel_for(
+      s.images.size(),
+      [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+          auto img = load_session_image(s.session, i);
+          if (!img.ok()) {
+            std::lock_guard<std::mutex> lock(err_mutex);
+            if (!err) err = img.error();
+            return;
+          }
+          s.images[i] = std::move(img.value());
+          ++done;
+        }
+      },
+      threads);
+  if (err) return *err;
+  if (progress) progress("load images", done.load(), s.images.size());
+  return ok_status();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, const SamplingOptions& o,
+                                                       const StageProgress& progress) {
+  auto out = std::make_unique<SampledSession>();
+  SampledSession& s = *out;
+  auto t0 = std::chrono::steady_clock::now();
+  auto loaded = load_session(dir);
+  if (!loaded.ok()) return loaded.error();
+  s.session = std::move(loaded.value());
+  const std::string json_path = (dir / kSessionFileName).string();
+  if (s.session.kind != SessionKind::Image)
+    return make_error(ErrorCode::Unsupported, json_path + ": texel-space sessions are not supported by the encoder yet");
+  auto mesh = load_session_mesh(s.session);
+  if (!mesh.ok()) return mesh.error();
+  s.mesh = std::move(mesh.value());
+  auto grid = build_capture_grid(s.session, json_path);
+  if (!grid.ok()) return grid.error();
+  s.grid = std::move(grid.value());
+  WTEX_TRY(load_images(s, o.threads, progress));
+  s.stats.load_seconds = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  auto atlas = make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
+  if (!atlas.ok()) return atlas.error();
+  s.geometry = compute_texel_geometry(s.mesh, atlas.value());
+  auto rc = sim::Raycaster::build(s.mesh);
+  if (!rc.ok()) return rc.error();
+  s.raycaster = std::make_unique<sim::Raycaster>(std::move(rc.value()));
+  s.setup.grid = &s.grid;
+  s.setup.geometry = &s.geometry;
+  s.setup.images = &s.images;
+  WTEX_TRY(fill_sampler_views(s.session, s.grid, s.setup));
+  const Bounds bb = compute_bounds(s.mesh);
+  // Offsetting rays by 1e-5 of the object keeps them off their own triangle
+  // in fp32 without skipping real occluders.
+  s.setup.ray_offset = std::max(1e-6f, 1e-5f * glm::length(bb.max - bb.min));
+  const sim::Raycaster* r = s.raycaster.get();
+  s.setup.occluded = [r](const glm::vec3& org, const glm::vec3& d, float tmax) { return r->occluded(org, d, 0.0f, tmax); };
+  s.depth = render_depth_maps(s.session.camera->intrinsics, s.setup.view_poses,
+                              [r](const glm::vec3& org, const glm::vec3& d) {
+                                const sim::RayHit h = r->intersect(org, d, 0.0f, std::numeric_limits<float>::infinity());
+                                RayHitInfo info;
+                                if (h.hit) info = {h.t, h.triangle};
+                                else info.t = std::numeric_limits<float>::infinity();
+                                return info;
+                              },
+                              o.threads);
+  s.setup.depth = &s.depth;
+  s.setup.depth_tolerance_px = o.depth_tolerance_px;
+  s.setup.min_cos_view = o.min_cos_view;
+  const Intrinsics& k = s.session.camera->intrinsics;
+  s.stats.depth_rays = static_cast<uint64_t>(s.depth.size()) * static_cast<uint64_t>(k.width) * static_cast<uint64_t>(k.height);
+  s.stats.depth_seconds = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const size_t faces = s.geometry.atlas.faces;
+  s.cache.faces.assign(faces, {});
+  SamplerCounters counters;
+  wtex::parallel_for(
+      faces,
+      [&](size_t b, size_t e) {
+        FaceSamples fs;
+        for (size_t f = b; f < e; ++f) {
+          sample_face(s.setup, f, o.shadow_test, fs, counters);
+          cache_face_samples(fs, s.cache.faces[f]);
+        }
+      },
+      o.threads);
+  if (progress) progress("sample+separate", faces, faces);
+  s.stats.visibility_rays = counters.visibility_rays;
+  s.stats.shadow_rays = counters.shadow_rays;
+  s.stats.saturated_samples = counters.saturated_samples;
+  s.stats.depth_edge_samples = counters.depth_edge_samples;
+  s.stats.sample_seconds = seconds_since(t0);
+
+  if (s.cache.valid_samples() == 0)
+    return make_error(ErrorCode::InvalidData, dir.string() + ": no texel of the mesh is visible in any image");
+  // A grid point that sees nothing means a wrong pose or an empty image:
+  // refuse it rather than silently filling the whole view from neighbours.
+  std::vector<uint64_t> per_point(s.grid.size(), 0);
+  for (const auto& face : s.cache.faces)
+    for (const CachedSample& c : face) ++per_point[c.grid];
+  for (size_t g = 0; g < per_point.size(); ++g)
+    if (per_point[g] == 0) {
+      const std::string file = s.session.images[s.grid.points[g].images.front()].file;
+      return make_error(ErrorCode::InvalidData, (dir / file).string() + " (grid point " + std::to_string(g) + ", view " +
+                                                    std::to_string(s.grid.points[g].view) +
+                                                    "): no texel of the mesh is visible; check the camera pose");
+    }
+  return out;
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,70 @@
+// Loading an image session and sampling it at the atlas texels: the part of
+// the pipeline that wtex-encode and wtex-eval share, so that both score the
+// same set of valid texel samples.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/image/image.h"
+#include "common/mesh/mesh.h"
+#include "common/session/session.h"
+#include "encoder/core/capture_grid.h"
+#include "encoder/core/depth_map.h"
+#include "encoder/core/sample_cache.h"
+#include "encoder/core/texel_geometry.h"
+#include "encoder/core/texel_sampler.h"
+
+namespace wtex::sim {
+class Raycaster;
+}
+
+namespace wtex::encoder {
+
+struct SamplingOptions {
+  int patch_size = 16;
+  bool shadow_test = true;         // trace cast-shadow rays (fits leave shadowed samples out)
+  float min_cos_view = 0.15f;      // texel_sampler.h
+  float depth_tolerance_px = 2.0f;
+  int threads = 0;
+};
+
+struct SamplingStats {
+  double load_seconds = 0, depth_seconds = 0, sample_seconds = 0;
+  uint64_t depth_rays = 0, visibility_rays = 0, shadow_rays = 0;
+  uint64_t saturated_samples = 0, depth_edge_samples = 0;
+};
+
+// Everything the later stages need. Not movable: the sampler setup points
+// into it.
+struct SampledSession {
+  Session session;
+  Mesh mesh;
+  std::vector<ImageF> images;
+  CaptureGrid grid;
+  TexelGeometry geometry;
+  std::unique_ptr<sim::Raycaster> raycaster;
+  std::vector<DepthMap> depth;
+  SamplerSetup setup;
+  SampleCache cache;
+  SamplingStats stats;
+
+  SampledSession();
+  ~SampledSession();
+  SampledSession(const SampledSession&) = delete;
+  SampledSession& operator=(const SampledSession&) = delete;
+};
+
+using StageProgress = std::function<void(const std::string& stage, size_t done, size_t total)>;
+
+// Loads, validates and samples the session. Errors name the file: a missing
+// or damaged image, a size that does not match the camera, a view that sees
+// no texel, a session that is not an image session.
+Result<std::unique_ptr<SampledSession>> sample_session(const std::filesystem::path& dir, const SamplingOptions& options,
+                                                       const StageProgress& progress = {});
+
+}  // namespace wtex::encoder

@@ -1,0 +1,124 @@
+// wtex-encode SESSION_DIR -o OBJECT.wtex: the wavelet-texture encoder.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/core/atomic_file.h"
+#include "encoder/core/encoder.h"
+
+namespace {
+
+void print_report(const wtex::encoder::EncodeReport& r) {
+  std::printf("method            %s (storage %s)\n", r.method.c_str(), r.storage.c_str());
+  std::printf("faces             %zu, grid points %zu, valid texel samples %llu\n", r.faces, r.grid_points,
+              static_cast<unsigned long long>(r.valid_samples));
+  if (r.specular.samples > 0)
+    std::printf("specular lobe     K_s = (%.4f, %.4f, %.4f), sigma = %.4f rad, %d LM iterations, rms %.5f -> %.5f%s%s\n",
+                r.specular.ks.r, r.specular.ks.g, r.specular.ks.b, r.specular.sigma, r.specular.iterations,
+                r.specular.initial_rms, r.specular.final_rms, r.specular.note.empty() ? "" : "  note: ",
+                r.specular.note.c_str());
+  if (r.coefficients_total > 0)
+    std::printf("coefficients      %llu of %llu kept (%.3f%%)\n", static_cast<unsigned long long>(r.coefficients_kept),
+                static_cast<unsigned long long>(r.coefficients_total),
+                100.0 * static_cast<double>(r.coefficients_kept) / static_cast<double>(r.coefficients_total));
+  std::printf("bytes             %llu (file %llu incl. mesh), raw %llu -> ratio %.2f:1\n",
+              static_cast<unsigned long long>(r.container_bytes), static_cast<unsigned long long>(r.file_bytes),
+              static_cast<unsigned long long>(r.raw_bytes), r.ratio);
+  std::printf("PSNR (texel)      %.2f dB\n", r.psnr_texel_db);
+  double total = 0;
+  for (const auto& s : r.stages) {
+    std::printf("  %-26s %8.3f s\n", s.stage.c_str(), s.seconds);
+    total += s.seconds;
+  }
+  std::printf("  %-26s %8.3f s\n", "total", total);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wtex-encode: compress a capture session into a .wtex container (Wavelet-Texture method)."};
+  std::string session_dir, output, timings, method = "wavelet-texture", storage = "compact", wavelet = "db2",
+                                            padding = "zero", specular = "torrance-sparrow";
+  double ratio = 0, psnr = 0;
+  long long coefficients = -1;
+  wtex::encoder::EncodeOptions o;
+  bool quiet = false, no_shadow_test = false;
+  app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
+  app.add_option("-o,--output", output, "output .wtex file (written atomically)")->required();
+  auto* r = app.add_option("--ratio", ratio, "budget: compression ratio R (raw 8-bit texel samples / container bytes without the mesh)");
+  auto* p = app.add_option("--psnr", psnr, "budget: PSNR target in dB over the valid texel samples (met within --psnr-tolerance)");
+  auto* c = app.add_option("--coefficients", coefficients, "budget: number of wavelet coefficients to keep");
+  r->excludes(p)->excludes(c);
+  p->excludes(c);
+  app.add_option("--psnr-tolerance", o.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB")->capture_default_str();
+  app.add_option("--method", method, "wavelet-texture | model-only | image-based")->capture_default_str();
+  app.add_option("--storage", storage,
+                 "compact (lossy db2-coded albedo, zstd-coded quantized coefficients; with --ratio the bytes are split "
+                 "between albedo and residual for the best PSNR) | paper (1-byte albedo, 1-byte K_s, 4-byte sigma, "
+                 "4-byte coefficients)")
+      ->capture_default_str();
+  app.add_option("--albedo-step", o.albedo_step,
+                 "compact: albedo quantization step in albedo units (0: chosen by the byte split for --ratio, 1/255 "
+                 "otherwise)")
+      ->capture_default_str();
+  app.add_option("--size-tolerance", o.size_tolerance, "compact --ratio: allowed relative miss of raw / R")
+      ->capture_default_str();
+  app.add_option("--patch-size,-m", o.patch_size, "texels per patch side m")->capture_default_str();
+  app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
+  app.add_option("--levels", o.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
+  app.add_option("--padding", padding, "padding of non-periodic sampling axes: zero | smooth")->capture_default_str();
+  app.add_option("--specular", specular, "none | torrance-sparrow (eq. 13) | torrance-sparrow-full (eq. 9)")
+      ->capture_default_str();
+  app.add_option("--fit-iterations", o.fit_iterations, "Levenberg-Marquardt iterations of the lobe fit")->capture_default_str();
+  app.add_flag("--no-shadow-test", no_shadow_test, "do not leave cast-shadowed samples out of the fits");
+  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
+  app.add_flag("-q,--quiet", quiet, "no progress output");
+  CLI11_PARSE(app, argc, argv);
+
+  auto fail = [](const std::string& msg) {
+    std::fprintf(stderr, "wtex-encode: %s\n", msg.c_str());
+    return 1;
+  };
+  auto m = wtex::encoder::parse_method(method);
+  if (!m.ok()) return fail(m.error().message());
+  o.method = m.value();
+  auto st = wtex::encoder::parse_storage(storage);
+  if (!st.ok()) return fail(st.error().message());
+  o.storage = st.value();
+  if (!(o.albedo_step >= 0)) return fail("--albedo-step must be >= 0");
+  if (!(o.size_tolerance > 0 && o.size_tolerance < 1)) return fail("--size-tolerance must be in (0, 1)");
+  auto w = wtex::wavelet::parse_wavelet(wavelet);
+  if (!w.ok()) return fail(w.error().message());
+  o.wavelet = w.value();
+  auto pad = wtex::wavelet::parse_padding(padding);
+  if (!pad.ok()) return fail(pad.error().message());
+  o.padding = pad.value();
+  auto sp = wtex::encoder::parse_specular_model(specular);
+  if (!sp.ok()) return fail(sp.error().message());
+  o.specular = sp.value();
+  o.shadow_test = !no_shadow_test;
+  if (*p) o.budget = {wtex::encoder::Budget::Kind::Psnr, psnr};
+  else if (*c) o.budget = {wtex::encoder::Budget::Kind::Coefficients, static_cast<double>(coefficients)};
+  else o.budget = {wtex::encoder::Budget::Kind::Ratio, *r ? ratio : 20.0};
+
+  const bool tty = !quiet && ::isatty(2);
+  auto progress = [&](const std::string& stage, size_t done, size_t total) {
+    if (quiet) return;
+    std::fprintf(stderr, tty ? "\r%-24s %zu/%zu   " : "%-24s %zu/%zu\n", stage.c_str(), done, total);
+    if (tty && done == total) std::fprintf(stderr, "\n");
+  };
+  auto report = wtex::encoder::encode_session(session_dir, output, o, progress);
+  if (!report.ok()) return fail(report.error().message());
+  print_report(report.value());
+  if (!timings.empty()) {
+    auto s = wtex::write_file_atomic(timings, report->to_json().dump(2) + "\n");
+    if (!s.ok()) return fail(s.error().message());
+  }
+  return 0;
+}

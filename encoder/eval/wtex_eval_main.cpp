@@ -1,0 +1,61 @@
+// wtex-eval OBJECT.wtex SESSION_DIR: score a container against its session.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/core/atomic_file.h"
+#include "encoder/core/evaluation.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"wtex-eval: decode a .wtex container on the CPU and score it against the capture session it was "
+               "encoded from (texel-space PSNR over every valid sample, MAX = 255 on 8-bit-scaled values)."};
+  std::string container, session, json_out;
+  wtex::encoder::EvaluationOptions o;
+  bool per_view = false;
+  app.add_option("container", container, ".wtex file")->required();
+  app.add_option("session", session, "capture session folder")->required();
+  app.add_option("--json", json_out, "write {method, ratio, bytes, psnr_db, views: [...]} to this file");
+  app.add_option("--budget", o.budget, "share of each block's coefficients to decode, (0, 1]")
+      ->check(CLI::Range(1e-9, 1.0))
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_flag("--per-view", per_view, "print the PSNR of every grid point");
+  std::string images;
+  app.add_option("--images", images, "write every re-rendered input view to this folder (linear EXR)");
+  bool no_image = false;
+  app.add_flag("--no-image-space", no_image, "skip the image-space re-rendering");
+  CLI11_PARSE(app, argc, argv);
+  o.image_space = !no_image;
+  o.render_dir = images;
+
+  auto r = wtex::encoder::evaluate_container(container, session, o);
+  if (!r.ok()) {
+    std::fprintf(stderr, "wtex-eval: %s\n", r.error().message().c_str());
+    return 1;
+  }
+  std::printf("method        %s\n", r->method.c_str());
+  std::printf("bytes         %llu without the mesh (file %llu), raw %llu -> ratio %.2f:1\n",
+              static_cast<unsigned long long>(r->bytes), static_cast<unsigned long long>(r->file_bytes),
+              static_cast<unsigned long long>(r->raw_bytes), r->ratio);
+  for (auto it = r->section_bytes.begin(); it != r->section_bytes.end(); ++it)
+    std::printf("  %-12s %llu\n", it.key().c_str(), static_cast<unsigned long long>(it.value().get<uint64_t>()));
+  std::printf("PSNR (texel)  %.3f dB over %llu samples\n", r->psnr_db, static_cast<unsigned long long>(r->valid_samples));
+  if (o.image_space) std::printf("PSNR (image)  %.3f dB over the covered pixels of the input views\n", r->psnr_image_db);
+  if (r->albedo_psnr_db) std::printf("albedo        %.2f dB against the session's ground-truth albedo map\n", *r->albedo_psnr_db);
+  if (r->ground_truth.contains("specular_true"))
+    std::printf("lobe          decoded %s, true %s\n", r->ground_truth["specular_decoded"].dump().c_str(),
+                r->ground_truth["specular_true"].dump().c_str());
+  if (per_view)
+    for (const auto& v : r->views)
+      std::printf("  grid %4zu view %4zu  texel %.3f dB  image %.3f dB\n", v.grid, v.view, v.psnr_db, v.psnr_image_db);
+  if (!json_out.empty()) {
+    auto st = wtex::write_file_atomic(json_out, r->to_json().dump(2) + "\n");
+    if (!st.ok()) {
+      std::fprintf(stderr, "wtex-eval: %s\n", st.error().message().c_str());
+      return 1;
+    }
+  }
+  return 0;
+}

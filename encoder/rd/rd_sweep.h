@@ -1,0 +1,38 @@
+// Rate–distortion sweep: every method at every target ratio, on one
+// sampling of the session, so the methods see exactly the same samples.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "encoder/core/encoder.h"
+
+namespace wtex::encoder {
+
+struct RdPoint {
+  std::string method;
+  double target_ratio = 0;  // 0 for model-only, which has one fixed size
+  bool reached = false;     // false: the budget is below what the method's fixed parts need
+  double ratio = 0;
+  uint64_t bytes = 0;
+  double psnr_db = 0;
+  double encode_seconds = 0;
+  std::string note;
+};
+
+struct RdSweep {
+  std::string session;
+  std::string storage;
+  uint64_t raw_bytes = 0;
+  std::vector<RdPoint> points;
+  nlohmann::json to_json() const;
+};
+
+Result<RdSweep> run_rd_sweep(const std::filesystem::path& session, const std::vector<Method>& methods,
+                             const std::vector<double>& ratios, const EncodeOptions& base,
+                             const std::filesystem::path& scratch_dir, const ProgressFn& progress = {});
+
+}  // namespace wtex::encoder

@@ -1,0 +1,94 @@
+// wtex-rd SESSION_DIR: rate–distortion of every method at matched ratios.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/core/atomic_file.h"
+#include "common/wavelet/transform_spec.h"
+#include "encoder/rd/rd_sweep.h"
+#include "encoder/rd/rd_table.h"
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"wtex-rd: encode a capture session with every method at matched compression ratios and report "
+               "texel-space PSNR (docs/results.md defines ratio and PSNR)."};
+  std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "paper";
+  wtex::encoder::EncodeOptions base;
+  app.add_option("session", session, "capture session folder")->required();
+  app.add_option("--methods", methods, "comma list of wavelet-texture, model-only, image-based, or 'all'")
+      ->capture_default_str();
+  app.add_option("--ratios", ratios_text, "target compression ratios")->capture_default_str();
+  app.add_option("--storage", storage, "paper | compact (see wtex-encode --help)")->capture_default_str();
+  app.add_option("--json", json_out, "write the sweep as JSON");
+  app.add_option("--plot", plot_out, "write a PSNR-vs-ratio plot (PNG, via matplotlib)");
+  app.add_option("--table", table_out, "write the Markdown table");
+  app.add_option("--threads", base.threads, "worker threads (0: all cores)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  auto fail = [](const std::string& m) {
+    std::fprintf(stderr, "wtex-rd: %s\n", m.c_str());
+    return 1;
+  };
+
+  auto st = wtex::encoder::parse_storage(storage);
+  if (!st.ok()) return fail(st.error().message());
+  base.storage = st.value();
+  std::vector<wtex::encoder::Method> ms;
+  if (methods == "all") {
+    ms = {wtex::encoder::Method::WaveletTexture, wtex::encoder::Method::ImageBased, wtex::encoder::Method::ModelOnly};
+  } else {
+    std::stringstream ss(methods);
+    for (std::string item; std::getline(ss, item, ',');) {
+      auto m = wtex::encoder::parse_method(item);
+      if (!m.ok()) return fail(m.error().message());
+      ms.push_back(m.value());
+    }
+  }
+  std::vector<double> ratios;
+  {
+    std::stringstream ss(ratios_text);
+    for (std::string item; std::getline(ss, item, ',');) {
+      char* end = nullptr;
+      const double r = std::strtod(item.c_str(), &end);
+      if (end == item.c_str() || *end != '\0' || !(r > 0)) return fail("InvalidArgument: --ratios: '" + item + "' is not a positive number");
+      ratios.push_back(r);
+    }
+  }
+  const fs::path scratch = fs::temp_directory_path() / ("wtex-rd-" + std::to_string(::getpid()));
+  const bool tty = ::isatty(2);
+  auto progress = [&](const std::string& stage, size_t done, size_t total) {
+    std::fprintf(stderr, tty ? "\r%-24s %zu/%zu   " : "%-24s %zu/%zu\n", stage.c_str(), done, total);
+  };
+  auto sweep = wtex::encoder::run_rd_sweep(session, ms, ratios, base, scratch, progress);
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  if (tty) std::fprintf(stderr, "\n");
+  if (!sweep.ok()) return fail(sweep.error().message());
+  const std::string table = wtex::encoder::rd_markdown_table(sweep.value(), ratios);
+  std::printf("%s", table.c_str());
+  for (const auto& p : sweep->points)
+    if (!p.reached) std::printf("%s at %g:1: %s\n", p.method.c_str(), p.target_ratio, p.note.c_str());
+  if (!table_out.empty()) {
+    auto s = wtex::write_file_atomic(table_out, table);
+    if (!s.ok()) return fail(s.error().message());
+  }
+  std::string json_path = json_out;
+  if (json_path.empty() && !plot_out.empty()) json_path = (scratch.string() + ".json");
+  if (!json_path.empty()) {
+    auto s = wtex::write_file_atomic(json_path, sweep->to_json().dump(2) + "\n");
+    if (!s.ok()) return fail(s.error().message());
+  }
+  if (!plot_out.empty()) {
+    const std::string cmd = std::string(WTEX_SYSTEM_PYTHON) + " " + WTEX_PLOT_SCRIPT + " '" + json_path + "' '" + plot_out + "'";
+    const int rc = std::system(cmd.c_str());
+    if (json_out.empty()) fs::remove(json_path, ec);
+    if (rc != 0) return fail("Io: the plot script failed: " + cmd);
+  }
+  return 0;
+}

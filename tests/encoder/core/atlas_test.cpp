@@ -1,0 +1,86 @@
+#include "encoder/core/atlas.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "encoder/core/texel_geometry.h"
+
+using namespace wtex::encoder;
+
+TEST(Atlas, PacksEveryFaceInsideTheAtlasWithoutOverlap) {
+  auto a = make_atlas_layout(4212, 16);
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->columns, 65);
+  EXPECT_GE(static_cast<size_t>(a->columns) * a->rows, 4212u);
+  std::set<std::pair<int, int>> seen;
+  for (size_t f = 0; f < 4212; ++f) {
+    auto o = a->patch_origin(f);
+    ASSERT_LE(o.x + 16, a->width());
+    ASSERT_LE(o.y + 16, a->height());
+    ASSERT_TRUE(seen.insert({o.x, o.y}).second);
+  }
+}
+
+TEST(Atlas, RejectsBadSizes) {
+  EXPECT_FALSE(make_atlas_layout(0, 16).ok());
+  EXPECT_FALSE(make_atlas_layout(10, 1).ok());
+}
+
+TEST(Atlas, UsedHalfHasMTimesMPlusOneOverTwoTexels) {
+  for (int m : {2, 8, 16, 32}) {
+    size_t used = 0;
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) used += texel_in_triangle(x, y, m);
+    EXPECT_EQ(used, used_texels_per_patch(m));
+  }
+}
+
+TEST(Atlas, MirrorPartnerIsUsedAndReflectsAcrossAntiDiagonal) {
+  const int m = 16;
+  for (int y = 0; y < m; ++y)
+    for (int x = 0; x < m; ++x) {
+      auto p = mirror_texel(x, y, m);
+      EXPECT_TRUE(texel_in_triangle(p.x, p.y, m));
+      if (!texel_in_triangle(x, y, m)) {
+        // Same distance from the anti-diagonal, on the other side.
+        EXPECT_EQ((x + y) - (m - 1), (m - 1) - (p.x + p.y));
+        // Applying the reflection twice returns to the start.
+        EXPECT_EQ(m - 1 - p.y, x);
+        EXPECT_EQ(m - 1 - p.x, y);
+      }
+    }
+}
+
+TEST(TexelGeometry, UsedTexelCentresLieInsideTheTriangle) {
+  wtex::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}};
+  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  mesh.indices = {0, 1, 2};
+  auto atlas = make_atlas_layout(1, 8);
+  ASSERT_TRUE(atlas.ok());
+  TexelGeometry g = compute_texel_geometry(mesh, *atlas);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const size_t i = g.index(0, x, y);
+      const glm::vec3 p = g.position[i];
+      // Inside: p.x/2 + p.y <= 1 for this triangle.
+      EXPECT_LE(p.x / 2 + p.y, 1.0f + 1e-6f);
+      EXPECT_EQ(g.usable(i), texel_in_triangle(x, y, 8));
+      EXPECT_NEAR(g.normal[i].z, 1.0f, 1e-6f);
+    }
+}
+
+TEST(TexelGeometry, ZeroAreaFaceAndCancellingNormalsAreFlaggedNotNaN) {
+  wtex::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};  // collinear: zero area
+  mesh.normals = {{0, 0, 1}, {0, 0, -1}, {0, 0, 1}};
+  mesh.indices = {0, 1, 2};
+  auto atlas = make_atlas_layout(1, 4);
+  ASSERT_TRUE(atlas.ok());
+  TexelGeometry g = compute_texel_geometry(mesh, *atlas);
+  for (size_t i = 0; i < g.position.size(); ++i) {
+    EXPECT_FALSE(g.usable(i));
+    EXPECT_TRUE(std::isfinite(g.normal[i].x) && std::isfinite(g.normal[i].y) && std::isfinite(g.normal[i].z));
+  }
+}
