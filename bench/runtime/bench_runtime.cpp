@@ -1,0 +1,140 @@
+// Runtime benchmark on the selected Vulkan device (lavapipe in CI): prints
+// decode ms for new views, frame ms at the requested size, and the GPU full
+// decode (every grid sample) against the CPU full decode (BlockDecoder over
+// every block) of the same container in the same run. A program that prints
+// figures, not a timed test.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common/decode/block_decoder.h"
+#include "runtime/cpu_reference_renderer.h"
+#include "runtime/viewer.h"
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace wtex::runtime;
+  CLI::App app{"wtex-view runtime benchmark"};
+  std::string input, device;
+  uint32_t width = 1280, height = 720, views = 12;
+  double budget = 1.0;
+  bool validation = false;
+  int check_view = -1;
+  app.add_option("container", input, "the .wtex file")->required();
+  app.add_option("--width", width, "frame width");
+  app.add_option("--height", height, "frame height");
+  app.add_option("--views", views, "new (interpolated) views to decode and draw");
+  app.add_option("--budget", budget, "coefficient budget fraction");
+  app.add_option("--device", device, "Vulkan device index or name");
+  app.add_flag("--validation", validation, "enable validation (slower; off for timing)");
+  app.add_option("--check-view", check_view,
+                 "also render captured view N on the GPU and with the CPU reference and print the PSNR over covered pixels");
+  CLI11_PARSE(app, argc, argv);
+
+  ViewerOptions o;
+  o.context.validation = validation;
+  o.context.device = device;
+  o.budget = budget;
+  auto vr = Viewer::open(input, o);
+  if (!vr) {
+    std::fprintf(stderr, "bench_runtime: %s\n", vr.error().message().c_str());
+    return 1;
+  }
+  Viewer& v = *vr.value();
+  const auto& c = v.container();
+  std::printf("device            %s\n", v.context().device_name().c_str());
+  std::printf("container         %s: %u faces, patch %u, %zu blocks, %llu entries\n", input.c_str(),
+              c.mesh.face_count(), c.atlas.patch_size, c.coefficients ? c.coefficients->block_count() : size_t(0),
+              static_cast<unsigned long long>(c.coefficients ? c.coefficients->entry_count() : 0));
+
+  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms;
+  for (uint32_t i = 0; i < views; ++i) {
+    // Azimuths between the captured samples: each one is a new blend.
+    ViewRequest req;
+    req.azimuth_deg = 360.0 * (i + 0.37) / views;
+    req.width = width;
+    req.height = height;
+    auto view = setup_view(c, req);
+    if (!view) {
+      std::fprintf(stderr, "bench_runtime: %s\n", view.error().message().c_str());
+      return 1;
+    }
+    auto t = v.render(view.value());
+    if (!t) {
+      std::fprintf(stderr, "bench_runtime: %s\n", t.error().message().c_str());
+      return 1;
+    }
+    if (i == 0) continue;  // first frame: pipeline warm-up
+    decode_ms.push_back(t->decode_ms);
+    table_ms.push_back(t->table_ms);
+    draw_ms.push_back(t->draw_ms);
+    frame_ms.push_back(t->frame_ms);
+  }
+  std::printf("new-view decode   %.2f ms GPU median (+ %.2f ms CPU synthesis table)\n", median(decode_ms),
+              median(table_ms));
+  std::printf("draw %ux%u     %.2f ms GPU median\n", width, height, median(draw_ms));
+  std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
+
+  if (c.coefficients) {
+    auto full = v.decode_all_samples();
+    if (!full) {
+      std::fprintf(stderr, "bench_runtime: %s\n", full.error().message().c_str());
+      return 1;
+    }
+    std::printf("GPU full decode   %.1f ms GPU (+ %.1f ms CPU tables), all grid samples\n", full->first, full->second);
+    auto dec = wtex::decode::BlockDecoder::make(*c.coefficients);
+    if (!dec) return 1;
+    const auto t0 = std::chrono::steady_clock::now();
+    double sink = 0;
+    for (size_t b = 0; b < c.coefficients->block_count(); ++b) {
+      auto t = dec->decode(*c.coefficients, b, budget);
+      if (!t) return 1;
+      sink += t.value()[0];
+    }
+    const double cpu = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("CPU full decode   %.1f ms (BlockDecoder, 1 thread per block, checksum %.3g)\n", cpu, sink);
+  }
+  if (check_view >= 0) {
+    auto view = setup_view(c, ViewRequest{uint32_t(check_view), {}, {}, {}, 0, 0});
+    if (!view) {
+      std::fprintf(stderr, "bench_runtime: %s\n", view.error().message().c_str());
+      return 1;
+    }
+    if (!v.render(view.value()).ok()) return 1;
+    auto gpu = v.read_frame(true);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto cpu = render_cpu_reference(c, view.value(), RenderMode::Full, budget);
+    const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!gpu || !cpu) {
+      std::fprintf(stderr, "bench_runtime: render check failed\n");
+      return 1;
+    }
+    double se = 0;
+    size_t both = 0, either = 0;
+    for (int y = 0; y < gpu->height; ++y)
+      for (int x = 0; x < gpu->width; ++x) {
+        const bool a = gpu->at(x, y, 3) > 0.5f, b = cpu->coverage.at(x, y, 0) > 0;
+        either += a || b;
+        if (!(a && b)) continue;
+        ++both;
+        for (int k = 0; k < 3; ++k) se += std::pow(double(gpu->at(x, y, k)) - cpu->color.at(x, y, k), 2);
+      }
+    const double mse = both ? se / (3.0 * both) : 0;  // no covered pixel: reported as 0 pixels below
+    std::printf("render check      view %d %ux%u: %.1f dB PSNR over %zu pixels covered by both (%zu by either); "
+                "CPU reference %.0f ms\n",
+                check_view, view->width, view->height, mse > 0 ? 10 * std::log10(1 / mse) : 999.0, both, either, cpu_ms);
+  }
+  std::printf("validation msgs   %u\n", v.context().validation_faults());
+  return 0;
+}

@@ -1,0 +1,62 @@
+# wtex-view: the Vulkan runtime (headless for now) and its library.
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_program(WTEX_GLSLANG glslangValidator REQUIRED)
+
+# GLSL -> SPIR-V at build time, embedded as uint32_t arrays in generated
+# headers (never committed): shaders/x.comp -> wtex_shaders/x_comp.h.
+set(wtex_shader_dir ${PROJECT_SOURCE_DIR}/shaders)
+set(wtex_shader_out ${CMAKE_CURRENT_BINARY_DIR}/generated/wtex_shaders)
+file(MAKE_DIRECTORY ${wtex_shader_out})
+set(wtex_shader_headers)
+foreach(src residual_decode.comp mesh.vert shade.frag brdf_probe.comp)
+  string(REPLACE "." "_" var ${src})
+  set(header ${wtex_shader_out}/${var}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${WTEX_GLSLANG} -V --target-env vulkan1.1 --vn ${var} -o ${header} ${wtex_shader_dir}/${src}
+    DEPENDS ${wtex_shader_dir}/${src} ${wtex_shader_dir}/runtime_layout.h ${wtex_shader_dir}/brdf.glsl
+    COMMENT "glslangValidator ${src}"
+    VERBATIM)
+  list(APPEND wtex_shader_headers ${header})
+endforeach()
+add_custom_target(wtex_shaders DEPENDS ${wtex_shader_headers})
+
+# Vulkan-free pieces (view setup, synthesis table, CPU reference render):
+# usable by tools that must not link Vulkan.
+add_library(wtex_runtime_cpu STATIC
+  view_setup.cpp
+  synthesis_table.cpp
+  cpu_reference_renderer.cpp
+)
+target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_brdf wtex_image wtex_wavelet wtex_core
+                                              glm::glm nlohmann_json::nlohmann_json)
+
+add_library(wtex_runtime STATIC
+  vk_context.cpp
+  vk_resources.cpp
+  pipeline_util.cpp
+  gpu_container.cpp
+  residual_decoder.cpp
+  frame_renderer.cpp
+  headless_presenter.cpp
+  viewer.cpp
+)
+add_dependencies(wtex_runtime wtex_shaders)
+target_include_directories(wtex_runtime PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# -include cstdint: the glslangValidator headers use uint32_t without including it.
+# Vulkan structs are written `T x{sType}`: the remaining members are
+# value-initialised (zero), which is what -Wmissing-field-initializers flags.
+target_compile_options(wtex_runtime PRIVATE -include cstdint)
+target_compile_options(wtex_runtime PUBLIC -Wno-missing-field-initializers)
+target_link_libraries(wtex_runtime PUBLIC wtex_runtime_cpu Vulkan::Vulkan)
+
+add_executable(wtex-view wtex_view_main.cpp)
+target_link_libraries(wtex-view PRIVATE wtex_runtime CLI11::CLI11)
+
+# The runtime benchmark program (bench/CMakeLists.txt only adds bench/wavelet
+# and bench/container, so it is declared here).
+if(WTEX_BUILD_BENCH)
+  add_executable(bench_runtime ${PROJECT_SOURCE_DIR}/bench/runtime/bench_runtime.cpp)
+  target_link_libraries(bench_runtime PRIVATE wtex_runtime CLI11::CLI11)
+endif()

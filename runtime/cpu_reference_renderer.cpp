@@ -1,0 +1,188 @@
+#include "runtime/cpu_reference_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "common/brdf/lambert.h"
+#include "common/brdf/torrance_sparrow.h"
+#include "common/decode/block_decoder.h"
+#include "common/decode/decoded_parameters.h"
+
+namespace wtex::runtime {
+
+Result<RenderMode> parse_render_mode(const std::string& name) {
+  if (name == "full") return RenderMode::Full;
+  if (name == "model") return RenderMode::Model;
+  if (name == "residual") return RenderMode::Residual;
+  if (name == "diffuse") return RenderMode::Diffuse;
+  if (name == "specular") return RenderMode::Specular;
+  return make_error(ErrorCode::InvalidArgument, "unknown --mode '" + name + "' (full, model, residual, diffuse, specular)");
+}
+
+Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerView& c,
+                                                     const std::vector<decode::GridWeight>& weights, double budget) {
+  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  std::vector<float> atlas(size_t(3) * W * H, 0.0f);
+  if (!c.coefficients) return atlas;
+  const container::CoefficientsView& cv = *c.coefficients;
+  auto dec = decode::BlockDecoder::make(cv);
+  if (!dec) return dec.error();
+  const size_t samples = dec->original_elements() / (size_t(m) * m);  // m >= 1 (reader-checked)
+  for (size_t b = 0; b < cv.block_count(); ++b) {
+    const container::BlockInfo info = cv.block(b);
+    if (info.channel >= 3 || info.face >= c.atlas.face_count()) continue;
+    auto t = dec->decode(cv, b, budget);
+    if (!t) return t.error();
+    const container::PatchOrigin o = c.atlas.origins[info.face];
+    for (uint32_t x = 0; x < m; ++x)
+      for (uint32_t y = 0; y < m; ++y) {
+        double v = 0;
+        for (const decode::GridWeight& w : weights) v += w.weight * t.value()[(size_t(x) * m + y) * samples + w.flat_index];
+        atlas[(size_t(info.channel) * H + (o.y + y)) * W + (o.x + x)] = static_cast<float>(v);
+      }
+  }
+  return atlas;
+}
+
+Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const ViewSetup& view, RenderMode mode,
+                                       double budget) {
+  const container::MeshData& mesh = c.mesh;
+  if (mesh.normals.empty() || mesh.corner_uvs.empty())
+    return make_error(ErrorCode::InvalidData, "the mesh has no normals or no atlas UVs");
+  decode::AlbedoAtlas albedo;
+  if (c.diffuse) {
+    auto a = decode::decode_albedo(*c.diffuse);
+    if (!a) return a.error();
+    albedo = std::move(a.value());
+  }
+  decode::Lobe lobe;
+  if (c.specular) lobe = decode::decode_lobe(*c.specular);
+  std::vector<float> residual;
+  const bool need_residual = mode == RenderMode::Full || mode == RenderMode::Residual;
+  if (need_residual) {
+    auto r = decode_residual_atlas_cpu(c, view.weights, budget);
+    if (!r) return r.error();
+    residual = std::move(r.value());
+  }
+  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  CpuRender out{ImageF(int(view.width), int(view.height), 3), ImageF(int(view.width), int(view.height), 1)};
+  const auto& P = view.pose;
+  const glm::dvec3 eye(view.camera_position[0], view.camera_position[1], view.camera_position[2]);
+  auto vtx = [&](uint32_t i) {
+    return glm::dvec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
+  };
+  // Faces binned by their projected bounding box into 16x16-pixel tiles, so
+  // each ray tests only the faces that can cover its pixel. A face with a
+  // corner at or behind the near plane has no finite box: it goes in every tile.
+  constexpr uint32_t kTile = 16;
+  const uint32_t tiles_x = (view.width + kTile - 1) / kTile, tiles_y = (view.height + kTile - 1) / kTile;
+  std::vector<std::vector<uint32_t>> bins(size_t(tiles_x) * tiles_y);
+  for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    bool everywhere = false;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = mesh.indices[3 * f + k];
+      const auto q = to_camera(P, {mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]});
+      if (!(q[2] > view.near_plane)) {
+        everywhere = true;
+        break;
+      }
+      const double u = view.fx * q[0] / q[2] + view.cx, v = view.fy * q[1] / q[2] + view.cy;  // q.z > near > 0
+      x0 = std::min(x0, u);
+      x1 = std::max(x1, u);
+      y0 = std::min(y0, v);
+      y1 = std::max(y1, v);
+    }
+    if (!everywhere && (x1 < 0 || y1 < 0 || x0 > view.width || y0 > view.height)) continue;
+    const uint32_t tx0 = everywhere ? 0 : uint32_t(std::max(0.0, std::floor(x0 / kTile)));
+    const uint32_t ty0 = everywhere ? 0 : uint32_t(std::max(0.0, std::floor(y0 / kTile)));
+    const uint32_t tx1 = everywhere ? tiles_x - 1 : std::min(tiles_x - 1, uint32_t(std::max(0.0, std::floor(x1 / kTile))));
+    const uint32_t ty1 = everywhere ? tiles_y - 1 : std::min(tiles_y - 1, uint32_t(std::max(0.0, std::floor(y1 / kTile))));
+    for (uint32_t ty = ty0; ty <= ty1; ++ty)
+      for (uint32_t tx = tx0; tx <= tx1; ++tx) bins[size_t(ty) * tiles_x + tx].push_back(f);
+  }
+  for (uint32_t py = 0; py < view.height; ++py)
+    for (uint32_t px = 0; px < view.width; ++px) {
+      // Ray through the pixel centre (OpenCV: u = fx x/z + cx), in object space.
+      const glm::dvec3 dc((px + 0.5 - view.cx) / view.fx, (py + 0.5 - view.cy) / view.fy, 1.0);  // fx, fy > 0
+      const glm::dvec3 dir(P[0] * dc.x + P[4] * dc.y + P[8] * dc.z, P[1] * dc.x + P[5] * dc.y + P[9] * dc.z,
+                           P[2] * dc.x + P[6] * dc.y + P[10] * dc.z);
+      double best = std::numeric_limits<double>::infinity();
+      uint32_t hit = UINT32_MAX;
+      double hs = 0, ht = 0;
+      for (uint32_t f : bins[size_t(py / kTile) * tiles_x + px / kTile]) {
+        const glm::dvec3 a = vtx(mesh.indices[3 * f]), b = vtx(mesh.indices[3 * f + 1]), cc = vtx(mesh.indices[3 * f + 2]);
+        const glm::dvec3 e1 = b - a, e2 = cc - a, pv = glm::cross(dir, e2);
+        const double det = glm::dot(e1, pv);
+        if (std::abs(det) < 1e-18) continue;  // ray parallel to the face
+        const double inv = 1.0 / det;         // det != 0 checked above
+        const glm::dvec3 tv = eye - a;
+        const double s = glm::dot(tv, pv) * inv;
+        if (s < 0 || s > 1) continue;
+        const glm::dvec3 qv = glm::cross(tv, e1);
+        const double t = glm::dot(dir, qv) * inv;
+        if (t < 0 || s + t > 1) continue;
+        const double dist = glm::dot(e2, qv) * inv;
+        if (dist > view.near_plane && dist < best) {
+          best = dist;
+          hit = f;
+          hs = s;
+          ht = t;
+        }
+      }
+      if (hit == UINT32_MAX) continue;
+      out.coverage.at(int(px), int(py), 0) = 1.0f;
+      const uint32_t i0 = mesh.indices[3 * hit], i1 = mesh.indices[3 * hit + 1], i2 = mesh.indices[3 * hit + 2];
+      const double w0 = 1 - hs - ht;
+      glm::vec3 pos(w0 * vtx(i0) + hs * vtx(i1) + ht * vtx(i2));
+      auto nrm = [&](uint32_t i) { return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]); };
+      glm::dvec3 nd = w0 * nrm(i0) + hs * nrm(i1) + ht * nrm(i2);
+      const double nl = glm::length(nd);
+      const glm::vec3 n = nl > 1e-20 ? glm::vec3(nd / nl) : glm::vec3(0.0f);  // zero normal: no reflection
+      const float* uv = &mesh.corner_uvs[6 * hit];
+      const double u = w0 * uv[0] + hs * uv[2] + ht * uv[4], v = w0 * uv[1] + hs * uv[3] + ht * uv[5];
+      const container::PatchOrigin o = c.atlas.origins[hit];
+      const int tx = std::clamp(int(std::floor(u * W)), int(o.x), int(o.x + m - 1));
+      const int ty = std::clamp(int(std::floor(v * H)), int(o.y), int(o.y + m - 1));
+      glm::vec3 kd(0.0f);
+      if (!albedo.rgb.empty())
+        for (int ch = 0; ch < 3; ++ch) kd[ch] = albedo.at(uint32_t(tx), uint32_t(ty), uint32_t(ch));
+      const glm::dvec3 vd = eye - glm::dvec3(pos);
+      const double vl = glm::length(vd);
+      const glm::vec3 V = vl > 1e-10 ? glm::vec3(vd / vl) : glm::vec3(0.0f);  // camera at the point: no direction
+      glm::vec3 diffuse(0.0f), specular(0.0f);
+      if (glm::dot(n, V) > 0.0f)
+        for (const FrameLight& l : view.lights) {
+          const glm::vec3 ld = glm::vec3(l.position[0], l.position[1], l.position[2]) - pos;
+          const float l2 = glm::dot(ld, ld);
+          const glm::vec3 L = l2 > 1e-20f ? ld / std::sqrt(l2) : glm::vec3(0.0f);  // light at the point: no direction
+          for (int ch = 0; ch < 3; ++ch) {
+            const float li = float(l.intensity[ch]);
+            diffuse[ch] += li * brdf::lambert(n, L, V, kd[ch]);
+            if (lobe.model == container::SpecularModel::SimplifiedTorranceSparrow)
+              specular[ch] += li * brdf::torrance_sparrow_simple(n, L, V, lobe.ks[ch], lobe.sigma);
+            else if (lobe.model == container::SpecularModel::TorranceSparrow)
+              specular[ch] += li * brdf::torrance_sparrow_full(n, L, V, lobe.ks[ch], lobe.sigma, lobe.fresnel_ior);
+          }
+        }
+      glm::vec3 r(0.0f);
+      if (need_residual)
+        for (int ch = 0; ch < 3; ++ch) r[ch] = residual[(size_t(ch) * H + ty) * W + tx];
+      glm::vec3 color;
+      switch (mode) {
+        case RenderMode::Model: color = diffuse + specular; break;
+        case RenderMode::Residual: color = glm::vec3(0.5f) + r; break;
+        case RenderMode::Diffuse: color = diffuse; break;
+        case RenderMode::Specular: color = specular; break;
+        default: color = diffuse + specular + r; break;
+      }
+      for (int ch = 0; ch < 3; ++ch) out.color.at(int(px), int(py), ch) = color[ch];
+    }
+  return out;
+}
+
+}  // namespace wtex::runtime

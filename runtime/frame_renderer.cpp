@@ -1,0 +1,246 @@
+#include "runtime/frame_renderer.h"
+
+#include <cstring>
+
+#include "runtime/pipeline_util.h"
+#include "wtex_shaders/mesh_vert.h"
+#include "wtex_shaders/shade_frag.h"
+
+namespace wtex::runtime {
+
+namespace {
+constexpr VkShaderStageFlags kVF = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr BindingSpec kBindings[] = {
+    {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVF},
+    {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+    {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+    {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+    {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+    {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+};
+constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+}  // namespace
+
+Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
+                                                             uint32_t width, uint32_t height) {
+  std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
+  WTEX_TRY(r->create_targets(width, height));
+  WTEX_TRY(r->create_descriptors());
+  WTEX_TRY(r->create_pipeline());
+  return r;
+}
+
+Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
+  width_ = width;
+  height_ = height;
+  auto c = create_image(ctx_, width, height, 1, kColorFormat,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+  if (!c) return c.error();
+  color_ = std::move(c.value());
+  auto d = create_image(ctx_, width, height, 1, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                        VK_IMAGE_ASPECT_DEPTH_BIT);
+  if (!d) return d.error();
+  depth_ = std::move(d.value());
+
+  VkAttachmentDescription att[2]{};
+  att[0].format = kColorFormat;
+  att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  // GENERAL so read_image can copy from it without knowing the pass.
+  att[0].finalLayout = VK_IMAGE_LAYOUT_GENERAL;
+  att[1] = att[0];
+  att[1].format = kDepthFormat;
+  att[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference cref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference dref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &cref;
+  sub.pDepthStencilAttachment = &dref;
+  VkSubpassDependency deps[2]{};
+  deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+  deps[0].dstSubpass = 0;
+  deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                         VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+  deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+  deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                          VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+  deps[1].srcSubpass = 0;
+  deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+  deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rp.attachmentCount = 2;
+  rp.pAttachments = att;
+  rp.subpassCount = 1;
+  rp.pSubpasses = &sub;
+  rp.dependencyCount = 2;
+  rp.pDependencies = deps;
+  VkDevice dev = ctx_.device();
+  VkRenderPass pass;
+  WTEX_VK(vkCreateRenderPass(dev, &rp, nullptr, &pass), "vkCreateRenderPass");
+  pass_ = VkOwner<VkRenderPass>(pass, [dev](VkRenderPass h) { vkDestroyRenderPass(dev, h, nullptr); });
+  VkImageView views[2] = {color_.view, depth_.view};
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = pass;
+  fb.attachmentCount = 2;
+  fb.pAttachments = views;
+  fb.width = width;
+  fb.height = height;
+  fb.layers = 1;
+  VkFramebuffer f;
+  WTEX_VK(vkCreateFramebuffer(dev, &fb, nullptr, &f), "vkCreateFramebuffer");
+  framebuffer_ = VkOwner<VkFramebuffer>(f, [dev](VkFramebuffer h) { vkDestroyFramebuffer(dev, h, nullptr); });
+  return ok_status();
+}
+
+Status FrameRenderer::create_descriptors() {
+  auto ub = create_buffer(ctx_, sizeof(gpu::FrameUniforms),
+                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!ub) return ub.error();
+  uniforms_ = std::move(ub.value());
+  auto sl = create_set_layout(ctx_, kBindings);
+  if (!sl) return sl.error();
+  set_layout_ = std::move(sl.value());
+  auto set = allocate_set(ctx_, set_layout_, kBindings);
+  if (!set) return set.error();
+  pool_ = std::move(set->pool);
+  set_ = set->set;
+  write_buffer(ctx_, set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.buffer);
+  write_buffer(ctx_, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.positions.buffer);
+  write_buffer(ctx_, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.normals.buffer);
+  write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.indices.buffer);
+  write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.corner_uvs.buffer);
+  write_buffer(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  write_image(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, gpu_.nearest,
+              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  write_image(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, gpu_.nearest,
+              VK_IMAGE_LAYOUT_GENERAL);
+  return ok_status();
+}
+
+Status FrameRenderer::create_pipeline() {
+  VkDevice dev = ctx_.device();
+  VkDescriptorSetLayout setl = set_layout_;
+  VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  li.setLayoutCount = 1;
+  li.pSetLayouts = &setl;
+  VkPipelineLayout pl;
+  WTEX_VK(vkCreatePipelineLayout(dev, &li, nullptr, &pl), "vkCreatePipelineLayout");
+  layout_ = VkOwner<VkPipelineLayout>(pl, [dev](VkPipelineLayout h) { vkDestroyPipelineLayout(dev, h, nullptr); });
+  auto vs = create_shader(ctx_, mesh_vert);
+  if (!vs) return vs.error();
+  auto fs = create_shader(ctx_, shade_frag);
+  if (!fs) return fs.error();
+
+  // Only the work the container calls for: no lobe, no residual fetch when absent.
+  struct Spec {
+    uint32_t lobe;
+    VkBool32 has_residual;
+  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE};
+  if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
+  if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
+  VkSpecializationMapEntry me[2] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+                                    {1, offsetof(Spec, has_residual), sizeof(VkBool32)}};
+  VkSpecializationInfo si{2, me, sizeof(spec), &spec};
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vs.value();
+  stages[0].pName = "main";
+  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = fs.value();
+  stages[1].pName = "main";
+  stages[1].pSpecializationInfo = &si;
+
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkViewport vp{0, 0, float(width_), float(height_), 0, 1};
+  VkRect2D sc{{0, 0}, {width_, height_}};
+  VkPipelineViewportStateCreateInfo vps{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  vps.viewportCount = 1;
+  vps.pViewports = &vp;
+  vps.scissorCount = 1;
+  vps.pScissors = &sc;
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.cullMode = VK_CULL_MODE_NONE;  // mesh winding is not guaranteed; the depth test resolves visibility
+  rs.lineWidth = 1;
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS;
+  VkPipelineColorBlendAttachmentState cba{};
+  cba.colorWriteMask = 0xF;
+  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb.attachmentCount = 1;
+  cb.pAttachments = &cba;
+  VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  ci.stageCount = 2;
+  ci.pStages = stages;
+  ci.pVertexInputState = &vi;
+  ci.pInputAssemblyState = &ia;
+  ci.pViewportState = &vps;
+  ci.pRasterizationState = &rs;
+  ci.pMultisampleState = &ms;
+  ci.pDepthStencilState = &ds;
+  ci.pColorBlendState = &cb;
+  ci.layout = pl;
+  ci.renderPass = pass_;
+  VkPipeline p;
+  WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
+  pipeline_ = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
+  return ok_status();
+}
+
+Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
+  std::vector<uint8_t> bytes(sizeof(u));
+  std::memcpy(bytes.data(), &u, sizeof(u));
+  return update_buffer(ctx_, uniforms_, bytes);
+}
+
+void FrameRenderer::record(VkCommandBuffer cb) const {
+  VkClearValue clear[2]{};
+  clear[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  bi.renderPass = pass_;
+  bi.framebuffer = framebuffer_;
+  bi.renderArea = {{0, 0}, {width_, height_}};
+  bi.clearValueCount = 2;
+  bi.pClearValues = clear;
+  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
+  vkCmdEndRenderPass(cb);
+}
+
+Result<ImageF> FrameRenderer::read_color(bool with_coverage) const {
+  auto bytes = read_image(ctx_, color_, 16, VK_IMAGE_LAYOUT_GENERAL);
+  if (!bytes) return bytes.error();
+  const int ch = with_coverage ? 4 : 3;
+  ImageF img(int(width_), int(height_), ch);
+  const float* p = reinterpret_cast<const float*>(bytes->data());
+  for (size_t i = 0; i < img.pixel_count(); ++i)
+    for (int k = 0; k < ch; ++k) img.data[ch * i + k] = p[4 * i + k];
+  return img;
+}
+
+}  // namespace wtex::runtime

@@ -1,0 +1,43 @@
+// The draw: one render pass into an RGBA32F colour target (+ D32 depth),
+// per-face vertex pulling and the reflection-model fragment shader,
+// specialized for the container's lobe and residual.
+#pragma once
+
+#include <memory>
+
+#include "common/image/image.h"
+#include "runtime/gpu_container.h"
+#include "shaders/runtime_layout.h"
+
+namespace wtex::runtime {
+
+class FrameRenderer {
+ public:
+  static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
+                                                       uint32_t height);
+  Status set_uniforms(const gpu::FrameUniforms& u);
+  void record(VkCommandBuffer cb) const;
+  // The colour target as linear RGB, or RGBA with alpha = 1 where a face
+  // was drawn (after the frame finished).
+  Result<ImageF> read_color(bool with_coverage = false) const;
+
+ private:
+  FrameRenderer(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
+  Status create_targets(uint32_t width, uint32_t height);
+  Status create_pipeline();
+  Status create_descriptors();
+  const Context& ctx_;
+  const GpuContainer& gpu_;
+  uint32_t width_ = 0, height_ = 0;
+  Image color_, depth_;
+  Buffer uniforms_;
+  VkOwner<VkRenderPass> pass_;
+  VkOwner<VkFramebuffer> framebuffer_;
+  VkOwner<VkDescriptorSetLayout> set_layout_;
+  VkOwner<VkPipelineLayout> layout_;
+  VkOwner<VkPipeline> pipeline_;
+  VkOwner<VkDescriptorPool> pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace wtex::runtime

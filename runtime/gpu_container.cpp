@@ -1,0 +1,96 @@
+#include "runtime/gpu_container.h"
+
+namespace wtex::runtime {
+
+namespace {
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+Result<VkOwner<VkSampler>> nearest_sampler(const Context& ctx) {
+  VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  ci.magFilter = ci.minFilter = VK_FILTER_NEAREST;
+  ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  ci.addressModeU = ci.addressModeV = ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  VkSampler s;
+  WTEX_VK(vkCreateSampler(ctx.device(), &ci, nullptr, &s), "vkCreateSampler");
+  VkDevice d = ctx.device();
+  return VkOwner<VkSampler>(s, [d](VkSampler h) { vkDestroySampler(d, h, nullptr); });
+}
+}  // namespace
+
+Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name) {
+  GpuContainer g;
+  const container::MeshData& mesh = c.mesh;
+  if (mesh.normals.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no normals");
+  if (mesh.corner_uvs.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no atlas UVs");
+  if (c.atlas.face_count() != mesh.face_count())
+    return make_error(ErrorCode::InvalidData, name + ": atlas and mesh face counts differ");
+  g.face_count = mesh.face_count();
+  auto up = [&](Buffer& dst, std::span<const uint8_t> bytes, const char* what) -> Status {
+    auto b = upload_buffer(ctx, bytes, kStorage);
+    if (!b) return make_error(b.error().code(), name + ": " + what + ": " + b.error().detail());
+    dst = std::move(b.value());
+    return ok_status();
+  };
+  WTEX_TRY(up(g.positions, as_bytes(mesh.positions), "positions"));
+  WTEX_TRY(up(g.normals, as_bytes(mesh.normals), "normals"));
+  WTEX_TRY(up(g.indices, as_bytes(mesh.indices), "indices"));
+  WTEX_TRY(up(g.corner_uvs, as_bytes(mesh.corner_uvs), "corner UVs"));
+  std::vector<uint32_t> origins;
+  for (const container::PatchOrigin& o : c.atlas.origins) {
+    origins.push_back(o.x);
+    origins.push_back(o.y);
+  }
+  WTEX_TRY(up(g.origins, as_bytes(origins), "patch origins"));
+
+  const uint32_t W = c.atlas.width, H = c.atlas.height;
+  std::vector<float> rgba(size_t(W) * H * 4, 0.0f);
+  if (c.diffuse) {
+    auto a = decode::decode_albedo(*c.diffuse);
+    if (!a) return make_error(a.error().code(), name + ": " + a.error().detail());
+    if (a->width != W || a->height != H) return make_error(ErrorCode::InvalidData, name + ": albedo and atlas sizes differ");
+    for (size_t i = 0; i < size_t(W) * H; ++i)
+      for (int k = 0; k < 3; ++k) rgba[4 * i + k] = a->rgb[3 * i + k];
+  }
+  auto albedo = create_image(ctx, W, H, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+  if (!albedo) return albedo.error();
+  g.albedo = std::move(albedo.value());
+  WTEX_TRY(upload_image(ctx, g.albedo, as_bytes(rgba)));
+
+  if (c.specular) g.lobe = decode::decode_lobe(*c.specular);
+
+  if (c.coefficients) {
+    const container::CoefficientsView& cv = *c.coefficients;
+    if (cv.channels() > 3)
+      return make_error(ErrorCode::Unsupported, name + ": residual with " + std::to_string(cv.channels()) + " channels");
+    // The shader indexes entries with 32-bit uints (two per entry).
+    if (cv.entry_count() >= (1ull << 31))
+      return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
+    g.block_count = static_cast<uint32_t>(cv.block_count());
+    g.has_residual = g.block_count > 0;
+    WTEX_TRY(up(g.blocks, cv.block_table_bytes(), "coefficient block table"));
+    WTEX_TRY(up(g.entries, cv.entry_bytes(), "coefficient entries"));
+  }
+  auto residual = create_image(ctx, W, H, 3, VK_FORMAT_R32_SFLOAT,
+                               VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT);
+  if (!residual) return residual.error();
+  g.residual = std::move(residual.value());
+  WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
+    image_barrier(cb, g.residual.image, 3, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkClearColorValue zero{};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};
+    vkCmdClearColorImage(cb, g.residual.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
+    image_barrier(cb, g.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
+  }));
+  auto s = nearest_sampler(ctx);
+  if (!s) return s.error();
+  g.nearest = std::move(s.value());
+  return g;
+}
+
+}  // namespace wtex::runtime

@@ -1,0 +1,30 @@
+// A container's data on the GPU: mesh arrays, patch origins, the albedo
+// atlas, the coefficient blocks and entries (uploaded as the reader's raw
+// bytes), and the images the decode writes and the draw reads.
+#pragma once
+
+#include <optional>
+
+#include "common/container/container_reader.h"
+#include "common/decode/decoded_parameters.h"
+#include "runtime/vk_resources.h"
+
+namespace wtex::runtime {
+
+struct GpuContainer {
+  Buffer positions, normals, indices, corner_uvs, origins;
+  Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
+  Image albedo;            // RGBA32F atlas (zero without a diffuse section)
+  Image residual;          // R32F, 3 layers (channel), GENERAL layout after create
+  VkOwner<VkSampler> nearest;
+  uint32_t face_count = 0, block_count = 0;
+  bool has_residual = false;
+  decode::Lobe lobe;
+};
+
+// Unsupported / InvalidData / LimitExceeded with the container's name when
+// something cannot be drawn (no normals, more than 3 residual channels, a
+// binding above 128 MiB, entries past 2^31).
+Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name);
+
+}  // namespace wtex::runtime

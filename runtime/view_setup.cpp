@@ -1,0 +1,188 @@
+#include "runtime/view_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace wtex::runtime {
+
+namespace {
+using V3 = std::array<double, 3>;
+V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 cross(V3 a, V3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+Result<V3> normalized(V3 a, const char* what) {
+  const double l = std::sqrt(dot(a, a));
+  if (!(l > 1e-12)) return make_error(ErrorCode::InvalidArgument, std::string(what) + " is degenerate");
+  return V3{a[0] / l, a[1] / l, a[2] / l};  // l > 0 checked above
+}
+
+// Camera centre in object space: -R^T t for the rigid pose [R | t].
+V3 centre_of(const std::array<double, 16>& P) {
+  const V3 t{P[3], P[7], P[11]};
+  V3 c{};
+  for (int k = 0; k < 3; ++k) c[k] = -(P[0 * 4 + k] * t[0] + P[1 * 4 + k] * t[1] + P[2 * 4 + k] * t[2]);
+  return c;
+}
+
+// Inverse of a rigid pose applied to a camera-frame point.
+V3 to_object(const std::array<double, 16>& P, V3 q) {
+  const V3 d{q[0] - P[3], q[1] - P[7], q[2] - P[11]};
+  V3 p{};
+  for (int k = 0; k < 3; ++k) p[k] = P[0 * 4 + k] * d[0] + P[1 * 4 + k] * d[1] + P[2 * 4 + k] * d[2];
+  return p;
+}
+
+double wrap_deg(double a) {
+  a = std::fmod(a + 180.0, 360.0);
+  if (a < 0) a += 360.0;
+  return a - 180.0;
+}
+
+double azimuth_of(V3 c, V3 centre) {
+  const V3 d = sub(c, centre);
+  return std::atan2(d[0], d[2]) * 180.0 / std::numbers::pi;  // atan2 is defined everywhere
+}
+}  // namespace
+
+std::array<double, 3> to_camera(const std::array<double, 16>& P, const std::array<double, 3>& p) {
+  return {P[0] * p[0] + P[1] * p[1] + P[2] * p[2] + P[3], P[4] * p[0] + P[5] * p[1] + P[6] * p[2] + P[7],
+          P[8] * p[0] + P[9] * p[1] + P[10] * p[2] + P[11]};
+}
+
+Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewRequest& request) {
+  auto cam_r = decode::captured_camera(c.metadata.extra);
+  if (!cam_r) return cam_r.error();
+  const decode::CapturedCamera& cam = cam_r.value();
+  if (cam.poses.empty()) return make_error(ErrorCode::InvalidData, "metadata extra.camera records no poses");
+  auto lights_r = decode::rig_lights(c.metadata.extra);
+  if (!lights_r) return lights_r.error();
+
+  // Mesh bounds: orbit centre and depth range.
+  V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (size_t i = 0; i + 2 < c.mesh.positions.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(c.mesh.positions[i + k]));
+      hi[k] = std::max(hi[k], double(c.mesh.positions[i + k]));
+    }
+  const V3 centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double radius = std::max(1e-6, std::sqrt(dot(sub(hi, lo), sub(hi, lo))) / 2);
+
+  static const nlohmann::json kNone = nlohmann::json::array();
+  const nlohmann::json& grid = c.metadata.extra.contains("grid_points") ? c.metadata.extra["grid_points"] : kNone;
+  ViewSetup s;
+  s.width = request.width ? request.width : cam.width;
+  s.height = request.height ? request.height : cam.height;
+  // Same field of view at another resolution: scale the intrinsics.
+  const double sx = double(s.width) / cam.width, sy = double(s.height) / cam.height;  // sizes >= 1 (checked)
+  std::vector<uint32_t> lights_on;
+  if (request.view_index) {
+    auto v = decode::captured_view(c.metadata.extra, *request.view_index);
+    if (!v) return v.error();
+    s.pose = v->pose;
+    s.weights = {{v->grid_index, 1.0f}};
+    lights_on = v->lights;
+    s.fx = cam.fx * sx;
+    s.fy = cam.fy * sy;
+    s.cx = cam.cx * sx;
+    s.cy = cam.cy * sy;
+  } else {
+    const V3 c0 = centre_of(cam.poses[0]);
+    const V3 d0 = sub(c0, centre);
+    const double dist0 = std::sqrt(dot(d0, d0));
+    const double az0 = azimuth_of(c0, centre);
+    // asin argument clamped: rounding can put |d.y/|d|| a hair above 1.
+    const double el0 = dist0 > 0 ? std::asin(std::clamp(d0[1] / dist0, -1.0, 1.0)) * 180.0 / std::numbers::pi : 0.0;
+    const double az = request.azimuth_deg.value_or(az0), el = request.elevation_deg.value_or(el0);
+    const double dist = request.distance.value_or(dist0 > 0 ? dist0 : 3 * radius);
+    if (!(dist > 0)) return make_error(ErrorCode::InvalidArgument, "--distance must be positive");
+    const double ar = az * std::numbers::pi / 180, er = el * std::numbers::pi / 180;
+    const V3 eye{centre[0] + dist * std::cos(er) * std::sin(ar), centre[1] + dist * std::sin(er),
+                 centre[2] + dist * std::cos(er) * std::cos(ar)};
+    auto f = normalized(sub(centre, eye), "orbit view direction");
+    if (!f) return f.error();
+    // Straight up or down: any horizontal axis does as the image x axis.
+    V3 up{0, 1, 0};
+    if (std::abs(f.value()[1]) > 0.999999) up = {0, 0, 1};
+    auto x = normalized(cross(f.value(), up), "orbit camera x axis");
+    if (!x) return x.error();
+    const V3 y = cross(f.value(), x.value());
+    const V3 z = f.value();
+    for (int k = 0; k < 3; ++k) {
+      s.pose[0 * 4 + k] = x.value()[k];
+      s.pose[1 * 4 + k] = y[k];
+      s.pose[2 * 4 + k] = z[k];
+    }
+    s.pose[3] = -dot(x.value(), eye);
+    s.pose[7] = -dot(y, eye);
+    s.pose[11] = -dot(z, eye);
+    s.pose[15] = 1;
+    s.fx = cam.fx * sx;
+    s.fy = cam.fx * sx * (cam.fy / cam.fx);  // square pixels as captured; fx > 0 checked
+    s.cx = 0.5 * s.width;
+    s.cy = 0.5 * s.height;
+    // Position on the sampling axes: the first axis follows the orbit
+    // azimuth, mapped through the azimuths of the captured views of grid
+    // points 0 and 1 (a turntable step); other axes stay at their first value.
+    const auto& axes = c.metadata.sampling_axes;
+    std::vector<double> pos;
+    for (const auto& a : axes) pos.push_back(a.values.empty() ? 0.0 : a.values[0]);
+    uint32_t grid_lights_from = 0;
+    if (!axes.empty() && axes[0].values.size() >= 2) {
+      uint32_t stride = 1;
+      for (size_t a = 1; a < axes.size(); ++a) stride *= static_cast<uint32_t>(axes[a].values.size());
+      const nlohmann::json& g0 = grid;
+      auto is_view = [](const nlohmann::json& p) {
+        return p.is_object() && p.contains("view") && p["view"].is_number_integer() && p["view"].get<int64_t>() >= 0;
+      };
+      if (g0.is_array() && g0.size() > stride && is_view(g0[0]) && is_view(g0[stride])) {
+        const uint32_t v0 = g0[0]["view"].get<uint32_t>(), v1 = g0[stride]["view"].get<uint32_t>();
+        if (v0 < cam.poses.size() && v1 < cam.poses.size()) {
+          const double a0 = azimuth_of(centre_of(cam.poses[v0]), centre);
+          const double step = wrap_deg(azimuth_of(centre_of(cam.poses[v1]), centre) - a0);
+          // A first step with no azimuth change cannot map the orbit: stay at the first sample.
+          if (std::abs(step) > 1e-9)
+            pos[0] = axes[0].values[0] + wrap_deg(az - a0) / step * (axes[0].values[1] - axes[0].values[0]);
+        }
+      }
+    }
+    auto w = decode::interpolation_weights(axes, pos);
+    if (!w) return w.error();
+    s.weights = w.value();
+    if (!s.weights.empty()) {
+      // Lights of the heaviest grid point (the lighting the residual was captured under).
+      auto best = std::max_element(s.weights.begin(), s.weights.end(),
+                                   [](auto& a, auto& b) { return a.weight < b.weight; });
+      grid_lights_from = best->flat_index;
+    }
+    const nlohmann::json& gp = grid;
+    if (gp.is_array() && grid_lights_from < gp.size() && gp[grid_lights_from].is_object() &&
+        gp[grid_lights_from].contains("lights") && gp[grid_lights_from]["lights"].is_array())
+      for (const auto& l : gp[grid_lights_from]["lights"]) {
+        if (!l.is_number_integer() || l.get<int64_t>() < 0)
+          return make_error(ErrorCode::InvalidData, "metadata extra.grid_points lists a light that is not an index");
+        lights_on.push_back(l.get<uint32_t>());
+      }
+  }
+  if (request.lights) lights_on = *request.lights;
+  for (uint32_t li : lights_on) {
+    if (li >= lights_r->size())
+      return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::InvalidData,
+                        "light " + std::to_string(li) + " is not one of the " + std::to_string(lights_r->size()) +
+                            " lights in metadata extra.lights");
+    const decode::RigLight& l = lights_r.value()[li];
+    FrameLight fl;
+    fl.position = l.camera_frame ? to_object(s.pose, l.position) : l.position;
+    fl.intensity = l.intensity;
+    s.lights.push_back(fl);
+  }
+  s.camera_position = centre_of(s.pose);
+  const V3 cc = sub(s.camera_position, centre);
+  const double d = std::sqrt(dot(cc, cc));
+  s.near_plane = std::max(1e-4 * radius, (d - 2 * radius) * 0.5);
+  s.far_plane = d + 2 * radius;
+  return s;
+}
+
+}  // namespace wtex::runtime

@@ -1,0 +1,171 @@
+#include "runtime/viewer.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace wtex::runtime {
+
+gpu::FrameUniforms frame_uniforms(const ViewSetup& v, const container::ContainerView& c, const decode::Lobe& lobe,
+                                  RenderMode mode) {
+  gpu::FrameUniforms u{};
+  const double W = v.width, H = v.height;  // >= 1
+  const double n = v.near_plane, f = v.far_plane;  // 0 < n < f (setup_view)
+  // Camera (OpenCV) -> Vulkan clip: u = fx x/z + cx maps to x_ndc = 2u/W − 1,
+  // Vulkan's y axis already points down, depth goes to [0, 1].
+  const double proj[16] = {2 * v.fx / W, 0, 2 * v.cx / W - 1, 0,          //
+                           0, 2 * v.fy / H, 2 * v.cy / H - 1, 0,          //
+                           0, 0, f / (f - n), -f * n / (f - n),           //
+                           0, 0, 1, 0};
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 4; ++col) {
+      double s = 0;
+      for (int k = 0; k < 4; ++k) s += proj[r * 4 + k] * v.pose[k * 4 + col];
+      u.view_proj.m[col * 4 + r] = static_cast<float>(s);
+    }
+  u.camera_position = {float(v.camera_position[0]), float(v.camera_position[1]), float(v.camera_position[2]), 1};
+  u.light_count = static_cast<uint32_t>(std::min<size_t>(v.lights.size(), WTEX_MAX_LIGHTS));
+  for (uint32_t i = 0; i < u.light_count; ++i) {
+    const FrameLight& l = v.lights[i];
+    u.light_position[i] = {float(l.position[0]), float(l.position[1]), float(l.position[2]), 1};
+    u.light_intensity[i] = {float(l.intensity[0]), float(l.intensity[1]), float(l.intensity[2]), 0};
+  }
+  u.ks = {lobe.ks[0], lobe.ks[1], lobe.ks[2], 0};
+  u.sigma = lobe.sigma;
+  u.eta = lobe.fresnel_ior;
+  u.mode = static_cast<uint32_t>(mode);
+  static_assert(static_cast<uint32_t>(RenderMode::Specular) == WTEX_MODE_SPECULAR);
+  u.atlas_width = c.atlas.width;
+  u.atlas_height = c.atlas.height;
+  u.patch_size = c.atlas.patch_size;
+  return u;
+}
+
+Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, const ViewerOptions& options) {
+  std::unique_ptr<Viewer> v(new Viewer());
+  v->options_ = options;
+  auto c = container::read_container(path);
+  if (!c) return c.error();
+  v->container_ = std::move(c.value());
+  auto ctx = Context::create(options.context);
+  if (!ctx) return ctx.error();
+  v->ctx_ = std::move(ctx.value());
+  auto g = upload_container(*v->ctx_, v->container_.view(), path.string());
+  if (!g) return g.error();
+  v->gpu_.emplace(std::move(g.value()));
+  if (v->gpu_->has_residual) {
+    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view());
+    if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
+    v->decoder_ = std::move(d.value());
+    WTEX_TRY(v->decoder_->set_budget(options.budget));
+  }
+  if (v->ctx_->timestamp_period_ns() > 0) {
+    VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qi.queryCount = 3;
+    WTEX_VK(vkCreateQueryPool(v->ctx_->device(), &qi, nullptr, &v->queries_), "vkCreateQueryPool");
+  }
+  return v;
+}
+
+Viewer::~Viewer() {
+  renderer_.reset();
+  decoder_.reset();
+  gpu_.reset();
+  if (queries_ && ctx_) vkDestroyQueryPool(ctx_->device(), queries_, nullptr);
+}
+
+Status Viewer::set_budget(double fraction) {
+  options_.budget = fraction;
+  have_decoded_ = false;
+  if (decoder_) return decoder_->set_budget(fraction);
+  return ok_status();
+}
+
+Result<std::array<double, 2>> Viewer::submit_timed(bool decode) {
+  WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
+    if (queries_) {
+      vkCmdResetQueryPool(cb, queries_, 0, 3);
+      vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+    }
+    if (decode && decoder_) decoder_->record(cb);
+    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+    if (renderer_) renderer_->record(cb);
+    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 2);
+  }));
+  std::array<double, 2> ms{0, 0};
+  if (!queries_) return ms;
+  uint64_t t[3] = {};
+  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 3, sizeof(t), t, sizeof(uint64_t),
+                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+          "vkGetQueryPoolResults");
+  const double ns = ctx_->timestamp_period_ns();
+  ms[0] = double(t[1] - t[0]) * ns * 1e-6;
+  ms[1] = double(t[2] - t[1]) * ns * 1e-6;
+  return ms;
+}
+
+Result<FrameTimings> Viewer::render(const ViewSetup& view) {
+  if (!renderer_ || view.width != width_ || view.height != height_) {
+    renderer_.reset();
+    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height);
+    if (!r) return r.error();
+    renderer_ = std::move(r.value());
+    width_ = view.width;
+    height_ = view.height;
+  }
+  FrameTimings t;
+  const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
+  const bool same = have_decoded_ && view.weights.size() == decoded_for_.size() &&
+                    std::equal(view.weights.begin(), view.weights.end(), decoded_for_.begin(),
+                               [](auto& a, auto& b) { return a.flat_index == b.flat_index && a.weight == b.weight; });
+  t.decoded = decoder_ && need_residual && !same;
+  if (t.decoded) {
+    WTEX_TRY(decoder_->set_view(view.weights));
+    t.table_ms = decoder_->last_table_ms();
+    decoded_for_ = view.weights;
+    have_decoded_ = true;
+  }
+  WTEX_TRY(renderer_->set_uniforms(frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode)));
+  auto ms = submit_timed(t.decoded);
+  if (!ms) return ms.error();
+  t.decode_ms = ms.value()[0];
+  t.draw_ms = ms.value()[1];
+  t.frame_ms = t.decode_ms + t.draw_ms;
+  return t;
+}
+
+Result<ImageF> Viewer::read_frame(bool with_coverage) const {
+  if (!renderer_) return make_error(ErrorCode::InvalidArgument, "no frame was rendered");
+  return renderer_->read_color(with_coverage);
+}
+
+Result<std::vector<float>> Viewer::read_residual_atlas() const {
+  auto bytes = read_image(*ctx_, gpu_->residual, 4, VK_IMAGE_LAYOUT_GENERAL);
+  if (!bytes) return bytes.error();
+  std::vector<float> out(bytes->size() / 4);
+  std::memcpy(out.data(), bytes->data(), bytes->size());
+  return out;
+}
+
+Result<std::pair<double, double>> Viewer::decode_all_samples() {
+  if (!decoder_) return make_error(ErrorCode::InvalidArgument, "the container has no residual to decode");
+  auto table = SynthesisTable::make(*container_.view().coefficients, container_.view().atlas.patch_size);
+  if (!table) return table.error();
+  std::unique_ptr<FrameRenderer> keep = std::move(renderer_);  // decode only, no draw
+  double gpu_ms = 0, cpu_ms = 0;
+  for (uint32_t g = 0; g < table->grid_size(); ++g) {
+    WTEX_TRY(decoder_->set_view({{g, 1.0f}}));
+    cpu_ms += decoder_->last_table_ms();
+    auto ms = submit_timed(true);
+    if (!ms) {
+      renderer_ = std::move(keep);
+      return ms.error();
+    }
+    gpu_ms += ms.value()[0];
+  }
+  renderer_ = std::move(keep);
+  have_decoded_ = false;
+  return std::make_pair(gpu_ms, cpu_ms);
+}
+
+}  // namespace wtex::runtime

@@ -1,0 +1,69 @@
+// One opened container on one Vulkan device: upload, per-view decode, draw,
+// readback, with GPU timestamps around the decode and the draw.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "common/container/container_reader.h"
+#include "runtime/cpu_reference_renderer.h"
+#include "runtime/frame_renderer.h"
+#include "runtime/residual_decoder.h"
+#include "runtime/view_setup.h"
+
+namespace wtex::runtime {
+
+struct ViewerOptions {
+  ContextOptions context;
+  RenderMode mode = RenderMode::Full;
+  double budget = 1.0;
+};
+
+struct FrameTimings {
+  double decode_ms = 0;  // GPU: residual clear + decode dispatch (0 when the view did not change)
+  double draw_ms = 0;    // GPU: the render pass
+  double frame_ms = 0;   // GPU: both
+  double table_ms = 0;   // CPU: synthesis table of a new view
+  bool decoded = false;
+};
+
+class Viewer {
+ public:
+  // Errors name the file: missing, corrupt, no Vulkan device, ...
+  static Result<std::unique_ptr<Viewer>> open(const std::filesystem::path& path, const ViewerOptions& options);
+  ~Viewer();
+
+  const container::ContainerView& container() const { return container_.view(); }
+  const Context& context() const { return *ctx_; }
+  Status set_budget(double fraction);
+  // Decodes the residual when the view's weights changed, then draws.
+  Result<FrameTimings> render(const ViewSetup& view);
+  // Linear RGB, or RGBA with alpha = coverage.
+  Result<ImageF> read_frame(bool with_coverage = false) const;
+  // Residual atlas (3 layers of atlas width*height floats, channel-major).
+  Result<std::vector<float>> read_residual_atlas() const;
+  // Reconstructs every grid sample in turn (validation / benchmark); returns
+  // the summed GPU decode ms and the summed CPU table ms.
+  Result<std::pair<double, double>> decode_all_samples();
+
+ private:
+  Viewer() = default;
+  Result<std::array<double, 2>> submit_timed(bool decode);
+  container::Container container_;
+  std::unique_ptr<Context> ctx_;
+  std::optional<GpuContainer> gpu_;
+  std::unique_ptr<ResidualDecoder> decoder_;
+  std::unique_ptr<FrameRenderer> renderer_;
+  uint32_t width_ = 0, height_ = 0;
+  std::vector<decode::GridWeight> decoded_for_;
+  bool have_decoded_ = false;
+  VkQueryPool queries_ = VK_NULL_HANDLE;
+  ViewerOptions options_;
+};
+
+// The uniforms of one frame (object→clip from the OpenCV intrinsics, lights, lobe).
+gpu::FrameUniforms frame_uniforms(const ViewSetup& view, const container::ContainerView& c, const decode::Lobe& lobe,
+                                  RenderMode mode);
+
+}  // namespace wtex::runtime

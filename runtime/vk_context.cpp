@@ -1,0 +1,212 @@
+#include "runtime/vk_context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+
+namespace wtex::runtime {
+
+Error vk_error(VkResult r, const std::string& what) {
+  return make_error(ErrorCode::Unsupported, what + " failed (VkResult " + std::to_string(static_cast<int>(r)) + ")");
+}
+
+namespace {
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                          VkDebugUtilsMessageTypeFlagsEXT type,
+                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* counter = static_cast<MessageCounter*>(user);
+  const bool serious = severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT);
+  const bool checked = type & (VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT);
+  if (serious && checked) {
+    counter->faults.fetch_add(1);
+    if (counter->print) std::fprintf(stderr, "vulkan validation: %s\n", data && data->pMessage ? data->pMessage : "?");
+  }
+  return VK_FALSE;
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messenger_info(MessageCounter* counter) {
+  VkDebugUtilsMessengerCreateInfoEXT ci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  ci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  ci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                   VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  ci.pfnUserCallback = on_message;
+  ci.pUserData = counter;
+  return ci;
+}
+
+bool layer_available(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+}  // namespace
+
+int device_type_rank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
+
+Result<uint32_t> choose_device(const std::vector<DeviceInfo>& devices, const std::string& request) {
+  if (devices.empty()) return make_error(ErrorCode::NotFound, "no Vulkan device found (is a Vulkan driver installed? VK_DRIVER_FILES?)");
+  if (request.empty()) {
+    uint32_t best = 0;
+    for (uint32_t i = 1; i < devices.size(); ++i)
+      if (device_type_rank(devices[i].type) > device_type_rank(devices[best].type)) best = i;
+    return best;
+  }
+  const bool digits = std::all_of(request.begin(), request.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  if (digits) {
+    const unsigned long i = std::stoul(request);
+    if (i < devices.size()) return static_cast<uint32_t>(i);
+    return make_error(ErrorCode::NotFound, "--device " + request + ": only " + std::to_string(devices.size()) + " Vulkan device(s)");
+  }
+  for (uint32_t i = 0; i < devices.size(); ++i)
+    if (devices[i].name.find(request) != std::string::npos) return i;
+  std::string names;
+  for (const auto& d : devices) names += (names.empty() ? "" : ", ") + d.name;
+  return make_error(ErrorCode::NotFound, "--device " + request + " matches none of: " + names);
+}
+
+Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
+  std::unique_ptr<Context> c(new Context());
+  c->counter_->print = options.print_messages;
+  WTEX_TRY(c->create_instance(options));
+  WTEX_TRY(c->pick_physical(options.device));
+  WTEX_TRY(c->create_device());
+  return c;
+}
+
+Status Context::create_instance(const ContextOptions& o) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "wtex-view";
+  app.apiVersion = VK_API_VERSION_1_1;
+  std::vector<const char*> layers, extensions;
+  VkDebugUtilsMessengerCreateInfoEXT dbg = messenger_info(counter_.get());
+  VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  if (o.validation) {
+    if (!layer_available(kValidationLayer))
+      return make_error(ErrorCode::Unsupported, std::string("validation requested but ") + kValidationLayer +
+                                                    " is not installed (apt-get install vulkan-validationlayers)");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    // In pNext so that instance creation and destruction are checked too.
+    ci.pNext = &dbg;
+    validation_ = true;
+  }
+  ci.pApplicationInfo = &app;
+  ci.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  ci.ppEnabledLayerNames = layers.data();
+  ci.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  ci.ppEnabledExtensionNames = extensions.data();
+  const VkResult r = vkCreateInstance(&ci, nullptr, &instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    return make_error(ErrorCode::NotFound, "no Vulkan driver could be loaded (vkCreateInstance: " +
+                                               std::to_string(static_cast<int>(r)) + "; check VK_DRIVER_FILES)");
+  WTEX_VK(r, "vkCreateInstance");
+  if (o.validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) return make_error(ErrorCode::Unsupported, "vkCreateDebugUtilsMessengerEXT is missing");
+    WTEX_VK(create(instance_, &dbg, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+  }
+  return ok_status();
+}
+
+Status Context::pick_physical(const std::string& request) {
+  uint32_t n = 0;
+  vkEnumeratePhysicalDevices(instance_, &n, nullptr);
+  std::vector<VkPhysicalDevice> handles(n);
+  if (n) WTEX_VK(vkEnumeratePhysicalDevices(instance_, &n, handles.data()), "vkEnumeratePhysicalDevices");
+  std::vector<DeviceInfo> infos;
+  for (uint32_t i = 0; i < n; ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(handles[i], &p);
+    infos.push_back({i, p.deviceName, p.deviceType});
+  }
+  auto chosen = choose_device(infos, request);
+  if (!chosen) return chosen.error();
+  physical_ = handles[chosen.value()];
+  vkGetPhysicalDeviceProperties(physical_, &props_);
+  name_ = props_.deviceName;
+  uint32_t qn = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qn, nullptr);
+  std::vector<VkQueueFamilyProperties> qf(qn);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qn, qf.data());
+  for (uint32_t i = 0; i < qn; ++i)
+    if ((qf[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (qf[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) {
+      queue_family_ = i;
+      if (qf[i].timestampValidBits > 0) timestamp_ns_ = props_.limits.timestampPeriod;
+      return ok_status();
+    }
+  return make_error(ErrorCode::Unsupported, "device '" + name_ + "' has no graphics+compute queue");
+}
+
+Status Context::create_device() {
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  q.queueFamilyIndex = queue_family_;
+  q.queueCount = 1;
+  q.pQueuePriorities = &priority;
+  VkDeviceCreateInfo ci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  ci.queueCreateInfoCount = 1;
+  ci.pQueueCreateInfos = &q;
+  WTEX_VK(vkCreateDevice(physical_, &ci, nullptr, &device_), "vkCreateDevice");
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pi.queueFamilyIndex = queue_family_;
+  WTEX_VK(vkCreateCommandPool(device_, &pi, nullptr, &pool_), "vkCreateCommandPool");
+  return ok_status();
+}
+
+Status Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = pool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cb;
+  WTEX_VK(vkAllocateCommandBuffers(device_, &ai, &cb), "vkAllocateCommandBuffers");
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkBeginCommandBuffer(cb, &bi);
+  record(cb);
+  vkEndCommandBuffer(cb);
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cb;
+  VkResult r = vkQueueSubmit(queue_, 1, &si, VK_NULL_HANDLE);
+  if (r == VK_SUCCESS) r = vkQueueWaitIdle(queue_);
+  vkFreeCommandBuffers(device_, pool_, 1, &cb);
+  WTEX_VK(r, "vkQueueSubmit/vkQueueWaitIdle");
+  return ok_status();
+}
+
+Context::~Context() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+}  // namespace wtex::runtime

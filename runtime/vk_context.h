@@ -1,0 +1,84 @@
+// The Vulkan instance (with validation and a counting debug messenger), the
+// chosen physical device and the logical device with one graphics+compute
+// queue. Small pieces: each create_* does one job.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/vk_handle.h"
+
+namespace wtex::runtime {
+
+struct ContextOptions {
+  bool validation = false;  // VK_LAYER_KHRONOS_validation + debug messenger
+  std::string device;       // "" = prefer discrete, then integrated, virtual, CPU; else a name substring or an index
+  bool print_messages = true;  // validation messages to stderr
+};
+
+// Counts the WARNING/ERROR messages of VALIDATION/PERFORMANCE type (the
+// faults a test fails on); INFO/VERBOSE chatter is ignored.
+struct MessageCounter {
+  std::atomic<uint32_t> faults{0};
+  bool print = true;
+};
+
+struct DeviceInfo {
+  uint32_t index = 0;
+  std::string name;
+  VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+};
+
+// Rank of a device type for the default choice (higher is preferred).
+int device_type_rank(VkPhysicalDeviceType type);
+// Picks from `devices` by `request` ("" = best rank, digits = index, else
+// the first whose name contains the text). NotFound names what was asked.
+Result<uint32_t> choose_device(const std::vector<DeviceInfo>& devices, const std::string& request);
+
+class Context {
+ public:
+  static Result<std::unique_ptr<Context>> create(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queue_family() const { return queue_family_; }
+  VkCommandPool command_pool() const { return pool_; }
+  const VkPhysicalDeviceProperties& properties() const { return props_; }
+  const std::string& device_name() const { return name_; }
+  uint32_t validation_faults() const { return counter_->faults.load(); }
+  bool validation_enabled() const { return validation_; }
+  // Nanoseconds per timestamp tick; 0 when the queue has no timestamps.
+  double timestamp_period_ns() const { return timestamp_ns_; }
+
+  // Records with `record`, submits, waits for the queue to finish.
+  Status submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
+
+ private:
+  Context() = default;
+  Status create_instance(const ContextOptions& o);
+  Status pick_physical(const std::string& request);
+  Status create_device();
+
+  std::unique_ptr<MessageCounter> counter_ = std::make_unique<MessageCounter>();
+  bool validation_ = false;
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties props_{};
+  std::string name_;
+  uint32_t queue_family_ = 0;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  double timestamp_ns_ = 0;
+};
+
+}  // namespace wtex::runtime

@@ -1,0 +1,205 @@
+#include "runtime/vk_resources.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace wtex::runtime {
+
+namespace {
+Result<uint32_t> memory_type(const Context& ctx, uint32_t bits, VkMemoryPropertyFlags props) {
+  VkPhysicalDeviceMemoryProperties mp;
+  vkGetPhysicalDeviceMemoryProperties(ctx.physical(), &mp);
+  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
+    if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & props) == props) return i;
+  return make_error(ErrorCode::Unsupported, "no Vulkan memory type with the needed properties");
+}
+
+Result<VkOwner<VkDeviceMemory>> allocate(const Context& ctx, const VkMemoryRequirements& req,
+                                         VkMemoryPropertyFlags props) {
+  auto type = memory_type(ctx, req.memoryTypeBits, props);
+  if (!type) return type.error();
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = type.value();
+  VkDeviceMemory mem;
+  WTEX_VK(vkAllocateMemory(ctx.device(), &ai, nullptr, &mem), "vkAllocateMemory");
+  VkDevice d = ctx.device();
+  return VkOwner<VkDeviceMemory>(mem, [d](VkDeviceMemory m) { vkFreeMemory(d, m, nullptr); });
+}
+
+Result<Buffer> staging_with(const Context& ctx, std::span<const uint8_t> data) {
+  auto s = create_buffer(ctx, std::max<uint64_t>(data.size(), 16), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  if (!s) return s.error();
+  void* p = nullptr;
+  WTEX_VK(vkMapMemory(ctx.device(), s->memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
+  std::memset(p, 0, s->size);
+  if (!data.empty()) std::memcpy(p, data.data(), data.size());
+  vkUnmapMemory(ctx.device(), s->memory);
+  return s;
+}
+}  // namespace
+
+Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props) {
+  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  ci.size = size;
+  ci.usage = usage;
+  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer b;
+  WTEX_VK(vkCreateBuffer(ctx.device(), &ci, nullptr, &b), "vkCreateBuffer");
+  VkDevice d = ctx.device();
+  Buffer out;
+  out.buffer = VkOwner<VkBuffer>(b, [d](VkBuffer h) { vkDestroyBuffer(d, h, nullptr); });
+  out.size = size;
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(d, b, &req);
+  auto mem = allocate(ctx, req, props);
+  if (!mem) return mem.error();
+  out.memory = std::move(mem.value());
+  WTEX_VK(vkBindBufferMemory(d, b, out.memory, 0), "vkBindBufferMemory");
+  return out;
+}
+
+Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage) {
+  if (data.size() > kMaxBindingBytes)
+    return make_error(ErrorCode::LimitExceeded, "a GPU buffer of " + std::to_string(data.size()) +
+                                                    " bytes exceeds one binding's 128 MiB");
+  auto dst = create_buffer(ctx, std::max<uint64_t>(data.size(), 16), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!dst) return dst.error();
+  WTEX_TRY(update_buffer(ctx, dst.value(), data));
+  return dst;
+}
+
+Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data) {
+  auto staging = staging_with(ctx, data);
+  if (!staging) return staging.error();
+  const uint64_t n = std::min<uint64_t>(staging->size, dst.size);
+  return ctx.submit_and_wait([&](VkCommandBuffer cb) {
+    VkBufferCopy c{0, 0, n};
+    vkCmdCopyBuffer(cb, staging->buffer, dst.buffer, 1, &c);
+    VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    mb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_UNIFORM_READ_BIT;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &mb, 0,
+                         nullptr, 0, nullptr);
+  });
+}
+
+Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
+                           VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ci.imageType = VK_IMAGE_TYPE_2D;
+  ci.format = format;
+  ci.extent = {width, height, 1};
+  ci.mipLevels = 1;
+  ci.arrayLayers = layers;
+  ci.samples = VK_SAMPLE_COUNT_1_BIT;
+  ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ci.usage = usage;
+  ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImage img;
+  WTEX_VK(vkCreateImage(ctx.device(), &ci, nullptr, &img), "vkCreateImage");
+  VkDevice d = ctx.device();
+  Image out;
+  out.image = VkOwner<VkImage>(img, [d](VkImage h) { vkDestroyImage(d, h, nullptr); });
+  out.width = width;
+  out.height = height;
+  out.layers = layers;
+  out.format = format;
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(d, img, &req);
+  auto mem = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!mem) return mem.error();
+  out.memory = std::move(mem.value());
+  WTEX_VK(vkBindImageMemory(d, img, out.memory, 0), "vkBindImageMemory");
+  VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  vi.image = img;
+  vi.viewType = layers > 1 || (usage & VK_IMAGE_USAGE_STORAGE_BIT) ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+  vi.format = format;
+  vi.subresourceRange = {aspect, 0, 1, 0, layers};
+  VkImageView view;
+  WTEX_VK(vkCreateImageView(d, &vi, nullptr, &view), "vkCreateImageView");
+  out.view = VkOwner<VkImageView>(view, [d](VkImageView h) { vkDestroyImageView(d, h, nullptr); });
+  return out;
+}
+
+void image_barrier(VkCommandBuffer cb, VkImage image, uint32_t layers, VkImageLayout from, VkImageLayout to,
+                   VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage,
+                   VkImageAspectFlags aspect) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcAccessMask = src;
+  b.dstAccessMask = dst;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, layers};
+  vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+Status upload_image(const Context& ctx, const Image& image, std::span<const uint8_t> texels) {
+  auto staging = staging_with(ctx, texels);
+  if (!staging) return staging.error();
+  return ctx.submit_and_wait([&](VkCommandBuffer cb) {
+    image_barrier(cb, image.image, image.layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy c{};
+    c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    c.imageExtent = {image.width, image.height, 1};
+    vkCmdCopyBufferToImage(cb, staging->buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+    image_barrier(cb, image.image, image.layers, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+  });
+}
+
+Result<std::vector<uint8_t>> read_image(const Context& ctx, const Image& image, uint32_t bytes_per_texel,
+                                        VkImageLayout current_layout) {
+  const uint64_t bytes = uint64_t(image.width) * image.height * image.layers * bytes_per_texel;
+  auto host = create_buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  if (!host) return host.error();
+  WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
+    image_barrier(cb, image.image, image.layers, current_layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy c{};
+    c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, image.layers};
+    c.imageExtent = {image.width, image.height, 1};
+    vkCmdCopyImageToBuffer(cb, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, host->buffer, 1, &c);
+    image_barrier(cb, image.image, image.layers, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, current_layout,
+                  VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
+  }));
+  std::vector<uint8_t> out(bytes);
+  void* p = nullptr;
+  WTEX_VK(vkMapMemory(ctx.device(), host->memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
+  std::memcpy(out.data(), p, bytes);
+  vkUnmapMemory(ctx.device(), host->memory);
+  return out;
+}
+
+Result<std::vector<uint8_t>> read_buffer(const Context& ctx, const Buffer& src, uint64_t bytes) {
+  bytes = std::min(bytes, src.size);
+  auto host = create_buffer(ctx, std::max<uint64_t>(bytes, 16), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  if (!host) return host.error();
+  WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
+    VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    mb.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0, nullptr,
+                         0, nullptr);
+    VkBufferCopy c{0, 0, bytes};
+    vkCmdCopyBuffer(cb, src.buffer, host->buffer, 1, &c);
+  }));
+  std::vector<uint8_t> out(bytes);
+  void* p = nullptr;
+  WTEX_VK(vkMapMemory(ctx.device(), host->memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
+  std::memcpy(out.data(), p, bytes);
+  vkUnmapMemory(ctx.device(), host->memory);
+  return out;
+}
+
+}  // namespace wtex::runtime

@@ -1,0 +1,59 @@
+// Buffers and images with their memory, and the staging path every upload
+// takes (even where device memory is host-visible, as on lavapipe: a discrete
+// GPU needs it, so it is the only path).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "runtime/vk_context.h"
+
+namespace wtex::runtime {
+
+// lavapipe's maxStorageBufferRange; larger data must be split across bindings.
+inline constexpr uint64_t kMaxBindingBytes = 128ull << 20;
+
+struct Buffer {
+  VkOwner<VkBuffer> buffer;
+  VkOwner<VkDeviceMemory> memory;
+  uint64_t size = 0;
+};
+
+struct Image {
+  VkOwner<VkImage> image;
+  VkOwner<VkDeviceMemory> memory;
+  VkOwner<VkImageView> view;
+  uint32_t width = 0, height = 0, layers = 1;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+};
+
+Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props);
+// Device-local buffer filled through a staging buffer. LimitExceeded when the
+// data is above kMaxBindingBytes (the caller splits). Empty data gets a
+// 16-byte zero buffer, so a binding always has something behind it.
+Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage);
+// Overwrites an upload_buffer's contents (same size or smaller) via staging.
+Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data);
+
+Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
+                           VkImageUsageFlags usage, VkImageAspectFlags aspect);
+// Uploads tightly packed texels to layer 0 and leaves the image in
+// SHADER_READ_ONLY_OPTIMAL.
+Status upload_image(const Context& ctx, const Image& image, std::span<const uint8_t> texels);
+void image_barrier(VkCommandBuffer cb, VkImage image, uint32_t layers, VkImageLayout from, VkImageLayout to,
+                   VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage,
+                   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+// Copies all layers of a GENERAL-layout image into host memory, tightly packed.
+Result<std::vector<uint8_t>> read_image(const Context& ctx, const Image& image, uint32_t bytes_per_texel,
+                                        VkImageLayout current_layout);
+
+// Copies a buffer's first `bytes` into host memory (through a host-visible copy).
+Result<std::vector<uint8_t>> read_buffer(const Context& ctx, const Buffer& src, uint64_t bytes);
+
+template <typename T>
+std::span<const uint8_t> as_bytes(const std::vector<T>& v) {
+  return {reinterpret_cast<const uint8_t*>(v.data()), v.size() * sizeof(T)};
+}
+
+}  // namespace wtex::runtime

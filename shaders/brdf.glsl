@@ -1,0 +1,84 @@
+// GLSL mirror of common/brdf (angles.cpp, torrance_sparrow.cpp, lambert.cpp,
+// fresnel.cpp, geometric_attenuation.cpp): same guards, same constants, so
+// the runtime and the CPU reference agree (tests/runtime checks it).
+#ifndef WTEX_BRDF_GLSL
+#define WTEX_BRDF_GLSL
+
+// conventions.h kDegenerateHalfLength: |L+V| below this means L ≈ −V.
+const float kDegenerateHalfLength = 1e-6;
+// conventions.h kMinGaussianSigma: keeps 2σ² a normal float (no 0/0 at α = 0).
+const float kMinGaussianSigma = 1e-4;
+
+// Angle between unit vectors via atan2(|a×b|, a·b): accurate near 0 and π,
+// where acos(a·b) loses half its digits; atan2(0, 0) is 0, so it never NaNs.
+float angle_between(vec3 a, vec3 b) { return atan(length(cross(a, b)), dot(a, b)); }
+
+// Unit half vector (eq. 12); false when L ≈ −V (no meaningful bisector).
+bool half_vector(vec3 l, vec3 v, out vec3 h) {
+  vec3 s = l + v;
+  float len = length(s);
+  h = vec3(0.0);
+  if (!(len >= kDegenerateHalfLength)) return false;
+  h = s / len;  // len >= 1e-6 checked above
+  return true;
+}
+
+// Gaussian facet lobe exp(−α²/2σ²); σ floored (see above); a large exponent
+// underflows to 0, never NaN.
+float gaussian_lobe(float alpha, float sigma) {
+  float s = max(sigma, kMinGaussianSigma);
+  return exp(-(alpha * alpha) / (2.0 * s * s));
+}
+
+// Eq. 8: K_d (N·L), zero when the light or the camera is behind the surface.
+float lambert(vec3 n, vec3 l, vec3 v, float kd) {
+  float nl = dot(n, l), nv = dot(n, v);
+  if (!(nl > 0.0) || !(nv > 0.0)) return 0.0;
+  return kd * nl;
+}
+
+// Eq. 13: K_s exp(−α²/2σ²), α via atan2 (the lobe peak is where acos is worst).
+float torrance_sparrow_simple(vec3 n, vec3 l, vec3 v, float ks, float sigma) {
+  if (!(dot(n, l) > 0.0) || !(dot(n, v) > 0.0)) return 0.0;
+  vec3 h;
+  if (!half_vector(l, v, h)) return 0.0;
+  return ks * gaussian_lobe(angle_between(n, h), sigma);
+}
+
+float safe_sqrt(float x) { return sqrt(max(x, 0.0)); }  // 1 − cos² can round below 0
+
+// Exact dielectric Fresnel (Cook & Torrance 1982), as common/brdf/fresnel.cpp.
+float fresnel_dielectric(float cos_vh, float eta) {
+  float c = clamp(cos_vh, 0.0, 1.0);  // rounding only
+  float e = max(eta, 1.0001);         // η = 1, c = 0 would make the first ratio 0/0
+  float g = safe_sqrt(e * e - 1.0 + c * c);
+  float gm = g - c;
+  float gp = g + c;  // > 0 since g >= sqrt(η² − 1) > 0
+  float num = c * gp - 1.0;
+  float den = c * gm + 1.0;  // >= 1 because g >= c
+  float f = 0.5 * (gm * gm) / (gp * gp) * (1.0 + (num * num) / (den * den));
+  return clamp(f, 0.0, 1.0);
+}
+
+// V-groove attenuation G = min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)).
+float geometric_attenuation(float nh, float nv, float nl, float vh) {
+  if (!(vh > 0.0)) return 0.0;  // division guard: V·H <= 0 only through rounding
+  float masking = 2.0 * nh * nv / vh;
+  float shadowing = 2.0 * nh * nl / vh;
+  return clamp(min(masking, shadowing), 0.0, 1.0);
+}
+
+// Eq. 9: F G K_s / cos θ_r · exp(−α²/2σ²).
+float torrance_sparrow_full(vec3 n, vec3 l, vec3 v, float ks, float sigma, float eta) {
+  float nl = dot(n, l), nv = dot(n, v);
+  if (!(nl > 0.0) || !(nv > 0.0)) return 0.0;
+  vec3 h;
+  if (!half_vector(l, v, h)) return 0.0;
+  float g = geometric_attenuation(dot(n, h), nv, nl, dot(v, h));
+  if (g == 0.0) return 0.0;  // keeps 0·∞ out where the lobe and 1/cos θ_r meet
+  float f = fresnel_dielectric(dot(v, h), eta);
+  // Division by N·V > 0 (checked above); G bounds the ratio at grazing view.
+  return f * g * ks / nv * gaussian_lobe(angle_between(n, h), sigma);
+}
+
+#endif

@@ -1,0 +1,27 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Per-face vertex pulling: vertex 3f+k is corner k of face f, so every face
+// carries its own atlas UVs (the atlas is not continuous across faces).
+#include "runtime_layout.h"
+
+layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Indices { uint indices[]; };
+layout(std430, set = 0, binding = 4) readonly buffer CornerUvs { float corner_uvs[]; };
+
+layout(location = 0) out vec3 v_position;  // object space
+layout(location = 1) out vec3 v_normal;    // object space, not normalized
+layout(location = 2) out vec2 v_uv;        // atlas UV of the fragment
+layout(location = 3) flat out uint v_face;
+
+void main() {
+  uint face = uint(gl_VertexIndex) / 3u;
+  uint vi = indices[gl_VertexIndex];
+  vec3 p = vec3(positions[3u * vi], positions[3u * vi + 1u], positions[3u * vi + 2u]);
+  v_position = p;
+  v_normal = vec3(normals[3u * vi], normals[3u * vi + 1u], normals[3u * vi + 2u]);
+  v_uv = vec2(corner_uvs[2u * gl_VertexIndex], corner_uvs[2u * gl_VertexIndex + 1u]);
+  v_face = face;
+  gl_Position = frame.view_proj * vec4(p, 1.0);
+}

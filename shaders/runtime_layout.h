@@ -1,0 +1,70 @@
+// Buffer layouts shared by the C++ runtime and the GLSL shaders: written once
+// here, included by both (GLSL through GL_GOOGLE_include_directive). Only
+// scalars, vec4 and mat4: a vec3 in a buffer pads differently in std140,
+// std430 and C++. The C++ side static_asserts sizes and offsets.
+#ifndef WTEX_RUNTIME_LAYOUT_H
+#define WTEX_RUNTIME_LAYOUT_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+namespace wtex::runtime::gpu {
+using uint = uint32_t;
+struct vec4 { float x, y, z, w; };
+struct mat4 { float m[16]; };  // column-major, as GLSL reads it
+#endif
+
+#define WTEX_MAX_LIGHTS 8
+
+// Output modes of the fragment shader (--mode).
+#define WTEX_MODE_FULL 0u
+#define WTEX_MODE_MODEL 1u
+#define WTEX_MODE_RESIDUAL 2u
+#define WTEX_MODE_DIFFUSE 3u
+#define WTEX_MODE_SPECULAR 4u
+
+// Specular lobe selector (specialization constant of the fragment shader).
+#define WTEX_LOBE_NONE 0u
+#define WTEX_LOBE_SIMPLE 1u  // eq. 13
+#define WTEX_LOBE_FULL 2u    // eq. 9
+
+// Per-frame uniforms of the draw (std140).
+struct FrameUniforms {
+  mat4 view_proj;                        // object -> clip
+  vec4 camera_position;                  // object space, w unused
+  vec4 light_position[WTEX_MAX_LIGHTS];  // object space, w unused
+  vec4 light_intensity[WTEX_MAX_LIGHTS]; // per channel, w unused
+  vec4 ks;                               // K_s per channel, w unused
+  uint light_count;
+  uint mode;
+  float sigma;
+  float eta;
+  uint atlas_width;
+  uint atlas_height;
+  uint patch_size;
+  uint reserved0;
+};
+
+// Push constants of the residual decode (std430 push-constant block).
+struct DecodePush {
+  uint block_count;
+  uint x_bits;
+  uint y_bits;
+  uint y_length;       // padded y length: coefficient (x, y, s) is row (x*y_length + y)*sample_count + s
+  uint sample_count;   // padded product of the sampling-axis lengths
+  uint quantized;      // 1: int32 entry values (informational; the shader uses its QUANTIZED specialization constant)
+  uint reserved0;
+  uint reserved1;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 * WTEX_MAX_LIGHTS * 2 + 16 + 32);
+static_assert(offsetof(FrameUniforms, camera_position) == 64);
+static_assert(offsetof(FrameUniforms, light_position) == 80);
+static_assert(offsetof(FrameUniforms, ks) == 80 + 32 * WTEX_MAX_LIGHTS);
+static_assert(offsetof(FrameUniforms, light_count) == 96 + 32 * WTEX_MAX_LIGHTS);
+static_assert(sizeof(DecodePush) == 32);
+}  // namespace wtex::runtime::gpu
+#endif
+
+#endif

@@ -1,0 +1,96 @@
+// Headless GPU render at --view-index N vs the CPU image-space reference of
+// the same view: >= 50 dB PSNR over the pixels both cover (peak 1).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/image/image_io.h"
+#include "runtime/cpu_reference_renderer.h"
+#include "runtime_test_util.h"
+
+namespace {
+using namespace wtex::runtime;
+
+struct Comparison {
+  double psnr = 0;
+  size_t both = 0, either = 0;
+};
+
+Comparison compare(const wtex::ImageF& gpu, const CpuRender& cpu) {
+  Comparison c;
+  double se = 0;
+  for (int y = 0; y < gpu.height; ++y)
+    for (int x = 0; x < gpu.width; ++x) {
+      // Alpha is 1 where the GPU drew a face (cleared to 0 elsewhere).
+      const bool cpu_cov = cpu.coverage.at(x, y, 0) > 0;
+      const bool gpu_cov = gpu.at(x, y, 3) > 0.5f;
+      if (cpu_cov || gpu_cov) ++c.either;
+      if (!(cpu_cov && gpu_cov)) continue;
+      ++c.both;
+      for (int k = 0; k < 3; ++k) {
+        const double d = gpu.at(x, y, k) - cpu.color.at(x, y, k);
+        se += d * d;
+      }
+    }
+  const double mse = c.both ? se / (3.0 * c.both) : 0;  // guarded: no covered pixel gives mse 0
+  c.psnr = mse > 0 ? 10 * std::log10(1.0 / mse) : 200.0;
+  return c;
+}
+
+void save_failure(const std::string& name, const wtex::ImageF& gpu, const CpuRender& cpu) {
+  const auto dir = std::filesystem::path(WTEX_BINARY_DIR) / "test_output";
+  std::filesystem::create_directories(dir);
+  wtex::ImageF rgb(gpu.width, gpu.height, 3), diff(gpu.width, gpu.height, 3);
+  for (size_t i = 0; i < rgb.pixel_count(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      rgb.data[3 * i + k] = gpu.data[4 * i + k];
+      diff.data[3 * i + k] = std::abs(gpu.data[4 * i + k] - cpu.color.data[3 * i + k]) * 10;
+    }
+  (void)wtex::write_image(rgb, dir / (name + "_gpu.exr"), 32, wtex::TransferFunction::Linear);
+  (void)wtex::write_image(cpu.color, dir / (name + "_cpu.exr"), 32, wtex::TransferFunction::Linear);
+  (void)wtex::write_image(diff, dir / (name + "_diff10.exr"), 32, wtex::TransferFunction::Linear);
+}
+
+void expect_render_agrees(const std::string& name, Viewer& v, const ViewRequest& req, RenderMode mode) {
+  auto s = setup_view(v.container(), req);
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  auto t = v.render(s.value());
+  ASSERT_TRUE(t.ok()) << t.error().message();
+  auto gpu = v.read_frame(true);
+  ASSERT_TRUE(gpu.ok());
+  auto cpu = render_cpu_reference(v.container(), s.value(), mode, 1.0);
+  ASSERT_TRUE(cpu.ok()) << cpu.error().message();
+  const Comparison c = compare(gpu.value(), cpu.value());
+  EXPECT_GT(c.both, 0.3 * c.either) << name;
+  EXPECT_GE(double(c.both), 0.97 * double(c.either)) << name << ": coverage differs beyond silhouette pixels";
+  EXPECT_GE(c.psnr, 50.0) << name;
+  if (c.psnr < 50.0) save_failure(name, gpu.value(), cpu.value());
+  std::printf("[ render ] %s: %.1f dB over %zu covered pixels\n", name.c_str(), c.psnr, c.both);
+}
+
+TEST(RenderAgreement, ViewIndexMatchesCpuReferenceFull) {
+  for (uint32_t view : {0u, 5u, 21u}) {
+    ViewerOptions o = runtime_test::test_options();
+    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    expect_render_agrees("view" + std::to_string(view), *v.value(), ViewRequest{view, {}, {}, {}, 0, 0},
+                         RenderMode::Full);
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+}
+
+TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
+  for (RenderMode mode : {RenderMode::Model, RenderMode::Diffuse, RenderMode::Specular, RenderMode::Residual}) {
+    ViewerOptions o = runtime_test::test_options();
+    o.mode = mode;
+    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    expect_render_agrees("mode" + std::to_string(int(mode)), *v.value(), ViewRequest{7u, {}, {}, {}, 0, 0}, mode);
+    // An interpolated orbit view at another size.
+    expect_render_agrees("orbit" + std::to_string(int(mode)), *v.value(),
+                         ViewRequest{std::nullopt, 47.0, 10.0, 4.5, 120, 90}, mode);
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,73 @@
+#include "runtime_test_util.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace runtime_test {
+
+void select_lavapipe() { setenv("VK_DRIVER_FILES", kLavapipeIcd, 0); }
+
+fs::path bin(const std::string& tool) { return fs::path(WTEX_BINARY_DIR) / "bin" / tool; }
+
+int run(const std::string& cmd, std::string* log) {
+  const fs::path out = scratch() / "cmd.log";
+  const int rc = std::system((cmd + " > " + out.string() + " 2>&1").c_str());
+  if (log) {
+    std::ifstream in(out);
+    *log = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+fs::path scratch() {
+  struct Root {
+    fs::path path = fs::temp_directory_path() / ("wtex_runtime_test_" + std::to_string(::getpid()));
+    Root() { fs::create_directories(path); }
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static Root root;
+  return root.path;
+}
+
+fs::path sphere_container() {
+  const fs::path dir = scratch() / "sphere";
+  const fs::path out = dir / "sphere.wtex";
+  if (fs::exists(out)) return out;
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.json") << R"({"schema":{"name":"wavetex-scene","version":1},
+ "mesh":{"primitive":"sphere","radius":1.0,"rings":10,"segments":20},
+ "camera":{"width":160,"height":160,"fov_y_deg":40},
+ "rig":{"type":"turntable","view":{"eye":[0,0,4],"target":[0,0,0],"up":[0,1,0]},"steps":36,"step_deg":10,"axis":[0,1,0]},
+ "lights":[{"position":[1.0,-1.0,0.0],"frame":"camera","intensity":[1.0,1.0,1.0]}],
+ "polarizer":{"angles_deg":[0,90]},
+ "material":{"diffuse":{"model":"lambert"},
+   "albedo":{"source":"procedural","pattern":"checker","color_a":[0.7,0.5,0.3],"color_b":[0.3,0.4,0.6],"scale":2.0},
+   "specular":{"model":"torrance-sparrow","ks":[0.4,0.4,0.4],"sigma":0.15}},
+ "effects":{}})";
+  std::string log;
+  if (run(bin("wtex-simulate").string() + " " + (dir / "scene.json").string() + " -o " + (dir / "session").string() +
+              " --quiet",
+          &log) != 0)
+    throw std::runtime_error("wtex-simulate failed: " + log);
+  if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + out.string() +
+              " --coefficients 20000 -m 8",
+          &log) != 0)
+    throw std::runtime_error("wtex-encode failed: " + log);
+  return out;
+}
+
+wtex::runtime::ViewerOptions test_options() {
+  select_lavapipe();
+  wtex::runtime::ViewerOptions o;
+  o.context.validation = true;
+  return o;
+}
+
+}  // namespace runtime_test

@@ -1,0 +1,32 @@
+// Shared helpers of the Vulkan runtime tests: lavapipe selection, a small
+// sphere container made with the real tools once per process, and running
+// wtex-view.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "runtime/viewer.h"
+
+namespace runtime_test {
+
+namespace fs = std::filesystem;
+
+inline constexpr const char* kLavapipeIcd = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
+
+// Sets VK_DRIVER_FILES to lavapipe unless the environment names a driver.
+void select_lavapipe();
+
+fs::path bin(const std::string& tool);
+// Runs a shell command, returns its exit status; output captured in *log.
+int run(const std::string& cmd, std::string* log = nullptr);
+fs::path scratch();
+
+// Sphere (400 faces), 36 turntable views, patch 8, 20000 coefficients.
+// Made once per process with wtex-simulate + wtex-encode.
+fs::path sphere_container();
+
+// Validation on, lavapipe; the test fails on any validation fault at the end.
+wtex::runtime::ViewerOptions test_options();
+
+}  // namespace runtime_test
