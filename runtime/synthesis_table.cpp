@@ -1,8 +1,8 @@
 #include "runtime/synthesis_table.h"
 
-#include <optional>
 #include <string>
 
+#include "common/decode/block_decoder.h"
 #include "common/wavelet/dwt_fast.h"
 
 namespace wtex::runtime {
@@ -10,21 +10,13 @@ namespace wtex::runtime {
 Result<SynthesisTable> SynthesisTable::make(const container::CoefficientsView& view, uint32_t patch_size) {
   SynthesisTable t;
   t.m_ = patch_size;
-  std::optional<container::WaveletId> id;
-  for (const container::CoefficientAxis& a : view.axes()) {
-    t.padded_.push_back(a.length);
-    t.original_.push_back(a.original_length);
-    t.levels_.push_back(a.levels);
-    if (a.levels == 0) continue;
-    if (id && *id != a.wavelet) return make_error(ErrorCode::Unsupported, "coefficient axes use different wavelets");
-    id = a.wavelet;
-  }
-  switch (id.value_or(container::WaveletId::Db2)) {
-    case container::WaveletId::Haar: t.wavelet_ = wavelet::Wavelet::Db1; break;
-    case container::WaveletId::Db2: t.wavelet_ = wavelet::Wavelet::Db2; break;
-    case container::WaveletId::Db4: t.wavelet_ = wavelet::Wavelet::Db4; break;
-    default: return make_error(ErrorCode::Unsupported, "coefficient axes name no wavelet this build decodes");
-  }
+  // The transform comes from the same reconstruction the CPU decoder uses.
+  auto decoder = decode::BlockDecoder::make(view);
+  if (!decoder.ok()) return decoder.error();
+  t.padded_ = decoder->padded_shape();
+  t.original_ = decoder->spec().shape;
+  t.levels_ = decoder->spec().levels;
+  t.wavelet_ = decoder->wavelet();
   if (t.original_.size() < 2 || t.original_[0] != patch_size || t.original_[1] != patch_size)
     return make_error(ErrorCode::InvalidData, "coefficient blocks are not " + std::to_string(patch_size) + "x" +
                                                   std::to_string(patch_size) + " patches");

@@ -1,6 +1,7 @@
 #include "common/core/parallel.h"
 
 #include <algorithm>
+#include <optional>
 #include <cstdlib>
 #include <thread>
 #include <vector>
@@ -34,6 +35,22 @@ void parallel_for(size_t n, const std::function<void(size_t, size_t)>& fn, int t
   }
   fn(0, std::min(n, chunk));
   for (auto& th : pool) th.join();
+}
+
+Status parallel_for_status(size_t n, const std::function<Status(size_t, size_t)>& fn, int threads) {
+  // One result slot per chunk start; parallel_for's chunks are contiguous, so
+  // the slot of a chunk's first index orders the errors.
+  std::vector<std::optional<Error>> errors(n == 0 ? 0 : n);
+  parallel_for(
+      n,
+      [&](size_t b, size_t e) {
+        Status st = fn(b, e);
+        if (!st.ok()) errors[b] = st.error();
+      },
+      threads);
+  for (auto& e : errors)
+    if (e) return *e;
+  return ok_status();
 }
 
 }  // namespace wtex

@@ -21,6 +21,7 @@ class BlockDecoder {
 
   const wavelet::TransformSpec& spec() const { return spec_; }
   const Shape& padded_shape() const { return padded_; }
+  wavelet::Wavelet wavelet() const { return wavelet_; }
   size_t original_elements() const { return element_count(spec_.shape); }
 
   // Residual of block index b (0..block_count-1). `fraction` in (0, 1]

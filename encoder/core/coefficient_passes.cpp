@@ -1,10 +1,7 @@
 #include "encoder/core/coefficient_passes.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
-#include <optional>
 #include <span>
 
 #include "common/core/parallel.h"
@@ -20,43 +17,31 @@ using FaceBody = std::function<Status(size_t face, std::vector<float> (&blocks)[
 
 Status for_each_face(const PassContext& ctx, const FaceBody& body) {
   const size_t faces = ctx.cache->faces.size();
-  std::mutex error_mutex;
-  std::optional<Error> first_error;
-  std::atomic<size_t> done{0};
-  std::atomic<bool> failed{false};
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       faces,
-      [&](size_t begin, size_t end) {
+      [&](size_t begin, size_t end) -> Status {
         std::vector<float> blocks[3];
         std::vector<uint8_t> present;
         Tensor<float> coeffs[3];
-        for (size_t f = begin; f < end && !failed; ++f) {
+        for (size_t f = begin; f < end; ++f) {
           build_face_blocks(*ctx.residual, f, ctx.cache->faces[f], blocks, present);
-          Status st = ok_status();
-          for (int c = 0; c < 3 && st.ok(); ++c) {
+          for (int c = 0; c < 3; ++c) {
             auto r = forward_block(*ctx.transform, blocks[c]);
-            if (!r.ok()) st = r.error();
-            else coeffs[c] = std::move(r.value());
+            if (!r.ok()) return r.error();
+            coeffs[c] = std::move(r.value());
           }
-          if (st.ok()) st = body(f, blocks, present, coeffs);
-          if (!st.ok()) {
-            std::lock_guard<std::mutex> lock(error_mutex);
-            if (!first_error) first_error = st.error();
-            failed = true;
-          }
-          ++done;
+          WTEX_TRY(body(f, blocks, present, coeffs));
         }
+        return ok_status();
       },
-      ctx.threads);
-  if (ctx.progress) ctx.progress(done.load(), faces);
-  if (first_error) return *first_error;
+      ctx.threads));
+  if (ctx.progress) ctx.progress(faces, faces);
   return ok_status();
 }
 
 }  // namespace
 
 Result<wavelet::MagnitudeHistogram> histogram_pass(const PassContext& ctx) {
-  std::mutex m;
   wavelet::MagnitudeHistogram total;
   std::vector<wavelet::MagnitudeHistogram> per_face(ctx.cache->faces.size());
   Status st = for_each_face(ctx, [&](size_t f, std::vector<float>(&)[3], const std::vector<uint8_t>&,

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <mutex>
 #include <optional>
 
 #include "common/container/container_reader.h"
@@ -166,11 +165,9 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   const size_t G = s.grid.size();
   const size_t faces = s.geometry.atlas.faces;
   std::vector<std::vector<double>> err(faces, std::vector<double>(G, 0.0));
-  std::mutex err_mutex;
-  std::optional<Error> first_error;
-  wtex::parallel_for(
+  Status scored = wtex::parallel_for_status(
       faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         ObservationGeometry geo;
         std::vector<float> residual[3];
         for (size_t f = b; f < e; ++f) {
@@ -180,11 +177,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
             auto blk = v.coefficients->find_block(static_cast<uint32_t>(f), ch);
             if (!blk) continue;  // no block: a zero residual
             auto r = decoder->decode(*v.coefficients, *blk, options.budget);
-            if (!r.ok()) {
-              std::lock_guard<std::mutex> lock(err_mutex);
-              if (!first_error) first_error = r.error();
-              return;
-            }
+            if (!r.ok()) return r.error();
             residual[ch] = std::move(r.value().storage());
           }
           for (const CachedSample& cs : s.cache.faces[f]) {
@@ -199,9 +192,10 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
             }
           }
         }
+        return ok_status();
       },
       options.threads);
-  if (first_error) return make_error(first_error->code(), name + ": " + first_error->detail());
+  if (!scored.ok()) return make_error(scored.error().code(), name + ": " + scored.error().detail());
 
   EvaluationReport r;
   r.method = v.metadata.method;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
-#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -70,11 +68,9 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
   if (!render_dir.empty()) renders.assign(G, std::vector<glm::vec3>(static_cast<size_t>(k.width) * k.height, glm::vec3(0.0f)));
 
   std::vector<std::vector<ImageScore>> per_face(faces, std::vector<ImageScore>(G));
-  std::mutex err_mutex;
-  std::optional<Error> first_error;
-  wtex::parallel_for(
+  Status rendered = wtex::parallel_for_status(
       faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         ObservationGeometry geo;
         std::vector<float> res[3];
         std::vector<float> pol;
@@ -82,11 +78,7 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
           if (hits[f].empty()) continue;
           for (uint32_t c = 0; c < 3; ++c) {
             auto r = residual(f, c);
-            if (!r.ok()) {
-              std::lock_guard<std::mutex> lock(err_mutex);
-              if (!first_error) first_error = r.error();
-              return;
-            }
+            if (!r.ok()) return r.error();
             res[c] = std::move(r.value());
           }
           const uint32_t i0 = s.mesh.indices[3 * f], i1 = s.mesh.indices[3 * f + 1], i2 = s.mesh.indices[3 * f + 2];
@@ -136,9 +128,10 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
             if (!renders.empty()) renders[h.grid][h.pixel] = pred;
           }
         }
+        return ok_status();
       },
       threads);
-  if (first_error) return *first_error;
+  if (!rendered.ok()) return rendered.error();
   std::vector<ImageScore> out(G);
   for (size_t f = 0; f < faces; ++f)
     for (size_t g = 0; g < G; ++g) {

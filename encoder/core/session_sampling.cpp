@@ -1,9 +1,7 @@
 #include "encoder/core/session_sampling.h"
 
-#include <atomic>
 #include <chrono>
 #include <limits>
-#include <mutex>
 #include <optional>
 
 #include <glm/geometric.hpp>
@@ -27,26 +25,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Status load_images(SampledSession& s, int threads, const StageProgress& progress) {
   s.images.resize(s.session.images.size());
-  std::mutex err_mutex;
-  std::optional<Error> err;
-  std::atomic<size_t> done{0};
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       s.images.size(),
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         for (size_t i = b; i < e; ++i) {
           auto img = load_session_image(s.session, i);
-          if (!img.ok()) {
-            std::lock_guard<std::mutex> lock(err_mutex);
-            if (!err) err = img.error();
-            return;
-          }
+          if (!img.ok()) return img.error();
           s.images[i] = std::move(img.value());
-          ++done;
         }
+        return ok_status();
       },
-      threads);
-  if (err) return *err;
-  if (progress) progress("load images", done.load(), s.images.size());
+      threads));
+  if (progress) progress("load images", s.images.size(), s.images.size());
   return ok_status();
 }
 

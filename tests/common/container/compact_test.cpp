@@ -87,7 +87,9 @@ TEST(CompactCoefficients, RoundTripRestoresPositionsValuesAndMagnitudeOrder) {
       EXPECT_FLOAT_EQ(view->entry_value(info, e), static_cast<float>(expected[idx]) * b.scale);
       const int64_t mag = std::llabs(view->entry_quantized(e));
       EXPECT_LE(mag, previous) << "entries are not by descending magnitude";
-      if (mag == previous) EXPECT_GT(idx, previous_index) << "ties are not by ascending index";
+      if (mag == previous) {
+        EXPECT_GT(idx, previous_index) << "ties are not by ascending index";
+      }
       previous = mag;
       previous_index = idx;
       expected.erase(idx);

@@ -18,3 +18,22 @@ TEST(ParallelFor, CoversEveryIndexExactlyOnce) {
     }
   }
 }
+
+TEST(ParallelForStatus, ReturnsTheErrorOfTheLowestFailingChunk) {
+  for (int threads : {1, 2, 4}) {
+    auto st = wtex::parallel_for_status(
+        100,
+        [](size_t b, size_t e) -> wtex::Status {
+          for (size_t i = b; i < e; ++i)
+            if (i == 40 || i == 90)
+              return wtex::make_error(wtex::ErrorCode::InvalidData, "item " + std::to_string(i));
+          return wtex::ok_status();
+        },
+        threads);
+    ASSERT_FALSE(st.ok());
+    // With 1 thread only item 40 is reached; with several, chunk order decides.
+    EXPECT_EQ(st.error().detail(), "item 40") << threads;
+  }
+  EXPECT_TRUE(wtex::parallel_for_status(10, [](size_t, size_t) { return wtex::ok_status(); }, 2).ok());
+  EXPECT_TRUE(wtex::parallel_for_status(0, [](size_t, size_t) { return wtex::ok_status(); }, 2).ok());
+}
