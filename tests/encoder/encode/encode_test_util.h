@@ -11,21 +11,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/program_runner.h"
+
 namespace encode_test {
 
 namespace fs = std::filesystem;
 
-inline fs::path bin(const std::string& tool) { return fs::path(WTEX_BINARY_DIR) / "bin" / tool; }
+inline fs::path bin(const std::string& tool) { return wtex_test::program(tool); }
+
+inline fs::path scratch_root() { return wtex_test::process_scratch("wtex_encode_test"); }
 
 inline int run(const std::string& cmd, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("wtex_encode_test_" + std::to_string(::getpid()) + ".log");
-  const int rc = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
-  if (output) {
-    std::ifstream in(log);
-    *output = std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  fs::remove(log);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+  return wtex_test::run_program(cmd, scratch_root(), output);
 }
 
 // A Lambert + Torrance–Sparrow (eq. 13) sphere with a checker albedo, 36
@@ -50,21 +47,6 @@ inline nlohmann::json sphere_scene(double ks = 0.4, double sigma = 0.15) {
         {"specular", {{"model", "torrance-sparrow"}, {"ks", {ks, ks, ks}}, {"sigma", sigma}}}}},
       {"effects", nlohmann::json::object()}};
   return s;
-}
-
-// Per-process scratch folder, removed when the test process exits (ctest
-// runs each test in its own process, so nothing stale is ever reused).
-inline fs::path scratch_root() {
-  struct Root {
-    fs::path path = fs::temp_directory_path() / ("wtex_encode_test_" + std::to_string(::getpid()));
-    Root() { fs::create_directories(path); }
-    ~Root() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static Root root;
-  return root.path;
 }
 
 // Simulates `scene` into <scratch>/<name>/session (once per process).

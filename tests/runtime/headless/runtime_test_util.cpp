@@ -1,5 +1,7 @@
 #include "runtime_test_util.h"
 
+#include "tests/support/program_runner.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -11,30 +13,11 @@ namespace runtime_test {
 
 void select_lavapipe() { setenv("VK_DRIVER_FILES", kLavapipeIcd, 0); }
 
-fs::path bin(const std::string& tool) { return fs::path(WTEX_BINARY_DIR) / "bin" / tool; }
+fs::path bin(const std::string& tool) { return wtex_test::program(tool); }
 
-int run(const std::string& cmd, std::string* log) {
-  const fs::path out = scratch() / "cmd.log";
-  const int rc = std::system((cmd + " > " + out.string() + " 2>&1").c_str());
-  if (log) {
-    std::ifstream in(out);
-    *log = std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
+int run(const std::string& cmd, std::string* log) { return wtex_test::run_program(cmd, scratch(), log); }
 
-fs::path scratch() {
-  struct Root {
-    fs::path path = fs::temp_directory_path() / ("wtex_runtime_test_" + std::to_string(::getpid()));
-    Root() { fs::create_directories(path); }
-    ~Root() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static Root root;
-  return root.path;
-}
+fs::path scratch() { return wtex_test::process_scratch("wtex_runtime_test"); }
 
 fs::path sphere_container() {
   const fs::path dir = scratch() / "sphere";
