@@ -34,9 +34,12 @@ Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<Method>&
   fs::create_directories(scratch, ec);
   if (ec) return make_error(ErrorCode::Io, scratch.string() + ": cannot create: " + ec.message());
   size_t total = 0;
-  for (Method m : methods) total += m == Method::ModelOnly ? 1 : ratios.size();
+  // In paper storage model-only has one size (1-byte albedo + lobe); compact
+  // storage codes its albedo lossily and so sizes it to every ratio.
+  auto fixed_size_method = [&](Method m) { return m == Method::ModelOnly && base.storage == Storage::Paper; };
+  for (Method m : methods) total += fixed_size_method(m) ? 1 : ratios.size();
   for (Method m : methods) {
-    const bool fixed_size = m == Method::ModelOnly;
+    const bool fixed_size = fixed_size_method(m);
     const std::vector<double> targets = fixed_size ? std::vector<double>{0.0} : ratios;
     for (double r : targets) {
       EncodeOptions o = base;

@@ -14,7 +14,7 @@ namespace wtex::encoder {
 
 struct RdPoint {
   std::string method;
-  double target_ratio = 0;  // 0 for model-only, which has one fixed size
+  double target_ratio = 0;  // 0 for paper-storage model-only, which has one fixed size
   bool reached = false;     // false: the budget is below what the method's fixed parts need
   double ratio = 0;
   uint64_t bytes = 0;

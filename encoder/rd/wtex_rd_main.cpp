@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   CLI::App app{"wtex-rd: encode a capture session with every method at matched compression ratios and report "
                "texel-space PSNR (docs/results.md defines ratio and PSNR)."};
-  std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "paper";
+  std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "compact";
   wtex::encoder::EncodeOptions base;
   app.add_option("session", session, "capture session folder")->required();
   app.add_option("--methods", methods, "comma list of wavelet-texture, model-only, image-based, or 'all'")
