@@ -28,7 +28,7 @@ def main():
         pts = [p for p in sweep["points"] if p["method"] == m and p["reached"] and p["psnr_db"] != "inf"]
         if not pts:
             continue
-        if m == "model-only":
+        if m == "model-only" and len(pts) == 1:  # paper storage: one fixed size
             ax.axhline(pts[0]["psnr_db"], ls="--", color="gray", label=f"model-only ({pts[0]['ratio']:.1f}:1)")
             continue
         pts.sort(key=lambda p: p["ratio"])

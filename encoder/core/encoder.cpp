@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -330,7 +332,11 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
         if (!ap.ok()) return ap.error();
         const double psnr = wavelet::psnr_db(ap->valid_squared_error, 1.0, ap->valid_values);
         applied = std::move(ap.value());
-        if (std::getenv("WTEX_DEBUG_PSNR")) fprintf(stderr, "it %d budget %.6g thr %.6g kept %llu psnr %.3f dropped %.6g valid_err %.6g\n", it, budget, thr.value(), (unsigned long long)applied->stats.kept, psnr, applied->stats.dropped_energy, applied->valid_squared_error);
+        // A trace of the budget search (docs/encoder.md, "Budgets").
+        if (std::getenv("WTEX_DEBUG_PSNR"))
+          std::fprintf(stderr, "psnr search %d: budget %.6g threshold %.6g kept %llu psnr %.3f dB dropped %.6g measured %.6g\n",
+                       it, budget, thr.value(), static_cast<unsigned long long>(applied->stats.kept), psnr,
+                       applied->stats.dropped_energy, applied->valid_squared_error);
         if (psnr >= o.budget.value && psnr <= o.budget.value + o.psnr_tolerance_db) break;
         // The model alone already beats the target: nothing left to drop.
         if (psnr > o.budget.value && applied->stats.kept == 0) break;
