@@ -57,7 +57,6 @@ nlohmann::json EncodeReport::to_json() const {
                    {"samples", specular.samples},
                    {"note", specular.note}};
   j["albedo_texels_filled"] = albedo_texels_filled;
-  j["visibility_rays"] = visibility_rays;
   j["shadow_rays"] = shadow_rays;
   j["saturated_samples"] = saturated_samples;
   j["depth_rays"] = depth_rays;
@@ -187,7 +186,6 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   report.grid_points = in.grid.size();
   report.valid_samples = cache.valid_samples();
   report.raw_bytes = report.valid_samples * 3;
-  report.visibility_rays = in.stats.visibility_rays;
   report.shadow_rays = in.stats.shadow_rays;
   report.saturated_samples = in.stats.saturated_samples;
   report.depth_rays = in.stats.depth_rays;

@@ -35,7 +35,7 @@ struct EncodeReport {
   double psnr_texel_db = 0;       // over valid samples, MAX = 255 on 8-bit-scaled values
   SpecularFit specular;
   size_t albedo_texels_filled = 0;
-  uint64_t visibility_rays = 0, shadow_rays = 0, saturated_samples = 0;
+  uint64_t shadow_rays = 0, saturated_samples = 0;
   uint64_t depth_rays = 0, depth_edge_samples = 0;
   int budget_iterations = 0;
   nlohmann::json to_json() const;

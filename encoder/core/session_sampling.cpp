@@ -110,7 +110,6 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
       },
       o.threads);
   if (progress) progress("sample+separate", faces, faces);
-  s.stats.visibility_rays = counters.visibility_rays;
   s.stats.shadow_rays = counters.shadow_rays;
   s.stats.saturated_samples = counters.saturated_samples;
   s.stats.depth_edge_samples = counters.depth_edge_samples;

@@ -35,7 +35,7 @@ struct SamplingOptions {
 
 struct SamplingStats {
   double load_seconds = 0, depth_seconds = 0, sample_seconds = 0;
-  uint64_t depth_rays = 0, visibility_rays = 0, shadow_rays = 0;
+  uint64_t depth_rays = 0, shadow_rays = 0;
   uint64_t saturated_samples = 0, depth_edge_samples = 0;
 };
 

@@ -86,7 +86,7 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
   out.diffuse.assign(texels * G, glm::vec3(0.0f));
   out.specular.assign(texels * G, glm::vec3(0.0f));
   const glm::vec3 fn = geo.face_normal[face];
-  uint64_t vis_rays = 0, shadow_rays = 0, valid = 0, saturated = 0, depth_edge = 0;
+  uint64_t shadow_rays = 0, valid = 0, saturated = 0, depth_edge = 0;
   std::vector<float> pol_values;
   std::vector<glm::vec3> pol_rgb;
 
@@ -120,9 +120,6 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
           ++depth_edge;
           continue;
         }
-      } else if (s.occluded) {
-        ++vis_rays;
-        if (s.occluded(origin, v, dist - 2 * s.ray_offset)) continue;
       }
       pol_rgb.resize(gp.images.size());
       bool inside = true, sat = false;
@@ -166,7 +163,6 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
       ++valid;
     }
   }
-  counters.visibility_rays += vis_rays;
   counters.shadow_rays += shadow_rays;
   counters.valid_samples += valid;
   counters.saturated_samples += saturated;

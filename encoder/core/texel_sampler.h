@@ -36,11 +36,11 @@ struct SamplerSetup {
   std::vector<glm::dmat4> view_poses;            // object → camera, per view
   std::vector<glm::vec3> view_centres;           // camera centre in object coordinates, per view
   std::vector<std::vector<LightSample>> lights;  // per grid point, object coordinates
-  OcclusionTest occluded;                        // empty: no ray tests (convex objects)
-  // Per view. When present, visibility is decided by the depth maps: all four
-  // pixels of the bilinear footprint must see the texel's own surface, i.e.
-  // lie within depth_tolerance_px pixel footprints (scaled by 1/cos θ_r for
-  // slanted surfaces) of its depth. Otherwise an occlusion ray is traced.
+  OcclusionTest occluded;                        // cast-shadow rays for the fits; empty: none
+  // Per view. Visibility is decided by the depth maps: all four pixels of the
+  // bilinear footprint must see the texel's own surface, i.e. lie within
+  // depth_tolerance_px pixel footprints (scaled by 1/cos θ_r for slanted
+  // surfaces) of its depth. Null: no visibility test (a convex object).
   const std::vector<DepthMap>* depth = nullptr;
   float depth_tolerance_px = 2.0f;
   // Samples seen more grazingly than this (cos θ_r = N·V) are dropped: a pixel
@@ -66,7 +66,6 @@ struct FaceSamples {
 };
 
 struct SamplerCounters {
-  std::atomic<uint64_t> visibility_rays{0};
   std::atomic<uint64_t> shadow_rays{0};
   std::atomic<uint64_t> valid_samples{0};
   std::atomic<uint64_t> saturated_samples{0};
