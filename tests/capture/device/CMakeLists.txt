@@ -1,0 +1,1 @@
+wtex_add_test(test_capture_device SOURCES v4l2_source_test.cpp LIBS wtex_capture)
