@@ -1,0 +1,50 @@
+// The Dear ImGui overlay: render mode, the coefficient budget slider, live
+// figures, the PSNR-against-decode-time plot and the container's facts.
+// It reads a PanelModel and returns what the user changed; it never touches
+// the viewer itself.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/window/container_facts.h"
+#include "runtime/window/render_choice.h"
+
+namespace wtex::runtime::window {
+
+struct BudgetPoint {
+  double budget = 0, decode_ms = 0, psnr_db = 0;
+};
+
+struct PanelModel {
+  const ContainerFacts* facts = nullptr;
+  DisplayMode mode = DisplayMode::Full;
+  double budget = 1;
+  BudgetFootprint footprint;
+  double decode_ms = 0, gpu_frame_ms = 0, wall_frame_ms = 0;
+  std::string device, present_mode, decode_path;
+  uint32_t width = 0, height = 0;
+  std::optional<double> psnr_db;
+  int psnr_view = -1;
+  bool reference_pending = false;
+  double reference_ms = 0;
+  std::string probe_error;
+  std::vector<BudgetPoint> points;  // by increasing budget
+  int captured_view = -1;
+  std::string message;
+  bool message_is_error = false;
+  uint32_t validation_faults = 0;
+};
+
+struct PanelActions {
+  std::optional<DisplayMode> mode;
+  std::optional<double> budget;
+  bool dismiss_message = false;
+  bool frame = false;
+};
+
+// Inside an ImGui frame (between NewFrame and Render).
+PanelActions draw_panel(const PanelModel& m);
+
+}  // namespace wtex::runtime::window

@@ -1,0 +1,566 @@
+#include "runtime/window/window_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_vulkan.h>
+#include <nlohmann/json.hpp>
+
+#include "common/core/atomic_file.h"
+#include "common/image/srgb.h"
+#include "runtime/window/container_facts.h"
+#include "runtime/window/glfw_window.h"
+#include "runtime/window/image_compare.h"
+#include "runtime/window/orbit_camera.h"
+#include "runtime/window/overlay_panel.h"
+#include "runtime/window/reference_cache.h"
+#include "runtime/window/viewer_script.h"
+#include "runtime/window/window_presenter.h"
+
+namespace wtex::runtime::window {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);  // n >= 2 in the even case
+}
+
+// ImGui's colours are meant as sRGB codes; the swapchain is an sRGB format
+// that encodes on write, so the style is converted to linear once.
+void linearize_style(ImGuiStyle& style) {
+  for (ImVec4& c : style.Colors) {
+    c.x = srgb_to_linear(c.x);
+    c.y = srgb_to_linear(c.y);
+    c.z = srgb_to_linear(c.z);
+  }
+}
+
+// Everything that belongs to one opened container: dropped files replace it whole.
+struct Session {
+  std::unique_ptr<Viewer> viewer;
+  std::unique_ptr<WindowPresenter> presenter;
+  std::optional<CameraRig> rig;
+  ContainerFacts facts;
+  std::filesystem::path path;
+};
+
+class App {
+ public:
+  explicit App(const WindowAppOptions& o) : o_(o), mode_(o.mode), budget_(o.budget) {}
+  int run();
+
+ private:
+  Result<Session> open_session(const std::filesystem::path& path);
+  void adopt(Session&& s);
+  void open_dropped(const std::filesystem::path& path);
+  void handle_input(const InputEvents& ev);
+  void run_script();
+  void set_mode(DisplayMode m);
+  void set_budget(double b);
+  void request_screenshot(const std::filesystem::path& path, bool overlay);
+  Status update_probe();
+  Status render_view();
+  void note(const std::string& text, bool error);
+  PanelModel panel_model() const;
+  void apply(const PanelActions& a);
+  Status write_timings() const;
+
+  WindowAppOptions o_;
+  std::unique_ptr<GlfwWindow> window_;
+  Session s_;
+  OrbitCamera cam_;
+  DisplayMode mode_;
+  double budget_;
+  bool dirty_ = true;
+  uint32_t width_ = 0, height_ = 0;
+  // Live figures.
+  FrameTimings last_{};
+  double decode_ms_ = 0, frame_wall_ms_ = 0;
+  std::map<int, BudgetPoint> points_;  // by budget in 0.1 % steps
+  ReferenceCache refs_;
+  struct Probe {
+    ReferenceKey key;
+    double budget = -1;
+    Comparison cmp;
+    ImageF heat;
+    bool valid = false;
+    std::string error;
+  } probe_;
+  bool probe_waiting_ = false;
+  // Messages and screenshots.
+  std::string message_;
+  bool message_is_error_ = false;
+  std::optional<ScreenshotRequest> shot_;
+  int screenshot_counter_ = 0;
+  // Script.
+  std::vector<ScriptAction> script_;
+  size_t next_action_ = 0;
+  std::optional<Clock::time_point> script_start_;
+  std::optional<std::filesystem::path> pending_open_;
+  bool quit_ = false;
+  bool fatal_ = false;  // the window could not go on after a dropped file
+  // Exit figures.
+  std::vector<double> wall_ms_, gpu_frame_ms_, decode_ms_all_, render_wall_ms_, present_wall_ms_;
+  uint32_t frames_ = 0, faults_before_ = 0;
+  Clock::time_point last_frame_ = Clock::now();
+};
+
+Result<Session> App::open_session(const std::filesystem::path& path) {
+  Session s;
+  s.path = path;
+  ViewerOptions vo;
+  vo.context = o_.context;
+  vo.mode = shader_mode(mode_);
+  vo.budget = budget_;
+  vo.cull_back_faces = o_.cull_back_faces;
+  auto v = Viewer::open(path, vo);
+  if (!v) return v.error();
+  s.viewer = std::move(v.value());
+  auto rig = CameraRig::make(s.viewer->container());
+  if (!rig) return make_error(rig.error().code(), path.string() + ": " + rig.error().detail());
+  s.rig.emplace(std::move(rig.value()));
+  std::error_code ec;
+  const uint64_t bytes = std::filesystem::file_size(path, ec);
+  s.facts = container_facts(s.viewer->container(), path.filename().string(), ec ? 0 : bytes);
+  PresenterOptions po;
+  po.vsync = o_.vsync;
+  auto p = WindowPresenter::create(s.viewer->context(), window_->handle(), po);
+  if (!p) return make_error(p.error().code(), path.string() + ": " + p.error().detail());
+  s.presenter = std::move(p.value());
+  return s;
+}
+
+void App::adopt(Session&& s) {
+  refs_.clear();  // the references belong to the old container
+  if (s_.viewer) faults_before_ += s_.viewer->context().validation_faults();
+  s_.presenter.reset();  // before its Context goes
+  s_ = std::move(s);
+  cam_ = s_.rig->initial();
+  if (o_.view_index) {
+    if (auto st = s_.rig->jump_to_view(cam_, *o_.view_index); !st) note(st.error().message(), true);
+  }
+  probe_ = Probe{};
+  points_.clear();
+  dirty_ = true;
+  window_->set_title("wtex-view — " + s_.path.filename().string());
+}
+
+void App::open_dropped(const std::filesystem::path& path) {
+  // The old container stays open until the new one has: a bad file costs
+  // nothing (a second Vulkan device exists briefly). The window side goes
+  // first: the ImGui Vulkan backend and the window surface exist once.
+  refs_.wait();
+  s_.presenter.reset();
+  auto s = open_session(path);
+  if (!s) {
+    // A presenter on the old device again, which keeps showing its object.
+    PresenterOptions po;
+    po.vsync = o_.vsync;
+    auto p = WindowPresenter::create(s_.viewer->context(), window_->handle(), po);
+    if (!p) {
+      std::fprintf(stderr, "wtex-view: %s\n", p.error().message().c_str());
+      quit_ = true;
+      fatal_ = true;
+      return;
+    }
+    s_.presenter = std::move(p.value());
+    note("cannot open " + path.string() + ":\n" + s.error().message(), true);
+    return;
+  }
+  o_.view_index.reset();
+  adopt(std::move(s.value()));
+  note("opened " + path.string(), false);
+}
+
+void App::note(const std::string& text, bool error) {
+  message_ = text;
+  message_is_error_ = error;
+  std::fprintf(stderr, "wtex-view: %s\n", text.c_str());
+}
+
+void App::set_mode(DisplayMode m) {
+  mode_ = m;
+  s_.viewer->set_mode(shader_mode(m));
+  dirty_ = true;
+}
+
+void App::set_budget(double b) {
+  b = std::clamp(b, 0.001, 1.0);
+  if (b == budget_) return;
+  if (auto st = s_.viewer->set_budget(b); !st) {
+    note(st.error().message(), true);
+    return;
+  }
+  budget_ = b;
+  dirty_ = true;
+}
+
+void App::request_screenshot(const std::filesystem::path& path, bool overlay) { shot_ = ScreenshotRequest{path, overlay}; }
+
+void App::handle_input(const InputEvents& ev) {
+  ImGuiIO& io = ImGui::GetIO();
+  const CameraRig& rig = *s_.rig;
+  GLFWwindow* w = window_->handle();
+  static double last_x = 0, last_y = 0;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(w, &ww, &wh);
+  // Cursor moves in screen units; the frame is in framebuffer pixels (HiDPI).
+  const double px = ww > 0 ? double(width_) / ww : 1.0;
+  const double dx = (x - last_x) * px, dy = (y - last_y) * px;
+  last_x = x;
+  last_y = y;
+  if (!io.WantCaptureMouse) {
+    const bool left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                       glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                      glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS ||
+                      glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS;
+    if ((dx != 0 || dy != 0) && (left || right)) {
+      if (left && ctrl) rig.move_light(cam_, dx * 0.4, dy * 0.4);
+      else if (right || shift) rig.pan(cam_, dx, dy, width_);
+      else rig.orbit(cam_, -dx * 0.3, dy * 0.3);
+      dirty_ = true;
+    }
+    if (ev.scroll != 0) {
+      rig.dolly(cam_, std::pow(0.9, ev.scroll));
+      dirty_ = true;
+    }
+    if (ev.double_click) {
+      rig.recentre(cam_);
+      dirty_ = true;
+    }
+  }
+  if (io.WantCaptureKeyboard) return;
+  for (size_t i = 0; i < ev.keys.size(); ++i) {
+    const int k = ev.keys[i];
+    Status st = ok_status();
+    if (k == GLFW_KEY_F) rig.frame(cam_, width_, height_);
+    else if (k == GLFW_KEY_S)
+      request_screenshot("wtex-view-" + std::to_string(screenshot_counter_++) + ".png", ev.key_mods[i] & GLFW_MOD_SHIFT);
+    else if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) st = rig.jump_to_view(cam_, uint32_t(k - GLFW_KEY_0));
+    else if (k == GLFW_KEY_RIGHT || k == GLFW_KEY_LEFT) st = rig.step_axis(cam_, 0, k == GLFW_KEY_RIGHT ? 1 : -1);
+    else if (k == GLFW_KEY_UP || k == GLFW_KEY_DOWN) st = rig.step_axis(cam_, 1, k == GLFW_KEY_UP ? 1 : -1);
+    else continue;
+    if (!st) note(st.error().message(), true);
+    dirty_ = true;
+  }
+}
+
+void App::run_script() {
+  if (next_action_ >= script_.size() || shot_ || quit_) return;
+  if (!script_start_) script_start_ = Clock::now();
+  // A heat map or PSNR still being computed holds the script, so that a
+  // screenshot always shows the finished picture.
+  if (probe_waiting_ || refs_.busy()) return;
+  const double t = ms_since(*script_start_) / 1000.0;
+  const CameraRig& rig = *s_.rig;
+  // One action per frame: every action is seen (and measured) on screen
+  // before the next one runs.
+  if (next_action_ < script_.size() && script_[next_action_].at_seconds <= t) {
+    const ScriptAction& a = script_[next_action_++];
+    Status st = ok_status();
+    switch (a.verb) {
+      case ScriptVerb::Orbit: rig.orbit(cam_, a.a, a.b); break;
+      case ScriptVerb::Pan: rig.pan(cam_, a.a, a.b, width_); break;
+      case ScriptVerb::Dolly: rig.dolly(cam_, a.a); break;
+      case ScriptVerb::Light: rig.move_light(cam_, a.a, a.b); break;
+      case ScriptVerb::View: st = rig.jump_to_view(cam_, uint32_t(a.a)); break;
+      case ScriptVerb::Step: st = rig.step_axis(cam_, uint32_t(a.a), int(a.b)); break;
+      case ScriptVerb::Frame: rig.frame(cam_, width_, height_); break;
+      case ScriptVerb::Resize: glfwSetWindowSize(window_->handle(), int(a.a), int(a.b)); return;  // seen next frame
+      case ScriptVerb::Budget: set_budget(a.a); break;
+      case ScriptVerb::Mode: set_mode(*parse_display_mode(a.text)); break;
+      case ScriptVerb::Open: pending_open_ = a.text; return;  // opened before the next frame, like a drop
+      case ScriptVerb::Screenshot: request_screenshot(a.text, a.overlay); return;  // this frame is the picture
+      case ScriptVerb::Quit: quit_ = true; return;
+    }
+    if (!st) note("script line " + std::to_string(a.line) + ": " + st.error().message(), true);
+    dirty_ = true;
+  }
+}
+
+Status App::update_probe() {
+  probe_waiting_ = false;
+  // Not while dragging: the probe re-renders at the captured view.
+  GLFWwindow* w = window_->handle();
+  if (!script_start_ && (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
+                         glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS))
+    return ok_status();
+  const CameraRig& rig = *s_.rig;
+  OrbitCamera pc = cam_;
+  pc.light_yaw_deg = pc.light_pitch_deg = 0;  // the reference is lit as captured
+  if (!pc.captured_view) {
+    auto cur = rig.setup(cam_, width_, height_);
+    if (!cur) return cur.error();
+    WTEX_TRY(rig.jump_to_view(pc, rig.nearest_captured_view(cur->camera_position)));
+  }
+  ReferenceKey key{*pc.captured_view, pc.grid_point ? int64_t(*pc.grid_point) : -1, width_, height_};
+  if (probe_.key == key && probe_.budget == budget_ && (probe_.valid || !probe_.error.empty())) return ok_status();
+  auto setup = rig.setup(pc, width_, height_);
+  if (!setup) return setup.error();
+  const Result<CpuRender>* ref = refs_.get(s_.viewer->container(), key, setup.value());
+  if (!ref) {
+    probe_waiting_ = true;
+    return ok_status();
+  }
+  probe_ = Probe{};
+  probe_.key = key;
+  probe_.budget = budget_;
+  if (!ref->ok()) {
+    probe_.error = ref->error().message();
+    return ok_status();
+  }
+  s_.viewer->set_mode(RenderMode::Full);
+  auto t = s_.viewer->render(setup.value());
+  s_.viewer->set_mode(shader_mode(mode_));
+  dirty_ = true;  // the target now holds the probe
+  if (!t) return t.error();
+  if (t->decoded) decode_ms_ = t->decode_ms;
+  auto img = s_.viewer->read_frame();
+  if (!img) return img.error();
+  auto cmp = compare_images(img.value(), ref->value().color, ref->value().coverage);
+  if (!cmp) {
+    probe_.error = cmp.error().message();
+    return ok_status();
+  }
+  auto heat = error_heat_map(img.value(), ref->value().color, ref->value().coverage, 0.1f);
+  if (!heat) return heat.error();
+  probe_.cmp = cmp.value();
+  probe_.heat = std::move(heat.value());
+  probe_.valid = true;
+  points_[int(std::lround(budget_ * 1000))] = BudgetPoint{budget_, decode_ms_, cmp->psnr_db};
+  return ok_status();
+}
+
+Status App::render_view() {
+  if (!dirty_ || mode_ == DisplayMode::Error) return ok_status();
+  auto setup = s_.rig->setup(cam_, width_, height_);
+  if (!setup) return setup.error();
+  const auto start = Clock::now();
+  auto t = s_.viewer->render(setup.value());
+  if (!t) return t.error();
+  render_wall_ms_.push_back(ms_since(start));
+  last_ = t.value();
+  if (t->decoded) {
+    decode_ms_ = t->decode_ms;
+    decode_ms_all_.push_back(t->decode_ms);
+  }
+  gpu_frame_ms_.push_back(t->frame_ms);
+  dirty_ = false;
+  return ok_status();
+}
+
+PanelModel App::panel_model() const {
+  PanelModel m;
+  m.facts = &s_.facts;
+  m.mode = mode_;
+  m.budget = budget_;
+  m.footprint = budget_footprint(s_.viewer->container(), budget_);
+  m.decode_ms = decode_ms_;
+  m.gpu_frame_ms = last_.frame_ms;
+  m.wall_frame_ms = frame_wall_ms_;
+  m.device = s_.viewer->context().device_name();
+  m.decode_path = s_.viewer->decode_path();
+  m.present_mode = s_.presenter->present_mode_name();
+  m.width = width_;
+  m.height = height_;
+  if (probe_.valid) {
+    m.psnr_db = probe_.cmp.psnr_db;
+    m.psnr_view = int(probe_.key.view);
+  }
+  m.reference_pending = probe_waiting_ || refs_.busy();
+  m.reference_ms = refs_.last_ms();
+  m.probe_error = probe_.error;
+  for (const auto& [k, p] : points_) m.points.push_back(p);
+  m.captured_view = cam_.captured_view ? int(*cam_.captured_view) : -1;
+  m.message = message_;
+  m.message_is_error = message_is_error_;
+  m.validation_faults = s_.viewer->context().validation_faults();
+  return m;
+}
+
+void App::apply(const PanelActions& a) {
+  if (a.mode) set_mode(*a.mode);
+  if (a.budget) set_budget(*a.budget);
+  if (a.dismiss_message) message_.clear();
+  if (a.frame) {
+    s_.rig->frame(cam_, width_, height_);
+    dirty_ = true;
+  }
+}
+
+Status App::write_timings() const {
+  if (o_.timings.empty()) return ok_status();
+  const uint32_t faults = faults_before_ + (s_.viewer ? s_.viewer->context().validation_faults() : 0);
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& [k, p] : points_) pts.push_back({{"budget", p.budget}, {"decode_ms", p.decode_ms}, {"psnr_db", p.psnr_db}});
+  nlohmann::json j = {{"device", s_.viewer ? s_.viewer->context().device_name() : ""},
+                      {"frames", frames_},
+                      {"wall_frame_ms_median", median(wall_ms_)},
+                      {"gpu_frame_ms_median", median(gpu_frame_ms_)},
+                      {"decode_ms_median", median(decode_ms_all_)},
+                      {"render_wall_ms_median", median(render_wall_ms_)},
+                      {"present_wall_ms_median", median(present_wall_ms_)},
+                      {"renders", render_wall_ms_.size()},
+                      {"present_mode", s_.presenter ? s_.presenter->present_mode_name() : ""},
+                      {"swapchain_recreations", s_.presenter ? s_.presenter->swapchain_recreations() : 0},
+                      {"budget_points", pts},
+                      {"validation", s_.viewer && s_.viewer->context().validation_enabled()},
+                      {"validation_messages", faults}};
+  return write_file_atomic(o_.timings, j.dump(2) + "\n");
+}
+
+int App::run() {
+  auto fail = [](const std::string& m) {
+    std::fprintf(stderr, "wtex-view: %s\n", m.c_str());
+    return 1;
+  };
+  if (!display_available())
+    return fail("no display to open a window on (DISPLAY and WAYLAND_DISPLAY are unset); use --headless --out FRAME.png");
+  if (o_.script) {
+    auto sc = load_script(*o_.script);
+    if (!sc) return fail(sc.error().message());
+    script_ = std::move(sc.value());
+  }
+  // Window size: the capture's unless given, capped so it fits a screen.
+  int ww = int(o_.width), wh = int(o_.height);
+  {
+    auto c = container::read_container(o_.container);
+    if (!c) return fail(c.error().message());
+    auto cam = decode::captured_camera(c->view().metadata.extra);
+    if (!cam) return fail(o_.container.string() + ": " + cam.error().message());
+    const double s = std::min({1.0, 1280.0 / cam->width, 960.0 / cam->height});  // sizes >= 1 (checked)
+    if (ww == 0) ww = std::max(1, int(cam->width * s));
+    if (wh == 0) wh = std::max(1, int(cam->height * s));
+  }
+  auto win = GlfwWindow::create("wtex-view", ww, wh);
+  if (!win) return fail(win.error().message() + "; use --headless --out FRAME.png");
+  window_ = std::move(win.value());
+  if (auto st = add_window_extensions(o_.context); !st) return fail(st.error().message());
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+  ImGui::StyleColorsDark();
+  const float scale = window_->content_scale();
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui::GetIO().FontGlobalScale = scale;
+  linearize_style(ImGui::GetStyle());
+  ImGui_ImplGlfw_InitForVulkan(window_->handle(), true);
+  auto first = open_session(o_.container);
+  int rc = 0;
+  if (!first) {
+    rc = fail(first.error().message());
+  } else {
+    adopt(std::move(first.value()));
+    while (!window_->should_close() && !quit_) {
+      glfwPollEvents();
+      InputEvents ev = window_->take_events();
+      if (!ev.dropped.empty()) pending_open_ = ev.dropped.back();
+      if (pending_open_) {
+        open_dropped(*pending_open_);
+        pending_open_.reset();
+      }
+      if (quit_) {
+        if (fatal_) rc = 1;
+        break;
+      }
+      auto ready = s_.presenter->prepare();
+      if (!ready) {
+        rc = fail(ready.error().message());
+        break;
+      }
+      if (!ready.value()) {  // minimized
+        glfwWaitEventsTimeout(0.05);
+        continue;
+      }
+      if (s_.presenter->width() != width_ || s_.presenter->height() != height_) {
+        width_ = s_.presenter->width();
+        height_ = s_.presenter->height();
+        dirty_ = true;
+      }
+      ImGui_ImplVulkan_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      handle_input(ev);
+      run_script();
+      if (quit_ && !shot_) {
+        ImGui::EndFrame();
+        break;
+      }
+      Status st = update_probe();
+      if (st) st = render_view();
+      if (!st) {
+        rc = fail(s_.path.string() + ": " + st.error().message());
+        ImGui::EndFrame();
+        break;
+      }
+      apply(draw_panel(panel_model()));
+      ImGui::Render();
+      // A heat map still being computed is not what a screenshot asked for: keep the request.
+      const bool hold_shot = mode_ == DisplayMode::Error && probe_waiting_;
+      const std::optional<ScreenshotRequest> shot = hold_shot ? std::nullopt : shot_;
+      Result<bool> shown = false;
+      const auto present_start = Clock::now();
+      if (mode_ == DisplayMode::Error && probe_.valid) shown = s_.presenter->present_cpu(probe_.heat, shot);
+      else if (mode_ == DisplayMode::Error || !s_.viewer->frame_target()) shown = s_.presenter->present_cpu(ImageF(1, 1, 3), shot);
+      else shown = s_.presenter->present_image(*s_.viewer->frame_target(), shot);
+      if (!shown) {
+        if (shot) {  // a failed screenshot is reported, the window goes on
+          note("screenshot " + shot_->path.string() + ": " + shown.error().message(), true);
+          shot_.reset();
+          continue;
+        }
+        rc = fail(shown.error().message());
+        break;
+      }
+      if (shown.value()) {
+        if (shot) {
+          std::fprintf(stderr, "wtex-view: wrote %s\n", shot_->path.string().c_str());
+          shot_.reset();
+        }
+        ++frames_;
+        present_wall_ms_.push_back(ms_since(present_start));
+        const double wall = ms_since(last_frame_);
+        wall_ms_.push_back(wall);
+        frame_wall_ms_ = frames_ == 1 ? wall : 0.9 * frame_wall_ms_ + 0.1 * wall;
+      }
+      last_frame_ = Clock::now();
+    }
+    refs_.wait();
+    if (auto st = write_timings(); !st && rc == 0) rc = fail(st.error().message());
+    const uint32_t faults = faults_before_ + s_.viewer->context().validation_faults();
+    if (faults > 0 && rc == 0) rc = fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
+    s_.presenter.reset();  // shuts the ImGui Vulkan backend down
+  }
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  s_ = Session{};
+  window_.reset();
+  return rc;
+}
+
+}  // namespace
+
+int run_window_app(const WindowAppOptions& options) {
+  App app(options);
+  return app.run();
+}
+
+}  // namespace wtex::runtime::window

@@ -1,0 +1,34 @@
+// wtex-view without --headless: the interactive window. It opens the
+// container through the same runtime::Viewer as --headless (decode and
+// shading are shared), presents through WindowPresenter, and adds the
+// camera controls, the Dear ImGui overlay and --script playback.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "runtime/viewer.h"
+#include "runtime/window/render_choice.h"
+
+namespace wtex::runtime::window {
+
+struct WindowAppOptions {
+  std::filesystem::path container;
+  ContextOptions context;  // validation, device
+  DisplayMode mode = DisplayMode::Full;
+  double budget = 1.0;
+  uint32_t width = 0, height = 0;        // window size in screen units; 0: the capture's, capped at 1280x960
+  std::optional<uint32_t> view_index;    // start exactly at this captured view (default: view 0)
+  bool vsync = true;
+  bool cull_back_faces = true;  // ViewerOptions::cull_back_faces (--no-cull)
+  std::optional<std::filesystem::path> script;
+  std::string timings;  // JSON of the frame figures at exit
+};
+
+// Runs until the window closes or the script quits. Returns the exit status:
+// 1 after printing "wtex-view: ..." for a startup failure (no display, bad
+// container, no Vulkan, bad script) or when validation reported faults.
+int run_window_app(const WindowAppOptions& options);
+
+}  // namespace wtex::runtime::window

@@ -1,0 +1,451 @@
+#include "runtime/window/window_presenter.h"
+
+#include <algorithm>
+#include <cstring>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_vulkan.h>
+
+#include "common/image/png_io.h"
+
+namespace wtex::runtime::window {
+
+namespace {
+constexpr VkImageUsageFlags kSwapUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+bool bgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB; }
+void check_vk(VkResult r) {
+  // ImGui's backend reports failures here; there is no way to return them, so they are printed.
+  if (r != VK_SUCCESS) std::fprintf(stderr, "wtex-view: imgui vulkan backend: VkResult %d\n", int(r));
+}
+}  // namespace
+
+Status add_window_extensions(ContextOptions& options) {
+  if (!glfwVulkanSupported()) return make_error(ErrorCode::Unsupported, "GLFW found no Vulkan loader");
+  uint32_t n = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&n);
+  if (!names || n == 0) return make_error(ErrorCode::Unsupported, "GLFW names no Vulkan surface extensions for this display");
+  for (uint32_t i = 0; i < n; ++i) options.instance_extensions.emplace_back(names[i]);
+  options.device_extensions.emplace_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  return ok_status();
+}
+
+Result<std::unique_ptr<WindowPresenter>> WindowPresenter::create(const Context& ctx, GLFWwindow* window,
+                                                                 const PresenterOptions& options) {
+  std::unique_ptr<WindowPresenter> p(new WindowPresenter(ctx, window));
+  p->options_ = options;
+  WTEX_TRY(p->create_surface());
+  WTEX_TRY(p->choose_format());
+  WTEX_TRY(p->create_render_pass());
+  VkDevice dev = ctx.device();
+  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  WTEX_VK(vkCreateSemaphore(dev, &si, nullptr, &p->acquired_), "vkCreateSemaphore");
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  WTEX_VK(vkCreateFence(dev, &fi, nullptr, &p->in_flight_), "vkCreateFence");
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = ctx.command_pool();
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  WTEX_VK(vkAllocateCommandBuffers(dev, &ai, &p->cb_), "vkAllocateCommandBuffers");
+  auto ok = p->prepare();
+  if (!ok) return ok.error();
+  WTEX_TRY(p->init_imgui());
+  return p;
+}
+
+WindowPresenter::~WindowPresenter() {
+  VkDevice dev = ctx_.device();
+  vkDeviceWaitIdle(dev);
+  if (imgui_ready_) ImGui_ImplVulkan_Shutdown();
+  if (imgui_pool_) vkDestroyDescriptorPool(dev, imgui_pool_, nullptr);
+  destroy_swapchain_views();
+  if (swapchain_) vkDestroySwapchainKHR(dev, swapchain_, nullptr);
+  if (pass_) vkDestroyRenderPass(dev, pass_, nullptr);
+  if (cb_) vkFreeCommandBuffers(dev, ctx_.command_pool(), 1, &cb_);
+  if (acquired_) vkDestroySemaphore(dev, acquired_, nullptr);
+  if (in_flight_) vkDestroyFence(dev, in_flight_, nullptr);
+  readback_ = Buffer{};
+  upload_.reset();
+  if (surface_) vkDestroySurfaceKHR(ctx_.instance(), surface_, nullptr);
+}
+
+Status WindowPresenter::create_surface() {
+  WTEX_VK(glfwCreateWindowSurface(ctx_.instance(), window_, nullptr, &surface_), "glfwCreateWindowSurface");
+  VkBool32 supported = VK_FALSE;
+  WTEX_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx_.physical(), ctx_.queue_family(), surface_, &supported),
+          "vkGetPhysicalDeviceSurfaceSupportKHR");
+  if (!supported)
+    return make_error(ErrorCode::Unsupported, "device '" + ctx_.device_name() + "' cannot present to this window");
+  return ok_status();
+}
+
+Status WindowPresenter::choose_format() {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface_, &n, nullptr);
+  std::vector<VkSurfaceFormatKHR> formats(n);
+  if (n) vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface_, &n, formats.data());
+  bool found = false;
+  for (VkFormat want : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
+    for (const auto& f : formats)
+      if (!found && f.format == want && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
+        format_ = f;
+        found = true;
+      }
+  // Only sRGB targets: the blit then encodes linear to sRGB exactly like
+  // the headless PNG writer, so the window shows what --headless writes.
+  if (!found) return make_error(ErrorCode::Unsupported, "the window surface offers no 8-bit sRGB format");
+  VkFormatProperties dst, src;
+  vkGetPhysicalDeviceFormatProperties(ctx_.physical(), format_.format, &dst);
+  vkGetPhysicalDeviceFormatProperties(ctx_.physical(), VK_FORMAT_R32G32B32A32_SFLOAT, &src);
+  if (!(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT) ||
+      !(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
+    return make_error(ErrorCode::Unsupported, "device '" + ctx_.device_name() + "' cannot blit float frames to the swapchain");
+  uint32_t pn = 0;
+  vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface_, &pn, nullptr);
+  std::vector<VkPresentModeKHR> modes(pn);
+  if (pn) vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface_, &pn, modes.data());
+  present_mode_ = VK_PRESENT_MODE_FIFO_KHR;  // always supported; vsync
+  if (!options_.vsync) {
+    auto has = [&](VkPresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
+    if (has(VK_PRESENT_MODE_MAILBOX_KHR)) present_mode_ = VK_PRESENT_MODE_MAILBOX_KHR;
+    else if (has(VK_PRESENT_MODE_IMMEDIATE_KHR)) present_mode_ = VK_PRESENT_MODE_IMMEDIATE_KHR;
+  }
+  return ok_status();
+}
+
+const char* WindowPresenter::present_mode_name() const {
+  switch (present_mode_) {
+    case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox (no vsync)";
+    case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate (no vsync)";
+    default: return options_.vsync ? "fifo (vsync)" : "fifo (vsync; the surface offers no other mode)";
+  }
+}
+
+Status WindowPresenter::create_render_pass() {
+  // The overlay pass: loads the blitted frame, draws ImGui on top.
+  VkAttachmentDescription att{};
+  att.format = format_.format;
+  att.samples = VK_SAMPLE_COUNT_1_BIT;
+  att.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  att.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &ref;
+  VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rp.attachmentCount = 1;
+  rp.pAttachments = &att;
+  rp.subpassCount = 1;
+  rp.pSubpasses = &sub;
+  WTEX_VK(vkCreateRenderPass(ctx_.device(), &rp, nullptr, &pass_), "vkCreateRenderPass (overlay)");
+  return ok_status();
+}
+
+void WindowPresenter::destroy_swapchain_views() {
+  VkDevice dev = ctx_.device();
+  for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(dev, f, nullptr);
+  for (VkImageView v : views_) vkDestroyImageView(dev, v, nullptr);
+  for (VkSemaphore s : rendered_) vkDestroySemaphore(dev, s, nullptr);
+  framebuffers_.clear();
+  views_.clear();
+  rendered_.clear();
+  images_.clear();
+}
+
+Status WindowPresenter::create_swapchain() {
+  VkDevice dev = ctx_.device();
+  VkSurfaceCapabilitiesKHR caps;
+  WTEX_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physical(), surface_, &caps),
+          "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  if ((caps.supportedUsageFlags & kSwapUsage) != kSwapUsage)
+    return make_error(ErrorCode::Unsupported, "swapchain images cannot be blitted to and copied from on this surface");
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  uint32_t w = uint32_t(std::max(fw, 0)), h = uint32_t(std::max(fh, 0));
+  if (caps.currentExtent.width != 0xFFFFFFFFu) {
+    w = caps.currentExtent.width;
+    h = caps.currentExtent.height;
+  }
+  w = std::clamp(w, caps.minImageExtent.width, caps.maxImageExtent.width);
+  h = std::clamp(h, caps.minImageExtent.height, caps.maxImageExtent.height);
+  uint32_t count = caps.minImageCount + 1;
+  if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
+  VkSwapchainCreateInfoKHR ci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+  ci.surface = surface_;
+  ci.minImageCount = count;
+  ci.imageFormat = format_.format;
+  ci.imageColorSpace = format_.colorSpace;
+  ci.imageExtent = {w, h};
+  ci.imageArrayLayers = 1;
+  ci.imageUsage = kSwapUsage;
+  ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  ci.preTransform = caps.currentTransform;
+  ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+                          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+                          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+  ci.presentMode = present_mode_;
+  ci.clipped = VK_TRUE;
+  VkSwapchainKHR old = swapchain_;
+  ci.oldSwapchain = old;
+  VkSwapchainKHR sc = VK_NULL_HANDLE;
+  const VkResult r = vkCreateSwapchainKHR(dev, &ci, nullptr, &sc);
+  destroy_swapchain_views();
+  if (old) vkDestroySwapchainKHR(dev, old, nullptr);
+  swapchain_ = VK_NULL_HANDLE;
+  WTEX_VK(r, "vkCreateSwapchainKHR");
+  swapchain_ = sc;
+  extent_w_ = w;
+  extent_h_ = h;
+  min_images_ = std::max<uint32_t>(caps.minImageCount, 2);
+  uint32_t n = 0;
+  vkGetSwapchainImagesKHR(dev, sc, &n, nullptr);
+  images_.resize(n);
+  WTEX_VK(vkGetSwapchainImagesKHR(dev, sc, &n, images_.data()), "vkGetSwapchainImagesKHR");
+  for (VkImage img : images_) {
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = img;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = format_.format;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView v;
+    WTEX_VK(vkCreateImageView(dev, &vi, nullptr, &v), "vkCreateImageView (swapchain)");
+    views_.push_back(v);
+    VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    fb.renderPass = pass_;
+    fb.attachmentCount = 1;
+    fb.pAttachments = &v;
+    fb.width = w;
+    fb.height = h;
+    fb.layers = 1;
+    VkFramebuffer f;
+    WTEX_VK(vkCreateFramebuffer(dev, &fb, nullptr, &f), "vkCreateFramebuffer (swapchain)");
+    framebuffers_.push_back(f);
+    VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore s;
+    WTEX_VK(vkCreateSemaphore(dev, &si, nullptr, &s), "vkCreateSemaphore");
+    rendered_.push_back(s);
+  }
+  auto rb = create_buffer(ctx_, uint64_t(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  if (!rb) return rb.error();
+  readback_ = std::move(rb.value());
+  if (imgui_ready_) ImGui_ImplVulkan_SetMinImageCount(min_images_);
+  ++recreations_;
+  stale_ = false;
+  return ok_status();
+}
+
+Result<bool> WindowPresenter::prepare() {
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (fw <= 0 || fh <= 0) return false;  // minimized: no swapchain of zero size exists
+  if (swapchain_ && !stale_ && uint32_t(fw) == extent_w_ && uint32_t(fh) == extent_h_) return true;
+  WTEX_VK(vkWaitForFences(ctx_.device(), 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  WTEX_VK(vkDeviceWaitIdle(ctx_.device()), "vkDeviceWaitIdle");
+  WTEX_TRY(create_swapchain());
+  return extent_w_ > 0 && extent_h_ > 0;
+}
+
+Status WindowPresenter::init_imgui() {
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
+  VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  pi.maxSets = 16;
+  pi.poolSizeCount = 1;
+  pi.pPoolSizes = &size;
+  WTEX_VK(vkCreateDescriptorPool(ctx_.device(), &pi, nullptr, &imgui_pool_), "vkCreateDescriptorPool (imgui)");
+  ImGui_ImplVulkan_InitInfo info{};
+  info.Instance = ctx_.instance();
+  info.PhysicalDevice = ctx_.physical();
+  info.Device = ctx_.device();
+  info.QueueFamily = ctx_.queue_family();
+  info.Queue = ctx_.queue();
+  info.DescriptorPool = imgui_pool_;
+  info.MinImageCount = min_images_;
+  info.ImageCount = uint32_t(images_.size());
+  info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+  info.CheckVkResultFn = check_vk;
+  if (!ImGui_ImplVulkan_Init(&info, pass_)) return make_error(ErrorCode::Unsupported, "the ImGui Vulkan backend did not start");
+  imgui_ready_ = true;
+  WTEX_TRY(ctx_.submit_and_wait([](VkCommandBuffer cb) { ImGui_ImplVulkan_CreateFontsTexture(cb); }));
+  ImGui_ImplVulkan_DestroyFontUploadObjects();
+  return ok_status();
+}
+
+Status WindowPresenter::present(const ImageF& frame, uint32_t) {
+  auto r = present_cpu(frame, std::nullopt);
+  if (!r) return r.error();
+  return ok_status();
+}
+
+Result<bool> WindowPresenter::present_cpu(const ImageF& frame, const std::optional<ScreenshotRequest>& shot) {
+  if (frame.channels < 3 || frame.width <= 0 || frame.height <= 0)
+    return make_error(ErrorCode::InvalidArgument, "the window shows RGB frames");
+  if (!upload_ || upload_->width != uint32_t(frame.width) || upload_->height != uint32_t(frame.height)) {
+    upload_.reset();
+    auto img = create_image(ctx_, frame.width, frame.height, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                            VK_IMAGE_ASPECT_COLOR_BIT);
+    if (!img) return img.error();
+    upload_.emplace(std::move(img.value()));
+  }
+  std::vector<float> rgba(frame.pixel_count() * 4, 1.0f);
+  for (size_t i = 0; i < frame.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) rgba[4 * i + c] = frame.data[i * frame.channels + c];
+  WTEX_TRY(upload_image(ctx_, *upload_, as_bytes(rgba)));
+  // upload_image leaves SHADER_READ_ONLY_OPTIMAL; the blit reads GENERAL like the Viewer's target.
+  WTEX_TRY(ctx_.submit_and_wait([&](VkCommandBuffer cb) {
+    image_barrier(cb, upload_->image, 1, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT);
+  }));
+  return present_image(*upload_, shot);
+}
+
+Result<bool> WindowPresenter::present_image(const Image& source, const std::optional<ScreenshotRequest>& shot) {
+  VkDevice dev = ctx_.device();
+  WTEX_VK(vkWaitForFences(dev, 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  uint32_t index = 0;
+  VkResult r = vkAcquireNextImageKHR(dev, swapchain_, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR) {
+    stale_ = true;  // nothing was signalled; recreate and drop this frame
+    return false;
+  }
+  if (r == VK_SUBOPTIMAL_KHR) stale_ = true;  // the image is usable; recreate after this frame
+  else WTEX_VK(r, "vkAcquireNextImageKHR");
+  WTEX_VK(vkResetFences(dev, 1, &in_flight_), "vkResetFences");
+  WTEX_TRY(record_and_submit(index, source, shot));
+  VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  pi.waitSemaphoreCount = 1;
+  pi.pWaitSemaphores = &rendered_[index];
+  pi.swapchainCount = 1;
+  pi.pSwapchains = &swapchain_;
+  pi.pImageIndices = &index;
+  r = vkQueuePresentKHR(ctx_.queue(), &pi);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) stale_ = true;
+  else WTEX_VK(r, "vkQueuePresentKHR");
+  if (shot) {
+    WTEX_VK(vkWaitForFences(dev, 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    WTEX_TRY(write_screenshot(*shot));
+  }
+  return true;
+}
+
+Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, const std::optional<ScreenshotRequest>& shot) {
+  VkCommandBuffer cb = cb_;
+  WTEX_VK(vkResetCommandBuffer(cb, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  WTEX_VK(vkBeginCommandBuffer(cb, &bi), "vkBeginCommandBuffer");
+  VkImage dst = images_[index];
+  // The source was finished by an earlier, waited-for submission; this
+  // makes its colour / transfer writes visible to the blit, in the layout a
+  // blit source wants (it goes back to GENERAL, where the Viewer keeps it).
+  image_barrier(cb, src.image, 1, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT);
+  image_barrier(cb, dst, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+  // Aspect kept: the largest centred rectangle of the source's shape.
+  const double s = std::min(double(extent_w_) / src.width, double(extent_h_) / src.height);  // sizes >= 1
+  const int32_t w = std::max(1, int32_t(src.width * s + 0.5)), h = std::max(1, int32_t(src.height * s + 0.5));
+  const int32_t x0 = (int32_t(extent_w_) - w) / 2, y0 = (int32_t(extent_h_) - h) / 2;
+  if (w != int32_t(extent_w_) || h != int32_t(extent_h_)) {
+    VkClearColorValue grey{{0.01f, 0.01f, 0.012f, 1.0f}};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &grey, 1, &range);
+    image_barrier(cb, dst, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT);
+  }
+  VkImageBlit blit{};
+  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.srcOffsets[1] = {int32_t(src.width), int32_t(src.height), 1};
+  blit.dstSubresource = blit.srcSubresource;
+  blit.dstOffsets[0] = {x0, y0, 0};
+  blit.dstOffsets[1] = {x0 + w, y0 + h, 1};
+  vkCmdBlitImage(cb, src.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &blit, VK_FILTER_NEAREST);
+  image_barrier(cb, src.image, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
+                VK_ACCESS_TRANSFER_READ_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  auto copy_out = [&](VkImageLayout from, VkAccessFlags src_access, VkPipelineStageFlags src_stage) {
+    image_barrier(cb, dst, 1, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, src_access, VK_ACCESS_TRANSFER_READ_BIT,
+                  src_stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy c{};
+    c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    c.imageExtent = {extent_w_, extent_h_, 1};
+    vkCmdCopyImageToBuffer(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &c);
+    VkBufferMemoryBarrier hb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    hb.buffer = readback_.buffer;
+    hb.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
+                         nullptr);
+    return VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  };
+  VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  VkAccessFlags access = VK_ACCESS_TRANSFER_WRITE_BIT;
+  if (shot && !shot->overlay) {
+    layout = copy_out(layout, access, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    access = VK_ACCESS_TRANSFER_READ_BIT;
+  }
+  image_barrier(cb, dst, 1, layout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, access,
+                VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);
+  VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rb.renderPass = pass_;
+  rb.framebuffer = framebuffers_[index];
+  rb.renderArea = {{0, 0}, {extent_w_, extent_h_}};
+  vkCmdBeginRenderPass(cb, &rb, VK_SUBPASS_CONTENTS_INLINE);
+  if (ImDrawData* dd = ImGui::GetDrawData(); dd && dd->Valid) ImGui_ImplVulkan_RenderDrawData(dd, cb);
+  vkCmdEndRenderPass(cb);
+  layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  access = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  VkPipelineStageFlags stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  if (shot && shot->overlay) {
+    layout = copy_out(layout, access, stage);
+    access = VK_ACCESS_TRANSFER_READ_BIT;
+    stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  }
+  image_barrier(cb, dst, 1, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, access, 0, stage,
+                VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  WTEX_VK(vkEndCommandBuffer(cb), "vkEndCommandBuffer");
+  const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.waitSemaphoreCount = 1;
+  si.pWaitSemaphores = &acquired_;
+  si.pWaitDstStageMask = &wait_stage;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cb;
+  si.signalSemaphoreCount = 1;
+  si.pSignalSemaphores = &rendered_[index];
+  WTEX_VK(vkQueueSubmit(ctx_.queue(), 1, &si, in_flight_), "vkQueueSubmit (window frame)");
+  return ok_status();
+}
+
+Status WindowPresenter::write_screenshot(const ScreenshotRequest& shot) {
+  void* p = nullptr;
+  WTEX_VK(vkMapMemory(ctx_.device(), readback_.memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
+  const uint8_t* px = static_cast<const uint8_t*>(p);
+  // The swapchain holds sRGB codes already: store them as they are (code/255
+  // with the linear transfer writes the same byte back).
+  ImageF img(int(extent_w_), int(extent_h_), 3);
+  const bool swap = bgra(format_.format);
+  for (size_t i = 0; i < img.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) img.data[3 * i + c] = px[4 * i + (swap ? 2 - c : c)] / 255.0f;
+  vkUnmapMemory(ctx_.device(), readback_.memory);
+  return write_png(img, shot.path, 8, TransferFunction::Linear);
+}
+
+}  // namespace wtex::runtime::window

@@ -1,0 +1,247 @@
+// wtex-view's window end to end: under Xvfb (xvfb-run, lavapipe through the
+// X11 surface, validation on) a script orbits, changes budget and mode,
+// opens a bad file, saves screenshots and quits. The screenshots are taken
+// without the overlay (the script's default), so they compare whole.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../headless/runtime_test_util.h"
+#include "common/image/png_io.h"
+
+namespace {
+using runtime_test::bin;
+using runtime_test::run;
+using runtime_test::scratch;
+namespace fs = std::filesystem;
+
+constexpr int kSize = 200;
+
+// Under the asan preset (LSAN_OPTIONS names a suppressions file) the
+// viewer also gets the X11/GLFW suppressions of lsan_window.supp, merged
+// into one file because LSAN_OPTIONS takes a single one.
+std::string lsan_env() {
+  const char* opts = std::getenv("LSAN_OPTIONS");
+  if (!opts) return "";
+  const std::string o = opts;
+  const size_t at = o.find("suppressions=");
+  std::string merged_text;
+  if (at != std::string::npos) {
+    const size_t end = o.find(':', at);
+    const std::string file = o.substr(at + 13, end == std::string::npos ? std::string::npos : end - at - 13);
+    std::ifstream in(file);
+    merged_text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ifstream mine(fs::path(WTEX_SOURCE_DIR) / "tests/runtime/window/lsan_window.supp");
+  merged_text += "\n" + std::string(std::istreambuf_iterator<char>(mine), {});
+  const fs::path merged = scratch() / "lsan_merged.supp";
+  std::ofstream(merged) << merged_text;
+  return "LSAN_OPTIONS=suppressions=" + merged.string() + ":print_suppressions=0 ";
+}
+
+std::string xvfb() { return lsan_env() + "xvfb-run -a -s '-screen 0 1024x768x24' "; }
+
+// xvfb-run -a picks a free display number, racing with other X servers that
+// start at the same moment (ctest -j): a server that failed to start is
+// retried; the viewer's own exit status is returned as it is.
+int run_xvfb(const std::string& args, std::string* log) {
+  int rc = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    rc = run(xvfb() + args, log);
+    if (log->find("Xvfb failed to start") == std::string::npos) break;
+  }
+  return rc;
+}
+
+// Pixels of the overlay's red error text (linear 0.9, 0.05, 0.03 as sRGB codes).
+size_t red_pixels(const wtex::ImageF& a) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixel_count(); ++i)
+    n += a.data[i * a.channels] > 0.7f && a.data[i * a.channels + 1] < 0.4f && a.data[i * a.channels + 2] < 0.4f;
+  return n;
+}
+
+wtex::ImageF png(const fs::path& p) {
+  auto r = wtex::read_png(p, wtex::TransferFunction::Linear);  // codes / 255, compared as they are
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
+  return r.ok() ? r.value() : wtex::ImageF();
+}
+
+// PSNR in 8-bit codes (peak 1 = code 255) over all pixels.
+double psnr(const wtex::ImageF& a, const wtex::ImageF& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  if (a.width != b.width || a.height != b.height || a.data.empty()) return 0;
+  double se = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c, ++n) {
+      const double d = a.data[i * a.channels + c] - b.data[i * b.channels + c];
+      se += d * d;
+    }
+  return se > 0 ? -10 * std::log10(se / double(n)) : 99.0;  // n > 0: images are not empty
+}
+
+// Pixels where any channel differs by at least 2 codes.
+size_t changed_pixels(const wtex::ImageF& a, const wtex::ImageF& b) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixel_count() && a.data.size() == b.data.size(); ++i) {
+    bool diff = false;
+    for (int c = 0; c < 3; ++c) diff |= std::abs(a.data[i * a.channels + c] - b.data[i * b.channels + c]) * 255 > 1.5;
+    n += diff;
+  }
+  return n;
+}
+
+struct ViewerRun {
+  int rc = 0;
+  std::string log;
+  nlohmann::json timings;
+};
+
+ViewerRun run_script(const std::string& script_text, const std::string& tag) {
+  runtime_test::select_lavapipe();
+  const fs::path script = scratch() / (tag + "_script.txt"), timings = scratch() / (tag + "_timings.json");
+  std::ofstream(script) << script_text;
+  ViewerRun r;
+  r.rc = run_xvfb(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
+                 " --validation --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) +
+                 " --script " + script.string() + " --timings " + timings.string(),
+             &r.log);
+  if (fs::exists(timings)) r.timings = nlohmann::json::parse(std::ifstream(timings));
+  return r;
+}
+
+TEST(WindowXvfb, ScriptedSessionMatchesHeadlessWithoutValidationMessages) {
+  const fs::path d = scratch();
+  const fs::path bad = d / "bad.wtex";
+  std::ofstream(bad) << "this is not a container";
+  const std::string script =
+      "0 view 3\n"
+      "0.1 screenshot " + (d / "view3.png").string() + "\n"
+      "0.1 screenshot " + (d / "view3_overlay.png").string() + " overlay\n"
+      "0.2 budget 0.1\n"
+      "0.2 screenshot " + (d / "budget10.png").string() + "\n"
+      "0.3 budget 1\n"
+      "0.3 orbit 25 10\n"
+      "0.4 mode residual\n"
+      "0.4 screenshot " + (d / "residual.png").string() + "\n"
+      "0.5 mode error\n"
+      "0.5 screenshot " + (d / "error.png").string() + "\n"
+      "0.6 mode full\n"
+      "0.6 open " + bad.string() + "\n"
+      "0.7 view 3\n"
+      "0.7 screenshot " + (d / "after_bad.png").string() + " overlay\n"
+      "0.8 screenshot " + (d / "after_bad_plain.png").string() + "\n"
+      "0.9 quit\n";
+  const ViewerRun r = run_script(script, "main");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.log.find("vulkan validation"), std::string::npos) << r.log;
+  ASSERT_TRUE(r.timings.is_object()) << r.log;
+  EXPECT_TRUE(r.timings["validation"].get<bool>());
+  EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
+  EXPECT_GT(r.timings["frames"].get<int>(), 5);
+  // The bad file was reported and the window went on with the sphere.
+  EXPECT_NE(r.log.find("cannot open " + bad.string()), std::string::npos) << r.log;
+
+  // The screenshot at captured view 3 against --headless of the same view and size.
+  const fs::path headless = d / "headless3.png";
+  std::string log;
+  ASSERT_EQ(run(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
+                    " --validation --headless --view-index 3 --width " + std::to_string(kSize) + " --height " +
+                    std::to_string(kSize) + " --out " + headless.string(),
+                &log),
+            0)
+      << log;
+  const wtex::ImageF win = png(d / "view3.png"), ref = png(headless);
+  ASSERT_EQ(win.width, kSize);
+  ASSERT_EQ(win.height, kSize);
+  EXPECT_GE(psnr(win, ref), 45.0);
+  // The same view after the bad file: the old container is still shown.
+  EXPECT_GE(psnr(png(d / "after_bad_plain.png"), ref), 45.0);
+  // The overlay screenshot has the panel on it, and after the bad file its
+  // red error message (absent from the same view's overlay before).
+  const wtex::ImageF with_message = png(d / "after_bad.png"), before = png(d / "view3_overlay.png");
+  EXPECT_GT(changed_pixels(with_message, ref), size_t(kSize * kSize / 20));
+  EXPECT_GT(red_pixels(with_message), red_pixels(before) + 30) << red_pixels(before);
+
+  // 10 % of the coefficients differs measurably from all of them: it
+  // matches --headless --budget 0.1, and where the window and --headless
+  // differ by sRGB rounding only (at most one code), 10 % moves many pixels
+  // by two codes or more. (The sphere's residual is small, so PSNR alone
+  // separates them by only a few dB.)
+  const fs::path headless10 = d / "headless3_b10.png";
+  ASSERT_EQ(run(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
+                    " --validation --headless --view-index 3 --budget 0.1 --width " + std::to_string(kSize) +
+                    " --height " + std::to_string(kSize) + " --out " + headless10.string(),
+                &log),
+            0)
+      << log;
+  const wtex::ImageF tenth = png(d / "budget10.png"), ref10 = png(headless10);
+  const double same_budget = psnr(win, ref), tenth_vs_full = psnr(tenth, win);
+  std::printf("PSNR window/headless at view 3: %.2f dB (100 %%), %.2f dB (10 %%); window 10 %% vs 100 %%: %.2f dB, "
+              "%zu pixels differ by 2+ codes\n",
+              same_budget, psnr(tenth, ref10), tenth_vs_full, changed_pixels(tenth, win));
+  EXPECT_GE(psnr(tenth, ref10), 45.0);
+  EXPECT_LE(changed_pixels(win, ref), size_t(5));
+  EXPECT_LE(changed_pixels(tenth, ref10), size_t(5));
+  EXPECT_GT(changed_pixels(tenth, win), size_t(100));
+  EXPECT_LT(tenth_vs_full, same_budget);
+  // Residual mode and the heat map are other pictures again.
+  EXPECT_LT(psnr(png(d / "residual.png"), win), 25.0);
+  EXPECT_LT(psnr(png(d / "error.png"), win), 25.0);
+}
+
+TEST(WindowXvfb, ResizeRecreatesTheSwapchainWithoutVsync) {
+  const fs::path before = scratch() / "small.png", after = scratch() / "resized.png";
+  runtime_test::select_lavapipe();
+  const fs::path script = scratch() / "resize_script.txt", timings = scratch() / "resize_timings.json";
+  std::ofstream(script) << "0 orbit 10 0\n0.1 dolly 0.7\n0.1 screenshot " << before.string()
+                        << "\n0.2 resize 150 100\n0.3 pan 5 5\n0.4 screenshot " << after.string() << "\n0.5 quit\n";
+  std::string log;
+  ASSERT_EQ(run_xvfb(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
+                    " --validation --no-vsync --width 120 --height 90 --script " + script.string() + " --timings " +
+                    timings.string(),
+                &log),
+            0)
+      << log;
+  EXPECT_EQ(png(before).width, 120);
+  const wtex::ImageF img = png(after);
+  EXPECT_EQ(img.width, 150);
+  EXPECT_EQ(img.height, 100);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(timings));
+  EXPECT_GE(j["swapchain_recreations"].get<int>(), 2);
+  EXPECT_EQ(j["validation_messages"].get<int>(), 0);
+  EXPECT_NE(j["present_mode"].get<std::string>().find("no vsync"), std::string::npos);
+}
+
+TEST(WindowXvfb, NoDisplaySaysSoAndSuggestsHeadless) {
+  std::string log;
+  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin("wtex-view").string() + " " +
+                         runtime_test::sphere_container().string(),
+                     &log);
+  EXPECT_NE(rc, 0);
+  EXPECT_LT(rc, 128) << log;
+  EXPECT_NE(log.find("no display"), std::string::npos) << log;
+  EXPECT_NE(log.find("--headless"), std::string::npos) << log;
+}
+
+TEST(WindowXvfb, BadScriptAndBadContainerFailBeforeAWindow) {
+  const fs::path script = scratch() / "bad_script.txt";
+  std::ofstream(script) << "0 jump 3\n";
+  std::string log;
+  EXPECT_EQ(run_xvfb(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() + " --script " +
+                    script.string(),
+                &log),
+            1);
+  EXPECT_NE(log.find("bad_script.txt:1"), std::string::npos) << log;
+  const fs::path bad = scratch() / "bad2.wtex";
+  std::ofstream(bad) << "nope";
+  EXPECT_EQ(run_xvfb(bin("wtex-view").string() + " " + bad.string(), &log), 1);
+  EXPECT_NE(log.find("bad2.wtex"), std::string::npos) << log;
+}
+
+}  // namespace
