@@ -2,12 +2,15 @@
 
 #include <glm/geometric.hpp>
 
+#include "common/brdf/conventions.h"
+
 namespace wtex::brdf {
 
 float lambert(const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float k_d) {
   const float n_dot_l = glm::dot(n, l);
   const float n_dot_v = glm::dot(n, v);
-  if (!(n_dot_l > 0.0f) || !(n_dot_v > 0.0f)) return 0.0f;
+  // Grazing (<= kMinCosine) counts as unlit / unseen: conventions.h.
+  if (!(n_dot_l > kMinCosine) || !(n_dot_v > kMinCosine)) return 0.0f;
   return k_d * n_dot_l;
 }
 

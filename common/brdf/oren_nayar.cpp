@@ -5,13 +5,16 @@
 #include <glm/geometric.hpp>
 
 #include "common/brdf/angles.h"
+#include "common/brdf/conventions.h"
 
 namespace wtex::brdf {
 
 float oren_nayar(const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float k_d, float sigma) {
   const float cos_i = glm::dot(n, l);
   const float cos_r = glm::dot(n, v);
-  if (!(cos_i > 0.0f) || !(cos_r > 0.0f)) return 0.0f;
+  // Grazing (<= kMinCosine) counts as unlit / unseen: conventions.h. It also
+  // bounds tan β <= 1/kMinCosine = 1e30, so B·tan β never reaches Inf (or 0·Inf).
+  if (!(cos_i > kMinCosine) || !(cos_r > kMinCosine)) return 0.0f;
 
   const float s2 = sigma * sigma;
   // Both denominators are >= 0.09 > 0 for any σ.

@@ -21,7 +21,8 @@ float gaussian_lobe(float alpha, float sigma) {
 
 float torrance_sparrow_simple(const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float k_s,
                               float sigma) {
-  if (!(glm::dot(n, l) > 0.0f) || !(glm::dot(n, v) > 0.0f)) return 0.0f;
+  // Grazing (<= kMinCosine) counts as unlit / unseen: conventions.h.
+  if (!(glm::dot(n, l) > kMinCosine) || !(glm::dot(n, v) > kMinCosine)) return 0.0f;
   glm::vec3 h;
   if (!half_vector(l, v, h)) return 0.0f;
   // α via atan2, not acos(N·H): the lobe peak (α → 0) is where acos is worst.
@@ -32,7 +33,9 @@ float torrance_sparrow_full(const glm::vec3& n, const glm::vec3& l, const glm::v
                             float eta) {
   const float n_dot_l = glm::dot(n, l);
   const float n_dot_v = glm::dot(n, v);
-  if (!(n_dot_l > 0.0f) || !(n_dot_v > 0.0f)) return 0.0f;
+  // Grazing (<= kMinCosine) counts as unlit / unseen: conventions.h. A GPU
+  // that flushes a subnormal N·V to 0 would otherwise drop an O(1) F·G/N·V.
+  if (!(n_dot_l > kMinCosine) || !(n_dot_v > kMinCosine)) return 0.0f;
   glm::vec3 h;
   if (!half_vector(l, v, h)) return 0.0f;
   const float n_dot_h = glm::dot(n, h);
