@@ -1,6 +1,9 @@
 // Crash-safe output: data goes to a temporary file beside the target, which is
 // flushed and renamed over the target only when complete. A crash, a kill or
-// a full disk leaves the previous file (if any) untouched and no partial file.
+// a full disk leaves the previous file (if any) untouched and never a partial
+// file at the target path.
+// A kill leaves "<target>.tmp.<pid>", which is never read as output and is
+// removed by the next open() for the same target once that pid is gone.
 #pragma once
 
 #include <cstddef>

@@ -6,6 +6,7 @@ add_library(wtex_image STATIC
   image.cpp
   srgb.cpp
   exr_io.cpp
+  exr_header_check.cpp
   png_io.cpp
   image_io.cpp
   sample.cpp

@@ -8,13 +8,16 @@
 #include <ImfOutputFile.h>
 #include <ImfCompression.h>
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "common/core/atomic_file.h"
+#include "common/image/exr_header_check.h"
 
 namespace wtex {
 
@@ -74,6 +77,17 @@ Result<ImageF> read_exr(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     return make_error(ErrorCode::NotFound, name + ": no such file");
+  const uint64_t file_size = fs::file_size(path, ec);
+  if (ec) return make_error(ErrorCode::Io, name + ": cannot stat: " + ec.message());
+  {
+    // The data window is checked before OpenEXR opens the file (and sizes
+    // its buffers by it): exr_header_check.h.
+    std::string head(static_cast<size_t>(std::min<uint64_t>(file_size, kMaxExrHeaderBytes)), '\0');
+    std::ifstream in(path, std::ios::binary);
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    if (!in) return make_error(ErrorCode::Io, name + ": cannot read the OpenEXR header");
+    WTEX_TRY(check_exr_headers(head, name));
+  }
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
@@ -91,6 +105,17 @@ Result<ImageF> read_exr(const fs::path& path) {
                         name + ": channels " + list_channel_names(file.header().channels()) +
                             " (need R,G,B[,A] or Y[,A])");
     const int channels = static_cast<int>(picked.size());
+    WTEX_TRY(check_image_shape(static_cast<int>(w), static_cast<int>(h), channels, name));
+    // No codec packs more than kMaxExrExpansion decoded bytes per file byte,
+    // so a small file declaring a large image is damaged: refuse it before
+    // allocating the pixels.
+    const uint64_t decoded = static_cast<uint64_t>(w) * static_cast<uint64_t>(h) * static_cast<uint64_t>(channels) * 4;
+    if (decoded / kMaxExrExpansion > file_size)
+      return make_error(ErrorCode::Truncated,
+                        name + ": " + std::to_string(file_size) + " bytes cannot hold a " + std::to_string(w) + "x" +
+                            std::to_string(h) + " image (" + std::to_string(decoded) +
+                            " bytes decoded; the limit is " + std::to_string(kMaxExrExpansion) +
+                            " decoded bytes per file byte)");
     ImageF image(static_cast<int>(w), static_cast<int>(h), channels);
 
     const size_t xstride = sizeof(float) * static_cast<size_t>(channels);

@@ -21,6 +21,11 @@ Status check_image_shape(int width, int height, int channels, const std::string&
                       what + ": image size " + std::to_string(width) + "x" +
                           std::to_string(height) + " exceeds the limit of " +
                           std::to_string(kMaxImageDimension) + " per side");
+  if (static_cast<uint64_t>(width) * static_cast<uint64_t>(height) > kMaxImagePixels)
+    return make_error(ErrorCode::LimitExceeded,
+                      what + ": image size " + std::to_string(width) + "x" +
+                          std::to_string(height) + " exceeds the limit of " +
+                          std::to_string(kMaxImagePixels) + " pixels");
   if (channels < 1 || channels > kMaxImageChannels)
     return make_error(ErrorCode::Unsupported, what + ": " + std::to_string(channels) +
                                                   " channels (supported: 1 to " +

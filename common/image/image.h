@@ -16,6 +16,9 @@ namespace wtex {
 // Largest width or height any reader accepts or writer produces. Checked
 // before allocating, so a hostile header cannot ask for gigabytes.
 inline constexpr int kMaxImageDimension = 16384;
+// Largest pixel count any reader accepts (64 Mpixel: 1 GiB as RGBA float),
+// so that a hostile header cannot ask for 16384 x 16384 x 4 floats (4 GiB).
+inline constexpr uint64_t kMaxImagePixels = 1ull << 26;
 // Channel counts the readers and writers handle: Y, YA, RGB, RGBA.
 inline constexpr int kMaxImageChannels = 4;
 
@@ -42,7 +45,8 @@ struct ImageF {
 };
 
 // InvalidArgument / LimitExceeded naming `what` (usually the file) when the
-// shape is not 1..kMaxImageDimension square-wise or channels not 1..4.
+// shape is not 1..kMaxImageDimension per side, above kMaxImagePixels, or
+// channels not 1..4.
 Status check_image_shape(int width, int height, int channels, const std::string& what);
 
 // InvalidData naming `what` and the first pixel (x, y, channel) that is NaN

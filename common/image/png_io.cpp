@@ -20,6 +20,11 @@ namespace {
 // Largest PNG file read: above the compressed size of any image within
 // kMaxImageDimension that a sane encoder produces.
 constexpr uint64_t kMaxPngFileBytes = 1ull << 30;
+// Deflate's best ratio is 1032:1, so a PNG's filtered image data (one filter
+// byte + the packed row, per row) is at most this many bytes per file byte;
+// a header declaring more belongs to a damaged file and is refused before
+// libpng or we allocate the rows.
+constexpr uint64_t kMaxDeflateRatio = 1032;
 
 // libpng reports errors by longjmp. The functions that call setjmp below keep
 // no C++ objects with destructors in their own frame (buffers live in the
@@ -62,6 +67,8 @@ struct DecodedPng {
   png_uint_32 width = 0, height = 0;
   int channels = 0, bit_depth = 0;
   bool too_large = false;
+  uint64_t raw_bytes = 0;     // filtered image data the header implies
+  bool implausible = false;   // raw_bytes cannot come from a file this small
 };
 
 // Returns false with ctx->message set on a libpng error.
@@ -85,6 +92,17 @@ bool decode_png(PngContext* ctx, DecodedPng* out) {
   // Enforce our own dimension cap inside libpng too, before it allocates.
   png_set_user_limits(png, kMaxImageDimension, kMaxImageDimension);
   png_read_info(png, info);
+  {
+    // Before expansion png_get_rowbytes is the packed row the file stores.
+    const uint64_t packed = png_get_rowbytes(png, info);
+    const uint64_t rows = png_get_image_height(png, info);
+    out->raw_bytes = (packed + 1) * rows;  // both below 2^32 (user limits)
+    if (out->raw_bytes / kMaxDeflateRatio > ctx->size) {
+      out->implausible = true;
+      png_destroy_read_struct(&png, &info, nullptr);
+      return true;
+    }
+  }
   png_set_expand(png);  // palette -> RGB, gray < 8 bit -> 8 bit, tRNS -> alpha
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
@@ -93,7 +111,8 @@ bool decode_png(PngContext* ctx, DecodedPng* out) {
   out->channels = png_get_channels(png, info);
   out->bit_depth = png_get_bit_depth(png, info);
   if (out->width == 0 || out->height == 0 || out->width > kMaxImageDimension ||
-      out->height > kMaxImageDimension) {
+      out->height > kMaxImageDimension ||
+      static_cast<uint64_t>(out->width) * out->height > kMaxImagePixels) {
     out->too_large = true;
     png_destroy_read_struct(&png, &info, nullptr);
     return true;
@@ -170,11 +189,18 @@ Result<ImageF> read_png_memory(const uint8_t* bytes, size_t size, TransferFuncti
   DecodedPng raw;
   if (!decode_png(&ctx, &raw))
     return make_error(ErrorCode::InvalidData, name + ": libpng: " + ctx.message);
+  if (raw.implausible)
+    return make_error(ErrorCode::Truncated,
+                      name + ": " + std::to_string(size) + " bytes cannot hold the " +
+                          std::to_string(raw.raw_bytes) +
+                          " bytes of image data the header declares (deflate packs at most " +
+                          std::to_string(kMaxDeflateRatio) + " bytes into one)");
   if (raw.too_large)
     return make_error(ErrorCode::LimitExceeded,
                       name + ": image size " + std::to_string(raw.width) + "x" +
                           std::to_string(raw.height) + " is empty or exceeds the limit of " +
-                          std::to_string(kMaxImageDimension) + " per side");
+                          std::to_string(kMaxImageDimension) + " per side and " +
+                          std::to_string(kMaxImagePixels) + " pixels");
   const int w = static_cast<int>(raw.width), h = static_cast<int>(raw.height);
   WTEX_TRY(check_image_shape(w, h, raw.channels, name));
   if (raw.bit_depth != 8 && raw.bit_depth != 16)

@@ -77,8 +77,13 @@ Status collect_nodes(const tinygltf::Model& model, int node, const glm::dmat4& p
   const std::string what = file + ": node " + std::to_string(node);
   if (node < 0 || static_cast<size_t>(node) >= model.nodes.size())
     return make_error(ErrorCode::OutOfBounds, what + " does not exist");
+  // glTF nodes form disjoint trees: a node reached twice is in a cycle or
+  // has two parents. Refusing both (rather than only cycles) also bounds the
+  // walk by the node count: a chain of nodes that each list the next one
+  // twice would otherwise be followed 2^depth times.
   if (depth > kMaxNodeDepth || on_path.count(node))
-    return make_error(ErrorCode::InvalidData, what + " is part of a cycle or nests too deeply");
+    return make_error(ErrorCode::InvalidData,
+                      what + " is part of a cycle, has two parents or nests too deeply");
   const tinygltf::Node& n = model.nodes[static_cast<size_t>(node)];
   auto local = local_transform(n, what);
   if (!local) return local.error();
@@ -95,7 +100,7 @@ Status collect_nodes(const tinygltf::Model& model, int node, const glm::dmat4& p
   on_path.insert(node);
   for (int child : n.children)
     WTEX_TRY(collect_nodes(model, child, world, depth + 1, on_path, out, file));
-  on_path.erase(node);
+  // `on_path` keeps every node seen (see above), not only the current path.
   return ok_status();
 }
 
@@ -270,8 +275,11 @@ Status add_primitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
   }
 
   const size_t base = st.mesh.positions.size();
-  if (base + n > UINT32_MAX)
-    return make_error(ErrorCode::LimitExceeded, what + ": more than 2^32 vertices in total");
+  // Totals, not per primitive: many nodes may place the same mesh.
+  if (base + n > kMaxGltfVertices || st.mesh.indices.size() + indices.size() > 3 * kMaxGltfTriangles)
+    return make_error(ErrorCode::LimitExceeded, what + ": more than " + std::to_string(kMaxGltfVertices) +
+                                                    " vertices or " + std::to_string(kMaxGltfTriangles) +
+                                                    " triangles in total");
   st.mesh.positions.insert(st.mesh.positions.end(), world_pos.begin(), world_pos.end());
   st.mesh.normals.insert(st.mesh.normals.end(), world_nrm.begin(), world_nrm.end());
   st.mesh.texcoords.insert(st.mesh.texcoords.end(), uvs.begin(), uvs.end());

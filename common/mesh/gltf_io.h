@@ -10,6 +10,12 @@
 
 namespace wtex {
 
+// Caps on the merged mesh (all primitives of all nodes), the same as the
+// container's (common/container/limits.h), checked before each primitive is
+// appended.
+inline constexpr uint64_t kMaxGltfVertices = 1u << 24;
+inline constexpr uint64_t kMaxGltfTriangles = 1u << 24;
+
 struct GltfLoadOptions {
   // Cap on the .gltf/.glb file and on each external buffer/image it names.
   uint64_t max_file_bytes = 256ull << 20;
