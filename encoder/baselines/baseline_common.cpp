@@ -1,0 +1,100 @@
+#include "encoder/baselines/baseline_common.h"
+
+#include <atomic>
+#include <cstdio>
+
+#include "common/baselines/baseline_decoder.h"
+#include "common/container/container_reader.h"
+#include "common/core/parallel.h"
+#include "common/wavelet/sparse_selection.h"
+#include "encoder/core/residual_blocks.h"
+
+namespace wtex::encoder {
+
+Status baseline_base_parts(const SampledSession& in, const EncodeOptions& o, ContainerParts& parts) {
+  // Image-based assembly writes no albedo and no lobe; the method and the
+  // encoder block are then set for the baseline.
+  EncodeOptions plain = o;
+  plain.method = Method::ImageBased;
+  std::vector<bool> unobserved(in.cache.faces.size());
+  for (size_t f = 0; f < unobserved.size(); ++f) unobserved[f] = in.cache.faces[f].empty();
+  std::vector<glm::vec3> no_albedo(in.geometry.position.size(), glm::vec3(0.0f));
+  WTEX_TRY(assemble_fixed_parts(in.session, in.grid, in.mesh, in.geometry, plain, unobserved, no_albedo, SpecularLobe{},
+                                nullptr, parts));
+  container::Metadata& md = parts.contents.metadata;
+  md.method = method_name(o.method);
+  md.encoder = {{"patch_size", o.patch_size},
+                {"sampling", {{"min_cos_view", o.min_cos_view}, {"depth_tolerance_px", o.depth_tolerance_px}}}};
+  parts.contents.diffuse.reset();
+  parts.contents.specular.reset();
+  parts.contents.coefficients.reset();
+  return ok_status();
+}
+
+void baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]) {
+  static const std::vector<glm::vec3> unused;  // Input blocks never read the albedo
+  ResidualContext ctx;
+  ctx.setup = &in.setup;
+  ctx.albedo = &unused;
+  ctx.content = BlockContent::Input;
+  std::vector<uint8_t> present;
+  build_face_blocks(ctx, face, in.cache.faces[face], blocks, present);
+}
+
+Result<MeasuredFile> build_baseline_file(const ContainerParts& parts) {
+  auto built = build_container_bytes(parts);
+  if (!built.ok()) return built.error();
+  // The reader's own cross-section checks, before any byte is counted or written.
+  auto check = container::parse_container(built->file, "baseline container (before writing)");
+  if (!check.ok()) return check.error();
+  MeasuredFile m;
+  m.container_bytes = built->file.size() - built->mesh_bytes;
+  m.file = std::move(built->file);
+  return m;
+}
+
+Result<double> score_baseline_file(const SampledSession& in, const std::vector<uint8_t>& file, int threads) {
+  auto view = container::parse_container(file, "baseline container");
+  if (!view.ok()) return view.error();
+  auto decoder = baselines::make_baseline_decoder(view.value(), "baseline container", threads);
+  if (!decoder.ok()) return decoder.error();
+  if (!decoder.value()) return make_error(ErrorCode::InvalidData, "baseline container has no baseline section");
+  const size_t faces = in.cache.faces.size();
+  const size_t G = in.grid.size();
+  const uint32_t m = static_cast<uint32_t>(in.geometry.atlas.patch_size);
+  std::vector<double> err(faces, 0.0);
+  Status st = wtex::parallel_for_status(
+      faces,
+      [&](size_t b, size_t e) -> Status {
+        std::array<std::vector<float>, 3> blocks;
+        for (size_t f = b; f < e; ++f) {
+          if (in.cache.faces[f].empty()) continue;
+          WTEX_TRY(decoder.value()->decode_face(f, blocks));
+          for (const CachedSample& s : in.cache.faces[f]) {
+            const uint32_t x = s.texel % m, y = s.texel / m;
+            const size_t o = (static_cast<size_t>(x) * m + y) * G + s.grid;
+            const glm::vec3 t = s.total();
+            for (int c = 0; c < 3; ++c) {
+              const double d = static_cast<double>(blocks[c][o]) - t[c];
+              err[f] += d * d;
+            }
+          }
+        }
+        return ok_status();
+      },
+      threads);
+  if (!st.ok()) return st.error();
+  double total = 0;
+  for (double e : err) total += e;
+  return wavelet::psnr_db(total, 1.0, in.cache.valid_samples() * 3);
+}
+
+Error impossible_budget(const EncodeOptions& o, double target_bytes, const std::string& why) {
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%g", o.budget.value);
+  return make_error(ErrorCode::InvalidArgument, std::string("impossible budget: ") + method_name(o.method) + " at ratio " +
+                                                    ratio + ":1 allows " +
+                                                    std::to_string(static_cast<uint64_t>(target_bytes)) + " bytes, " + why);
+}
+
+}  // namespace wtex::encoder
