@@ -9,7 +9,7 @@ set(wtex_shader_dir ${PROJECT_SOURCE_DIR}/shaders)
 set(wtex_shader_out ${CMAKE_CURRENT_BINARY_DIR}/generated/wtex_shaders)
 file(MAKE_DIRECTORY ${wtex_shader_out})
 set(wtex_shader_headers)
-foreach(src residual_decode.comp mesh.vert shade.frag brdf_probe.comp)
+foreach(src residual_decode.comp patch_decode.comp mesh.vert shade.frag brdf_probe.comp)
   string(REPLACE "." "_" var ${src})
   set(header ${wtex_shader_out}/${var}.h)
   add_custom_command(
@@ -20,6 +20,28 @@ foreach(src residual_decode.comp mesh.vert shade.frag brdf_probe.comp)
     VERBATIM)
   list(APPEND wtex_shader_headers ${header})
 endforeach()
+# Unrolled variants of the separable patch decode for common block shapes
+# (m, levels x, levels y, filter taps): generated .comp, then SPIR-V like the
+# others; shaders/patch_decode.comp explains why (registers vs scratch).
+foreach(cfg "8;3;3;4" "16;3;3;4")
+  list(GET cfg 0 m)
+  list(GET cfg 1 lx)
+  list(GET cfg 2 ly)
+  list(GET cfg 3 taps)
+  set(var patch_decode_m${m}_l${lx}${ly}_t${taps}_comp)
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated/${var}.comp)
+  set(header ${wtex_shader_out}/${var}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${WTEX_SYSTEM_PYTHON} ${wtex_shader_dir}/gen/unroll_patch_decode.py ${wtex_shader_dir}/patch_decode.comp
+            ${gen} ${m} ${lx} ${ly} ${taps}
+    COMMAND ${WTEX_GLSLANG} -V --target-env vulkan1.1 -I${wtex_shader_dir} --vn ${var} -o ${header} ${gen}
+    DEPENDS ${wtex_shader_dir}/patch_decode.comp ${wtex_shader_dir}/gen/unroll_patch_decode.py
+            ${wtex_shader_dir}/runtime_layout.h
+    COMMENT "unrolled patch decode m=${m} levels ${lx},${ly} taps ${taps}"
+    VERBATIM)
+  list(APPEND wtex_shader_headers ${header})
+endforeach()
 add_custom_target(wtex_shaders DEPENDS ${wtex_shader_headers})
 
 # Vulkan-free pieces (view setup, synthesis table, CPU reference render):
@@ -27,6 +49,8 @@ add_custom_target(wtex_shaders DEPENDS ${wtex_shader_headers})
 add_library(wtex_runtime_cpu STATIC
   view_setup.cpp
   synthesis_table.cpp
+  sample_synthesis.cpp
+  patch_culling.cpp
   cpu_reference_renderer.cpp
 )
 target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_brdf wtex_image wtex_wavelet wtex_core
@@ -53,6 +77,8 @@ target_link_libraries(wtex_runtime PUBLIC wtex_runtime_cpu Vulkan::Vulkan)
 
 add_executable(wtex-view wtex_view_main.cpp)
 target_link_libraries(wtex-view PRIVATE wtex_runtime CLI11::CLI11)
+# The window (GLFW, swapchain, ImGui overlay); links itself into wtex-view.
+add_subdirectory(window)
 
 # The runtime benchmark program (bench/CMakeLists.txt only adds bench/wavelet
 # and bench/container, so it is declared here).

@@ -145,12 +145,23 @@ Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const 
       const glm::vec3 n = nl > 1e-20 ? glm::vec3(nd / nl) : glm::vec3(0.0f);  // zero normal: no reflection
       const float* uv = &mesh.corner_uvs[6 * hit];
       const double u = w0 * uv[0] + hs * uv[2] + ht * uv[4], v = w0 * uv[1] + hs * uv[3] + ht * uv[5];
+      // Bilinear inside the face's patch, as wtex-eval and shade.frag: patch
+      // coordinates = barycentrics × m, texel centres at + 1/2, clamped to
+      // the patch; m >= 2 (atlas-checked), so x0 + 1 and y0 + 1 stay inside.
       const container::PatchOrigin o = c.atlas.origins[hit];
-      const int tx = std::clamp(int(std::floor(u * W)), int(o.x), int(o.x + m - 1));
-      const int ty = std::clamp(int(std::floor(v * H)), int(o.y), int(o.y + m - 1));
+      const float fx = std::clamp(float(u * W - o.x) - 0.5f, 0.0f, float(m - 1));
+      const float fy = std::clamp(float(v * H - o.y) - 0.5f, 0.0f, float(m - 1));
+      const int x0 = std::min(int(fx), int(m) - 2), y0 = std::min(int(fy), int(m) - 2);
+      const float ax = fx - float(x0), ay = fy - float(y0);
+      const uint32_t tx = o.x + uint32_t(x0), ty = o.y + uint32_t(y0);
+      auto bilinear = [&](auto&& get) {
+        return (1 - ay) * ((1 - ax) * get(tx, ty) + ax * get(tx + 1, ty)) +
+               ay * ((1 - ax) * get(tx, ty + 1) + ax * get(tx + 1, ty + 1));
+      };
       glm::vec3 kd(0.0f);
       if (!albedo.rgb.empty())
-        for (int ch = 0; ch < 3; ++ch) kd[ch] = albedo.at(uint32_t(tx), uint32_t(ty), uint32_t(ch));
+        for (int ch = 0; ch < 3; ++ch)
+          kd[ch] = bilinear([&](uint32_t x, uint32_t y) { return albedo.at(x, y, uint32_t(ch)); });
       const glm::dvec3 vd = eye - glm::dvec3(pos);
       const double vl = glm::length(vd);
       const glm::vec3 V = vl > 1e-10 ? glm::vec3(vd / vl) : glm::vec3(0.0f);  // camera at the point: no direction
@@ -171,7 +182,8 @@ Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const 
         }
       glm::vec3 r(0.0f);
       if (need_residual)
-        for (int ch = 0; ch < 3; ++ch) r[ch] = residual[(size_t(ch) * H + ty) * W + tx];
+        for (int ch = 0; ch < 3; ++ch)
+          r[ch] = bilinear([&](uint32_t x, uint32_t y) { return residual[(size_t(ch) * H + y) * W + x]; });
       glm::vec3 color;
       switch (mode) {
         case RenderMode::Model: color = diffuse + specular; break;

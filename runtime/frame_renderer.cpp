@@ -25,8 +25,9 @@ constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 }  // namespace
 
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
-                                                             uint32_t width, uint32_t height) {
+                                                             uint32_t width, uint32_t height, bool cull_back_faces) {
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
+  r->cull_ = cull_back_faces;
   WTEX_TRY(r->create_targets(width, height));
   WTEX_TRY(r->create_descriptors());
   WTEX_TRY(r->create_pipeline());
@@ -179,7 +180,12 @@ Status FrameRenderer::create_pipeline() {
   vps.pScissors = &sc;
   VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = VK_CULL_MODE_NONE;  // mesh winding is not guaranteed; the depth test resolves visibility
+  // upload_container winds every face outward; with culling off the depth
+  // test alone resolves visibility. Outward faces project counter-clockwise
+  // in Vulkan's framebuffer (y down) under the OpenCV camera (x right, y
+  // down, z forward).
+  rs.cullMode = cull_ ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;

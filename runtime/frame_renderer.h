@@ -13,13 +13,17 @@ namespace wtex::runtime {
 
 class FrameRenderer {
  public:
+  // cull_back_faces: drop faces whose outward side (upload_container winds
+  // every face outward) points away from the camera, as the decode does.
   static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
-                                                       uint32_t height);
+                                                       uint32_t height, bool cull_back_faces = false);
   Status set_uniforms(const gpu::FrameUniforms& u);
   void record(VkCommandBuffer cb) const;
   // The colour target as linear RGB, or RGBA with alpha = 1 where a face
   // was drawn (after the frame finished).
   Result<ImageF> read_color(bool with_coverage = false) const;
+  // The colour target itself (GENERAL layout once a frame has finished).
+  const Image& color_target() const { return color_; }
 
  private:
   FrameRenderer(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
@@ -29,6 +33,7 @@ class FrameRenderer {
   const Context& ctx_;
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
+  bool cull_ = false;
   Image color_, depth_;
   Buffer uniforms_;
   VkOwner<VkRenderPass> pass_;

@@ -1,5 +1,9 @@
 #include "runtime/gpu_container.h"
 
+#include <utility>
+
+#include "runtime/patch_culling.h"
+
 namespace wtex::runtime {
 
 namespace {
@@ -20,6 +24,12 @@ Result<VkOwner<VkSampler>> nearest_sampler(const Context& ctx) {
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name) {
   GpuContainer g;
   const container::MeshData& mesh = c.mesh;
+  // The baselines store no reflection model and no wavelet blocks: they are
+  // for wtex-eval's comparisons, not for viewing.
+  if (c.eigen_texture || c.jpeg2000)
+    return make_error(ErrorCode::Unsupported, name + ": " + c.metadata.method +
+                                                  " is a baseline for wtex-eval; wtex-view renders wavelet-texture, "
+                                                  "model-only and image-based containers");
   if (mesh.normals.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no normals");
   if (mesh.corner_uvs.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no atlas UVs");
   if (c.atlas.face_count() != mesh.face_count())
@@ -33,8 +43,21 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
   };
   WTEX_TRY(up(g.positions, as_bytes(mesh.positions), "positions"));
   WTEX_TRY(up(g.normals, as_bytes(mesh.normals), "normals"));
-  WTEX_TRY(up(g.indices, as_bytes(mesh.indices), "indices"));
-  WTEX_TRY(up(g.corner_uvs, as_bytes(mesh.corner_uvs), "corner UVs"));
+  // Every face wound outward (to the side of its vertex normals), so the
+  // draw can cull back faces exactly where the decode skips patches
+  // (patch_culling.h). Corners 1 and 2 swap together with their atlas UVs,
+  // which leaves the interpolated attributes of every fragment unchanged.
+  const PatchCulling culling(c);
+  std::vector<uint32_t> indices = mesh.indices;
+  std::vector<float> corner_uvs = mesh.corner_uvs;
+  for (uint32_t f = 0; f < g.face_count; ++f) {
+    if (!culling.flipped(f)) continue;
+    std::swap(indices[3 * f + 1], indices[3 * f + 2]);
+    std::swap(corner_uvs[6 * f + 2], corner_uvs[6 * f + 4]);
+    std::swap(corner_uvs[6 * f + 3], corner_uvs[6 * f + 5]);
+  }
+  WTEX_TRY(up(g.indices, as_bytes(indices), "indices"));
+  WTEX_TRY(up(g.corner_uvs, as_bytes(corner_uvs), "corner UVs"));
   std::vector<uint32_t> origins;
   for (const container::PatchOrigin& o : c.atlas.origins) {
     origins.push_back(o.x);

@@ -1,17 +1,24 @@
 #include "runtime/residual_decoder.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstring>
+#include <numeric>
 
 #include "common/decode/block_decoder.h"
 #include "runtime/pipeline_util.h"
 #include "shaders/runtime_layout.h"
+#include "wtex_shaders/patch_decode_comp.h"
+#include "wtex_shaders/patch_decode_m16_l33_t4_comp.h"
+#include "wtex_shaders/patch_decode_m8_l33_t4_comp.h"
 #include "wtex_shaders/residual_decode_comp.h"
 
 namespace wtex::runtime {
 
 namespace {
+// Bindings 0-5 are shared by both paths (binding 3 is the table or the row);
+// the separable path adds its decode list at 6.
 constexpr BindingSpec kBindings[] = {
     {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -19,55 +26,75 @@ constexpr BindingSpec kBindings[] = {
     {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+    {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
 };
+constexpr size_t kTableBindings = 6;
+constexpr size_t kSeparableBindings = 9;
+constexpr uint32_t kPatchGroupSize = 32;  // local_size_x of patch_decode.comp
+
+// Unrolled builds of patch_decode.comp (runtime/CMakeLists.txt): the patch
+// stays in registers. Other shapes use the generic loop build.
+struct PatchVariant {
+  uint32_t m, levels_x, levels_y, taps;
+  std::span<const uint32_t> spirv;
+};
+const PatchVariant kPatchVariants[] = {
+    {16, 3, 3, 4, patch_decode_m16_l33_t4_comp},
+    {8, 3, 3, 4, patch_decode_m8_l33_t4_comp},
+};
+
+constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+template <typename T>
+void store_push(std::vector<uint8_t>& out, const T& push) {
+  out.resize(sizeof(T));
+  std::memcpy(out.data(), &push, sizeof(T));
+}
 }  // namespace
 
 Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& ctx, const GpuContainer& gpu,
-                                                                 const container::ContainerView& c) {
+                                                                 const container::ContainerView& c,
+                                                                 bool group_by_sample) {
   if (!c.coefficients) return make_error(ErrorCode::InvalidArgument, "the container has no coefficient blocks");
   std::unique_ptr<ResidualDecoder> d(new ResidualDecoder(ctx, gpu));
   d->view_ = &*c.coefficients;
-  auto t = SynthesisTable::make(*c.coefficients, c.atlas.patch_size);
-  if (!t) return t.error();
-  d->table_ = std::move(t.value());
-  const uint64_t table_bytes = d->table_->coefficient_count() * c.atlas.patch_size * c.atlas.patch_size * sizeof(float);
-  // Over one binding's range the table would have to be split by coefficient rows.
-  if (table_bytes > kMaxBindingBytes)
-    return make_error(ErrorCode::LimitExceeded, "the synthesis table needs " + std::to_string(table_bytes) +
-                                                    " bytes, above one binding's 128 MiB");
-  auto tb = create_buffer(ctx, table_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  if (!tb) return tb.error();
-  d->table_buffer_ = std::move(tb.value());
-  auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4),
-                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4), kStorageDst,
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!lb) return lb.error();
   d->limits_ = std::move(lb.value());
+  d->separable_ = c.coefficients->decomposition() == container::BlockDecomposition::Separable;
+  // Separable only; create_separable_path clears it when the offsets do not fit.
+  d->grouped_ = group_by_sample && d->separable_;
+  WTEX_TRY(d->separable_ ? d->create_separable_path(c) : d->create_table_path(c));
+  WTEX_TRY(d->set_budget(1.0));
+  return d;
+}
 
-  auto sl = create_set_layout(ctx, kBindings);
+Status ResidualDecoder::create_pipeline(std::span<const uint32_t> spirv, std::span<const uint32_t> spec,
+                                        uint32_t push_bytes, size_t binding_count) {
+  const std::span<const BindingSpec> bindings(kBindings, binding_count);
+  auto sl = create_set_layout(ctx_, bindings);
   if (!sl) return sl.error();
-  d->set_layout_ = std::move(sl.value());
-  VkPushConstantRange pr{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::DecodePush)};
+  set_layout_ = std::move(sl.value());
+  VkPushConstantRange pr{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
   VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  VkDescriptorSetLayout setl = d->set_layout_;
+  VkDescriptorSetLayout setl = set_layout_;
   li.setLayoutCount = 1;
   li.pSetLayouts = &setl;
   li.pushConstantRangeCount = 1;
   li.pPushConstantRanges = &pr;
   VkPipelineLayout pl;
-  WTEX_VK(vkCreatePipelineLayout(ctx.device(), &li, nullptr, &pl), "vkCreatePipelineLayout");
-  VkDevice dev = ctx.device();
-  d->layout_ = VkOwner<VkPipelineLayout>(pl, [dev](VkPipelineLayout h) { vkDestroyPipelineLayout(dev, h, nullptr); });
+  WTEX_VK(vkCreatePipelineLayout(ctx_.device(), &li, nullptr, &pl), "vkCreatePipelineLayout");
+  VkDevice dev = ctx_.device();
+  layout_ = VkOwner<VkPipelineLayout>(pl, [dev](VkPipelineLayout h) { vkDestroyPipelineLayout(dev, h, nullptr); });
 
-  auto sm = create_shader(ctx, residual_decode_comp);
+  auto sm = create_shader(ctx_, spirv);
   if (!sm) return sm.error();
-  // The patch size sets the texel loop of each workgroup; the entry encoding
-  // how values are read.
-  const uint32_t spec[2] = {c.atlas.patch_size,
-                            c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u};
-  VkSpecializationMapEntry me[2] = {{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}};
-  VkSpecializationInfo si{2, me, sizeof(spec), spec};
+  std::vector<VkSpecializationMapEntry> me(spec.size());
+  for (uint32_t i = 0; i < me.size(); ++i) me[i] = {i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)};
+  VkSpecializationInfo si{uint32_t(me.size()), me.data(), spec.size_bytes(), spec.data()};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -77,31 +104,132 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   ci.layout = pl;
   VkPipeline p;
   WTEX_VK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateComputePipelines");
-  d->pipeline_ = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
+  pipeline_ = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
 
-  auto set = allocate_set(ctx, d->set_layout_, kBindings);
+  auto set = allocate_set(ctx_, set_layout_, bindings);
   if (!set) return set.error();
-  d->pool_ = std::move(set->pool);
-  d->set_ = set->set;
-  write_buffer(ctx, d->set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu.blocks.buffer);
-  write_buffer(ctx, d->set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu.entries.buffer);
-  write_buffer(ctx, d->set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, d->limits_.buffer);
-  write_buffer(ctx, d->set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, d->table_buffer_.buffer);
-  write_buffer(ctx, d->set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu.origins.buffer);
-  write_image(ctx, d->set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+  pool_ = std::move(set->pool);
+  set_ = set->set;
+  write_buffer(ctx_, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.blocks.buffer);
+  write_buffer(ctx_, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.entries.buffer);
+  write_buffer(ctx_, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, limits_.buffer);
+  write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
+  write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  write_image(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+  if (binding_count > 6) {
+    write_buffer(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
+    // Without grouping the shader never reads 7 and 8; they still need a buffer.
+    write_buffer(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 grouped_ ? sample_offsets_.buffer : decode_list_.buffer);
+    write_buffer(ctx_, set_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 grouped_ ? grouped_entries_.buffer : decode_list_.buffer);
+  }
+  return ok_status();
+}
 
+Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
+  auto t = SynthesisTable::make(*c.coefficients, c.atlas.patch_size);
+  if (!t) return t.error();
+  table_ = std::move(t.value());
+  const uint64_t table_bytes = table_->coefficient_count() * c.atlas.patch_size * c.atlas.patch_size * sizeof(float);
+  // Over one binding's range the table would have to be split by coefficient rows.
+  if (table_bytes > kMaxBindingBytes)
+    return make_error(ErrorCode::LimitExceeded, "the synthesis table needs " + std::to_string(table_bytes) +
+                                                    " bytes, above one binding's 128 MiB");
+  auto tb = create_buffer(ctx_, table_bytes, kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!tb) return tb.error();
+  table_buffer_ = std::move(tb.value());
+  // The patch size sets the texel loop of each workgroup; the entry encoding
+  // how values are read.
+  const uint32_t spec[2] = {c.atlas.patch_size,
+                            c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u};
+  WTEX_TRY(create_pipeline(residual_decode_comp, spec, sizeof(gpu::DecodePush), kTableBindings));
   const container::IndexLayout& il = c.coefficients->index_layout();
   gpu::DecodePush push{};
-  push.block_count = gpu.block_count;
+  push.block_count = gpu_.block_count;
   push.x_bits = il.x_bits;
   push.y_bits = il.y_bits;
   push.y_length = il.y_length;
   push.sample_count = static_cast<uint32_t>(il.sample_count);
   push.quantized = c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u;
-  static_assert(sizeof(push) == sizeof(d->push_));
-  std::memcpy(d->push_, &push, sizeof(push));
-  WTEX_TRY(d->set_budget(1.0));
-  return d;
+  store_push(push_, push);
+  return ok_status();
+}
+
+Status ResidualDecoder::create_separable_path(const container::ContainerView& c) {
+  auto r = SampleSynthesis::make(*c.coefficients, c.atlas.patch_size);
+  if (!r) return r.error();
+  row_ = std::move(r.value());
+  const wavelet::FilterBank& bank = wavelet::filter_bank(row_->wavelet());
+  if (bank.length > 8) return make_error(ErrorCode::Unsupported, "filters longer than 8 taps");
+  // The row (S floats) or, grouped, its nonzero (sample, weight) pairs (2S uints).
+  auto rb = create_buffer(ctx_, std::max<uint64_t>(16, uint64_t(row_->sample_count()) * 2 * sizeof(uint32_t)),
+                          kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!rb) return rb.error();
+  table_buffer_ = std::move(rb.value());
+  auto dl = create_buffer(ctx_, std::max<uint64_t>(16, uint64_t(gpu_.block_count) * 4), kStorageDst,
+                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!dl) return dl.error();
+  decode_list_ = std::move(dl.value());
+  // Grouping needs S + 1 offsets per block in one binding.
+  const uint64_t offset_bytes = uint64_t(gpu_.block_count) * (uint64_t(row_->sample_count()) + 1) * sizeof(uint32_t);
+  grouped_ = grouped_ && offset_bytes <= kMaxBindingBytes && c.coefficients->entry_bytes().size() <= kMaxBindingBytes;
+  if (grouped_) {
+    auto ob = create_buffer(ctx_, std::max<uint64_t>(16, offset_bytes), kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!ob) return ob.error();
+    sample_offsets_ = std::move(ob.value());
+    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, c.coefficients->entry_bytes().size()), kStorageDst,
+                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!eb) return eb.error();
+    grouped_entries_ = std::move(eb.value());
+  }
+  const uint32_t spec[6] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
+                            uint32_t(bank.length),
+                            c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
+                            grouped_ ? 1u : 0u};
+  std::span<const uint32_t> spirv = patch_decode_comp;
+  for (const PatchVariant& v : kPatchVariants)
+    if (v.m == spec[0] && v.levels_x == spec[1] && v.levels_y == spec[2] && v.taps == spec[3]) {
+      spirv = v.spirv;
+      unrolled_ = true;
+    }
+  WTEX_TRY(create_pipeline(spirv, spec, sizeof(gpu::PatchDecodePush), kSeparableBindings));
+  const container::IndexLayout& il = c.coefficients->index_layout();
+  gpu::PatchDecodePush push{};
+  push.x_bits = il.x_bits;
+  push.y_bits = il.y_bits;
+  push.sample_count = row_->sample_count();
+  float lo[8] = {}, hi[8] = {};
+  for (int k = 0; k < bank.length; ++k) {
+    lo[k] = static_cast<float>(bank.dec_lo[k]);
+    hi[k] = static_cast<float>(bank.dec_hi[k]);
+  }
+  std::memcpy(push.dec_lo, lo, sizeof(lo));
+  std::memcpy(push.dec_hi, hi, sizeof(hi));
+  store_push(push_, push);
+  return set_decode_list(std::nullopt);
+}
+
+Status ResidualDecoder::set_decode_list(const std::optional<std::vector<uint32_t>>& blocks) {
+  if (!separable_) return make_error(ErrorCode::InvalidArgument, "a decode list needs the separable decomposition");
+  std::vector<uint32_t> list;
+  if (blocks) {
+    for (uint32_t b : *blocks)
+      if (b >= gpu_.block_count)
+        return make_error(ErrorCode::OutOfBounds, "block " + std::to_string(b) + " is not below " +
+                                                      std::to_string(gpu_.block_count));
+    list = *blocks;
+  } else {
+    list.resize(gpu_.block_count);
+    std::iota(list.begin(), list.end(), 0u);
+  }
+  decode_count_ = static_cast<uint32_t>(list.size());
+  gpu::PatchDecodePush push{};
+  std::memcpy(&push, push_.data(), sizeof(push));
+  push.block_count = decode_count_;
+  store_push(push_, push);
+  if (list.empty()) return ok_status();
+  return update_buffer(ctx_, decode_list_, as_bytes(list));
 }
 
 Status ResidualDecoder::set_budget(double fraction) {
@@ -109,32 +237,96 @@ Status ResidualDecoder::set_budget(double fraction) {
   std::vector<uint32_t> limits(gpu_.block_count);
   for (uint32_t b = 0; b < gpu_.block_count; ++b) limits[b] = decode::budget_entry_count(view_->block(b).entry_count, fraction);
   if (limits.empty()) return ok_status();
-  return update_buffer(ctx_, limits_, as_bytes(limits));
+  WTEX_TRY(update_buffer(ctx_, limits_, as_bytes(limits)));
+  if (grouped_) WTEX_TRY(group_entries(limits));
+  return ok_status();
+}
+
+Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
+  // Each block's budget prefix, stably sorted by sample (a counting sort), as
+  // (packed index, value as float bits); offsets[b (S + 1) + s] is where
+  // block b's entries of sample s start. Once per budget, O(entries + B S).
+  const uint32_t S = row_->sample_count();
+  const uint32_t shift = view_->index_layout().x_bits + view_->index_layout().y_bits;
+  std::vector<uint32_t> offsets(size_t(gpu_.block_count) * (S + 1));
+  std::vector<uint32_t> grouped;
+  grouped.reserve(view_->entry_count() * 2);
+  std::vector<uint32_t> count(S + 1);
+  for (uint32_t b = 0; b < gpu_.block_count; ++b) {
+    const container::BlockInfo info = view_->block(b);
+    std::fill(count.begin(), count.end(), 0u);
+    for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view_->entry_index(info.first_entry + k) >> shift) + 1];
+    uint32_t* o = &offsets[size_t(b) * (S + 1)];
+    // count[s + 1] holds the entries of sample s: the prefix sum gives starts.
+    o[0] = static_cast<uint32_t>(grouped.size() / 2);
+    for (uint32_t si = 1; si <= S; ++si) o[si] = o[si - 1] + count[si];
+    std::vector<uint32_t> next(o, o + S);
+    grouped.resize(grouped.size() + size_t(limits[b]) * 2);
+    for (uint32_t k = 0; k < limits[b]; ++k) {
+      const uint64_t e = info.first_entry + k;
+      const uint32_t index = view_->entry_index(e);
+      const uint32_t at = next[index >> shift]++;
+      grouped[2 * size_t(at)] = index;
+      // The stored value (the int32 as float for quantized entries); the
+      // shader multiplies by the block scale as before.
+      grouped[2 * size_t(at) + 1] = std::bit_cast<uint32_t>(view_->entry_stored_value(e));
+    }
+  }
+  WTEX_TRY(update_buffer(ctx_, sample_offsets_, as_bytes(offsets)));
+  if (grouped.empty()) return ok_status();
+  return update_buffer(ctx_, grouped_entries_, as_bytes(grouped));
 }
 
 Status ResidualDecoder::set_view(const std::vector<decode::GridWeight>& weights) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto t = table_->view_table(weights);
+  auto t = separable_ ? row_->view_row(weights) : table_->view_table(weights);
   if (!t) return t.error();
+  if (grouped_) {
+    // Only the samples the row uses, as (sample, weight bits) pairs.
+    std::vector<uint32_t> active;
+    for (uint32_t si = 0; si < t->size(); ++si)
+      if (t.value()[si] != 0.0f) active.insert(active.end(), {si, std::bit_cast<uint32_t>(t.value()[si])});
+    gpu::PatchDecodePush push{};
+    std::memcpy(&push, push_.data(), sizeof(push));
+    push.active_count = static_cast<uint32_t>(active.size() / 2);
+    store_push(push_, push);
+    table_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (active.empty()) return ok_status();
+    return update_buffer(ctx_, table_buffer_, as_bytes(active));
+  }
   table_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return update_buffer(ctx_, table_buffer_, as_bytes(t.value()));
 }
 
 void ResidualDecoder::record(VkCommandBuffer cb) const {
-  VkClearColorValue zero{};
-  VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};
-  // The previous frame's draw read the atlas; faces without blocks stay 0.
-  image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_READ_BIT,
-                VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                VK_PIPELINE_STAGE_TRANSFER_BIT);
-  vkCmdClearColorImage(cb, gpu_.residual.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-  image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
-                VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  if (!separable_) {
+    VkClearColorValue zero{};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};
+    // The previous frame's draw read the atlas; faces without blocks stay 0.
+    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_ACCESS_SHADER_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    vkCmdClearColorImage(cb, gpu_.residual.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
+    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  } else {
+    // Every decoded block overwrites its whole patch, and faces without a
+    // block stay at the zero upload_container cleared them to: no clear.
+    // The previous frame's draw (and readback) must finish reading first.
+    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+  }
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push_), push_);
-  vkCmdDispatch(cb, gpu_.block_count, 1, 1);  // one workgroup per block
+  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push_.size()), push_.data());
+  if (separable_) {
+    if (decode_count_ > 0) vkCmdDispatch(cb, (decode_count_ + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);
+  } else {
+    vkCmdDispatch(cb, gpu_.block_count, 1, 1);  // one workgroup per block
+  }
   image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT);

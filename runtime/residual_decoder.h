@@ -1,11 +1,19 @@
-// GPU residual decode of the current view (shaders/residual_decode.comp):
-// one workgroup per (face, channel) block, contracting the block's budget
-// prefix with the view's synthesis table into the residual atlas.
+// GPU residual decode of the current view. Two paths, chosen by the
+// container's block decomposition (docs/runtime.md, "Decode design"):
+//  - separable (shaders/patch_decode.comp): one invocation per (face,
+//    channel) block contracts its budget prefix along the sampling axes with
+//    the view's synthesis row, then runs the m×m 2-D inverse; O(entries)
+//    plus one small inverse per block;
+//  - Mallat (shaders/residual_decode.comp, files written before the
+//    separable decomposition): one workgroup per block contracts every entry
+//    with a per-view table of whole n-D synthesis rows; O(entries × m²).
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "runtime/gpu_container.h"
+#include "runtime/sample_synthesis.h"
 #include "runtime/synthesis_table.h"
 
 namespace wtex::runtime {
@@ -13,30 +21,53 @@ namespace wtex::runtime {
 class ResidualDecoder {
  public:
   // Needs c.coefficients; `gpu` must outlive the decoder.
+  // group_by_sample: allow the separable path to regroup entries by sample
+  // (off: walk the raw entries, the fallback for very large sampling grids).
   static Result<std::unique_ptr<ResidualDecoder>> create(const Context& ctx, const GpuContainer& gpu,
-                                                         const container::ContainerView& c);
+                                                         const container::ContainerView& c, bool group_by_sample = true);
   // Entries per block for `fraction` of each block (decode::budget_entry_count).
   Status set_budget(double fraction);
-  // Builds (CPU) and uploads the synthesis table of a view.
+  // Builds (CPU) and uploads the synthesis table (Mallat) or row (separable) of a view.
   Status set_view(const std::vector<decode::GridWeight>& weights);
-  // Clears the residual atlas and dispatches the decode, with the barriers
-  // that make the result visible to the fragment shader.
+  // Separable path only: decode just these blocks from now on (e.g. those of
+  // faces that can face the camera); the others keep what they last held.
+  // An empty optional restores "all blocks". InvalidArgument on the Mallat path.
+  Status set_decode_list(const std::optional<std::vector<uint32_t>>& blocks);
+  bool separable() const { return separable_; }
+  // Separable path: the patch shape has a build-time unrolled shader.
+  bool unrolled() const { return unrolled_; }
+  // Separable path: entries regrouped by sample so a view visits only the
+  // samples its synthesis row uses (off when the offsets exceed a binding).
+  bool grouped() const { return grouped_; }
+  // Clears the residual atlas (Mallat path) and dispatches the decode, with
+  // the barriers that make the result visible to the fragment shader.
   void record(VkCommandBuffer cb) const;
   double last_table_ms() const { return table_ms_; }
 
  private:
   ResidualDecoder(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
+  Status create_table_path(const container::ContainerView& c);
+  Status create_separable_path(const container::ContainerView& c);
+  Status group_entries(const std::vector<uint32_t>& limits);
+  Status create_pipeline(std::span<const uint32_t> spirv, std::span<const uint32_t> spec, uint32_t push_bytes,
+                         size_t binding_count);
   const Context& ctx_;
   const GpuContainer& gpu_;
   const container::CoefficientsView* view_ = nullptr;
-  std::optional<SynthesisTable> table_;
-  Buffer table_buffer_, limits_;
+  bool separable_ = false;
+  bool unrolled_ = false;
+  bool grouped_ = false;             // separable: entries regrouped by sample (patch_decode.comp GROUPED)
+  Buffer sample_offsets_, grouped_entries_;
+  std::optional<SynthesisTable> table_;  // Mallat path
+  std::optional<SampleSynthesis> row_;   // separable path
+  Buffer table_buffer_, limits_, decode_list_;
+  uint32_t decode_count_ = 0;
   VkOwner<VkDescriptorSetLayout> set_layout_;
   VkOwner<VkPipelineLayout> layout_;
   VkOwner<VkPipeline> pipeline_;
   VkOwner<VkDescriptorPool> pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  uint32_t push_[8] = {};
+  std::vector<uint8_t> push_;
   double table_ms_ = 0;
 };
 

@@ -98,9 +98,11 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
     const double dist = request.distance.value_or(dist0 > 0 ? dist0 : 3 * radius);
     if (!(dist > 0)) return make_error(ErrorCode::InvalidArgument, "--distance must be positive");
     const double ar = az * std::numbers::pi / 180, er = el * std::numbers::pi / 180;
-    const V3 eye{centre[0] + dist * std::cos(er) * std::sin(ar), centre[1] + dist * std::sin(er),
-                 centre[2] + dist * std::cos(er) * std::cos(ar)};
-    auto f = normalized(sub(centre, eye), "orbit view direction");
+    const V3 target{centre[0] + request.target_offset[0], centre[1] + request.target_offset[1],
+                    centre[2] + request.target_offset[2]};
+    const V3 eye{target[0] + dist * std::cos(er) * std::sin(ar), target[1] + dist * std::sin(er),
+                 target[2] + dist * std::cos(er) * std::cos(ar)};
+    auto f = normalized(sub(target, eye), "orbit view direction");
     if (!f) return f.error();
     // Straight up or down: any horizontal axis does as the image x axis.
     V3 up{0, 1, 0};

@@ -23,6 +23,10 @@ struct ViewRequest {
   // Indices into metadata extra.lights to switch on instead of the lights of
   // the grid point (--light). The residual still comes from the grid point.
   std::optional<std::vector<uint32_t>> lights;
+  // The orbit looks at the mesh centre plus this offset (the window's pan);
+  // zero for the CLI. Ignored with view_index. Last, so that positional
+  // initialisers of the fields above stay valid.
+  std::array<double, 3> target_offset{};
 };
 
 struct FrameLight {

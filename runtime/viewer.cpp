@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/decode/block_decoder.h"
+
 namespace wtex::runtime {
 
 gpu::FrameUniforms frame_uniforms(const ViewSetup& v, const container::ContainerView& c, const decode::Lobe& lobe,
@@ -53,10 +55,11 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
   if (v->gpu_->has_residual) {
-    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view());
+    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample);
     if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
     v->decoder_ = std::move(d.value());
     WTEX_TRY(v->decoder_->set_budget(options.budget));
+    if (options.cull_back_faces && v->decoder_->separable()) v->culling_.emplace(v->container_.view());
   }
   if (v->ctx_->timestamp_period_ns() > 0) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -72,6 +75,13 @@ Viewer::~Viewer() {
   decoder_.reset();
   gpu_.reset();
   if (queries_ && ctx_) vkDestroyQueryPool(ctx_->device(), queries_, nullptr);
+}
+
+std::string Viewer::decode_path() const {
+  if (!decoder_) return "none";
+  if (!decoder_->separable()) return "mallat (n-D table)";
+  return std::string("separable (") + (decoder_->unrolled() ? "unrolled" : "loop") + ", " +
+         (decoder_->grouped() ? "grouped" : "raw entries") + ")";
 }
 
 Status Viewer::set_budget(double fraction) {
@@ -107,7 +117,7 @@ Result<std::array<double, 2>> Viewer::submit_timed(bool decode) {
 Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   if (!renderer_ || view.width != width_ || view.height != height_) {
     renderer_.reset();
-    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height);
+    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, options_.cull_back_faces);
     if (!r) return r.error();
     renderer_ = std::move(r.value());
     width_ = view.width;
@@ -118,7 +128,17 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   const bool same = have_decoded_ && view.weights.size() == decoded_for_.size() &&
                     std::equal(view.weights.begin(), view.weights.end(), decoded_for_.begin(),
                                [](auto& a, auto& b) { return a.flat_index == b.flat_index && a.weight == b.weight; });
-  t.decoded = decoder_ && need_residual && !same;
+  bool same_blocks = true;
+  std::vector<uint32_t> blocks;
+  if (culling_ && need_residual) {
+    blocks = culling_->visible_blocks(view.camera_position);
+    same_blocks = blocks == decoded_blocks_;
+  }
+  t.decoded = decoder_ && need_residual && !(same && same_blocks);
+  if (t.decoded && culling_) {
+    WTEX_TRY(decoder_->set_decode_list(blocks));
+    decoded_blocks_ = std::move(blocks);
+  }
   if (t.decoded) {
     WTEX_TRY(decoder_->set_view(view.weights));
     t.table_ms = decoder_->last_table_ms();
@@ -149,11 +169,15 @@ Result<std::vector<float>> Viewer::read_residual_atlas() const {
 
 Result<std::pair<double, double>> Viewer::decode_all_samples() {
   if (!decoder_) return make_error(ErrorCode::InvalidArgument, "the container has no residual to decode");
-  auto table = SynthesisTable::make(*container_.view().coefficients, container_.view().atlas.patch_size);
-  if (!table) return table.error();
+  auto block = decode::BlockDecoder::make(*container_.view().coefficients);
+  if (!block) return block.error();
+  uint32_t grid_size = 1;  // original sampling-grid points
+  for (size_t a = 2; a < block->spec().shape.size(); ++a) grid_size *= static_cast<uint32_t>(block->spec().shape[a]);
   std::unique_ptr<FrameRenderer> keep = std::move(renderer_);  // decode only, no draw
+  if (decoder_->separable()) WTEX_TRY(decoder_->set_decode_list(std::nullopt));  // every patch, no culling
+  decoded_blocks_.clear();
   double gpu_ms = 0, cpu_ms = 0;
-  for (uint32_t g = 0; g < table->grid_size(); ++g) {
+  for (uint32_t g = 0; g < grid_size; ++g) {
     WTEX_TRY(decoder_->set_view({{g, 1.0f}}));
     cpu_ms += decoder_->last_table_ms();
     auto ms = submit_timed(true);

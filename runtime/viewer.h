@@ -9,6 +9,7 @@
 #include "common/container/container_reader.h"
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime/frame_renderer.h"
+#include "runtime/patch_culling.h"
 #include "runtime/residual_decoder.h"
 #include "runtime/view_setup.h"
 
@@ -18,6 +19,16 @@ struct ViewerOptions {
   ContextOptions context;
   RenderMode mode = RenderMode::Full;
   double budget = 1.0;
+  // Skip faces whose outward side points away from the camera: the draw
+  // culls them and (separable containers) the decode skips their patches,
+  // which keep what they last held (runtime/patch_culling.h). Exact for
+  // closed meshes; turn off to see inside open ones, or to read the whole
+  // residual atlas of a view.
+  bool cull_back_faces = true;
+  // Separable containers: regroup entries by sample once per budget so a
+  // view visits only the samples it uses (docs/runtime.md). Off: the
+  // fallback that walks every entry (used when the offsets exceed a binding).
+  bool group_entries_by_sample = true;
 };
 
 struct FrameTimings {
@@ -37,6 +48,19 @@ class Viewer {
   const container::ContainerView& container() const { return container_.view(); }
   const Context& context() const { return *ctx_; }
   Status set_budget(double fraction);
+  // Which residual decode runs: "separable (unrolled, grouped)",
+  // "separable (loop, raw entries)" and the other two combinations,
+  // "mallat (n-D table)", or "none" without a residual.
+  std::string decode_path() const;
+  // The window switches modes live; the next render() uses it (and decodes
+  // the residual then if the new mode needs it and the view has none yet).
+  void set_mode(RenderMode mode) { options_.mode = mode; }
+  RenderMode mode() const { return options_.mode; }
+  double budget() const { return options_.budget; }
+  // The colour target of the last render() (RGBA32F, GENERAL layout after
+  // the frame), for a presenter that copies it on the GPU; null before the
+  // first frame. Replaced when the frame size changes.
+  const Image* frame_target() const { return renderer_ ? &renderer_->color_target() : nullptr; }
   // Decodes the residual when the view's weights changed, then draws.
   Result<FrameTimings> render(const ViewSetup& view);
   // Linear RGB, or RGBA with alpha = coverage.
@@ -57,6 +81,8 @@ class Viewer {
   std::unique_ptr<FrameRenderer> renderer_;
   uint32_t width_ = 0, height_ = 0;
   std::vector<decode::GridWeight> decoded_for_;
+  std::optional<PatchCulling> culling_;      // separable decode with cull_back_faces
+  std::vector<uint32_t> decoded_blocks_;     // the decode list of the last decode (culling only)
   bool have_decoded_ = false;
   VkQueryPool queries_ = VK_NULL_HANDLE;
   ViewerOptions options_;

@@ -8,7 +8,19 @@
 namespace wtex::runtime {
 
 Error vk_error(VkResult r, const std::string& what) {
-  return make_error(ErrorCode::Unsupported, what + " failed (VkResult " + std::to_string(static_cast<int>(r)) + ")");
+  // The results a working program can still meet at run time get a name and
+  // a hint, so that running out of GPU memory or losing the device reads as
+  // what it is.
+  std::string name;
+  switch (r) {
+    case VK_ERROR_OUT_OF_HOST_MEMORY: name = "VK_ERROR_OUT_OF_HOST_MEMORY: out of host memory"; break;
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY: name = "VK_ERROR_OUT_OF_DEVICE_MEMORY: out of GPU memory (try a smaller --budget or object)"; break;
+    case VK_ERROR_DEVICE_LOST: name = "VK_ERROR_DEVICE_LOST: the GPU device was lost (driver reset or hang)"; break;
+    case VK_ERROR_INITIALIZATION_FAILED: name = "VK_ERROR_INITIALIZATION_FAILED"; break;
+    default: break;
+  }
+  return make_error(ErrorCode::Unsupported, what + " failed (VkResult " + std::to_string(static_cast<int>(r)) +
+                                                (name.empty() ? "" : ", " + name) + ")");
 }
 
 namespace {
@@ -86,7 +98,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   c->counter_->print = options.print_messages;
   WTEX_TRY(c->create_instance(options));
   WTEX_TRY(c->pick_physical(options.device));
-  WTEX_TRY(c->create_device());
+  WTEX_TRY(c->create_device(options.device_extensions));
   return c;
 }
 
@@ -107,6 +119,7 @@ Status Context::create_instance(const ContextOptions& o) {
     ci.pNext = &dbg;
     validation_ = true;
   }
+  for (const std::string& e : o.instance_extensions) extensions.push_back(e.c_str());
   ci.pApplicationInfo = &app;
   ci.enabledLayerCount = static_cast<uint32_t>(layers.size());
   ci.ppEnabledLayerNames = layers.data();
@@ -128,7 +141,7 @@ Status Context::create_instance(const ContextOptions& o) {
 
 Status Context::pick_physical(const std::string& request) {
   uint32_t n = 0;
-  vkEnumeratePhysicalDevices(instance_, &n, nullptr);
+  WTEX_VK(vkEnumeratePhysicalDevices(instance_, &n, nullptr), "vkEnumeratePhysicalDevices");
   std::vector<VkPhysicalDevice> handles(n);
   if (n) WTEX_VK(vkEnumeratePhysicalDevices(instance_, &n, handles.data()), "vkEnumeratePhysicalDevices");
   std::vector<DeviceInfo> infos;
@@ -155,7 +168,7 @@ Status Context::pick_physical(const std::string& request) {
   return make_error(ErrorCode::Unsupported, "device '" + name_ + "' has no graphics+compute queue");
 }
 
-Status Context::create_device() {
+Status Context::create_device(const std::vector<std::string>& extensions) {
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   q.queueFamilyIndex = queue_family_;
@@ -164,6 +177,10 @@ Status Context::create_device() {
   VkDeviceCreateInfo ci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &q;
+  std::vector<const char*> names;
+  for (const std::string& e : extensions) names.push_back(e.c_str());
+  ci.enabledExtensionCount = static_cast<uint32_t>(names.size());
+  ci.ppEnabledExtensionNames = names.data();
   WTEX_VK(vkCreateDevice(physical_, &ci, nullptr, &device_), "vkCreateDevice");
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -182,16 +199,28 @@ Status Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& reco
   WTEX_VK(vkAllocateCommandBuffers(device_, &ai, &cb), "vkAllocateCommandBuffers");
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  vkBeginCommandBuffer(cb, &bi);
-  record(cb);
-  vkEndCommandBuffer(cb);
-  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  si.commandBufferCount = 1;
-  si.pCommandBuffers = &cb;
-  VkResult r = vkQueueSubmit(queue_, 1, &si, VK_NULL_HANDLE);
-  if (r == VK_SUCCESS) r = vkQueueWaitIdle(queue_);
+  // Begin and end can fail for lack of memory; the command buffer is freed
+  // on every path.
+  VkResult r = vkBeginCommandBuffer(cb, &bi);
+  const char* step = "vkBeginCommandBuffer";
+  if (r == VK_SUCCESS) {
+    record(cb);
+    r = vkEndCommandBuffer(cb);
+    step = "vkEndCommandBuffer";
+  }
+  if (r == VK_SUCCESS) {
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cb;
+    r = vkQueueSubmit(queue_, 1, &si, VK_NULL_HANDLE);
+    step = "vkQueueSubmit";
+    if (r == VK_SUCCESS) {
+      r = vkQueueWaitIdle(queue_);  // VK_ERROR_DEVICE_LOST arrives here
+      step = "vkQueueWaitIdle";
+    }
+  }
   vkFreeCommandBuffers(device_, pool_, 1, &cb);
-  WTEX_VK(r, "vkQueueSubmit/vkQueueWaitIdle");
+  WTEX_VK(r, step);
   return ok_status();
 }
 

@@ -17,6 +17,10 @@ struct ContextOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + debug messenger
   std::string device;       // "" = prefer discrete, then integrated, virtual, CPU; else a name substring or an index
   bool print_messages = true;  // validation messages to stderr
+  // Extra extensions a presenter needs (the window: the surface extensions
+  // GLFW names, and VK_KHR_swapchain); headless leaves them empty.
+  std::vector<std::string> instance_extensions;
+  std::vector<std::string> device_extensions;
 };
 
 // Counts the WARNING/ERROR messages of VALIDATION/PERFORMANCE type (the
@@ -65,7 +69,7 @@ class Context {
   Context() = default;
   Status create_instance(const ContextOptions& o);
   Status pick_physical(const std::string& request);
-  Status create_device();
+  Status create_device(const std::vector<std::string>& extensions);
 
   std::unique_ptr<MessageCounter> counter_ = std::make_unique<MessageCounter>();
   bool validation_ = false;

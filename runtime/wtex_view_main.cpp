@@ -1,6 +1,7 @@
-// wtex-view: renders a .wtex container with Vulkan. This build has the
-// headless path only (the window presenter is a later issue):
+// wtex-view: renders a .wtex container with Vulkan, headless to a file or in
+// a window (runtime/window/):
 //   wtex-view OBJECT.wtex --headless --out FRAME.png|FRAME.exr [options]
+//   wtex-view OBJECT.wtex [--script FILE] [--no-vsync] [options]
 #include <algorithm>
 #include <cstdio>
 #include <optional>
@@ -13,6 +14,8 @@
 #include "common/core/atomic_file.h"
 #include "runtime/headless_presenter.h"
 #include "runtime/viewer.h"
+#include "runtime/window/viewer_script.h"
+#include "runtime/window/window_app.h"
 
 namespace {
 
@@ -32,16 +35,17 @@ int fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace wtex::runtime;
-  CLI::App app{"Render a .wtex container with Vulkan (headless: to a PNG or EXR file)"};
+  CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
   std::string input, out, mode_name = "full", timings, device;
-  bool headless = false, validation = false;
+  bool headless = false, validation = false, no_vsync = false, no_cull = false;
+  std::string script;
   uint32_t width = 0, height = 0, frames = 1;
   std::optional<uint32_t> view_index;
   std::optional<double> azimuth, elevation, distance;
   double budget = 1.0;
   std::vector<uint32_t> lights;
   app.add_option("container", input, "the .wtex file")->required();
-  app.add_flag("--headless", headless, "render to --out without a window (the only mode of this build)");
+  app.add_flag("--headless", headless, "render to --out without a window");
   app.add_option("--out", out, "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is appended");
   app.add_option("--width", width, "image width (default: the captured camera's)");
   app.add_option("--height", height, "image height (default: the captured camera's)");
@@ -58,12 +62,45 @@ int main(int argc, char** argv) {
   app.add_option("--timings", timings, "write GPU timestamp medians as JSON");
   app.add_option("--device", device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
   app.add_flag("--validation", validation, "enable the Khronos validation layer (always on in debug builds)");
+  app.add_flag("--no-cull", no_cull,
+               "headless: decode and draw back-facing patches too (by default faces whose outward side points away "
+               "from the camera are skipped; exact for closed meshes)");
+  app.add_flag("--no-vsync", no_vsync, "window: present without waiting for vertical sync");
+  app.add_option("--script", script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
+  app.footer(std::string("Without --headless a window opens (mouse: left-drag orbits, right/shift-drag pans, "
+                         "ctrl-drag moves the light, wheel dollies, double-click re-centres; keys: F frames, "
+                         "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay; "
+                         "--mode also takes 'error'). --width/--height size the window.\n") +
+             wtex::runtime::window::script_help());
   CLI11_PARSE(app, argc, argv);
 
 #ifndef NDEBUG
   validation = true;
 #endif
-  if (!headless) return fail("only --headless rendering is available in this build");
+  if (!headless) {
+    if (!out.empty()) return fail("--out needs --headless");
+    if (frames != 1) return fail("--frames needs --headless");
+    if (azimuth || elevation || distance || !lights.empty())
+      return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light need --headless");
+    auto wmode = wtex::runtime::window::parse_display_mode(mode_name);
+    if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
+    if (!(budget > 0 && budget <= 1)) return fail("--budget must be in (0, 1]");
+    wtex::runtime::window::WindowAppOptions w;
+    w.container = input;
+    w.context.validation = validation;
+    w.context.device = device;
+    w.mode = *wmode;
+    w.budget = budget;
+    w.width = width;
+    w.height = height;
+    w.view_index = view_index;
+    w.vsync = !no_vsync;
+    w.cull_back_faces = !no_cull;
+    if (!script.empty()) w.script = script;
+    w.timings = timings;
+    return wtex::runtime::window::run_window_app(w);
+  }
+  if (!script.empty() || no_vsync) return fail("--script and --no-vsync are for the window (without --headless)");
   if (out.empty()) return fail("--out FRAME.png|FRAME.exr is required");
   auto mode = parse_render_mode(mode_name);
   if (!mode) return fail(mode.error().message());
@@ -82,6 +119,7 @@ int main(int argc, char** argv) {
   options.context.device = device;
   options.mode = mode.value();
   options.budget = budget;
+  options.cull_back_faces = !no_cull;
   auto viewer = Viewer::open(input, options);
   if (!viewer) return fail(viewer.error().message());
   Viewer& v = *viewer.value();

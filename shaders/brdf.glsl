@@ -8,10 +8,43 @@
 const float kDegenerateHalfLength = 1e-6;
 // conventions.h kMinGaussianSigma: keeps 2σ² a normal float (no 0/0 at α = 0).
 const float kMinGaussianSigma = 1e-4;
+// conventions.h kMinCosine: N·L or N·V at or below this is grazing (the terms
+// return 0); keeps a GPU that flushes denormals and the CPU on the same side.
+const float kMinCosine = 1e-30;
+
+// conventions.h kMinDirectionLength / kMinNormalLength: shorter vectors have
+// no direction (a light or camera at the point, a normal that cancelled).
+const float kMinDirectionLength = 1e-10;
+const float kMinNormalLength = 1e-20;
+// Largest finite float: rejects infinite inputs in normalize_or_zero.
+const float kFloatMax = 3.40282347e38;
 
 // Angle between unit vectors via atan2(|a×b|, a·b): accurate near 0 and π,
-// where acos(a·b) loses half its digits; atan2(0, 0) is 0, so it never NaNs.
-float angle_between(vec3 a, vec3 b) { return atan(length(cross(a, b)), dot(a, b)); }
+// where acos(a·b) loses half its digits. GLSL leaves atan(0, 0) undefined, so
+// a zero vector returns 0 explicitly (as angles.cpp does).
+float angle_between(vec3 a, vec3 b) {
+  float s = length(cross(a, b)), c = dot(a, b);
+  if (s == 0.0 && c == 0.0) return 0.0;
+  return atan(s, c);
+}
+
+// angles.cpp normalize_or_zero: v/|v|, or zero when |v| <= min_length or v is
+// not finite. Scaled by the largest component so |v|² neither overflows nor
+// goes subnormal (a GPU may flush subnormals to 0, the CPU does not).
+vec3 normalize_or_zero(vec3 v, float min_length) {
+  vec3 a = abs(v);
+  float m = max(a.x, max(a.y, a.z));
+  // |v| < 2m, so m <= min_length/2 means too short; the negation catches NaN.
+  if (!(m > 0.5 * min_length) || !(m <= kFloatMax)) return vec3(0.0);
+  vec3 u = v / m;            // m > 0 checked above
+  float len_u = length(u);   // in [1, √3]
+  if (!(m * len_u > min_length)) return vec3(0.0);
+  return u / len_u;          // len_u >= 1
+}
+
+// angles.cpp direction_or_zero: unit vector from `from` to `to`, zero when
+// they (nearly) coincide.
+vec3 direction_or_zero(vec3 from, vec3 to) { return normalize_or_zero(to - from, kMinDirectionLength); }
 
 // Unit half vector (eq. 12); false when L ≈ −V (no meaningful bisector).
 bool half_vector(vec3 l, vec3 v, out vec3 h) {
@@ -33,13 +66,13 @@ float gaussian_lobe(float alpha, float sigma) {
 // Eq. 8: K_d (N·L), zero when the light or the camera is behind the surface.
 float lambert(vec3 n, vec3 l, vec3 v, float kd) {
   float nl = dot(n, l), nv = dot(n, v);
-  if (!(nl > 0.0) || !(nv > 0.0)) return 0.0;
+  if (!(nl > kMinCosine) || !(nv > kMinCosine)) return 0.0;  // grazing counts as unlit / unseen
   return kd * nl;
 }
 
 // Eq. 13: K_s exp(−α²/2σ²), α via atan2 (the lobe peak is where acos is worst).
 float torrance_sparrow_simple(vec3 n, vec3 l, vec3 v, float ks, float sigma) {
-  if (!(dot(n, l) > 0.0) || !(dot(n, v) > 0.0)) return 0.0;
+  if (!(dot(n, l) > kMinCosine) || !(dot(n, v) > kMinCosine)) return 0.0;  // grazing: unlit / unseen
   vec3 h;
   if (!half_vector(l, v, h)) return 0.0;
   return ks * gaussian_lobe(angle_between(n, h), sigma);
@@ -71,7 +104,9 @@ float geometric_attenuation(float nh, float nv, float nl, float vh) {
 // Eq. 9: F G K_s / cos θ_r · exp(−α²/2σ²).
 float torrance_sparrow_full(vec3 n, vec3 l, vec3 v, float ks, float sigma, float eta) {
   float nl = dot(n, l), nv = dot(n, v);
-  if (!(nl > 0.0) || !(nv > 0.0)) return 0.0;
+  // Grazing counts as unlit / unseen; without the floor a GPU that flushes a
+  // subnormal N·V to 0 would drop an O(1) F·G/N·V that the CPU keeps.
+  if (!(nl > kMinCosine) || !(nv > kMinCosine)) return 0.0;
   vec3 h;
   if (!half_vector(l, v, h)) return 0.0;
   float g = geometric_attenuation(dot(n, h), nv, nl, dot(v, h));

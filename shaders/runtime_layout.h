@@ -57,7 +57,24 @@ struct DecodePush {
   uint reserved1;
 };
 
+// Push constants of the separable patch decode (shaders/patch_decode.comp).
+struct PatchDecodePush {
+  uint block_count;   // blocks in the decode list
+  uint x_bits;
+  uint y_bits;
+  uint active_count;  // grouped entries: (sample, weight) pairs of the view's row that are not 0
+  vec4 dec_lo[2];     // analysis low-pass taps 0..7 (the inverse scatters with them; unused taps 0)
+  vec4 dec_hi[2];     // analysis high-pass taps
+  uint sample_count;  // grouped entries: S, the padded flat sample count (offsets per block: S + 1)
+  uint reserved1;
+  uint reserved2;
+  uint reserved3;
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(PatchDecodePush) == 96);
+static_assert(offsetof(PatchDecodePush, dec_lo) == 16);
+static_assert(offsetof(PatchDecodePush, dec_hi) == 48);
 static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 * WTEX_MAX_LIGHTS * 2 + 16 + 32);
 static_assert(offsetof(FrameUniforms, camera_position) == 64);
 static_assert(offsetof(FrameUniforms, light_position) == 80);

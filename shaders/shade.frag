@@ -21,26 +21,30 @@ layout(location = 2) in vec2 v_uv;
 layout(location = 3) flat in uint v_face;
 layout(location = 0) out vec4 out_color;
 
-// Unit vector from a to b, or zero when they coincide (no direction, no light).
-vec3 direction_or_zero(vec3 from, vec3 to) {
-  vec3 d = to - from;
-  float len2 = dot(d, d);
-  if (!(len2 > 1e-20)) return vec3(0.0);
-  return d / sqrt(len2);  // len2 > 0 checked above
-}
-
 void main() {
-  // Nearest texel of the face's own patch: clamp keeps edge fragments from
-  // reading the neighbour's patch.
+  // Bilinear lookup inside the face's own patch, exactly as wtex-eval's
+  // image-space render (encoder/core/image_space_score.cpp): patch
+  // coordinates are the barycentrics times m, texel centres sit at + 1/2,
+  // and the footprint is clamped to the patch so edge fragments never read
+  // the neighbour's patch. m >= 2 (the atlas refuses less), so i0 + 1 < m.
+  int m = int(frame.patch_size);
   ivec2 origin = ivec2(origins[2u * v_face], origins[2u * v_face + 1u]);
-  ivec2 texel = ivec2(floor(v_uv * vec2(frame.atlas_width, frame.atlas_height)));
-  texel = clamp(texel, origin, origin + ivec2(int(frame.patch_size) - 1));
+  vec2 local = v_uv * vec2(frame.atlas_width, frame.atlas_height) - vec2(origin);
+  vec2 f = clamp(local - 0.5, vec2(0.0), vec2(float(m - 1)));
+  ivec2 i0 = min(ivec2(f), ivec2(m - 2));
+  vec2 a = f - vec2(i0);
+  ivec2 t00 = origin + i0;
+  ivec2 t10 = t00 + ivec2(1, 0), t01 = t00 + ivec2(0, 1), t11 = t00 + ivec2(1, 1);
+  // (1-ay)((1-ax) v00 + ax v10) + ay((1-ax) v01 + ax v11), the CPU's order.
+  vec4 w = vec4((1.0 - a.y) * (1.0 - a.x), (1.0 - a.y) * a.x, a.y * (1.0 - a.x), a.y * a.x);
 
-  vec3 kd = texelFetch(albedo, texel, 0).rgb;
+  vec3 kd = w.x * texelFetch(albedo, t00, 0).rgb + w.y * texelFetch(albedo, t10, 0).rgb +
+            w.z * texelFetch(albedo, t01, 0).rgb + w.w * texelFetch(albedo, t11, 0).rgb;
   // A zero normal cannot come from the reader (it rejects them), but an
   // interpolated one can cancel on a crease: fall back to no reflection.
-  float nlen = length(v_normal);
-  vec3 n = nlen > 1e-20 ? v_normal / nlen : vec3(0.0);
+  // normalize_or_zero and direction_or_zero (brdf.glsl) mirror common/brdf/angles.h
+  // and are tested against it on lavapipe (tests/stability/brdf).
+  vec3 n = normalize_or_zero(v_normal, kMinNormalLength);
   vec3 v = direction_or_zero(v_position, frame.camera_position.xyz);
 
   vec3 diffuse = vec3(0.0), specular = vec3(0.0);
@@ -58,7 +62,9 @@ void main() {
   }
   vec3 r = vec3(0.0);
   if (HAS_RESIDUAL)
-    for (int c = 0; c < 3; ++c) r[c] = texelFetch(residual, ivec3(texel, c), 0).r;
+    for (int c = 0; c < 3; ++c)
+      r[c] = w.x * texelFetch(residual, ivec3(t00, c), 0).r + w.y * texelFetch(residual, ivec3(t10, c), 0).r +
+             w.z * texelFetch(residual, ivec3(t01, c), 0).r + w.w * texelFetch(residual, ivec3(t11, c), 0).r;
 
   vec3 color;
   if (frame.mode == WTEX_MODE_MODEL) color = diffuse + specular;

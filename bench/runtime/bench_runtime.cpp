@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/parallel.h"
 #include "common/decode/block_decoder.h"
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime/viewer.h"
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   std::string input, device;
   uint32_t width = 1280, height = 720, views = 12;
   double budget = 1.0;
-  bool validation = false;
+  bool validation = false, no_cull = false;
   int check_view = -1;
   app.add_option("container", input, "the .wtex file")->required();
   app.add_option("--width", width, "frame width");
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--budget", budget, "coefficient budget fraction");
   app.add_option("--device", device, "Vulkan device index or name");
   app.add_flag("--validation", validation, "enable validation (slower; off for timing)");
+  app.add_flag("--no-cull", no_cull, "decode and draw back-facing patches too");
   app.add_option("--check-view", check_view,
                  "also render captured view N on the GPU and with the CPU reference and print the PSNR over covered pixels");
   CLI11_PARSE(app, argc, argv);
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   o.context.validation = validation;
   o.context.device = device;
   o.budget = budget;
+  o.cull_back_faces = !no_cull;
   auto vr = Viewer::open(input, o);
   if (!vr) {
     std::fprintf(stderr, "bench_runtime: %s\n", vr.error().message().c_str());
@@ -54,11 +57,15 @@ int main(int argc, char** argv) {
   Viewer& v = *vr.value();
   const auto& c = v.container();
   std::printf("device            %s\n", v.context().device_name().c_str());
-  std::printf("container         %s: %u faces, patch %u, %zu blocks, %llu entries\n", input.c_str(),
-              c.mesh.face_count(), c.atlas.patch_size, c.coefficients ? c.coefficients->block_count() : size_t(0),
-              static_cast<unsigned long long>(c.coefficients ? c.coefficients->entry_count() : 0));
+  std::printf("container         %s: %u faces, patch %u, %zu blocks, %llu entries, %s decomposition\n",
+              input.c_str(), c.mesh.face_count(), c.atlas.patch_size,
+              c.coefficients ? c.coefficients->block_count() : size_t(0),
+              static_cast<unsigned long long>(c.coefficients ? c.coefficients->entry_count() : 0),
+              c.coefficients ? wtex::container::block_decomposition_name(c.coefficients->decomposition()) : "no");
+  std::printf("decode path       %s\n", v.decode_path().c_str());
+  std::printf("culling           %s\n", no_cull ? "off" : "back-facing patches skipped (decode) and culled (draw)");
 
-  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms;
+  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms;
   for (uint32_t i = 0; i < views; ++i) {
     // Azimuths between the captured samples: each one is a new blend.
     ViewRequest req;
@@ -70,12 +77,20 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_runtime: %s\n", view.error().message().c_str());
       return 1;
     }
+    const auto w0 = std::chrono::steady_clock::now();
     auto t = v.render(view.value());
+    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
     if (!t) {
       std::fprintf(stderr, "bench_runtime: %s\n", t.error().message().c_str());
       return 1;
     }
+    // The same view again: no decode, the draw alone (what a window redraw costs).
+    const auto r0 = std::chrono::steady_clock::now();
+    if (!v.render(view.value()).ok()) return 1;
+    const double redraw = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
     if (i == 0) continue;  // first frame: pipeline warm-up
+    wall_ms.push_back(wall);
+    redraw_wall_ms.push_back(redraw);
     decode_ms.push_back(t->decode_ms);
     table_ms.push_back(t->table_ms);
     draw_ms.push_back(t->draw_ms);
@@ -85,6 +100,9 @@ int main(int argc, char** argv) {
               median(table_ms));
   std::printf("draw %ux%u     %.2f ms GPU median\n", width, height, median(draw_ms));
   std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
+  std::printf("frame wall clock  %.2f ms median for a new view (CPU setup + uploads + submit + GPU + wait); "
+              "%.2f ms to redraw an unchanged view\n",
+              median(wall_ms), median(redraw_wall_ms));
 
   if (c.coefficients) {
     auto full = v.decode_all_samples();
@@ -95,15 +113,29 @@ int main(int argc, char** argv) {
     std::printf("GPU full decode   %.1f ms GPU (+ %.1f ms CPU tables), all grid samples\n", full->first, full->second);
     auto dec = wtex::decode::BlockDecoder::make(*c.coefficients);
     if (!dec) return 1;
-    const auto t0 = std::chrono::steady_clock::now();
-    double sink = 0;
-    for (size_t b = 0; b < c.coefficients->block_count(); ++b) {
-      auto t = dec->decode(*c.coefficients, b, budget);
-      if (!t) return 1;
-      sink += t.value()[0];
+    // wtex-eval's full decode: BlockDecoder::decode of every block, blocks
+    // spread over the cores (encoder/core/evaluation.cpp); also on one thread.
+    for (int threads : {1, 0}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<double> sinks(c.coefficients->block_count(), 0.0);
+      bool failed = false;
+      wtex::parallel_for(
+          c.coefficients->block_count(),
+          [&](size_t b0, size_t b1) {
+            for (size_t b = b0; b < b1; ++b) {
+              auto t = dec->decode(*c.coefficients, b, budget);
+              if (!t) failed = true;
+              else sinks[b] = t.value()[0];
+            }
+          },
+          threads);
+      if (failed) return 1;
+      const double cpu = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      double sink = 0;
+      for (double x : sinks) sink += x;
+      std::printf("CPU full decode   %.1f ms (BlockDecoder over every block, %s, checksum %.3g)\n", cpu,
+                  threads == 1 ? "1 thread" : "all cores, as wtex-eval", sink);
     }
-    const double cpu = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("CPU full decode   %.1f ms (BlockDecoder, 1 thread per block, checksum %.3g)\n", cpu, sink);
   }
   if (check_view >= 0) {
     auto view = setup_view(c, ViewRequest{uint32_t(check_view), {}, {}, {}, 0, 0});

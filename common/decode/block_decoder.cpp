@@ -19,6 +19,9 @@ Result<BlockDecoder> BlockDecoder::make(const container::CoefficientsView& view)
   BlockDecoder d;
   std::optional<container::WaveletId> id;
   d.spec_.padding = wavelet::Padding::Zero;
+  d.spec_.decomposition = view.decomposition() == container::BlockDecomposition::Separable
+                              ? wavelet::Decomposition::Separable
+                              : wavelet::Decomposition::Mallat;
   for (const container::CoefficientAxis& a : view.axes()) {
     d.spec_.shape.push_back(a.original_length);
     d.spec_.levels.push_back(a.levels);

@@ -15,7 +15,8 @@ namespace wtex::decode {
 
 class BlockDecoder {
  public:
-  // Reconstructs the transform from the section's axis records.
+  // Reconstructs the transform from the section's axis records and its
+  // decomposition (Mallat or separable).
   // Unsupported when the axes mix wavelets or name one this build lacks.
   static Result<BlockDecoder> make(const container::CoefficientsView& view);
 

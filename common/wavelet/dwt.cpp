@@ -15,8 +15,10 @@ Result<Tensor<T>> forward(const Tensor<T>& x, const TransformSpec& spec, Wavelet
                                                       " differs from the spec's " + shape_to_string(spec.shape));
   }
   Tensor<T> c = pad_to_spec(x, spec);
-  if (impl == Implementation::Reference) WTEX_TRY(forward_reference(c.data(), c.shape(), spec.levels, wavelet));
-  else WTEX_TRY(forward_fast(c.data(), c.shape(), spec.levels, wavelet, threads));
+  for (const std::vector<int>& levels : decomposition_passes(spec.levels, spec.decomposition)) {
+    if (impl == Implementation::Reference) WTEX_TRY(forward_reference(c.data(), c.shape(), levels, wavelet));
+    else WTEX_TRY(forward_fast(c.data(), c.shape(), levels, wavelet, threads));
+  }
   return c;
 }
 
@@ -30,8 +32,11 @@ Result<Tensor<T>> inverse(const Tensor<T>& coeffs, const TransformSpec& spec, Wa
                                                       " differs from the spec's padded " + shape_to_string(padded));
   }
   Tensor<T> x = coeffs;
-  if (impl == Implementation::Reference) WTEX_TRY(inverse_reference(x.data(), x.shape(), spec.levels, wavelet));
-  else WTEX_TRY(inverse_fast(x.data(), x.shape(), spec.levels, wavelet, threads));
+  // Separable passes commute (disjoint axes), so the order does not matter.
+  for (const std::vector<int>& levels : decomposition_passes(spec.levels, spec.decomposition)) {
+    if (impl == Implementation::Reference) WTEX_TRY(inverse_reference(x.data(), x.shape(), levels, wavelet));
+    else WTEX_TRY(inverse_fast(x.data(), x.shape(), levels, wavelet, threads));
+  }
   return crop_to_spec(x, spec);
 }
 

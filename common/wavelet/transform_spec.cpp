@@ -22,6 +22,27 @@ Result<Padding> parse_padding(std::string_view name) {
 
 const char* padding_name(Padding p) { return p == Padding::Zero ? "zero" : "smooth"; }
 
+Result<Decomposition> parse_decomposition(std::string_view name) {
+  if (name == "mallat") return Decomposition::Mallat;
+  if (name == "separable") return Decomposition::Separable;
+  return make_error(ErrorCode::InvalidArgument,
+                    "unknown decomposition '" + std::string(name) + "' (expected mallat or separable)");
+}
+
+const char* decomposition_name(Decomposition d) { return d == Decomposition::Mallat ? "mallat" : "separable"; }
+
+std::vector<std::vector<int>> decomposition_passes(std::span<const int> levels, Decomposition d) {
+  std::vector<int> all(levels.begin(), levels.end());
+  if (d == Decomposition::Mallat) return {all};
+  std::vector<int> patch(all.size(), 0), rest(all.size(), 0);
+  for (size_t a = 0; a < all.size(); ++a) (a < 2 ? patch : rest)[a] = all[a];
+  std::vector<std::vector<int>> passes;
+  auto any = [](const std::vector<int>& v) { return std::any_of(v.begin(), v.end(), [](int l) { return l > 0; }); };
+  if (any(patch)) passes.push_back(std::move(patch));
+  if (any(rest)) passes.push_back(std::move(rest));
+  return passes;
+}
+
 int max_periodic_levels(size_t n) {
   if (n == 0) return 0;
   int l = 0;

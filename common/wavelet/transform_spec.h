@@ -22,12 +22,34 @@ enum class Padding {
 Result<Padding> parse_padding(std::string_view name);  // "zero" | "smooth"
 const char* padding_name(Padding p);
 
+// How the levels of several transformed axes combine (docs/wavelet.md).
+enum class Decomposition {
+  // Non-standard n-D (pywt wavedecn): at each level every axis that still has
+  // levels is split, and only the all-low corner goes on to the next level.
+  Mallat,
+  // Tensor product of two independent Mallat transforms: one over axes 0 and
+  // 1 (a block's x and y), one over all the other axes (the sampling axes).
+  // Its synthesis factors into "contract the sampling axes, then a 2-D
+  // inverse of the patch", which the runtime decode relies on.
+  Separable,
+};
+Result<Decomposition> parse_decomposition(std::string_view name);  // "mallat" | "separable"
+const char* decomposition_name(Decomposition d);
+
 struct TransformSpec {
   Shape shape;                 // the original (unpadded) shape
   std::vector<int> levels;     // per axis; 0 = axis not transformed
   std::vector<bool> periodic;  // per axis; a periodic axis is never padded
   Padding padding = Padding::Zero;
+  Decomposition decomposition = Decomposition::Mallat;
 };
+
+// The in-place passes a decomposition runs, as per-axis level lists for the
+// n-D Mallat kernels: Mallat = {levels}; Separable = {levels of axes 0-1
+// only, levels of axes 2.. only} (either left out when it has no levels).
+// The two separable passes act on disjoint axes, so they commute: forward
+// and inverse may run them in any order.
+std::vector<std::vector<int>> decomposition_passes(std::span<const int> levels, Decomposition d);
 
 // Largest L with n divisible by 2^L (the levels a periodic axis allows):
 // 36 -> 2, 64 -> 6, 9 -> 0. Returns 0 for n == 0.

@@ -2,6 +2,7 @@ wtex_add_test(test_wavelet
   SOURCES
     filters_test.cpp
     transform_test.cpp
+    decomposition_test.cpp
     fast_vs_reference_test.cpp
     padding_test.cpp
     sparse_selection_test.cpp

@@ -40,12 +40,29 @@ void expect_atlas_agrees(Viewer& v, const std::vector<wtex::decode::GridWeight>&
   EXPECT_GT(max_abs, 1e-3) << "the residual is not trivially zero";
 }
 
-class DecodeAgreement : public ::testing::Test {
+// Every decode path: separable blocks (patch_decode.comp, its unrolled build
+// for 3 levels and its loop build for 2, entries grouped by sample or raw)
+// and Mallat blocks
+// (residual_decode.comp with whole n-D synthesis rows).
+class DecodeAgreement : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    auto v = Viewer::open(runtime_test::sphere_container(), runtime_test::test_options());
+    ViewerOptions o = runtime_test::test_options();
+    o.cull_back_faces = false;  // the whole atlas is compared
+    // "separable_raw": the same container through the ungrouped fallback.
+    const std::string container = GetParam() == "separable_raw" ? "separable" : GetParam();
+    o.group_entries_by_sample = GetParam() != "separable_raw";
+    auto v = Viewer::open(runtime_test::sphere_container(container), o);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewer = std::move(v.value());
+    const bool separable =
+        viewer->container().coefficients->decomposition() == wtex::container::BlockDecomposition::Separable;
+    ASSERT_EQ(separable, GetParam() != "mallat");
+    const std::string expected_path = GetParam() == "mallat"          ? "mallat (n-D table)"
+                                      : GetParam() == "separable_l2"  ? "separable (loop, grouped)"
+                                      : GetParam() == "separable_raw" ? "separable (unrolled, raw entries)"
+                                                                      : "separable (unrolled, grouped)";
+    ASSERT_EQ(viewer->decode_path(), expected_path);
   }
   void TearDown() override {
     if (viewer) {
@@ -55,12 +72,12 @@ class DecodeAgreement : public ::testing::Test {
   std::unique_ptr<Viewer> viewer;
 };
 
-TEST_F(DecodeAgreement, SampledViewsAllBudgets) {
+TEST_P(DecodeAgreement, SampledViewsAllBudgets) {
   for (double budget : {1.0, 0.5, 0.1})
     for (uint32_t g : {0u, 13u, 35u}) expect_atlas_agrees(*viewer, {{g, 1.0f}}, budget);
 }
 
-TEST_F(DecodeAgreement, InterpolatedViews) {
+TEST_P(DecodeAgreement, InterpolatedViews) {
   const auto& axes = viewer->container().metadata.sampling_axes;
   for (double pos : {37.0, 355.0, 123.4}) {
     auto w = wtex::decode::interpolation_weights(axes, {pos});
@@ -70,7 +87,7 @@ TEST_F(DecodeAgreement, InterpolatedViews) {
   }
 }
 
-TEST_F(DecodeAgreement, SmallerBudgetIsACoarserDecode) {
+TEST_P(DecodeAgreement, SmallerBudgetIsACoarserDecode) {
   ViewSetup s = setup_view(viewer->container(), ViewRequest{3u, {}, {}, {}, 32, 32}).value();
   auto full = decode_residual_atlas_cpu(viewer->container(), s.weights, 1.0).value();
   auto error_at = [&](double budget) {
@@ -84,5 +101,49 @@ TEST_F(DecodeAgreement, SmallerBudgetIsACoarserDecode) {
   EXPECT_LT(error_at(1.0), 1e-6);
   EXPECT_GT(error_at(0.05), 1e-4);
 }
+
+TEST(DecodeCulling, FrontPatchesAgreeAndBackPatchesAreSkipped) {
+  ViewerOptions o = runtime_test::test_options();
+  o.cull_back_faces = true;
+  auto vr = Viewer::open(runtime_test::sphere_container("separable"), o);
+  ASSERT_TRUE(vr.ok()) << vr.error().message();
+  Viewer& v = *vr.value();
+  ViewSetup s = setup_view(v.container(), ViewRequest{4u, {}, {}, {}, 32, 32}).value();
+  ASSERT_TRUE(v.render(s).value().decoded);
+  auto gpu = v.read_residual_atlas().value();
+  auto cpu = decode_residual_atlas_cpu(v.container(), s.weights, 1.0).value();
+  const PatchCulling culling(v.container());
+  const auto visible = culling.visible_blocks(s.camera_position);
+  const auto& cv = *v.container().coefficients;
+  ASSERT_GT(visible.size(), cv.block_count() / 4);
+  ASSERT_LT(visible.size(), cv.block_count() * 3 / 4) << "a sphere seen from outside hides about half its faces";
+  std::vector<bool> decoded(cv.block_count(), false);
+  for (uint32_t b : visible) decoded[b] = true;
+  const uint32_t W = v.container().atlas.width, H = v.container().atlas.height, m = v.container().atlas.patch_size;
+  double err_front = 0, max_back = 0, max_cpu_back = 0;
+  for (size_t b = 0; b < cv.block_count(); ++b) {
+    const auto info = cv.block(b);
+    const auto origin = v.container().atlas.origins[info.face];
+    for (uint32_t x = 0; x < m; ++x)
+      for (uint32_t y = 0; y < m; ++y) {
+        const size_t i = (size_t(info.channel) * H + origin.y + y) * W + origin.x + x;
+        if (decoded[b]) err_front = std::max(err_front, double(std::abs(gpu[i] - cpu[i])));
+        else {
+          max_back = std::max(max_back, double(std::abs(gpu[i])));
+          max_cpu_back = std::max(max_cpu_back, double(std::abs(cpu[i])));
+        }
+      }
+  }
+  EXPECT_LE(err_front, 1e-4);
+  EXPECT_EQ(max_back, 0.0) << "culled patches were never decoded, so they hold the initial zero";
+  EXPECT_GT(max_cpu_back, 1e-3) << "the culled patches do have a residual";
+  // The same view from the far side decodes the other half.
+  ViewSetup back = setup_view(v.container(), ViewRequest{22u, {}, {}, {}, 32, 32}).value();
+  EXPECT_NE(culling.visible_blocks(back.camera_position), visible);
+  EXPECT_EQ(v.context().validation_faults(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement, ::testing::Values("separable", "separable_l2", "separable_raw", "mallat"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace

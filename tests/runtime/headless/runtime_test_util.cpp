@@ -19,11 +19,29 @@ int run(const std::string& cmd, std::string* log) { return wtex_test::run_progra
 
 fs::path scratch() { return wtex_test::process_scratch("wtex_runtime_test"); }
 
-fs::path sphere_container() {
+namespace {
+// Encoder flags of each container variant.
+std::string variant_flags(const std::string& variant) {
+  if (variant == "mallat") return " --decomposition mallat";
+  if (variant == "separable_l2") return " --decomposition separable --levels 2";  // no unrolled shader: loop build
+  if (variant == "separable") return " --decomposition separable";
+  throw std::runtime_error("unknown sphere container variant " + variant);
+}
+}  // namespace
+
+fs::path sphere_container(const std::string& variant) {
   const fs::path dir = scratch() / "sphere";
-  const fs::path out = dir / "sphere.wtex";
+  const fs::path out = dir / ("sphere_" + variant + ".wtex");
   if (fs::exists(out)) return out;
   fs::create_directories(dir);
+  if (fs::exists(dir / "session" / "session.json")) {
+    std::string log;
+    if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + out.string() +
+                " --coefficients 20000 -m 8" + variant_flags(variant),
+            &log) != 0)
+      throw std::runtime_error("wtex-encode failed: " + log);
+    return out;
+  }
   std::ofstream(dir / "scene.json") << R"({"schema":{"name":"wavetex-scene","version":1},
  "mesh":{"primitive":"sphere","radius":1.0,"rings":10,"segments":20},
  "camera":{"width":160,"height":160,"fov_y_deg":40},
@@ -40,7 +58,7 @@ fs::path sphere_container() {
           &log) != 0)
     throw std::runtime_error("wtex-simulate failed: " + log);
   if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + out.string() +
-              " --coefficients 20000 -m 8",
+              " --coefficients 20000 -m 8" + variant_flags(variant),
           &log) != 0)
     throw std::runtime_error("wtex-encode failed: " + log);
   return out;

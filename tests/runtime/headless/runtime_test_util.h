@@ -23,8 +23,10 @@ int run(const std::string& cmd, std::string* log = nullptr);
 fs::path scratch();
 
 // Sphere (400 faces), 36 turntable views, patch 8, 20000 coefficients.
-// Made once per process with wtex-simulate + wtex-encode.
-fs::path sphere_container();
+// Variants: "separable" (the encoder's default; 3 levels, the unrolled patch
+// shader), "separable_l2" (2 levels: the generic loop shader) and "mallat".
+// Made once per process and variant with wtex-simulate + wtex-encode.
+fs::path sphere_container(const std::string& variant = "separable");
 
 // Validation on, lavapipe; the test fails on any validation fault at the end.
 wtex::runtime::ViewerOptions test_options();
