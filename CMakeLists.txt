@@ -19,6 +19,13 @@ if(WTEX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ENABLE_FUZZING)
+  # Every library the fuzz targets link carries libFuzzer's coverage hooks and
+  # ASan + UBSan; tests/fuzz adds the targets (docs/security.md).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every program lands in <build>/bin, where tests and scripts look for it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -49,4 +56,7 @@ if(WTEX_BUILD_TESTS)
 endif()
 if(WTEX_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ENABLE_FUZZING)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -3,10 +3,11 @@ add_library(wtex_core STATIC
   core/result.cpp
   core/atomic_file.cpp
   core/parallel.cpp
+  core/progress_bar.cpp
 )
 target_link_libraries(wtex_core PUBLIC Threads::Threads)
 
-foreach(part tensor wavelet container decode image mesh brdf session)
+foreach(part tensor wavelet container decode baselines image mesh brdf session)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Plot a wtex-rd sweep: PSNR (dB) against compression ratio, one line per method.
+"""Plot a wtex-rd sweep: PSNR (dB) against compression ratio, one line per method
+(wavelet-texture, image-based, model-only, eigen-texture, jpeg2000).
 
 Usage: plot_rd.py RD.json OUT.png   (written to a temporary file, then renamed)
 """
@@ -12,6 +13,17 @@ import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+# The paper's method solid, the wavelet baselines dashed, the two external
+# baselines (eigen-texture, OpenJPEG) dotted, so five curves stay readable.
+STYLES = {
+    "wavelet-texture": {"marker": "o", "ls": "-", "color": "C0"},
+    "image-based": {"marker": "s", "ls": "--", "color": "C1"},
+    "model-only": {"marker": "v", "ls": "--", "color": "C2"},
+    "eigen-texture": {"marker": "D", "ls": ":", "color": "C3"},
+    "jpeg2000": {"marker": "^", "ls": ":", "color": "C4"},
+}
 
 
 def main():
@@ -32,7 +44,7 @@ def main():
             ax.axhline(pts[0]["psnr_db"], ls="--", color="gray", label=f"model-only ({pts[0]['ratio']:.1f}:1)")
             continue
         pts.sort(key=lambda p: p["ratio"])
-        ax.plot([p["ratio"] for p in pts], [p["psnr_db"] for p in pts], marker="o", label=m)
+        ax.plot([p["ratio"] for p in pts], [p["psnr_db"] for p in pts], label=m, **STYLES.get(m, {"marker": "o"}))
     ax.set_xscale("log")
     ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}:1"))
     ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())

@@ -13,6 +13,8 @@ add_library(wtex_container STATIC
   specular_section.cpp
   coefficients_section.cpp
   compact_coefficients.cpp
+  eigen_texture_section.cpp
+  jpeg2000_section.cpp
   zstd_frame.cpp
   container_layout.cpp
   container_reader.cpp
@@ -25,14 +27,3 @@ target_link_libraries(wtex_container
 
 add_executable(wtex-inspect inspect/wtex_inspect_main.cpp)
 target_link_libraries(wtex-inspect PRIVATE wtex_container CLI11::CLI11)
-
-# libFuzzer target: configure a separate build with clang and -DENABLE_FUZZING=ON.
-if(ENABLE_FUZZING)
-  # The reader itself carries the coverage and sanitizer instrumentation.
-  target_compile_options(wtex_container PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_options(wtex_container INTERFACE -fsanitize=address,undefined)
-  add_executable(fuzz_container fuzz/fuzz_container.cpp)
-  target_compile_options(fuzz_container PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_container PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_container PRIVATE wtex_container)
-endif()

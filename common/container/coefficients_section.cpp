@@ -81,6 +81,14 @@ const char* entry_encoding_name(EntryEncoding encoding) {
   return "unknown";
 }
 
+const char* block_decomposition_name(BlockDecomposition d) {
+  switch (d) {
+    case BlockDecomposition::Mallat: return "mallat";
+    case BlockDecomposition::Separable: return "separable";
+  }
+  return "unknown";
+}
+
 Result<IndexLayout> make_index_layout(const std::vector<CoefficientAxis>& axes) {
   if (axes.size() < 2) return make_error(ErrorCode::InvalidData, "coefficient blocks need at least x and y axes");
   IndexLayout l;
@@ -180,9 +188,12 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
   if (h.entry_count > limits::kMaxEntries)
     return bad(ErrorCode::LimitExceeded, where, std::to_string(h.entry_count) + " entries, above the limit of " +
                                                     std::to_string(limits::kMaxEntries));
+  if (h.decomposition > static_cast<uint32_t>(BlockDecomposition::Separable))
+    return bad(ErrorCode::Unsupported, where, "unknown block decomposition " + std::to_string(h.decomposition));
   CoefficientsView v;
   v.encoding_ = static_cast<EntryEncoding>(h.entry_encoding);
   v.channels_ = h.channels;
+  v.decomposition_ = static_cast<BlockDecomposition>(h.decomposition);
   for (uint32_t i = 0; i < h.rank; ++i) {
     const CoefficientAxisRecord& r = h.axes[i];
     v.axes_.push_back(CoefficientAxis{r.length, r.original_length, r.levels, static_cast<WaveletId>(r.wavelet),
@@ -347,6 +358,7 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   h.entry_encoding = static_cast<uint32_t>(set.encoding);
   h.rank = static_cast<uint32_t>(set.axes.size());
   h.channels = set.channels;
+  h.decomposition = static_cast<uint32_t>(set.decomposition);
   if (records.size() > limits::kMaxBlocks)
     return bad(ErrorCode::LimitExceeded, where, "too many blocks");
   h.block_count = static_cast<uint32_t>(records.size());

@@ -34,6 +34,15 @@ enum class EntryEncoding : uint32_t {
 };
 const char* entry_encoding_name(EntryEncoding encoding);
 
+// How a block's axes combine into one transform (docs/wavelet.md,
+// "Decompositions"). Stored in the header's former reserved word, so files
+// written before the field existed read as Mallat.
+enum class BlockDecomposition : uint32_t {
+  Mallat = 0,     // non-standard n-D over (x, y, sampling axes…)
+  Separable = 1,  // 2-D Mallat over (x, y) ⊗ Mallat over the sampling axes
+};
+const char* block_decomposition_name(BlockDecomposition d);  // "mallat" | "separable"
+
 enum class WaveletId : uint8_t { None = 0, Haar = 1, Db2 = 2, Db4 = 4 };  // value = Daubechies N
 enum class PaddingMode : uint8_t { None = 0, Zero = 1, Smooth = 2 };
 
@@ -85,6 +94,7 @@ struct CoefficientBlock {
 struct CoefficientSet {
   EntryEncoding encoding = EntryEncoding::Float32;
   uint32_t channels = 3;
+  BlockDecomposition decomposition = BlockDecomposition::Mallat;
   std::vector<CoefficientAxis> axes;  // rank 2..8
   std::vector<CoefficientBlock> blocks;
   int zstd_level = 15;  // EntryEncoding::Compact only
@@ -108,6 +118,7 @@ class CoefficientsView {
  public:
   EntryEncoding encoding() const { return encoding_; }
   uint32_t channels() const { return channels_; }
+  BlockDecomposition decomposition() const { return decomposition_; }
   const std::vector<CoefficientAxis>& axes() const { return axes_; }
   const IndexLayout& index_layout() const { return layout_; }
 
@@ -137,6 +148,7 @@ class CoefficientsView {
   friend Result<CoefficientsView> parse_coefficients(std::span<const uint8_t>, const std::string&);
   EntryEncoding encoding_ = EntryEncoding::Float32;
   uint32_t channels_ = 0;
+  BlockDecomposition decomposition_ = BlockDecomposition::Mallat;
   std::vector<CoefficientAxis> axes_;
   IndexLayout layout_;
   size_t block_count_ = 0;

@@ -18,7 +18,7 @@ Error fail(ErrorCode code, const std::string& name, const std::string& what) {
 std::string n2s(uint64_t v) { return std::to_string(v); }
 
 bool is_known_type(uint32_t type) {
-  return type >= static_cast<uint32_t>(SectionType::Metadata) && type <= static_cast<uint32_t>(SectionType::Coefficients);
+  return type >= static_cast<uint32_t>(SectionType::Metadata) && type <= static_cast<uint32_t>(SectionType::Jpeg2000);
 }
 
 uint64_t header_checksum_of(std::span<const uint8_t> bytes, uint32_t header_size) {

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <new>
@@ -26,6 +27,8 @@ uint16_t expected_payload_major(SectionType type) {
     case SectionType::Diffuse: return kDiffusePayloadMajor;
     case SectionType::Specular: return kSpecularPayloadMajor;
     case SectionType::Coefficients: return kCoefficientsPayloadMajor;
+    case SectionType::EigenTexture: return kEigenTexturePayloadMajor;
+    case SectionType::Jpeg2000: return kJpeg2000PayloadMajor;
   }
   return 0;
 }
@@ -58,6 +61,32 @@ Result<Located> locate(const ContainerLayout& layout, const std::string& name, S
   return l;
 }
 
+// The baseline sections cover the same faces, atlas and sampling grid as
+// the file's other sections.
+Status cross_check_baselines(const ContainerView& c, const std::string& name) {
+  uint64_t grid_points = 1;
+  // Up to 6 axes of 65536 values could overflow 64 bits: saturate, since the
+  // sections hold at most 65536 views anyway.
+  for (const SamplingAxis& a : c.metadata.sampling_axes)
+    grid_points = std::min<uint64_t>(grid_points * a.values.size(), uint64_t{1} << 32);
+  if (c.eigen_texture) {
+    const EigenTextureParams& e = *c.eigen_texture;
+    if (e.face_count != c.mesh.face_count() || e.patch_size != c.atlas.patch_size || e.views != grid_points ||
+        e.mean_width != c.atlas.width || e.mean_height != c.atlas.height)
+      return fail(ErrorCode::InvalidData, name, "eigen-texture section (" + std::to_string(e.face_count) + " faces, m = " +
+                                                    std::to_string(e.patch_size) + ", " + std::to_string(e.views) +
+                                                    " views) does not match the mesh, atlas and sampling grid");
+  }
+  if (c.jpeg2000) {
+    const Jpeg2000Params& j = *c.jpeg2000;
+    if (j.width != c.atlas.width || j.height != c.atlas.height || j.codestreams.size() != grid_points)
+      return fail(ErrorCode::InvalidData, name, "jpeg2000 section (" + std::to_string(j.codestreams.size()) + " views of " +
+                                                    std::to_string(j.width) + "x" + std::to_string(j.height) +
+                                                    ") does not match the atlas and sampling grid");
+  }
+  return ok_status();
+}
+
 Status cross_check(const ContainerView& c, const std::string& name) {
   const uint32_t faces = c.mesh.face_count();
   if (c.atlas.face_count() != faces)
@@ -68,6 +97,7 @@ Status cross_check(const ContainerView& c, const std::string& name) {
     return fail(ErrorCode::InvalidData, name, "diffuse albedo is " + std::to_string(c.diffuse->width) + "x" +
                                                   std::to_string(c.diffuse->height) + " but the atlas is " +
                                                   std::to_string(c.atlas.width) + "x" + std::to_string(c.atlas.height));
+  WTEX_TRY(cross_check_baselines(c, name));
   if (!c.coefficients) return ok_status();
   const CoefficientsView& k = *c.coefficients;
   const auto& axes = k.axes();
@@ -129,6 +159,8 @@ Result<ContainerView> parse_container(std::span<const uint8_t> bytes, const std:
   WTEX_TRY(parse_into(c.layout, name, SectionType::Diffuse, false, parse_diffuse, c.diffuse));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Specular, false, parse_specular, c.specular));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Coefficients, false, parse_coefficients, c.coefficients));
+  WTEX_TRY(parse_into(c.layout, name, SectionType::EigenTexture, false, parse_eigen_texture, c.eigen_texture));
+  WTEX_TRY(parse_into(c.layout, name, SectionType::Jpeg2000, false, parse_jpeg2000, c.jpeg2000));
   WTEX_TRY(cross_check(c, name));
   return c;
 }

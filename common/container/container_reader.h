@@ -14,6 +14,8 @@
 #include "common/container/coefficients_section.h"
 #include "common/container/container_layout.h"
 #include "common/container/diffuse_section.h"
+#include "common/container/eigen_texture_section.h"
+#include "common/container/jpeg2000_section.h"
 #include "common/container/mesh_section.h"
 #include "common/container/metadata_section.h"
 #include "common/container/specular_section.h"
@@ -36,6 +38,8 @@ struct ContainerView {
   std::optional<DiffuseParams> diffuse;
   std::optional<SpecularParams> specular;
   std::optional<CoefficientsView> coefficients;
+  std::optional<EigenTextureParams> eigen_texture;  // baselines (common/baselines decodes them)
+  std::optional<Jpeg2000Params> jpeg2000;
 };
 
 // The entry point for memory buffers and fuzzers. `name` starts every message.

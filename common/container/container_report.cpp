@@ -97,6 +97,7 @@ json describe_summary(const ContainerView& v) {
                          {"rank", c.axes().size()},
                          {"shape", shape},
                          {"levels", levels},
+                         {"decomposition", block_decomposition_name(c.decomposition())},
                          {"blocks", c.block_count()},
                          {"entries", c.entry_count()},
                          {"entry_bytes", c.entry_bytes().size()},  // as decoded (expanded for compact)
@@ -174,7 +175,7 @@ std::string format_report_text(const json& r) {
     if (s.contains("coefficients")) {
       const json& c = s["coefficients"];
       o << "coefficients: " << c["encoding"].get<std::string>() << ", shape " << c["shape"].dump() << ", levels "
-        << c["levels"].dump() << ", " << c["blocks"] << " blocks, " << c["entries"] << " entries, " << c["entry_bytes"]
+        << c["levels"].dump() << " (" << c["decomposition"].get<std::string>() << "), " << c["blocks"] << " blocks, " << c["entries"] << " entries, " << c["entry_bytes"]
         << " entry bytes\n";
     }
   }

@@ -42,6 +42,12 @@ Status ContainerWriter::add_specular(const SpecularParams& s) {
 Status ContainerWriter::add_coefficients(const CoefficientSet& c) {
   return add_typed(sections_, SectionType::Coefficients, kCoefficientsPayloadMajor, c, serialize_coefficients);
 }
+Status ContainerWriter::add_eigen_texture(const EigenTextureParams& e) {
+  return add_typed(sections_, SectionType::EigenTexture, kEigenTexturePayloadMajor, e, serialize_eigen_texture);
+}
+Status ContainerWriter::add_jpeg2000(const Jpeg2000Params& j) {
+  return add_typed(sections_, SectionType::Jpeg2000, kJpeg2000PayloadMajor, j, serialize_jpeg2000);
+}
 void ContainerWriter::add_raw(RawSection section) { sections_.push_back(std::move(section)); }
 
 Result<ContainerWriter::Plan> ContainerWriter::plan() const {
@@ -118,6 +124,8 @@ Result<ContainerWriter> make_writer(const ContainerContents& c) {
   if (c.diffuse) WTEX_TRY(w.add_diffuse(*c.diffuse));
   if (c.specular) WTEX_TRY(w.add_specular(*c.specular));
   if (c.coefficients) WTEX_TRY(w.add_coefficients(*c.coefficients));
+  if (c.eigen_texture) WTEX_TRY(w.add_eigen_texture(*c.eigen_texture));
+  if (c.jpeg2000) WTEX_TRY(w.add_jpeg2000(*c.jpeg2000));
   return w;
 }
 

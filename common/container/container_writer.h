@@ -11,7 +11,9 @@
 #include "common/container/atlas_section.h"
 #include "common/container/coefficients_section.h"
 #include "common/container/diffuse_section.h"
+#include "common/container/eigen_texture_section.h"
 #include "common/container/format.h"
+#include "common/container/jpeg2000_section.h"
 #include "common/container/mesh_section.h"
 #include "common/container/metadata_section.h"
 #include "common/container/specular_section.h"
@@ -38,6 +40,8 @@ class ContainerWriter {
   Status add_diffuse(const DiffuseParams& diffuse);
   Status add_specular(const SpecularParams& specular);
   Status add_coefficients(const CoefficientSet& coefficients);
+  Status add_eigen_texture(const EigenTextureParams& eigen);  // baseline sections
+  Status add_jpeg2000(const Jpeg2000Params& jpeg2000);
   // Any payload as it is, e.g. a section type of a later version. Not validated.
   void add_raw(RawSection section);
 
@@ -66,6 +70,8 @@ struct ContainerContents {
   std::optional<DiffuseParams> diffuse;
   std::optional<SpecularParams> specular;
   std::optional<CoefficientSet> coefficients;
+  std::optional<EigenTextureParams> eigen_texture;  // --method eigen-texture
+  std::optional<Jpeg2000Params> jpeg2000;           // --method jpeg2000
 };
 
 Result<ContainerWriter> make_writer(const ContainerContents& contents);

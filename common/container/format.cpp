@@ -10,6 +10,8 @@ const char* section_type_name(uint32_t type) {
     case SectionType::Diffuse: return "diffuse";
     case SectionType::Specular: return "specular";
     case SectionType::Coefficients: return "coefficients";
+    case SectionType::EigenTexture: return "eigen-texture";
+    case SectionType::Jpeg2000: return "jpeg2000";
   }
   return "unknown";
 }

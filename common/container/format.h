@@ -60,6 +60,8 @@ enum class SectionType : uint32_t {
   Diffuse = 4,
   Specular = 5,
   Coefficients = 6,
+  EigenTexture = 7,  // baseline: per-triangle PCA (eigen_texture_section.h)
+  Jpeg2000 = 8,      // baseline: one OpenJPEG codestream per view (jpeg2000_section.h)
 };
 
 // Section flag: a reader that does not know this section's type must refuse
@@ -195,7 +197,7 @@ struct CoefficientsHeader {
   uint32_t rank;            // 2..8: axis 0 = x, axis 1 = y, then sampling axes
   uint32_t channels;        // channels of the residual (block channel ids are below this)
   uint32_t block_count;
-  uint32_t reserved0;
+  uint32_t decomposition;  // BlockDecomposition: 0 Mallat (files before the field was named), 1 separable
   uint64_t entry_count;         // total entries of all blocks
   uint64_t block_table_offset;  // block_count * BlockRecord; EntryEncoding::Compact: the zstd frame
   uint64_t entries_offset;      // entry_count * EntryRecord; EntryEncoding::Compact: 0

@@ -5,6 +5,10 @@
 
 namespace wtex::container {
 
+namespace {
+constexpr uint64_t kMaxZstdExpansion = 32768;
+}  // namespace
+
 Result<std::vector<uint8_t>> zstd_compress(std::span<const uint8_t> raw, int level) {
   std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
   const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
@@ -25,7 +29,19 @@ Result<std::vector<uint8_t>> zstd_decompress(std::span<const uint8_t> frame, uin
     return make_error(ErrorCode::InvalidData, where + ": zstd frame ends " + std::to_string(frame.size() - frame_size) +
                                                   " bytes before the stream the header declares");
   const unsigned long long content = ZSTD_getFrameContentSize(frame.data(), frame.size());
-  if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != declared_size)
+  // The writer always records the content size; without it the buffer below
+  // would be sized by the header alone, however few bytes the frame has.
+  if (content == ZSTD_CONTENTSIZE_UNKNOWN || content == ZSTD_CONTENTSIZE_ERROR)
+    return make_error(ErrorCode::InvalidData, where + ": zstd frame does not record its content size");
+  // No zstd block turns fewer than 4 bytes (3-byte header + 1 RLE byte) into
+  // its 128 KiB maximum, so a frame never expands more than 32768-fold: a
+  // declared size beyond that is a damaged or hostile header, refused before
+  // the buffer is allocated.
+  if (declared_size / kMaxZstdExpansion > frame.size())
+    return make_error(ErrorCode::InvalidData, where + ": a zstd frame of " + std::to_string(frame.size()) +
+                                                  " bytes cannot hold the " + std::to_string(declared_size) +
+                                                  " bytes the header declares");
+  if (content != declared_size)
     return make_error(ErrorCode::InvalidData, where + ": zstd frame holds " + std::to_string(content) +
                                                   " bytes, the header declares " + std::to_string(declared_size));
   std::vector<uint8_t> out(declared_size);

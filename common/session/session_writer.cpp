@@ -1,12 +1,18 @@
 // SessionWriter: build a session in a hidden sibling folder, then rename it
 // into place, so the target path only ever holds a complete session.
+#include <fcntl.h>  // AT_FDCWD
+#include <signal.h>
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <map>
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "common/core/atomic_file.h"
 #include "common/mesh/gltf_io.h"
@@ -46,6 +52,43 @@ Status check_relative(const std::string& relative, const fs::path& where) {
       return make_error(ErrorCode::InvalidArgument,
                         where.string() + ": '" + relative + "' must not contain '..'");
   return ok_status();
+}
+
+// A writer killed before finish() (SIGKILL, power loss) leaves its hidden
+// folder "<parent>/.<name>.partial-<pid>-<serial>" behind; one killed inside
+// the fallback two-step swap of finish() may leave the previous session as
+// "...partial-<pid>-<serial>.old" with no target. The next begin() for the
+// same target cleans up after writers whose process is gone: it puts such a
+// previous session back when the target is missing, and removes the rest.
+// Folders of live processes are left alone.
+void recover_stale_partials(const fs::path& target) {
+  std::string prefix = ".";  // piecewise, as in begin(): GCC 12 -Wrestrict
+  prefix += target.filename().string();
+  prefix += ".partial-";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(target.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const size_t dash = rest.find('-');
+    const std::string digits = rest.substr(0, dash);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    stale.push_back(it->path());
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const fs::path& p : stale) {
+    std::error_code e;
+    const std::string name = p.filename().string();
+    const bool previous = name.size() > 4 && name.compare(name.size() - 4, 4, ".old") == 0;
+    if (previous && !fs::exists(target, e) && fs::is_regular_file(p / kSessionFileName, e)) {
+      fs::rename(p, target, e);
+      if (!e) continue;
+    }
+    fs::remove_all(p, e);
+  }
 }
 
 }  // namespace
@@ -97,6 +140,7 @@ Result<SessionWriter> SessionWriter::begin(const fs::path& target_dir, const Opt
   if (target.filename().empty() || target == target.root_path())
     return make_error(ErrorCode::InvalidArgument,
                       target_dir.string() + ": not a usable session folder path");
+  recover_stale_partials(target);
   std::error_code ec;
   if (fs::exists(target, ec)) {
     if (!options.overwrite)
@@ -195,6 +239,15 @@ Status SessionWriter::finish(const Session& session) {
     if (!overwrite_ || !replaceable(target_dir_))
       return make_error(ErrorCode::InvalidArgument,
                         target_dir_.string() + ": appeared while writing and may not be replaced");
+    // One atomic swap where the file system supports it: the target path
+    // never stops holding a complete session, even under SIGKILL.
+    if (::renameat2(AT_FDCWD, temp_dir_.c_str(), AT_FDCWD, target_dir_.c_str(), RENAME_EXCHANGE) == 0) {
+      finished_ = true;
+      const fs::path previous = temp_dir_;  // now holds the old session
+      temp_dir_.clear();
+      fs::remove_all(previous, ec);
+      return ok_status();
+    }
     old = temp_dir_;
     old += ".old";
     fs::rename(target_dir_, old, ec);

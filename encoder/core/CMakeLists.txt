@@ -24,6 +24,7 @@ add_library(wtex_encoder_core STATIC
   encoder.cpp
   evaluation.cpp
   image_space_score.cpp
+  holdout.cpp
 )
 target_link_libraries(wtex_encoder_core
   PUBLIC wtex_core wtex_mesh wtex_session wtex_brdf wtex_wavelet wtex_container wtex_decode Eigen3::Eigen glm::glm

@@ -25,6 +25,9 @@ Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, cons
   t.wavelet = o.wavelet;
   t.spec.shape = {static_cast<size_t>(m), static_cast<size_t>(m)};
   t.spec.padding = o.padding;
+  t.spec.decomposition = o.decomposition;
+  t.decomposition = o.decomposition == wavelet::Decomposition::Separable ? container::BlockDecomposition::Separable
+                                                                         : container::BlockDecomposition::Mallat;
   const int spatial = std::min(o.levels, wavelet::max_periodic_levels(static_cast<size_t>(m)));
   t.spec.levels = {spatial, spatial};
   // The patch axes are transformed periodically at their natural length (m is

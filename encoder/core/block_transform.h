@@ -18,6 +18,7 @@ struct BlockTransform {
   wavelet::Wavelet wavelet = wavelet::Wavelet::Db2;
   Shape padded;                  // coefficient shape
   std::vector<container::CoefficientAxis> axes;  // for the container
+  container::BlockDecomposition decomposition = container::BlockDecomposition::Mallat;  // for the container
   size_t original_elements() const { return element_count(spec.shape); }
   size_t padded_elements() const { return element_count(padded); }
 };

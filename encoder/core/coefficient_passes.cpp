@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include "common/core/parallel.h"
@@ -98,12 +99,17 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
       for (size_t i = 0; i < t.size(); ++i) max_abs = std::max(max_abs, std::fabs(t[i]));
       if (q == Quantization::Int32) {
         // Integers up to 2^30 leave headroom below INT32_MAX; an all-zero block keeps scale 1.
-        b.scale = max_abs > 0 ? max_abs / static_cast<float>(1 << 30) : 1.0f;
+        // Floored at FLT_MIN (docs/stability.md): for a block whose peak is
+        // below 2^30·FLT_MIN ≈ 1.3e-29 the scale would be subnormal (imprecise
+        // enough that |q| passes 2^30) or 0 (a division by zero, and a scale
+        // the reader rejects). The floor keeps |q| <= 2^30.
+        b.scale = max_abs > 0 ? std::max(max_abs / static_cast<float>(1 << 30), std::numeric_limits<float>::min()) : 1.0f;
       } else if (q == Quantization::Compact) {
         // One step for every block: the reader stores it per block anyway,
         // and zstd codes the repeated float almost for free. Never below
         // the Int32 resolution, so the integers stay below 2^30.
-        b.scale = std::max(static_cast<float>(step), max_abs / static_cast<float>(1 << 30));
+        b.scale = std::max({static_cast<float>(step), max_abs / static_cast<float>(1 << 30),
+                            std::numeric_limits<float>::min()});  // FLT_MIN: as for Int32 above
       }
       for (size_t i = 0; i < t.size(); ++i) {
         if (t[i] == 0.0f) continue;

@@ -26,9 +26,16 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                double target_bytes, const EncodeOptions& o,
                                const std::function<double(double)>& step_for, int& iterations,
-                               double* bytes_per_coefficient) {
+                               double* bytes_per_coefficient, SizeSearchCalibration* calibration) {
   const double fixed = static_cast<double>(parts.fixed_bytes_without_entries);
-  const double room = target_bytes - fixed;
+  // With a calibration the search builds at kSearchZstdLevel and aims at the
+  // file target divided by the measured level factor.
+  const double file_target = target_bytes;
+  auto search_target = [&]() {
+    return calibration && calibration->file_over_search > 0 ? file_target / calibration->file_over_search : file_target;
+  };
+  target_bytes = search_target();
+  double room = target_bytes - fixed;
   if (!(room > 0))
     return make_error(ErrorCode::LimitExceeded, "the fixed parts (" + std::to_string(parts.fixed_bytes_without_entries) +
                                                     " bytes) leave no room for coefficients");
@@ -48,9 +55,26 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     if (!ap.ok()) return ap.error();
     ContainerParts trial = parts;
     WTEX_TRY(attach_coefficients(*ctx.transform, ap->blocks, trial));
+    if (calibration) {
+      if (!(calibration->file_over_search > 0)) {
+        // First build of the encode: measure the level factor on it.
+        auto at_file = build_container_bytes(trial);
+        if (!at_file.ok()) return at_file.error();
+        trial.contents.coefficients->zstd_level = kSearchZstdLevel;
+        auto at_search = build_container_bytes(trial);
+        if (!at_search.ok()) return at_search.error();
+        const double search_bytes = static_cast<double>(at_search->file.size() - at_search->mesh_bytes);
+        // search_bytes > 0: the container has a header and sections.
+        calibration->file_over_search =
+            static_cast<double>(at_file->file.size() - at_file->mesh_bytes) / std::max(1.0, search_bytes);
+        target_bytes = search_target();
+      }
+      trial.contents.coefficients->zstd_level = kSearchZstdLevel;
+    }
     auto built = build_container_bytes(trial);
     if (!built.ok()) return built.error();
     const uint64_t bytes = built->file.size() - built->mesh_bytes;
+    room = target_bytes - fixed;
     const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > fixed > 0
     tries += (tries.empty() ? "" : ", ") + std::to_string(bytes);
     const double psnr = wavelet::psnr_db(ap->valid_squared_error, 1.0, ap->valid_values);
@@ -94,6 +118,43 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
                                                     std::to_string(static_cast<uint64_t>(target_bytes)) +
                                                     " bytes (tried " + tries + ")");
   return best;
+}
+
+Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist,
+                                        CompactFit fit, double target_bytes, const EncodeOptions& o,
+                                        const std::function<double(double)>& step_for, int& iterations,
+                                        SizeSearchCalibration& calibration, BuiltContainer& file) {
+  for (int attempt = 0;; ++attempt) {
+    if (!fit.parts.contents.coefficients)
+      return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");
+    const uint64_t search_bytes = fit.container_bytes;
+    fit.parts.contents.coefficients->zstd_level = calibration.file_level;
+    auto built = build_container_bytes(fit.parts);
+    if (!built.ok()) return built.error();
+    const uint64_t bytes = built->file.size() - built->mesh_bytes;
+    const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > 0 (checked by the caller)
+    if (std::getenv("WTEX_DEBUG_SIZE"))
+      std::fprintf(stderr, "size fit: file level %d: bytes %llu (%+.2f%%)\n", calibration.file_level,
+                   static_cast<unsigned long long>(bytes), rel * 100);
+    // Below the target with everything kept is as good as the budget gets.
+    const bool all_kept = fit.applied && fit.applied->stats.kept >= hist.total_count() && rel < 0;
+    if (std::fabs(rel) <= o.size_tolerance || all_kept) {
+      fit.container_bytes = bytes;
+      file = std::move(built.value());
+      return fit;
+    }
+    if (attempt == 3)
+      return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
+                                                      std::to_string(o.size_tolerance * 100) + "% of " +
+                                                      std::to_string(static_cast<uint64_t>(target_bytes)) +
+                                                      " bytes at zstd level " + std::to_string(calibration.file_level) +
+                                                      " (last " + std::to_string(bytes) + ")");
+    // The level factor differs at this size: take the one just measured.
+    calibration.file_over_search = static_cast<double>(bytes) / std::max<double>(1.0, static_cast<double>(search_bytes));
+    auto again = fit_to_size(ctx, hist, std::move(fit.parts), target_bytes, o, step_for, iterations, nullptr, &calibration);
+    if (!again.ok()) return again.error();
+    fit = std::move(again.value());
+  }
 }
 
 std::vector<float> albedo_step_candidates(const EncodeOptions& o) {

@@ -20,7 +20,20 @@ struct CompactFit {
   ContainerParts parts;                // with the chosen coefficients attached
   std::optional<ApplyResult> applied;  // empty until a fit succeeded
   double psnr_db = 0;                  // measured after quantization
-  uint64_t container_bytes = 0;        // serialized, mesh excluded
+  uint64_t container_bytes = 0;        // serialized, mesh excluded (at the zstd level of `parts`)
+};
+
+// zstd level of the size search. The file's level (CoefficientSet::zstd_level,
+// 15) costs about 3 s per build of fish at 20:1 and level 6 about 0.15 s,
+// while their sizes differ by a nearly constant factor. The search therefore
+// builds at this level against a target scaled by that factor, measured on
+// the first build; only the winner is rebuilt at the file's level
+// (finish_at_file_level).
+inline constexpr int kSearchZstdLevel = 6;
+
+struct SizeSearchCalibration {
+  double file_over_search = 0;  // file-level bytes / search-level bytes of the coefficient section; 0 = not measured
+  int file_level = 15;
 };
 
 // Threshold that keeps about `keep` coefficients according to the histogram,
@@ -37,7 +50,17 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                double target_bytes, const EncodeOptions& options,
                                const std::function<double(double)>& step_for, int& iterations,
-                               double* bytes_per_coefficient = nullptr);
+                               double* bytes_per_coefficient = nullptr,
+                               SizeSearchCalibration* calibration = nullptr);
+
+// Rebuilds a fit made at kSearchZstdLevel at the file's zstd level. When the
+// file-level size misses the tolerance (the calibration was off), it refines
+// the calibration and searches again at the same albedo step, up to 3 times.
+// `file` receives the serialized container (the caller writes these bytes).
+Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist,
+                                        CompactFit fit, double target_bytes, const EncodeOptions& options,
+                                        const std::function<double(double)>& step_for, int& iterations,
+                                        SizeSearchCalibration& calibration, BuiltContainer& file);
 
 // Albedo steps the byte split tries, finest first: options.albedo_step alone
 // when it is set.

@@ -110,6 +110,8 @@ Status assemble_fixed_parts(const Session& session, const CaptureGrid& grid, con
                         // The sampler settings decide which texel samples are
                         // valid; wtex-eval re-samples with the same ones.
                         {"sampling", {{"min_cos_view", o.min_cos_view}, {"depth_tolerance_px", o.depth_tolerance_px}}}};
+  // Held-out encodes record which axis-0 samples they kept (holdout.h).
+  if (o.holdout.enabled()) c.metadata.encoder["holdout"] = {{"every", o.holdout.every}, {"axis", 0}};
   c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session.dir.string()}};
   nlohmann::json lights = nlohmann::json::array();
   for (const PointLight& l : session.lights)
@@ -219,6 +221,7 @@ Status attach_coefficients(const BlockTransform& transform, std::vector<containe
   set.encoding = parts.entry_encoding;
   set.channels = 3;
   set.axes = transform.axes;
+  set.decomposition = transform.decomposition;
   set.blocks = std::move(blocks);
   parts.contents.coefficients = std::move(set);
   return ok_status();

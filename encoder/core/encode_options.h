@@ -6,6 +6,7 @@
 #include "common/core/result.h"
 #include "common/wavelet/filters.h"
 #include "common/wavelet/transform_spec.h"
+#include "encoder/core/holdout.h"
 #include "encoder/core/reflection_model.h"
 
 namespace wtex::encoder {
@@ -14,8 +15,14 @@ enum class Method {
   WaveletTexture,  // model + wavelet-compressed residual (the paper's method)
   ModelOnly,       // model, no residual (paper §3.2)
   ImageBased,      // the same n-D wavelet on the raw texel tensor, no model (paper §3.3)
+  EigenTexture,    // baseline: per-triangle PCA of the raw texels (Nishino et al.), encoder/baselines
+  Jpeg2000,        // baseline: each view's texel atlas through OpenJPEG, encoder/baselines
 };
-const char* method_name(Method m);  // "wavelet-texture", "model-only", "image-based"
+// "wavelet-texture", "model-only", "image-based", "eigen-texture", "jpeg2000"
+const char* method_name(Method m);
+// The baselines code the raw texels with no reflection model and their own
+// sections (docs/container.md §2.8-2.9).
+inline bool is_baseline_method(Method m) { return m == Method::EigenTexture || m == Method::Jpeg2000; }
 Result<Method> parse_method(const std::string& name);
 
 enum class Storage {
@@ -43,6 +50,10 @@ struct EncodeOptions {
   wavelet::Wavelet wavelet = wavelet::Wavelet::Db2;
   int levels = 3;                      // per transformed axis, capped by what each axis allows
   wavelet::Padding padding = wavelet::Padding::Zero;  // non-periodic sampling axes
+  // How the block transform combines (x, y) with the sampling axes
+  // (docs/wavelet.md): separable lets the runtime decode a view as "contract
+  // the sampling axes, then one 2-D inverse per patch".
+  wavelet::Decomposition decomposition = wavelet::Decomposition::Separable;
   SpecularModel specular = SpecularModel::TorranceSparrowSimple;
   float fresnel_ior = 1.5f;            // eq. 9 only
   int fit_iterations = 50;
@@ -59,6 +70,7 @@ struct EncodeOptions {
   double compact_step_factor = 1.0;
   double size_tolerance = 0.03;        // --ratio: container bytes within this share of raw / R
   int threads = 0;                     // 0: all cores
+  HoldoutSpec holdout;                 // --holdout every=K: encode every K-th axis-0 sample only
 };
 
 }  // namespace wtex::encoder

@@ -13,6 +13,7 @@
 #include "common/core/atomic_file.h"
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
+#include "encoder/baselines/baseline_encoder.h"
 #include "encoder/core/coefficient_passes.h"
 #include "encoder/core/compact_budget.h"
 #include "encoder/core/container_assembly.h"
@@ -149,6 +150,7 @@ SamplingOptions sampling_options(const EncodeOptions& o) {
   so.min_cos_view = o.min_cos_view;
   so.depth_tolerance_px = o.depth_tolerance_px;
   so.threads = o.threads;
+  so.holdout = o.holdout;
   return so;
 }
 
@@ -156,7 +158,7 @@ Result<EncodeReport> encode_session(const fs::path& session_dir, const fs::path&
                                     const ProgressFn& progress) {
   SamplingOptions so = sampling_options(o);
   // Image-based coding uses no fit, so it needs no cast-shadow rays.
-  so.shadow_test = so.shadow_test && o.method != Method::ImageBased;
+  so.shadow_test = so.shadow_test && o.method != Method::ImageBased && !is_baseline_method(o.method);
   auto sampled = sample_session(session_dir, so, progress);
   if (!sampled.ok()) return sampled.error();
   // The images are not needed after sampling.
@@ -190,6 +192,8 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   report.saturated_samples = in.stats.saturated_samples;
   report.depth_rays = in.stats.depth_rays;
   report.depth_edge_samples = in.stats.depth_edge_samples;
+  // The baselines (eigen-texture, jpeg2000) fit no model: encoder/baselines.
+  if (is_baseline_method(o.method)) return encode_baseline(in, output, o, progress, std::move(report));
   FitData fit;
 
   // ---- Fitting: per-texel Lambert, global lobe.
@@ -274,6 +278,7 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   }
 
   // ---- Residual, transform, global selection.
+  std::optional<BuiltContainer> prebuilt;  // the compact byte split's final build, when it made one
   if (o.method != Method::ModelOnly) {
     ResidualContext rctx;
     rctx.setup = &in.setup;
@@ -354,12 +359,13 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
       const double target_bytes = static_cast<double>(report.raw_bytes) / o.budget.value;
       CompactFit best;
       double bytes_per_coefficient = 0;  // measured by one albedo step, seeds the next
+      SizeSearchCalibration calibration;  // fast-level size search (compact_budget.h)
       auto fit_one = [&](ContainerParts cand) -> Result<CompactFit> {
         albedo = cand.decoded_albedo;  // rctx.albedo points here
         // The histogram of the first albedo step only seeds the size
         // search, which measures and corrects: no new pass per step.
         return fit_to_size(pctx, *hist, std::move(cand), target_bytes, o, step_for, report.budget_iterations,
-                           &bytes_per_coefficient);
+                           &bytes_per_coefficient, &calibration);
       };
       if (o.method == Method::ImageBased) {
         auto f = fit_one(parts);
@@ -416,6 +422,12 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
                                 std::to_string(static_cast<uint64_t>(target_bytes)) + " bytes, and no albedo step fits (" +
                                 why_none + ")");
       }
+      // The winner at the file's zstd level; its bytes are what gets written.
+      albedo = best.parts.decoded_albedo;  // a re-search in finish_at_file_level needs the winner's residual
+      auto done = finish_at_file_level(pctx, *hist, std::move(best), target_bytes, o, step_for, report.budget_iterations,
+                                       calibration, prebuilt.emplace());
+      if (!done.ok()) return done.error();
+      best = std::move(done.value());
       parts = std::move(best.parts);
       albedo = parts.decoded_albedo;
       applied = std::move(best.applied);
@@ -446,7 +458,7 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
     report.coefficients_kept = applied->stats.kept;
     report.dropped_energy = applied->stats.dropped_energy;
     report.psnr_texel_db = wavelet::psnr_db(applied->valid_squared_error, 1.0, applied->valid_values);
-    WTEX_TRY(attach_coefficients(*bt, std::move(applied->blocks), parts));
+    if (!prebuilt) WTEX_TRY(attach_coefficients(*bt, std::move(applied->blocks), parts));
   } else {
     // Model only: the error is the residual energy at the measured samples.
     StageClock clock(report, "score model");
@@ -469,8 +481,12 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   // ---- Write.
   {
     StageClock clock(report, "write");
-    auto bytes = build_container_bytes(parts);
-    if (!bytes.ok()) return bytes.error();
+    if (!prebuilt) {
+      auto b = build_container_bytes(parts);
+      if (!b.ok()) return b.error();
+      prebuilt = std::move(b.value());
+    }
+    const BuiltContainer* bytes = &*prebuilt;
     report.file_bytes = bytes->file.size();
     report.container_bytes = bytes->file.size() - bytes->mesh_bytes;
     report.ratio = report.container_bytes > 0 ? static_cast<double>(report.raw_bytes) / report.container_bytes : 0.0;

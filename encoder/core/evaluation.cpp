@@ -1,9 +1,11 @@
 #include "encoder/core/evaluation.h"
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <optional>
 
+#include "common/baselines/baseline_decoder.h"
 #include "common/container/container_reader.h"
 #include "common/core/parallel.h"
 #include "common/decode/block_decoder.h"
@@ -32,6 +34,7 @@ nlohmann::json EvaluationReport::to_json() const {
                       {"psnr_db", finite(psnr_db)}, {"psnr_image_db", finite(psnr_image_db)},
                       {"valid_samples", valid_samples}, {"views", views_json}};
   if (albedo_psnr_db) j["albedo_psnr_db"] = finite(*albedo_psnr_db);
+  if (holdout_every > 0) j["holdout"] = {{"every", holdout_every}};
   if (!ground_truth.empty()) j["ground_truth"] = ground_truth;
   return j;
 }
@@ -155,23 +158,57 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
     if (d->spec().shape.size() != 2 + s.grid.axis_sizes.size() || d->spec().shape[0] != static_cast<size_t>(m))
       return make_error(ErrorCode::InvalidData, name + ": coefficient blocks do not match the session's sampling grid");
     for (size_t a = 0; a < s.grid.axis_sizes.size(); ++a)
-      if (d->spec().shape[2 + a] != s.grid.axis_sizes[a])
+      if (d->spec().shape[2 + a] != v.metadata.sampling_axes[a].values.size())
         return make_error(ErrorCode::InvalidData, name + ": coefficient axis " + std::to_string(2 + a) +
                                                       " has length " + std::to_string(d->spec().shape[2 + a]) +
-                                                      " but the session's axis has " + std::to_string(s.grid.axis_sizes[a]));
+                                                      " but the container's sampling axis has " +
+                                                      std::to_string(v.metadata.sampling_axes[a].values.size()));
     decoder = std::move(d.value());
   }
+  // Baseline containers (eigen-texture, jpeg2000) hold no model: their
+  // decoded blocks are the reconstructed input, scored in place of the residual.
+  auto baseline = baselines::make_baseline_decoder(v, name, options.threads);
+  if (!baseline.ok()) return baseline.error();
+  const baselines::BaselineDecoder* baseline_decoder = baseline.value().get();
 
   const size_t G = s.grid.size();
   const size_t faces = s.geometry.atlas.faces;
+  // The container's grid may be a subset of the session's (a held-out
+  // encode): its blocks are then blended onto the session's grid.
+  size_t container_grid = 1;
+  for (const container::SamplingAxis& a : v.metadata.sampling_axes) container_grid *= a.values.size();
+  auto grid_weights = session_grid_weights(s.session, v.metadata.sampling_axes, name);
+  if (!grid_weights.ok()) return grid_weights.error();
+  const bool same_grid = container_grid == G;
+  if (options.holdout.enabled() && same_grid)
+    return make_error(ErrorCode::InvalidArgument, name + ": --holdout every=" + std::to_string(options.holdout.every) +
+                                                      " needs a container encoded with --holdout, but it holds all " +
+                                                      std::to_string(G) + " samples of the session");
+  if (!options.holdout.enabled() && !same_grid)
+    return make_error(ErrorCode::InvalidArgument,
+                      name + ": the container holds " + std::to_string(container_grid) + " of the session's " +
+                          std::to_string(G) + " samples (a held-out encode): score it with --holdout every=K");
+  const size_t grid_stride0 = s.grid.axis_sizes.empty() ? 1 : G / s.grid.axis_sizes[0];  // axis sizes >= 1
+  auto scored_point = [&](size_t g) { return !options.holdout.enabled() || options.holdout.held_out(static_cast<int>(g / grid_stride0)); };
+  auto to_session_grid = [&](std::vector<float>& block) {
+    if (same_grid || block.empty()) return;
+    std::vector<float> expanded;
+    expand_to_session_grid(block, container_grid, grid_weights.value(), expanded);
+    block = std::move(expanded);
+  };
   std::vector<std::vector<double>> err(faces, std::vector<double>(G, 0.0));
   Status scored = wtex::parallel_for_status(
       faces,
       [&](size_t b, size_t e) -> Status {
         ObservationGeometry geo;
         std::vector<float> residual[3];
+        std::array<std::vector<float>, 3> baseline_blocks;
         for (size_t f = b; f < e; ++f) {
-          for (uint32_t ch = 0; ch < 3; ++ch) {
+          if (baseline_decoder) {
+            WTEX_TRY(baseline_decoder->decode_face(f, baseline_blocks));
+            for (int ch = 0; ch < 3; ++ch) residual[ch] = std::move(baseline_blocks[ch]);
+          }
+          for (uint32_t ch = 0; ch < 3 && !baseline_decoder; ++ch) {
             residual[ch].clear();
             if (!decoder) continue;
             auto blk = v.coefficients->find_block(static_cast<uint32_t>(f), ch);
@@ -180,7 +217,9 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
             if (!r.ok()) return r.error();
             residual[ch] = std::move(r.value().storage());
           }
+          for (auto& block : residual) to_session_grid(block);
           for (const CachedSample& cs : s.cache.faces[f]) {
+            if (!scored_point(cs.grid)) continue;
             const glm::vec3 pred_model = model_at(rctx, f, cs, geo);
             const uint32_t x = cs.texel % static_cast<uint32_t>(m), y = cs.texel / static_cast<uint32_t>(m);
             const size_t o = (static_cast<size_t>(x) * m + y) * G + cs.grid;
@@ -214,8 +253,21 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   std::vector<uint64_t> per_grid(G, 0);
   for (const auto& face : s.cache.faces)
     for (const CachedSample& cs : face) per_grid[cs.grid] += 3;
+  r.holdout_every = options.holdout.every;
+  uint64_t scored_values = r.raw_bytes;
+  if (options.holdout.enabled()) {
+    // The container codes the kept samples (its ratio is over those); the
+    // score is over the held-out ones.
+    scored_values = 0;
+    uint64_t kept_values = 0;
+    for (size_t g = 0; g < G; ++g) (scored_point(g) ? scored_values : kept_values) += per_grid[g];
+    r.raw_bytes = kept_values;
+    r.valid_samples = scored_values / 3;  // the samples scored
+    r.ratio = r.bytes > 0 ? static_cast<double>(kept_values) / static_cast<double>(r.bytes) : 0.0;
+  }
   double total = 0;
   for (size_t g = 0; g < G; ++g) {
+    if (!scored_point(g)) continue;
     GridScore gs;
     gs.grid = g;
     gs.view = s.grid.points[g].view;
@@ -225,24 +277,33 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
     total += gs.squared_error;
     r.views.push_back(gs);
   }
-  r.psnr_db = wavelet::psnr_db(total, 1.0, r.raw_bytes);
+  r.psnr_db = wavelet::psnr_db(total, 1.0, scored_values);
   WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), r));
   if (options.image_space) {
     auto source = [&](size_t face, uint32_t ch) -> Result<std::vector<float>> {
+      if (baseline_decoder) {
+        std::array<std::vector<float>, 3> blocks;
+        WTEX_TRY(baseline_decoder->decode_face(face, blocks));
+        to_session_grid(blocks[ch]);
+        return std::move(blocks[ch]);
+      }
       if (!decoder) return std::vector<float>{};
       auto blk = v.coefficients->find_block(static_cast<uint32_t>(face), ch);
       if (!blk) return std::vector<float>{};
       auto t = decoder->decode(*v.coefficients, *blk, options.budget);
       if (!t.ok()) return t.error();
-      return std::move(t.value().storage());
+      std::vector<float> block = std::move(t.value().storage());
+      to_session_grid(block);
+      return block;
     };
     auto img = score_image_space(s, albedo, lobe, source, options.render_dir, options.threads);
     if (!img.ok()) return make_error(img.error().code(), name + ": " + img.error().detail());
     double e = 0;
     uint64_t n = 0;
-    for (size_t g = 0; g < G; ++g) {
-      r.views[g].image_values = img.value()[g].values;
-      r.views[g].psnr_image_db = wavelet::psnr_db(img.value()[g].squared_error, 1.0, img.value()[g].values);
+    for (GridScore& gs : r.views) {  // the scored grid points only
+      const size_t g = gs.grid;
+      gs.image_values = img.value()[g].values;
+      gs.psnr_image_db = wavelet::psnr_db(img.value()[g].squared_error, 1.0, img.value()[g].values);
       e += img.value()[g].squared_error;
       n += img.value()[g].values;
     }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/result.h"
+#include "encoder/core/holdout.h"
 #include "encoder/core/session_sampling.h"
 
 namespace wtex::encoder {
@@ -42,6 +43,7 @@ struct EvaluationReport {
   // the decoded albedo of every measured texel against the true albedo map
   // sampled at the texel's texture coordinate (MAX = 1), and the lobe.
   std::optional<double> albedo_psnr_db;
+  int holdout_every = 0;  // 0: every sample scored; K: only the held-out ones
   nlohmann::json ground_truth = nlohmann::json::object();
   nlohmann::json to_json() const;
 };
@@ -51,6 +53,9 @@ struct EvaluationOptions {
   bool image_space = true;
   std::filesystem::path render_dir;  // write the re-rendered views here (EXR), when set
   int threads = 0;
+  // --holdout every=K: score only the axis-0 samples a held-out encode left
+  // out, which the decoder reaches by interpolating the residual (holdout.h).
+  HoldoutSpec holdout;
 };
 
 Result<EvaluationReport> evaluate_container(const std::filesystem::path& container, const std::filesystem::path& session,

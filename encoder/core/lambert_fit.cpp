@@ -1,6 +1,7 @@
 #include "encoder/core/lambert_fit.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace wtex::encoder {
 
@@ -10,7 +11,10 @@ LambertTexel solve_lambert(const LambertAccumulator& acc) {
   for (int c = 0; c < 3; ++c) {
     // Σ S² = 0 means every sample had zero shading: the albedo is unobservable.
     const double k = acc.s_dot_s[c] > 0.0 ? acc.s_dot_i[c] / acc.s_dot_s[c] : 0.0;
-    t.kd[c] = static_cast<float>(std::max(k, 0.0));
+    // Clamp to [0, FLT_MAX]: noise can push the estimate below 0, and an
+    // albedo beyond fp32 (a bright value under a grazing 1e-20 shading)
+    // would otherwise become Inf in the float atlas.
+    t.kd[c] = static_cast<float>(std::clamp(k, 0.0, static_cast<double>(std::numeric_limits<float>::max())));
   }
   t.measured = true;
   return t;

@@ -51,6 +51,11 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   if (!loaded.ok()) return loaded.error();
   s.session = std::move(loaded.value());
   const std::string json_path = (dir / kSessionFileName).string();
+  if (o.holdout.enabled()) {
+    auto kept = holdout_training_session(s.session, o.holdout, json_path);
+    if (!kept.ok()) return kept.error();
+    s.session = std::move(kept.value());
+  }
   if (s.session.kind != SessionKind::Image)
     return make_error(ErrorCode::Unsupported, json_path + ": texel-space sessions are not supported by the encoder yet");
   auto mesh = load_session_mesh(s.session);

@@ -15,6 +15,7 @@
 #include "common/session/session.h"
 #include "encoder/core/capture_grid.h"
 #include "encoder/core/depth_map.h"
+#include "encoder/core/holdout.h"
 #include "encoder/core/sample_cache.h"
 #include "encoder/core/texel_geometry.h"
 #include "encoder/core/texel_sampler.h"
@@ -31,6 +32,9 @@ struct SamplingOptions {
   float min_cos_view = 0.15f;      // texel_sampler.h
   float depth_tolerance_px = 2.0f;
   int threads = 0;
+  // Encode-side hold-out: sample only the kept images (holdout.h). The
+  // evaluator samples the full session and interpolates instead.
+  HoldoutSpec holdout;
 };
 
 struct SamplingStats {

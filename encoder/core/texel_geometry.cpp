@@ -4,15 +4,36 @@
 
 #include <glm/geometric.hpp>
 
+#include "common/brdf/angles.h"
+
 namespace wtex::encoder {
 
 namespace {
-// Normalises v, or returns zero when |v| is too small to give a direction
-// (a zero-area face or opposite vertex normals cancelling out).
-glm::vec3 normalize_or_zero(const glm::vec3& v) {
-  const float len2 = glm::dot(v, v);
-  if (!(len2 > 1e-24f) || !std::isfinite(len2)) return glm::vec3(0.0f);
-  return v / std::sqrt(len2);  // len2 > 0 checked above
+// Normalises v, or returns zero when it has no direction (zero length or not
+// finite). brdf::normalize_or_zero scales by the largest component first, so
+// neither tiny nor huge meshes over- or underflow |v|².
+glm::vec3 normalize_or_zero(const glm::vec3& v) { return brdf::normalize_or_zero(v, 0.0f); }
+
+// Relative thresholds (docs/stability.md). A face is degenerate (zero area)
+// when |e1 × e2| <= kMinSine |e1| |e2|: the sine of its corner angle is
+// within ~16 fp32 ulps of zero, so its cross product is rounding noise and
+// its direction is meaningless, whatever the mesh's scale.
+constexpr float kMinSine = 1e-6f;
+// An interpolated normal that cancelled to below this fraction of the
+// weighted vertex normals it sums (opposite normals across a crease) has a
+// direction dominated by rounding (~6e-8 / 1e-4 rad at the threshold): the
+// texel then uses the face normal.
+constexpr float kMinNormalFraction = 1e-4f;
+
+// Unit face normal of edges e1, e2, or zero for a degenerate face. Both
+// edges are normalised first (scale-free), so the cross product can neither
+// overflow (edges of 1e20) nor underflow (edges of 1e-20).
+glm::vec3 face_normal_or_zero(const glm::vec3& e1, const glm::vec3& e2) {
+  const glm::vec3 a = normalize_or_zero(e1), b = normalize_or_zero(e2);
+  if (a == glm::vec3(0.0f) || b == glm::vec3(0.0f)) return glm::vec3(0.0f);  // a zero-length edge
+  const glm::vec3 c = glm::cross(a, b);  // |c| = sin of the corner angle
+  if (!(glm::length(c) > kMinSine)) return glm::vec3(0.0f);
+  return normalize_or_zero(c);
 }
 }  // namespace
 
@@ -30,7 +51,7 @@ TexelGeometry compute_texel_geometry(const Mesh& mesh, const AtlasLayout& atlas)
     const uint32_t i0 = mesh.indices[3 * f], i1 = mesh.indices[3 * f + 1], i2 = mesh.indices[3 * f + 2];
     const glm::vec3 p0 = mesh.positions[i0], e1 = mesh.positions[i1] - p0, e2 = mesh.positions[i2] - p0;
     const glm::vec3 n0 = mesh.normals[i0], n1 = mesh.normals[i1], n2 = mesh.normals[i2];
-    const glm::vec3 fn = normalize_or_zero(glm::cross(e1, e2));
+    const glm::vec3 fn = face_normal_or_zero(e1, e2);
     g.face_normal[f] = fn;
     const bool face_degenerate = fn == glm::vec3(0.0f);
     for (int y = 0; y < m; ++y) {
@@ -39,8 +60,12 @@ TexelGeometry compute_texel_geometry(const Mesh& mesh, const AtlasLayout& atlas)
         const glm::vec2 st = texel_barycentric(src.x, src.y, m);
         const size_t i = g.index(f, x, y);
         g.position[i] = p0 + st.x * e1 + st.y * e2;
-        glm::vec3 n = normalize_or_zero((1.0f - st.x - st.y) * n0 + st.x * n1 + st.y * n2);
-        // Interpolated normals that cancel out fall back to the face normal.
+        const float w0 = 1.0f - st.x - st.y;
+        const glm::vec3 sum = w0 * n0 + st.x * n1 + st.y * n2;
+        const float terms = w0 * glm::length(n0) + st.x * glm::length(n1) + st.y * glm::length(n2);
+        // Interpolated normals that cancel out (relative to what they sum)
+        // fall back to the face normal; the negation also catches 0 <= 0.
+        glm::vec3 n = glm::length(sum) > kMinNormalFraction * terms ? normalize_or_zero(sum) : glm::vec3(0.0f);
         if (n == glm::vec3(0.0f)) n = fn;
         g.normal[i] = n;
         uint8_t fl = texel_in_triangle(x, y, m) ? kTexelUsed : 0;

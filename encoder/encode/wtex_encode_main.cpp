@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/progress_bar.h"
 #include "encoder/core/encoder.h"
 
 namespace {
@@ -43,11 +44,13 @@ void print_report(const wtex::encoder::EncodeReport& r) {
 int main(int argc, char** argv) {
   CLI::App app{"wtex-encode: compress a capture session into a .wtex container (Wavelet-Texture method)."};
   std::string session_dir, output, timings, method = "wavelet-texture", storage = "compact", wavelet = "db2",
-                                            padding = "zero", specular = "torrance-sparrow";
+                                            padding = "zero", specular = "torrance-sparrow",
+                                            decomposition = "separable";
   double ratio = 0, psnr = 0;
   long long coefficients = -1;
   wtex::encoder::EncodeOptions o;
   bool quiet = false, no_shadow_test = false;
+  std::string holdout;
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
   app.add_option("-o,--output", output, "output .wtex file (written atomically)")->required();
   auto* r = app.add_option("--ratio", ratio, "budget: compression ratio R (raw 8-bit texel samples / container bytes without the mesh)");
@@ -56,7 +59,9 @@ int main(int argc, char** argv) {
   r->excludes(p)->excludes(c);
   p->excludes(c);
   app.add_option("--psnr-tolerance", o.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB")->capture_default_str();
-  app.add_option("--method", method, "wavelet-texture | model-only | image-based")->capture_default_str();
+  app.add_option("--method", method,
+                 "wavelet-texture | model-only | image-based | eigen-texture (per-triangle PCA baseline; --ratio or "
+                 "--coefficients = eigen-vectors) | jpeg2000 (OpenJPEG per view baseline; --ratio)")->capture_default_str();
   app.add_option("--storage", storage,
                  "compact (lossy db2-coded albedo, zstd-coded quantized coefficients; with --ratio the bytes are split "
                  "between albedo and residual for the best PSNR) | paper (1-byte albedo, 1-byte K_s, 4-byte sigma, "
@@ -72,10 +77,17 @@ int main(int argc, char** argv) {
   app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
   app.add_option("--levels", o.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
   app.add_option("--padding", padding, "padding of non-periodic sampling axes: zero | smooth")->capture_default_str();
+  app.add_option("--decomposition", decomposition,
+                 "block transform: separable (2-D over the patch x 1-D/n-D over the sampling axes; the runtime decodes a "
+                 "view in O(entries) plus one 2-D inverse per patch) | mallat (non-standard n-D over all axes)")
+      ->capture_default_str();
   app.add_option("--specular", specular, "none | torrance-sparrow (eq. 13) | torrance-sparrow-full (eq. 9)")
       ->capture_default_str();
   app.add_option("--fit-iterations", o.fit_iterations, "Levenberg-Marquardt iterations of the lobe fit")->capture_default_str();
   app.add_flag("--no-shadow-test", no_shadow_test, "do not leave cast-shadowed samples out of the fits");
+  app.add_option("--holdout", holdout,
+                 "every=K: encode only every K-th sample of the first sampling axis (the turntable), so that wtex-eval "
+                 "--holdout every=K can score the others through interpolation");
   app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
   app.add_flag("-q,--quiet", quiet, "no progress output");
@@ -99,21 +111,26 @@ int main(int argc, char** argv) {
   auto pad = wtex::wavelet::parse_padding(padding);
   if (!pad.ok()) return fail(pad.error().message());
   o.padding = pad.value();
+  auto dec = wtex::wavelet::parse_decomposition(decomposition);
+  if (!dec.ok()) return fail(dec.error().message());
+  o.decomposition = dec.value();
   auto sp = wtex::encoder::parse_specular_model(specular);
   if (!sp.ok()) return fail(sp.error().message());
   o.specular = sp.value();
   o.shadow_test = !no_shadow_test;
+  if (!holdout.empty()) {
+    auto h = wtex::encoder::parse_holdout(holdout);
+    if (!h.ok()) return fail(h.error().message());
+    o.holdout = h.value();
+  }
   if (*p) o.budget = {wtex::encoder::Budget::Kind::Psnr, psnr};
   else if (*c) o.budget = {wtex::encoder::Budget::Kind::Coefficients, static_cast<double>(coefficients)};
   else o.budget = {wtex::encoder::Budget::Kind::Ratio, *r ? ratio : 20.0};
 
-  const bool tty = !quiet && ::isatty(2);
-  auto progress = [&](const std::string& stage, size_t done, size_t total) {
-    if (quiet) return;
-    std::fprintf(stderr, tty ? "\r%-24s %zu/%zu   " : "%-24s %zu/%zu\n", stage.c_str(), done, total);
-    if (tty && done == total) std::fprintf(stderr, "\n");
-  };
+  wtex::ProgressBar bar(stderr, !quiet);
+  auto progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
   auto report = wtex::encoder::encode_session(session_dir, output, o, progress);
+  bar.finish();
   if (!report.ok()) return fail(report.error().message());
   print_report(report.value());
   if (!timings.empty()) {

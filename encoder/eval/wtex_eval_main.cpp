@@ -26,9 +26,21 @@ int main(int argc, char** argv) {
   app.add_option("--images", images, "write every re-rendered input view to this folder (linear EXR)");
   bool no_image = false;
   app.add_flag("--no-image-space", no_image, "skip the image-space re-rendering");
+  std::string holdout;
+  app.add_option("--holdout", holdout,
+                 "every=K: the container was encoded with wtex-encode --holdout every=K; score only the samples it "
+                 "left out, which it reaches by interpolating the residual between its neighbours (periodic turntable)");
   CLI11_PARSE(app, argc, argv);
   o.image_space = !no_image;
   o.render_dir = images;
+  if (!holdout.empty()) {
+    auto h = wtex::encoder::parse_holdout(holdout);
+    if (!h.ok()) {
+      std::fprintf(stderr, "wtex-eval: %s\n", h.error().message().c_str());
+      return 1;
+    }
+    o.holdout = h.value();
+  }
 
   auto r = wtex::encoder::evaluate_container(container, session, o);
   if (!r.ok()) {
@@ -41,6 +53,9 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(r->raw_bytes), r->ratio);
   for (auto it = r->section_bytes.begin(); it != r->section_bytes.end(); ++it)
     std::printf("  %-12s %llu\n", it.key().c_str(), static_cast<unsigned long long>(it.value().get<uint64_t>()));
+  if (r->holdout_every > 0)
+    std::printf("hold-out      scoring the samples not encoded (every %d-th axis-0 sample was), by interpolation\n",
+                r->holdout_every);
   std::printf("PSNR (texel)  %.3f dB over %llu samples\n", r->psnr_db, static_cast<unsigned long long>(r->valid_samples));
   if (o.image_space) std::printf("PSNR (image)  %.3f dB over the covered pixels of the input views\n", r->psnr_image_db);
   if (r->albedo_psnr_db) std::printf("albedo        %.2f dB against the session's ground-truth albedo map\n", *r->albedo_psnr_db);

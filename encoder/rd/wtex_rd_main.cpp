@@ -19,10 +19,12 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   CLI::App app{"wtex-rd: encode a capture session with every method at matched compression ratios and report "
                "texel-space PSNR (docs/results.md defines ratio and PSNR)."};
-  std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "compact";
+  std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "compact",
+              decomposition = "separable";
   wtex::encoder::EncodeOptions base;
   app.add_option("session", session, "capture session folder")->required();
-  app.add_option("--methods", methods, "comma list of wavelet-texture, model-only, image-based, or 'all'")
+  app.add_option("--methods", methods, "comma list of wavelet-texture, model-only, image-based, eigen-texture, jpeg2000, or 'all' (with "
+                 "--storage paper, 'all' is the first three: the baselines have no paper storage)")
       ->capture_default_str();
   app.add_option("--ratios", ratios_text, "target compression ratios")->capture_default_str();
   app.add_option("--storage", storage, "paper | compact (see wtex-encode --help)")->capture_default_str();
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--plot", plot_out, "write a PSNR-vs-ratio plot (PNG, via matplotlib)");
   app.add_option("--table", table_out, "write the Markdown table");
   app.add_option("--threads", base.threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--decomposition", decomposition, "block transform: separable | mallat (see wtex-encode --help)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   auto fail = [](const std::string& m) {
     std::fprintf(stderr, "wtex-rd: %s\n", m.c_str());
@@ -39,9 +43,16 @@ int main(int argc, char** argv) {
   auto st = wtex::encoder::parse_storage(storage);
   if (!st.ok()) return fail(st.error().message());
   base.storage = st.value();
+  auto dec = wtex::wavelet::parse_decomposition(decomposition);
+  if (!dec.ok()) return fail(dec.error().message());
+  base.decomposition = dec.value();
   std::vector<wtex::encoder::Method> ms;
   if (methods == "all") {
     ms = {wtex::encoder::Method::WaveletTexture, wtex::encoder::Method::ImageBased, wtex::encoder::Method::ModelOnly};
+    // The baselines have one storage of their own, compared with compact
+    // storage; the paper-storage sweep is the paper's own comparison.
+    if (base.storage == wtex::encoder::Storage::Compact)
+      ms.insert(ms.end(), {wtex::encoder::Method::EigenTexture, wtex::encoder::Method::Jpeg2000});
   } else {
     std::stringstream ss(methods);
     for (std::string item; std::getline(ss, item, ',');) {

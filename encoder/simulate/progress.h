@@ -1,9 +1,11 @@
-// Per-image progress on stderr: a redrawn bar on a terminal, one line per 10 %
-// otherwise, nothing when quiet.
+// Per-image progress of the simulator: a counter over the shared bar
+// (common/core/progress_bar.h), nothing when quiet.
 #pragma once
 
 #include <cstddef>
 #include <string>
+
+#include "common/core/progress_bar.h"
 
 namespace wtex::sim {
 
@@ -15,14 +17,10 @@ class Progress {
   void advance(size_t n = 1);
 
  private:
-  std::string label_;
-  std::string unit_;
+  std::string stage_;  // label and unit, as the bar shows them
   size_t total_;
   size_t done_ = 0;
-  bool quiet_;
-  bool tty_;
-  int last_decile_ = -1;
-  bool finished_ = false;
+  ProgressBar bar_;
 };
 
 }  // namespace wtex::sim

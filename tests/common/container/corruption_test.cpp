@@ -46,7 +46,7 @@ TEST(ContainerCorruption, TruncationAtEverySectionBoundaryIsAnError) {
 TEST(ContainerCorruption, TruncationAtRandomOffsetsIsAnError) {
   const auto bytes = good();
   std::mt19937_64 rng(42);
-  for (int i = 0; i < 50; ++i) {
+  for (int i = 0; i < 200; ++i) {
     uint64_t cut = std::uniform_int_distribution<uint64_t>(0, bytes.size() - 1)(rng);
     expect_named_error(std::vector<uint8_t>(bytes.begin(), bytes.begin() + cut), "cut at " + std::to_string(cut));
   }
