@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/program_runner.h"
+#include "tests/support/sphere_scene.h"
 
 namespace {
 
@@ -24,23 +25,16 @@ fs::path scratch() { return wtex_test::process_scratch("wtex_accuracy_time_test"
 // shadows and noise so the effects variants differ. A constant albedo keeps
 // the coded parameters small enough for 20:1 at m = 16.
 nlohmann::json tiny_scene() {
-  return {{"schema", {{"name", "wavetex-scene"}, {"version", 1}}},
-          {"mesh", {{"primitive", "sphere"}, {"radius", 1.0}, {"rings", 8}, {"segments", 16}}},
-          {"camera", {{"width", 96}, {"height", 96}, {"fov_y_deg", 40}}},
-          {"rig",
-           {{"type", "turntable"},
-            {"view", {{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}}},
-            {"steps", 12},
-            {"step_deg", 30},
-            {"axis", {0, 1, 0}}}},
-          {"lights", {{{"position", {1.0, -1.0, 0.0}}, {"frame", "camera"}, {"intensity", {1.0, 1.0, 1.0}}}}},
-          {"polarizer", {{"angles_deg", {0, 90}}}},
-          {"material",
-           {{"diffuse", {{"model", "lambert"}}},
-            {"albedo", {{"source", "procedural"}, {"pattern", "constant"}, {"color_a", {0.7, 0.5, 0.3}},
-                        {"color_b", {0.3, 0.4, 0.6}}, {"scale", 2.0}}},
-            {"specular", {{"model", "torrance-sparrow"}, {"ks", {0.4, 0.4, 0.4}}, {"sigma", 0.15}}}}},
-          {"effects", {{"shadows", true}, {"noise", {{"gain", 0.0002}, {"read_sigma", 0.001}}}}}};
+  wtex_test::SphereSceneSize z;
+  z.pixels = 96;
+  z.views = 12;
+  z.step_deg = 30;
+  z.rings = 8;
+  z.segments = 16;
+  nlohmann::json s = wtex_test::sphere_scene_json(z);
+  s["material"]["albedo"]["pattern"] = "constant";
+  s["effects"] = {{"shadows", true}, {"noise", {{"gain", 0.0002}, {"read_sigma", 0.001}}}};
+  return s;
 }
 
 struct Tiny {

@@ -110,6 +110,8 @@ std::vector<uint8_t> section_payload(const wc::ContainerContents& c, wc::Section
     case wc::SectionType::Diffuse: r = wc::serialize_diffuse(*c.diffuse); break;
     case wc::SectionType::Specular: r = wc::serialize_specular(*c.specular); break;
     case wc::SectionType::Coefficients: r = wc::serialize_coefficients(*c.coefficients); break;
+    case wc::SectionType::EigenTexture: r = wc::serialize_eigen_texture(*c.eigen_texture); break;
+    case wc::SectionType::Jpeg2000: r = wc::serialize_jpeg2000(*c.jpeg2000); break;
   }
   EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
   return *r;

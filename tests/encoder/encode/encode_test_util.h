@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/program_runner.h"
+#include "tests/support/sphere_scene.h"
 
 namespace encode_test {
 
@@ -28,25 +29,7 @@ inline int run(const std::string& cmd, std::string* output = nullptr) {
 // A Lambert + Torrance–Sparrow (eq. 13) sphere with a checker albedo, 36
 // turntable views at 10°, 160×160, light beside the camera, no effects.
 inline nlohmann::json sphere_scene(double ks = 0.4, double sigma = 0.15) {
-  nlohmann::json s = {
-      {"schema", {{"name", "wavetex-scene"}, {"version", 1}}},
-      {"mesh", {{"primitive", "sphere"}, {"radius", 1.0}, {"rings", 10}, {"segments", 20}}},
-      {"camera", {{"width", 160}, {"height", 160}, {"fov_y_deg", 40}}},
-      {"rig",
-       {{"type", "turntable"},
-        {"view", {{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}}},
-        {"steps", 36},
-        {"step_deg", 10},
-        {"axis", {0, 1, 0}}}},
-      {"lights", {{{"position", {1.0, -1.0, 0.0}}, {"frame", "camera"}, {"intensity", {1.0, 1.0, 1.0}}}}},
-      {"polarizer", {{"angles_deg", {0, 90}}}},
-      {"material",
-       {{"diffuse", {{"model", "lambert"}}},
-        {"albedo", {{"source", "procedural"}, {"pattern", "checker"}, {"color_a", {0.7, 0.5, 0.3}},
-                    {"color_b", {0.3, 0.4, 0.6}}, {"scale", 2.0}}},
-        {"specular", {{"model", "torrance-sparrow"}, {"ks", {ks, ks, ks}}, {"sigma", sigma}}}}},
-      {"effects", nlohmann::json::object()}};
-  return s;
+  return wtex_test::sphere_scene_json({}, ks, sigma);
 }
 
 // Simulates `scene` into <scratch>/<name>/session (once per process).

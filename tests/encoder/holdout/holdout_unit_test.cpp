@@ -28,10 +28,7 @@ Session turntable_session(int views, bool periodic) {
 std::vector<container::SamplingAxis> container_axes(const Session& s) {
   std::vector<container::SamplingAxis> out;
   for (const SamplingAxis& a : s.axes) {
-    container::SamplingAxis c;
-    c.name = a.name;
-    c.periodic = a.periodic;
-    c.values = a.values;
+    container::SamplingAxis c{a.name, a.unit, a.periodic, a.values};
     out.push_back(c);
   }
   return out;

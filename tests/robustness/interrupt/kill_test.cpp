@@ -50,7 +50,9 @@ void kill_encode_at(const std::vector<std::string>& stop_env, const std::string&
   fs::create_directories(dir);
   const fs::path out = dir / "object.wtex";
   const std::string previous = with_previous ? encode_previous(out) : std::string();
-  if (with_previous) ASSERT_FALSE(previous.empty());
+  if (with_previous) {
+    ASSERT_FALSE(previous.empty());
+  }
 
   ChildOptions opt;
   opt.env = {kShim, asan_options()};
@@ -61,7 +63,9 @@ void kill_encode_at(const std::vector<std::string>& stop_env, const std::string&
   const fs::path temp = dir / ("object.wtex.tmp." + std::to_string(r.pid));
   EXPECT_TRUE(fs::exists(temp)) << "the write in progress should be in " << temp;
   const uint64_t temp_size = fs::exists(temp) ? fs::file_size(temp) : 0;
-  if (partial) EXPECT_GT(temp_size, 0u) << "the temporary should be half written";
+  if (partial) {
+    EXPECT_GT(temp_size, 0u) << "the temporary should be half written";
+  }
   kill_stopped(r);
 
   // The previous output is untouched; without one there is no output at all.

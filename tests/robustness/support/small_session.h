@@ -14,6 +14,7 @@
 
 #include "tests/robustness/support/child_process.h"
 #include "tests/support/program_runner.h"
+#include "tests/support/sphere_scene.h"
 
 namespace wtex_robust {
 
@@ -21,24 +22,13 @@ inline fs::path scratch() { return wtex_test::process_scratch("wtex_robustness")
 inline std::string tool(const std::string& name) { return wtex_test::program(name).string(); }
 
 inline nlohmann::json small_scene() {
-  return {
-      {"schema", {{"name", "wavetex-scene"}, {"version", 1}}},
-      {"mesh", {{"primitive", "sphere"}, {"radius", 1.0}, {"rings", 8}, {"segments", 16}}},
-      {"camera", {{"width", 48}, {"height", 48}, {"fov_y_deg", 40}}},
-      {"rig",
-       {{"type", "turntable"},
-        {"view", {{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}}},
-        {"steps", 12},
-        {"step_deg", 30},
-        {"axis", {0, 1, 0}}}},
-      {"lights", {{{"position", {1.0, -1.0, 0.0}}, {"frame", "camera"}, {"intensity", {1.0, 1.0, 1.0}}}}},
-      {"polarizer", {{"angles_deg", {0, 90}}}},
-      {"material",
-       {{"diffuse", {{"model", "lambert"}}},
-        {"albedo", {{"source", "procedural"}, {"pattern", "checker"}, {"color_a", {0.7, 0.5, 0.3}},
-                    {"color_b", {0.3, 0.4, 0.6}}, {"scale", 2.0}}},
-        {"specular", {{"model", "torrance-sparrow"}, {"ks", {0.4, 0.4, 0.4}}, {"sigma", 0.15}}}}},
-      {"effects", nlohmann::json::object()}};
+  wtex_test::SphereSceneSize z;
+  z.pixels = 48;
+  z.views = 12;
+  z.step_deg = 30;
+  z.rings = 8;
+  z.segments = 16;
+  return wtex_test::sphere_scene_json(z);
 }
 
 inline fs::path scene_file() {
