@@ -78,7 +78,7 @@ Result<Session> load_session(const fs::path& dir) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for numbers beyond double (1e400)
     return make_error(ErrorCode::InvalidData, what + ": not valid JSON: " + e.what());
   }
   auto session = session_from_json(j, what);

@@ -439,7 +439,7 @@ Result<Scene> parse_scene(const std::filesystem::path& path) {
   json j;
   try {
     j = json::parse(text.value());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers beyond double (1e400)
     return make_error(ErrorCode::InvalidData, path.string() + ": not valid JSON: " + e.what());
   }
   return parse_scene_json(j, path);
