@@ -10,43 +10,22 @@
 #include <gtest/gtest.h>
 
 #include "common/decode/block_decoder.h"
+#include "tests/runtime/headless/random_block.h"
 #include "common/wavelet/dwt.h"
 
 namespace {
 using namespace wtex;
 
-struct Fixture {
-  std::vector<uint8_t> payload;
-  container::CoefficientsView view;
-};
+using Fixture = wtex_test::RandomBlock;
 
 // One 8x8 block over a periodic 12-sample axis and a padded 5-sample axis.
 Fixture make_block(uint32_t entries, container::BlockDecomposition d) {
-  container::CoefficientSet set;
-  set.encoding = container::EntryEncoding::Float32;
-  set.channels = 1;
-  set.decomposition = d;
-  set.axes = {{8, 8, 3, container::WaveletId::Db2, true, container::PaddingMode::None},
-              {8, 8, 2, container::WaveletId::Db2, true, container::PaddingMode::None},
-              {12, 12, 2, container::WaveletId::Db2, true, container::PaddingMode::None},
-              {6, 5, 1, container::WaveletId::Db2, false, container::PaddingMode::Zero}};
-  auto layout = container::make_index_layout(set.axes).value();
-  container::CoefficientBlock b;
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<uint32_t> pos(0, 8 * 8 * 12 * 6 - 1);
-  std::normal_distribution<float> val(0.0f, 1.0f);
-  std::set<uint32_t> used;
-  while (used.size() < entries) used.insert(pos(rng));
-  for (uint32_t p : used) {
-    const uint32_t s = p % (12 * 6), xy = p / (12 * 6);
-    b.indices.push_back(container::pack_index(layout, xy / 8, xy % 8, s));
-    b.values.push_back(val(rng));
-  }
-  set.blocks.push_back(b);
-  Fixture f;
-  f.payload = container::serialize_coefficients(set).value();
-  f.view = container::parse_coefficients(f.payload, "test").value();
-  return f;
+  return wtex_test::make_random_block(entries,
+                                      {{8, 8, 3, container::WaveletId::Db2, true, container::PaddingMode::None},
+                                       {8, 8, 2, container::WaveletId::Db2, true, container::PaddingMode::None},
+                                       {12, 12, 2, container::WaveletId::Db2, true, container::PaddingMode::None},
+                                       {6, 5, 1, container::WaveletId::Db2, false, container::PaddingMode::Zero}},
+                                      d);
 }
 
 void expect_separable_decode_matches(const Fixture& f, const std::vector<decode::GridWeight>& weights,
