@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--device", device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
   app.add_flag("--validation", validation, "enable the Khronos validation layer (always on in debug builds)");
   app.add_flag("--no-cull", no_cull,
-               "headless: decode and draw back-facing patches too (by default faces whose outward side points away "
+               "decode and draw back-facing patches too (by default faces whose outward side points away "
                "from the camera are skipped; exact for closed meshes)");
   app.add_flag("--no-vsync", no_vsync, "window: present without waiting for vertical sync");
   app.add_option("--script", script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
