@@ -12,6 +12,7 @@ add_library(wtex_encoder_core STATIC
   capture_grid.cpp
   texel_sampler.cpp
   depth_map.cpp
+  lit_maps.cpp
   sample_cache.cpp
   session_sampling.cpp
   residual_fill.cpp
@@ -23,6 +24,7 @@ add_library(wtex_encoder_core STATIC
   encode_options.cpp
   encoder.cpp
   evaluation.cpp
+  albedo_score.cpp
   image_space_score.cpp
   holdout.cpp
 )

@@ -109,7 +109,10 @@ Status assemble_fixed_parts(const Session& session, const CaptureGrid& grid, con
                         {"specular_model", specular_model_name(lobe.model)},
                         // The sampler settings decide which texel samples are
                         // valid; wtex-eval re-samples with the same ones.
-                        {"sampling", {{"min_cos_view", o.min_cos_view}, {"depth_tolerance_px", o.depth_tolerance_px}}}};
+                        // (min_cos_incidence: the diffuse fit's, for its albedo score.)
+                        {"sampling", {{"min_cos_view", o.min_cos_view},
+                                      {"depth_tolerance_px", o.depth_tolerance_px},
+                                      {"min_cos_incidence", o.min_cos_incidence}}}};
   // Held-out encodes record which axis-0 samples they kept (holdout.h).
   if (o.holdout.enabled()) c.metadata.encoder["holdout"] = {{"every", o.holdout.every}, {"axis", 0}};
   c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session.dir.string()}};

@@ -13,6 +13,8 @@
 #include "common/image/sample.h"
 #include "common/session/session_io.h"
 #include "common/wavelet/sparse_selection.h"
+#include "encoder/core/albedo_score.h"
+#include "encoder/core/encode_options.h"
 #include "encoder/core/image_space_score.h"
 #include "encoder/core/residual_blocks.h"
 
@@ -34,6 +36,13 @@ nlohmann::json EvaluationReport::to_json() const {
                       {"psnr_db", finite(psnr_db)}, {"psnr_image_db", finite(psnr_image_db)},
                       {"valid_samples", valid_samples}, {"views", views_json}};
   if (albedo_psnr_db) j["albedo_psnr_db"] = finite(*albedo_psnr_db);
+  if (albedo_psnr_db) {
+    j["albedo"] = {{"seen_psnr_db", finite(*albedo_psnr_db)},
+                   {"measured_texels", albedo_measured_texels},
+                   {"unmeasured_texels", albedo_unmeasured_texels}};
+    if (albedo_measured_psnr_db) j["albedo"]["measured_psnr_db"] = finite(*albedo_measured_psnr_db);
+    if (albedo_unmeasured_psnr_db) j["albedo"]["unmeasured_psnr_db"] = finite(*albedo_unmeasured_psnr_db);
+  }
   if (holdout_every > 0) j["holdout"] = {{"every", holdout_every}};
   if (!ground_truth.empty()) j["ground_truth"] = ground_truth;
   return j;
@@ -54,7 +63,8 @@ SpecularModel model_from_container(container::SpecularModel m) {
 // the mesh's texture space; a texel's texture coordinate interpolates the
 // triangle's corner texcoords at the texel's barycentric offsets.
 Status score_ground_truth(const SampledSession& s, const std::vector<glm::vec3>& albedo, const SpecularLobe& lobe,
-                          bool has_albedo, EvaluationReport& r) {
+                          bool has_albedo, float min_cos_incidence, const fs::path& albedo_csv,
+                          EvaluationReport& r) {
   if (!s.session.ground_truth) return ok_status();
   const GroundTruth& gt = *s.session.ground_truth;
   if (gt.specular) {
@@ -66,34 +76,13 @@ Status score_ground_truth(const SampledSession& s, const std::vector<glm::vec3>&
                                           {"sigma", lobe.sigma}};
   }
   if (gt.albedo_file.empty() || !has_albedo || !s.mesh.has_texcoords()) return ok_status();
-  auto truth = load_session_albedo(s.session);
-  if (!truth.ok()) return truth.error();
-  const int m = s.geometry.atlas.patch_size;
-  const size_t per = s.geometry.atlas.texels_per_patch();
-  double err = 0;
-  uint64_t n = 0;
-  std::vector<char> measured(per);
-  for (size_t f = 0; f < s.geometry.atlas.faces; ++f) {
-    std::fill(measured.begin(), measured.end(), 0);
-    for (const CachedSample& c : s.cache.faces[f]) measured[c.texel] = 1;
-    const glm::vec2 t0 = s.mesh.texcoords[s.mesh.indices[3 * f]], t1 = s.mesh.texcoords[s.mesh.indices[3 * f + 1]],
-                    t2 = s.mesh.texcoords[s.mesh.indices[3 * f + 2]];
-    for (int y = 0; y < m; ++y)
-      for (int x = 0; x < m; ++x) {
-        const size_t t = static_cast<size_t>(y) * m + x;
-        if (!measured[t]) continue;
-        const glm::vec2 st = texel_barycentric(x, y, m);
-        const glm::vec2 uv = t0 + st.x * (t1 - t0) + st.y * (t2 - t0);
-        const auto rgb = sample_rgb_bilinear_repeat(truth.value(), uv.x, uv.y);
-        const glm::vec3 a = albedo[s.geometry.index(f, x, y)];
-        for (int c = 0; c < 3; ++c) {
-          const double d = static_cast<double>(a[c]) - rgb[c];
-          err += d * d;
-          ++n;
-        }
-      }
-  }
-  if (n > 0) r.albedo_psnr_db = wavelet::psnr_db(err, 1.0, n);
+  auto score = score_albedo(s, albedo, min_cos_incidence, albedo_csv);
+  if (!score.ok()) return score.error();
+  r.albedo_psnr_db = score->seen_psnr_db;
+  r.albedo_measured_psnr_db = score->measured_psnr_db;
+  r.albedo_unmeasured_psnr_db = score->unmeasured_psnr_db;
+  r.albedo_measured_texels = score->measured_texels;
+  r.albedo_unmeasured_texels = score->unmeasured_texels;
   return ok_status();
 }
 
@@ -110,11 +99,18 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   so.patch_size = static_cast<int>(v.atlas.patch_size);
   so.shadow_test = false;  // only the fits use shadow tests
   so.threads = options.threads;
+  float min_cos_incidence = EncodeOptions{}.min_cos_incidence;
   const nlohmann::json& sampling = v.metadata.encoder.contains("sampling") ? v.metadata.encoder["sampling"] : nlohmann::json();
   if (sampling.is_object()) {
     so.min_cos_view = sampling.value("min_cos_view", so.min_cos_view);
     so.depth_tolerance_px = sampling.value("depth_tolerance_px", so.depth_tolerance_px);
+    min_cos_incidence = sampling.value("min_cos_incidence", min_cos_incidence);
   }
+  // The albedo score needs to know which seen samples were lit (the fit's
+  // cast-shadow test), so a session with a true albedo map is sampled with it.
+  // (A session.json that does not load fails in sample_session with its error.)
+  if (auto meta = load_session(session_dir); meta.ok() && meta->ground_truth && !meta->ground_truth->albedo_file.empty())
+    so.shadow_test = true;
   auto sampled = sample_session(session_dir, so, progress);
   if (!sampled.ok()) return sampled.error();
   SampledSession& s = *sampled.value();
@@ -278,7 +274,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
     r.views.push_back(gs);
   }
   r.psnr_db = wavelet::psnr_db(total, 1.0, scored_values);
-  WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), r));
+  WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), min_cos_incidence, options.albedo_csv, r));
   if (options.image_space) {
     auto source = [&](size_t face, uint32_t ch) -> Result<std::vector<float>> {
       if (baseline_decoder) {

@@ -40,9 +40,15 @@ struct EvaluationReport {
   uint64_t valid_samples = 0;
   std::vector<GridScore> views;
   // Against the session's ground truth, when it has one (simulated sessions):
-  // the decoded albedo of every measured texel against the true albedo map
-  // sampled at the texel's texture coordinate (MAX = 1), and the lobe.
+  // the decoded albedo against the true albedo map sampled at the texel's
+  // texture coordinate (MAX = 1; albedo_score.h): over every seen texel, over
+  // the measured ones (a lit sample the fit could use) and over the seen but
+  // never-lit ones (filled, not recoverable); and the lobe.
   std::optional<double> albedo_psnr_db;
+  std::optional<double> albedo_measured_psnr_db;
+  std::optional<double> albedo_unmeasured_psnr_db;
+  uint64_t albedo_measured_texels = 0;
+  uint64_t albedo_unmeasured_texels = 0;
   int holdout_every = 0;  // 0: every sample scored; K: only the held-out ones
   nlohmann::json ground_truth = nlohmann::json::object();
   nlohmann::json to_json() const;
@@ -56,6 +62,9 @@ struct EvaluationOptions {
   // --holdout every=K: score only the axis-0 samples a held-out encode left
   // out, which the decoder reaches by interpolating the residual (holdout.h).
   HoldoutSpec holdout;
+  // Per-texel albedo diagnostics (albedo_score.h), when set and the session
+  // has a true albedo map.
+  std::filesystem::path albedo_csv;
 };
 
 Result<EvaluationReport> evaluate_container(const std::filesystem::path& container, const std::filesystem::path& session,

@@ -8,6 +8,7 @@
 
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
+#include "encoder/core/lit_maps.h"
 #include "encoder/simulate/raycaster.h"
 
 namespace wtex::encoder {
@@ -94,6 +95,11 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
                               },
                               o.threads);
   s.setup.depth = &s.depth;
+  if (o.shadow_test) {
+    s.lit = std::make_unique<LitMaps>(render_lit_maps(s.setup, s.grid, s.depth, o.threads));
+    s.setup.lit = s.lit.get();
+    s.stats.shadow_rays += s.lit->rays;
+  }
   s.setup.depth_tolerance_px = o.depth_tolerance_px;
   s.setup.min_cos_view = o.min_cos_view;
   const Intrinsics& k = s.session.camera->intrinsics;
@@ -115,7 +121,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
       },
       o.threads);
   if (progress) progress("sample+separate", faces, faces);
-  s.stats.shadow_rays = counters.shadow_rays;
+  s.stats.shadow_rays += counters.shadow_rays;
   s.stats.saturated_samples = counters.saturated_samples;
   s.stats.depth_edge_samples = counters.depth_edge_samples;
   s.stats.sample_seconds = seconds_since(t0);

@@ -53,6 +53,7 @@ struct SampledSession {
   TexelGeometry geometry;
   std::unique_ptr<sim::Raycaster> raycaster;
   std::vector<DepthMap> depth;
+  std::unique_ptr<LitMaps> lit;  // with the shadow test: per-pixel shadow state
   SamplerSetup setup;
   SampleCache cache;
   SamplingStats stats;

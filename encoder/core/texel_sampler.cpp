@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "encoder/core/lit_maps.h"
+
 namespace wtex::encoder {
 
 Status fill_sampler_views(const Session& session, const CaptureGrid& grid, SamplerSetup& setup) {
@@ -69,6 +71,17 @@ bool footprint_sees_surface(const DepthMap& d, const std::vector<glm::vec3>& fac
       if (d.face[i] >= face_normals.size() || !(glm::dot(face_normals[d.face[i]], fn) > 0.5f)) return false;
     }
   return true;
+}
+
+// True when the four pixels of the bilinear footprint at (u, v) are all lit
+// (footprint_sees_surface has already checked they are inside the image).
+bool footprint_lit(const LitMaps& lit, size_t g, double u, double v) {
+  const int x0 = static_cast<int>(std::floor(u - 0.5)), y0 = static_cast<int>(std::floor(v - 0.5));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= lit.width || y0 + 1 >= lit.height) return false;
+  const std::vector<uint8_t>& m = lit.lit[g];
+  const size_t w = static_cast<size_t>(lit.width);
+  const size_t i = static_cast<size_t>(y0) * w + static_cast<size_t>(x0);
+  return m[i] && m[i + 1] && m[i + w] && m[i + w + 1];
 }
 
 }  // namespace
@@ -145,12 +158,30 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
       }
       uint8_t flags = kSampleValid;
       bool shadow_free = true;
-      if (shadow_test && s.occluded) {
+      if (shadow_test && s.lit && s.depth) {
+        // The texel's own terminator (below), then the pixels it was read from.
+        for (const LightSample& l : s.lights[g]) {
+          const glm::vec3 to_l = l.position - p;
+          if (!(glm::dot(fn, to_l) > 0.0f) && glm::dot(n, to_l) > 0.0f) shadow_free = false;
+        }
+        if (shadow_free) shadow_free = footprint_lit(*s.lit, g, u, vv);
+      } else if (shadow_test && s.occluded) {
         for (const LightSample& l : s.lights[g]) {
           const glm::vec3 to_l = l.position - p;
           const float dl = glm::length(to_l);
           if (!(dl > 2 * s.ray_offset)) continue;  // light at the surface: nothing to block
-          if (!(glm::dot(fn, to_l) > 0.0f)) continue;  // light behind the face: unlit, not shadowed
+          // Light behind the face while the interpolated normal still
+          // faces it (the smooth-shading terminator): the face's own
+          // surface blocks the light, as it does in a real object (and in
+          // wtex-simulate, whose shadow ray then leaves through the back).
+          // The sample is dark, not lit at the model's N·L: shadowed.
+          if (!(glm::dot(fn, to_l) > 0.0f)) {
+            if (glm::dot(n, to_l) > 0.0f) {
+              shadow_free = false;
+              break;
+            }
+            continue;  // both normals face away: the model gives no light either
+          }
           ++shadow_rays;
           if (s.occluded(origin, to_l / dl, dl - 2 * s.ray_offset)) {
             shadow_free = false;

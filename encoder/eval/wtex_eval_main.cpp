@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   app.add_flag("--per-view", per_view, "print the PSNR of every grid point");
   std::string images;
   app.add_option("--images", images, "write every re-rendered input view to this folder (linear EXR)");
+  std::string albedo_csv;
+  app.add_option("--albedo-texels", albedo_csv,
+                 "simulated sessions: write one CSV row per seen texel (sample counts, view and light angles, the "
+                 "per-sample albedo error, true and decoded albedo) to this file");
   bool no_image = false;
   app.add_flag("--no-image-space", no_image, "skip the image-space re-rendering");
   std::string holdout;
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   o.image_space = !no_image;
   o.render_dir = images;
+  o.albedo_csv = albedo_csv;
   if (!holdout.empty()) {
     auto h = wtex::encoder::parse_holdout(holdout);
     if (!h.ok()) {
@@ -58,7 +63,17 @@ int main(int argc, char** argv) {
                 r->holdout_every);
   std::printf("PSNR (texel)  %.3f dB over %llu samples\n", r->psnr_db, static_cast<unsigned long long>(r->valid_samples));
   if (o.image_space) std::printf("PSNR (image)  %.3f dB over the covered pixels of the input views\n", r->psnr_image_db);
-  if (r->albedo_psnr_db) std::printf("albedo        %.2f dB against the session's ground-truth albedo map\n", *r->albedo_psnr_db);
+  if (r->albedo_psnr_db) {
+    std::printf("albedo        %.2f dB against the session's ground-truth albedo map, over %llu seen texels\n",
+                *r->albedo_psnr_db,
+                static_cast<unsigned long long>(r->albedo_measured_texels + r->albedo_unmeasured_texels));
+    if (r->albedo_measured_psnr_db)
+      std::printf("  measured    %.2f dB over %llu texels with a lit sample the fit used\n", *r->albedo_measured_psnr_db,
+                  static_cast<unsigned long long>(r->albedo_measured_texels));
+    if (r->albedo_unmeasured_psnr_db)
+      std::printf("  unmeasured  %.2f dB over %llu texels seen but never lit (filled from neighbours)\n",
+                  *r->albedo_unmeasured_psnr_db, static_cast<unsigned long long>(r->albedo_unmeasured_texels));
+  }
   if (r->ground_truth.contains("specular_true"))
     std::printf("lobe          decoded %s, true %s\n", r->ground_truth["specular_decoded"].dump().c_str(),
                 r->ground_truth["specular_true"].dump().c_str());

@@ -17,6 +17,7 @@ std::vector<std::string> effect_names(const EffectsSpec& e) {
   if (e.exposure) n.push_back("exposure");
   if (e.pose_jitter) n.push_back("pose_jitter");
   if (e.camera_response) n.push_back("camera_response");
+  if (e.supersampling) n.push_back("supersampling");
   return n;
 }
 
@@ -114,6 +115,7 @@ nlohmann::json base_calibration(const Scene& scene, uint64_t seed) {
   c["effects"] = effect_names(scene.effects);
   c["polarizer_reference"] = "polarizer_deg is relative to the light's polarizer: 0 = parallel (I_max), 90 = crossed (I_min)";
   if (scene.effects.extinction_ratio) c["extinction_ratio"] = *scene.effects.extinction_ratio;
+  if (scene.effects.supersampling) c["supersampling"] = {{"per_axis", scene.effects.supersampling->per_axis}};
   if (scene.effects.noise) c["noise"] = {{"gain", scene.effects.noise->gain}, {"read_sigma", scene.effects.noise->read_sigma}};
   return c;
 }

@@ -35,6 +35,28 @@ glm::vec3 cosine_direction(const glm::vec3& n, double u1, double u2) {
 
 }  // namespace
 
+void box_filter_radiance(ShotRadiance& r, int width, int height, int k) {
+  if (k <= 1) return;
+  const size_t w = static_cast<size_t>(width), h = static_cast<size_t>(height), kk = static_cast<size_t>(k);
+  const size_t fine_w = w * kk;
+  std::vector<glm::vec3> d(w * h), s(w * h);
+  const float inv = 1.0f / static_cast<float>(kk * kk);  // k >= 2 here
+  for (size_t y = 0; y < h; ++y)
+    for (size_t x = 0; x < w; ++x) {
+      glm::vec3 sd(0.0f), ss(0.0f);
+      for (size_t sy = 0; sy < kk; ++sy)
+        for (size_t sx = 0; sx < kk; ++sx) {
+          const size_t i = (y * kk + sy) * fine_w + x * kk + sx;
+          sd += r.diffuse[i];
+          ss += r.specular[i];
+        }
+      d[y * w + x] = sd * inv;
+      s[y * w + x] = ss * inv;
+    }
+  r.diffuse.swap(d);
+  r.specular.swap(s);
+}
+
 ImageRenderer::ImageRenderer(const Scene& scene, const Mesh& mesh, const Raycaster& raycaster,
                              const SurfaceTables& tables, SimulateStats& stats, int threads, uint64_t seed,
                              float ray_epsilon)
@@ -43,15 +65,20 @@ ImageRenderer::ImageRenderer(const Scene& scene, const Mesh& mesh, const Raycast
 
 void ImageRenderer::trace_primary(const glm::dmat4& object_to_camera, ViewGeometry& out) const {
   StageTimer timer(stats_, "primary");
-  const int w = scene_.camera.width, h = scene_.camera.height;
+  const int k = scene_.effects.supersampling ? scene_.effects.supersampling->per_axis : 1;
+  const int w = scene_.camera.width * k, h = scene_.camera.height * k;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+  out.width = w;
+  out.height = h;
   out.camera_to_object = glm::inverse(object_to_camera);
   out.camera_position = glm::vec3(out.camera_to_object * glm::dvec4(0, 0, 0, 1));
   out.hit.assign(n, 0);
   out.points.resize(n);
   const glm::dmat3 rot(out.camera_to_object);
   const glm::mat3 to_object(rot);
-  // fov parsed in (0.1°, 170°): tan is finite and positive.
+  // fov parsed in (0.1°, 170°): tan is finite and positive. The ray grid is
+  // the pixel grid refined k times, so ray (x, y) passes through pixel
+  // coordinate ((x + ½)/k, (y + ½)/k): k = 1 is the pixel centre.
   const double fy = 0.5 * h / std::tan(scene_.camera.fov_y_deg * std::numbers::pi / 360.0);
   const float inv_f = static_cast<float>(1.0 / fy);
   const float cx = 0.5f * static_cast<float>(w), cy = 0.5f * static_cast<float>(h);
@@ -126,8 +153,8 @@ glm::vec3 ImageRenderer::bounce_radiance(const SurfacePoint& s, const std::vecto
 void ImageRenderer::render_shot(const ViewGeometry& view, const std::vector<ShadingLight>& lights, uint64_t shot_key,
                                 ShotRadiance& out) const {
   const size_t n = view.points.size();
-  const size_t w = static_cast<size_t>(scene_.camera.width);
-  const size_t rows = n / w;
+  const size_t w = static_cast<size_t>(view.width);
+  const size_t rows = static_cast<size_t>(view.height);
   out.diffuse.assign(n, glm::vec3(0.0f));
   out.specular.assign(n, glm::vec3(0.0f));
 

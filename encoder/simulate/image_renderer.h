@@ -22,8 +22,11 @@ namespace wtex::sim {
 struct ViewGeometry {
   glm::vec3 camera_position{0.0f};  // object coordinates
   glm::dmat4 camera_to_object{1.0};
-  std::vector<uint8_t> hit;          // per pixel: 1 if the ray hit the mesh
-  std::vector<SurfacePoint> points;  // per pixel (meaningful where hit)
+  // The ray grid: the image size times the supersampling factor per axis
+  // (one ray per pixel centre without effects.supersampling).
+  int width = 0, height = 0;
+  std::vector<uint8_t> hit;          // per ray: 1 if the ray hit the mesh
+  std::vector<SurfacePoint> points;  // per ray (meaningful where hit)
 };
 
 // A light as the shading sees it, in object coordinates.
@@ -39,6 +42,12 @@ struct ShotRadiance {
   std::vector<glm::vec3> specular;  // keeps the light's polarisation
 };
 
+// Stage "effect.supersampling": box-filters a supersampled shot (k·w × k·h
+// rays) into w × h pixels, each pixel the mean of its k² rays (misses count
+// as 0, so a silhouette pixel gets the covered fraction of the surface's
+// light, as a sensor would). k = 1 leaves it unchanged.
+void box_filter_radiance(ShotRadiance& radiance, int width, int height, int k);
+
 class ImageRenderer {
  public:
   // ray_epsilon: offset along the geometric normal for secondary rays (object
@@ -46,11 +55,13 @@ class ImageRenderer {
   ImageRenderer(const Scene& scene, const Mesh& mesh, const Raycaster& raycaster, const SurfaceTables& tables,
                 SimulateStats& stats, int threads, uint64_t seed, float ray_epsilon);
 
-  // Stage "primary": one ray through each pixel centre.
+  // Stage "primary": one ray through each pixel centre, or per_axis² rays on
+  // a regular grid inside each pixel with effects.supersampling.
   void trace_primary(const glm::dmat4& object_to_camera, ViewGeometry& out) const;
 
   // Stages "shadows", "interreflection", "shading". shot_key makes the bounce
   // directions of different shots independent (and reproducible).
+  // out has one value per ray of view (view.width × view.height).
   void render_shot(const ViewGeometry& view, const std::vector<ShadingLight>& lights, uint64_t shot_key,
                    ShotRadiance& out) const;
 

@@ -153,6 +153,13 @@ struct MaterialSpec {
 struct InterreflectionSpec {
   int samples = 16;  // cosine-weighted bounce rays per pixel
 };
+// A real sensor integrates the light over each pixel's area; without this
+// effect every pixel is one ray through its centre (a point sample, which
+// aliases texture finer than a pixel). per_axis × per_axis rays on a regular
+// sub-pixel grid, box-filtered into the pixel.
+struct SupersamplingSpec {
+  int per_axis = 4;
+};
 struct NoiseSpec {
   double gain = 0.001;   // Poisson part: variance = gain · value
   double read_sigma = 0.002;  // Gaussian read noise standard deviation
@@ -175,6 +182,7 @@ struct CameraResponseSpec {
 struct EffectsSpec {
   bool shadows = false;
   std::optional<InterreflectionSpec> interreflection;
+  std::optional<SupersamplingSpec> supersampling;
   std::optional<double> extinction_ratio;  // polarizer_leakage
   std::optional<NoiseSpec> noise;
   std::optional<ExposureSpec> exposure;

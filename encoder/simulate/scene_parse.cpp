@@ -21,7 +21,7 @@ const std::vector<std::string> kDiffuseNames = {"lambert", "oren-nayar"};
 const std::vector<std::string> kSpecularNames = {"none", "torrance-sparrow", "torrance-sparrow-full", "ward"};
 const std::vector<std::string> kPatternNames = {"constant", "checker", "stripes", "heart", "noise"};
 const std::vector<std::string> kEffectNames = {"shadows",       "interreflection", "polarizer_leakage", "noise",
-                                               "exposure",      "pose_jitter",     "camera_response"};
+                                               "exposure",      "pose_jitter",     "camera_response", "supersampling"};
 
 Pattern parse_pattern(const json& obj, const std::string& path) {
   const std::string s = jf::choice(obj, "pattern", path, "pattern", kPatternNames, std::nullopt);
@@ -291,6 +291,10 @@ EffectsSpec parse_effects(const json& j) {
     jf::check_object(*p, "effects.interreflection", {"samples"});
     e.interreflection = InterreflectionSpec{jf::integer(*p, "samples", "effects.interreflection", 16, 1, 4096)};
   }
+  if (const json* p = effect_params(j, "supersampling")) {
+    jf::check_object(*p, "effects.supersampling", {"per_axis"});
+    e.supersampling = SupersamplingSpec{jf::integer(*p, "per_axis", "effects.supersampling", 4, 1, 16)};
+  }
   if (const json* p = effect_params(j, "polarizer_leakage")) {
     jf::check_object(*p, "effects.polarizer_leakage", {"extinction_ratio"});
     e.extinction_ratio = jf::number(*p, "extinction_ratio", "effects.polarizer_leakage", std::nullopt, 0, 1);
@@ -409,7 +413,7 @@ Scene parse_or_throw(const json& j, const std::filesystem::path& file) {
     jf::fail("material.albedo.source", "'texture' needs a glTF mesh; a texel-grid patch takes a procedural albedo");
   if (jf::has(j, "effects")) s.effects = parse_effects(j.at("effects"));
   if (texel && (s.effects.shadows || s.effects.interreflection || s.effects.pose_jitter || s.effects.exposure ||
-                s.effects.camera_response))
+                s.effects.camera_response || s.effects.supersampling))
     jf::fail("effects", "a texel-grid rig supports only noise and polarizer_leakage (no geometry, no camera)");
 
   if (jf::has(j, "output")) {

@@ -198,6 +198,10 @@ Status simulate_image_session(const Run& run) {
       lights.push_back(s);
     }
     renderer.render_shot(geometry, lights, shot_i, radiance);
+    if (fx.supersampling) {
+      StageTimer timer(stats, "effect.supersampling");
+      box_filter_radiance(radiance, width, height, fx.supersampling->per_axis);
+    }
 
     std::vector<ImageF> images(n_pol);
     std::vector<ImageEntry> entries(n_pol);
