@@ -16,7 +16,7 @@ constexpr BindingSpec kBindings[] = {
     {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
     {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-    {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},  // patch origins, per face
     {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
 };
@@ -126,9 +126,12 @@ Status FrameRenderer::create_descriptors() {
   write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.indices.buffer);
   write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.corner_uvs.buffer);
   write_buffer(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
-  write_image(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, gpu_.nearest,
+  // The linear sampler where the device filters both float formats
+  // (shade.frag HW_FILTER); texelFetch ignores the sampler otherwise.
+  VkSampler sampler = gpu_.linear_filter ? VkSampler(gpu_.linear) : VkSampler(gpu_.nearest);
+  write_image(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, sampler,
               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  write_image(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, gpu_.nearest,
+  write_image(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, sampler,
               VK_IMAGE_LAYOUT_GENERAL);
   return ok_status();
 }
@@ -151,12 +154,14 @@ Status FrameRenderer::create_pipeline() {
   struct Spec {
     uint32_t lobe;
     VkBool32 has_residual;
-  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE};
+    VkBool32 hw_filter;
+  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE};
   if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
   if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
-  VkSpecializationMapEntry me[2] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
-                                    {1, offsetof(Spec, has_residual), sizeof(VkBool32)}};
-  VkSpecializationInfo si{2, me, sizeof(spec), &spec};
+  VkSpecializationMapEntry me[3] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+                                    {1, offsetof(Spec, has_residual), sizeof(VkBool32)},
+                                    {2, offsetof(Spec, hw_filter), sizeof(VkBool32)}};
+  VkSpecializationInfo si{3, me, sizeof(spec), &spec};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;

@@ -9,15 +9,21 @@ namespace wtex::runtime {
 namespace {
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-Result<VkOwner<VkSampler>> nearest_sampler(const Context& ctx) {
+Result<VkOwner<VkSampler>> make_sampler(const Context& ctx, VkFilter filter) {
   VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  ci.magFilter = ci.minFilter = VK_FILTER_NEAREST;
+  ci.magFilter = ci.minFilter = filter;
   ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   ci.addressModeU = ci.addressModeV = ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   VkSampler s;
   WTEX_VK(vkCreateSampler(ctx.device(), &ci, nullptr, &s), "vkCreateSampler");
   VkDevice d = ctx.device();
   return VkOwner<VkSampler>(s, [d](VkSampler h) { vkDestroySampler(d, h, nullptr); });
+}
+
+bool filters_linearly(const Context& ctx, VkFormat format) {
+  VkFormatProperties p;
+  vkGetPhysicalDeviceFormatProperties(ctx.physical(), format, &p);
+  return (p.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) != 0;
 }
 }  // namespace
 
@@ -110,9 +116,13 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
   }));
-  auto s = nearest_sampler(ctx);
+  auto s = make_sampler(ctx, VK_FILTER_NEAREST);
   if (!s) return s.error();
   g.nearest = std::move(s.value());
+  auto l = make_sampler(ctx, VK_FILTER_LINEAR);
+  if (!l) return l.error();
+  g.linear = std::move(l.value());
+  g.linear_filter = filters_linearly(ctx, VK_FORMAT_R32G32B32A32_SFLOAT) && filters_linearly(ctx, VK_FORMAT_R32_SFLOAT);
   return g;
 }
 

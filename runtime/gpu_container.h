@@ -17,6 +17,11 @@ struct GpuContainer {
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
   Image residual;          // R32F, 3 layers (channel), GENERAL layout after create
   VkOwner<VkSampler> nearest;
+  // Bilinear, clamp to edge, no mipmaps: the draw's patch lookup (shade.frag).
+  VkOwner<VkSampler> linear;
+  // The device filters RGBA32F and R32F linearly (lavapipe does); otherwise
+  // the draw computes the bilinear weights itself from four texelFetch.
+  bool linear_filter = false;
   uint32_t face_count = 0, block_count = 0;
   bool has_residual = false;
   decode::Lobe lobe;

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "common/decode/block_decoder.h"
+#include "runtime/float16.h"
 #include "runtime/pipeline_util.h"
 #include "shaders/runtime_layout.h"
 #include "wtex_shaders/patch_decode_comp.h"
@@ -29,9 +30,10 @@ constexpr BindingSpec kBindings[] = {
     {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr size_t kTableBindings = 6;
-constexpr size_t kSeparableBindings = 9;
+constexpr size_t kSeparableBindings = 10;
 constexpr uint32_t kPatchGroupSize = 32;  // local_size_x of patch_decode.comp
 
 // Unrolled builds of patch_decode.comp (runtime/CMakeLists.txt): the patch
@@ -54,12 +56,19 @@ void store_push(std::vector<uint8_t>& out, const T& push) {
 }
 }  // namespace
 
+Result<DecodePrecision> parse_decode_precision(const std::string& name) {
+  if (name == "fp32") return DecodePrecision::Fp32;
+  if (name == "fp16") return DecodePrecision::Fp16;
+  return make_error(ErrorCode::InvalidArgument, "unknown --precision '" + name + "' (fp32, fp16)");
+}
+
 Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& ctx, const GpuContainer& gpu,
                                                                  const container::ContainerView& c,
-                                                                 bool group_by_sample) {
+                                                                 bool group_by_sample, DecodePrecision precision) {
   if (!c.coefficients) return make_error(ErrorCode::InvalidArgument, "the container has no coefficient blocks");
   std::unique_ptr<ResidualDecoder> d(new ResidualDecoder(ctx, gpu));
   d->view_ = &*c.coefficients;
+  d->precision_ = precision;
   auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4), kStorageDst,
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!lb) return lb.error();
@@ -67,6 +76,9 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   d->separable_ = c.coefficients->decomposition() == container::BlockDecomposition::Separable;
   // Separable only; create_separable_path clears it when the offsets do not fit.
   d->grouped_ = group_by_sample && d->separable_;
+  if (precision == DecodePrecision::Fp16 && !d->separable_)
+    return make_error(ErrorCode::Unsupported,
+                      "--precision fp16 needs the separable decomposition (this container is Mallat); use fp32");
   WTEX_TRY(d->separable_ ? d->create_separable_path(c) : d->create_table_path(c));
   WTEX_TRY(d->set_budget(1.0));
   return d;
@@ -118,11 +130,15 @@ Status ResidualDecoder::create_pipeline(std::span<const uint32_t> spirv, std::sp
   write_image(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   if (binding_count > 6) {
     write_buffer(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
-    // Without grouping the shader never reads 7 and 8; they still need a buffer.
+    // Without grouping the shader never reads 7-9, and it reads only one of
+    // 8 (fp32) and 9 (fp16); the others still need a buffer.
+    const bool fp16 = precision_ == DecodePrecision::Fp16;
     write_buffer(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                  grouped_ ? sample_offsets_.buffer : decode_list_.buffer);
     write_buffer(ctx_, set_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 grouped_ ? grouped_entries_.buffer : decode_list_.buffer);
+                 grouped_ && !fp16 ? grouped_entries_.buffer : decode_list_.buffer);
+    write_buffer(ctx_, set_, 9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 grouped_ && fp16 ? grouped_entries_.buffer : decode_list_.buffer);
   }
   return ok_status();
 }
@@ -174,19 +190,29 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
   // Grouping needs S + 1 offsets per block in one binding.
   const uint64_t offset_bytes = uint64_t(gpu_.block_count) * (uint64_t(row_->sample_count()) + 1) * sizeof(uint32_t);
   grouped_ = grouped_ && offset_bytes <= kMaxBindingBytes && c.coefficients->entry_bytes().size() <= kMaxBindingBytes;
+  const bool fp16 = precision_ == DecodePrecision::Fp16;
+  if (fp16 && !grouped_)
+    return make_error(ErrorCode::Unsupported,
+                      "--precision fp16 needs entries grouped by sample (off, or this container's per-sample "
+                      "offsets exceed one storage binding); use fp32");
+  const container::IndexLayout& layout = c.coefficients->index_layout();
+  if (fp16 && layout.x_bits + layout.y_bits > 16)
+    return make_error(ErrorCode::Unsupported, "--precision fp16 packs the patch position in 16 bits; patch " +
+                                                  std::to_string(c.atlas.patch_size) + " needs more; use fp32");
   if (grouped_) {
     auto ob = create_buffer(ctx_, std::max<uint64_t>(16, offset_bytes), kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!ob) return ob.error();
     sample_offsets_ = std::move(ob.value());
-    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, c.coefficients->entry_bytes().size()), kStorageDst,
-                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    // fp32: (index, value) as stored, 8 bytes per entry; fp16: 4 bytes.
+    const uint64_t entry_bytes = c.coefficients->entry_count() * (fp16 ? 4 : 8);
+    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, entry_bytes), kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!eb) return eb.error();
     grouped_entries_ = std::move(eb.value());
   }
-  const uint32_t spec[6] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
+  const uint32_t spec[7] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
                             uint32_t(bank.length),
                             c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
-                            grouped_ ? 1u : 0u};
+                            grouped_ ? 1u : 0u, fp16 ? 1u : 0u};
   std::span<const uint32_t> spirv = patch_decode_comp;
   for (const PatchVariant& v : kPatchVariants)
     if (v.m == spec[0] && v.levels_x == spec[1] && v.levels_y == spec[2] && v.taps == spec[3]) {
@@ -248,9 +274,14 @@ Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
   // block b's entries of sample s start. Once per budget, O(entries + B S).
   const uint32_t S = row_->sample_count();
   const uint32_t shift = view_->index_layout().x_bits + view_->index_layout().y_bits;
+  // fp16: one uint per entry, (position << 16) | half (patch_decode.comp FP16).
+  const bool fp16 = precision_ == DecodePrecision::Fp16;
+  const uint32_t per_entry = fp16 ? 1 : 2;
+  const uint32_t position_mask = fp16 ? (1u << shift) - 1 : 0;  // shift = x_bits + y_bits <= 16 (checked at create)
+  uint64_t clamped = 0;
   std::vector<uint32_t> offsets(size_t(gpu_.block_count) * (S + 1));
   std::vector<uint32_t> grouped;
-  grouped.reserve(view_->entry_count() * 2);
+  grouped.reserve(view_->entry_count() * per_entry);
   std::vector<uint32_t> count(S + 1);
   for (uint32_t b = 0; b < gpu_.block_count; ++b) {
     const container::BlockInfo info = view_->block(b);
@@ -258,20 +289,30 @@ Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
     for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view_->entry_index(info.first_entry + k) >> shift) + 1];
     uint32_t* o = &offsets[size_t(b) * (S + 1)];
     // count[s + 1] holds the entries of sample s: the prefix sum gives starts.
-    o[0] = static_cast<uint32_t>(grouped.size() / 2);
+    o[0] = static_cast<uint32_t>(grouped.size() / per_entry);
     for (uint32_t si = 1; si <= S; ++si) o[si] = o[si - 1] + count[si];
     std::vector<uint32_t> next(o, o + S);
-    grouped.resize(grouped.size() + size_t(limits[b]) * 2);
+    grouped.resize(grouped.size() + size_t(limits[b]) * per_entry);
     for (uint32_t k = 0; k < limits[b]; ++k) {
       const uint64_t e = info.first_entry + k;
       const uint32_t index = view_->entry_index(e);
       const uint32_t at = next[index >> shift]++;
+      if (fp16) {
+        // The coefficient itself (block scale applied): an int32 of a
+        // quantized block would overflow half long before its value does.
+        bool over = false;
+        const uint16_t h = float16_bits(view_->entry_value(info, e), &over);
+        clamped += over;
+        grouped[size_t(at)] = ((index & position_mask) << 16) | h;
+        continue;
+      }
       grouped[2 * size_t(at)] = index;
       // The stored value (the int32 as float for quantized entries); the
       // shader multiplies by the block scale as before.
       grouped[2 * size_t(at) + 1] = std::bit_cast<uint32_t>(view_->entry_stored_value(e));
     }
   }
+  fp16_clamped_ = clamped;
   WTEX_TRY(update_buffer(ctx_, sample_offsets_, as_bytes(offsets)));
   if (grouped.empty()) return ok_status();
   return update_buffer(ctx_, grouped_entries_, as_bytes(grouped));

@@ -18,13 +18,24 @@
 
 namespace wtex::runtime {
 
+// Coefficient precision of the separable decode's entries on the GPU.
+enum class DecodePrecision {
+  Fp32,  // (packed index, float32) per entry, 8 bytes
+  Fp16,  // patch position and the coefficient as binary16 in one uint, 4 bytes
+};
+// "fp32" / "fp16"; InvalidArgument names the option otherwise.
+Result<DecodePrecision> parse_decode_precision(const std::string& name);
+
 class ResidualDecoder {
  public:
   // Needs c.coefficients; `gpu` must outlive the decoder.
   // group_by_sample: allow the separable path to regroup entries by sample
   // (off: walk the raw entries, the fallback for very large sampling grids).
+  // Fp16 needs the grouped separable path and a patch position of at most
+  // 16 bits; Unsupported otherwise (never a silent fp32 decode).
   static Result<std::unique_ptr<ResidualDecoder>> create(const Context& ctx, const GpuContainer& gpu,
-                                                         const container::ContainerView& c, bool group_by_sample = true);
+                                                         const container::ContainerView& c, bool group_by_sample = true,
+                                                         DecodePrecision precision = DecodePrecision::Fp32);
   // Entries per block for `fraction` of each block (decode::budget_entry_count).
   Status set_budget(double fraction);
   // Builds (CPU) and uploads the synthesis table (Mallat) or row (separable) of a view.
@@ -39,6 +50,10 @@ class ResidualDecoder {
   // Separable path: entries regrouped by sample so a view visits only the
   // samples its synthesis row uses (off when the offsets exceed a binding).
   bool grouped() const { return grouped_; }
+  DecodePrecision precision() const { return precision_; }
+  // Fp16: coefficients of the current budget prefix beyond the half range,
+  // clamped to ±65504 when packed (0 for Fp32).
+  uint64_t fp16_clamped() const { return fp16_clamped_; }
   // Clears the residual atlas (Mallat path) and dispatches the decode, with
   // the barriers that make the result visible to the fragment shader.
   void record(VkCommandBuffer cb) const;
@@ -57,6 +72,8 @@ class ResidualDecoder {
   bool separable_ = false;
   bool unrolled_ = false;
   bool grouped_ = false;             // separable: entries regrouped by sample (patch_decode.comp GROUPED)
+  DecodePrecision precision_ = DecodePrecision::Fp32;
+  uint64_t fp16_clamped_ = 0;
   Buffer sample_offsets_, grouped_entries_;
   std::optional<SynthesisTable> table_;  // Mallat path
   std::optional<SampleSynthesis> row_;   // separable path

@@ -54,8 +54,10 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   auto g = upload_container(*v->ctx_, v->container_.view(), path.string());
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
+  if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created
   if (v->gpu_->has_residual) {
-    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample);
+    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample,
+                                     options.precision);
     if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
     v->decoder_ = std::move(d.value());
     WTEX_TRY(v->decoder_->set_budget(options.budget));
@@ -81,7 +83,12 @@ std::string Viewer::decode_path() const {
   if (!decoder_) return "none";
   if (!decoder_->separable()) return "mallat (n-D table)";
   return std::string("separable (") + (decoder_->unrolled() ? "unrolled" : "loop") + ", " +
-         (decoder_->grouped() ? "grouped" : "raw entries") + ")";
+         (decoder_->grouped() ? "grouped" : "raw entries") +
+         (decoder_->precision() == DecodePrecision::Fp16 ? ", fp16" : "") + ")";
+}
+
+std::string Viewer::draw_lookup() const {
+  return gpu_->linear_filter ? "sampler bilinear (one filtered fetch per image)" : "shader bilinear (4 texelFetch per image)";
 }
 
 Status Viewer::set_budget(double fraction) {

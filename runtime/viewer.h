@@ -29,6 +29,13 @@ struct ViewerOptions {
   // view visits only the samples it uses (docs/runtime.md). Off: the
   // fallback that walks every entry (used when the offsets exceed a binding).
   bool group_entries_by_sample = true;
+  // Separable containers: the GPU entries' coefficient precision
+  // (--precision; docs/runtime.md, "Float16 entries").
+  DecodePrecision precision = DecodePrecision::Fp32;
+  // Compute the draw's bilinear patch lookup in the shader (four texelFetch
+  // per image) even where the sampler could filter: what a device without
+  // linear float filtering runs; the tests compare the two lookups.
+  bool shader_bilinear = false;
 };
 
 struct FrameTimings {
@@ -49,9 +56,16 @@ class Viewer {
   const Context& context() const { return *ctx_; }
   Status set_budget(double fraction);
   // Which residual decode runs: "separable (unrolled, grouped)",
-  // "separable (loop, raw entries)" and the other two combinations,
+  // "separable (loop, raw entries)" and the other two combinations (with
+  // ", fp16" appended under --precision fp16),
   // "mallat (n-D table)", or "none" without a residual.
   std::string decode_path() const;
+  // How the draw reads the albedo and residual patches: "sampler bilinear"
+  // (one filtered fetch per image) or "shader bilinear" (four texelFetch).
+  std::string draw_lookup() const;
+  // --precision fp16: coefficients of the budget prefix beyond the half
+  // range, clamped to ±65504 (0 for fp32 or without a residual).
+  uint64_t fp16_clamped() const { return decoder_ ? decoder_->fp16_clamped() : 0; }
   // The window switches modes live; the next render() uses it (and decodes
   // the residual then if the new mode needs it and the view has none yet).
   void set_mode(RenderMode mode) { options_.mode = mode; }

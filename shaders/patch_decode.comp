@@ -29,6 +29,11 @@ layout(constant_id = 4) const bool QUANTIZED = true;
 // turntable axis) and reads each weight once for all lanes. Off when the
 // offset table would not fit one binding; then every entry is visited.
 layout(constant_id = 5) const bool GROUPED = true;
+// --precision fp16 (GROUPED only): each grouped entry is one uint, the
+// patch position x | y << x_bits in the high 16 bits and the coefficient
+// itself (block scale applied, clamped to the finite half range by the CPU)
+// as IEEE binary16 in the low 16 bits; half the bytes of (index, float).
+layout(constant_id = 6) const bool FP16 = false;
 
 layout(push_constant) uniform Push { PatchDecodePush pc; };
 // BlockRecord of common/container/format.h as 8 uints: face, channel,
@@ -51,6 +56,8 @@ layout(std430, set = 0, binding = 6) readonly buffer DecodeList { uint decode_li
 // with o = sample_offset[b * (S + 1) ...].
 layout(std430, set = 0, binding = 7) readonly buffer SampleOffsets { uint sample_offset[]; };
 layout(std430, set = 0, binding = 8) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
+// FP16: the same grouping, one packed uint per entry.
+layout(std430, set = 0, binding = 9) readonly buffer GroupedHalfEntries { uint grouped_half[]; };
 
 const uint MM = PATCH * PATCH;
 const bool POW2 = (PATCH & (PATCH - 1u)) == 0u;
@@ -64,7 +71,8 @@ void main() {
   uint face = blocks[b * 8u + 0u];
   uint channel = blocks[b * 8u + 1u];
   uint first = blocks[b * 8u + 2u];  // the CPU refused containers with entries past 2^31
-  float scale = uintBitsToFloat(blocks[b * 8u + 5u]);
+  // FP16 entries hold the coefficient with the block scale already applied.
+  float scale = FP16 ? 1.0 : uintBitsToFloat(blocks[b * 8u + 5u]);
   uint n = limits[b];
   uint x_mask = (1u << pc.x_bits) - 1u;
   uint y_mask = (1u << pc.y_bits) - 1u;
@@ -79,9 +87,17 @@ void main() {
       uint si = row_bits[2u * a];  // the same for every invocation
       float w = uintBitsToFloat(row_bits[2u * a + 1u]);
       uint k1 = sample_offset[base + si + 1u];
-      for (uint k = sample_offset[base + si]; k < k1; ++k) {
-        uvec2 e = grouped_entries[k];
-        cs[(e.x & x_mask) * PATCH + ((e.x >> pc.x_bits) & y_mask)] += uintBitsToFloat(e.y) * w;
+      if (FP16) {
+        for (uint k = sample_offset[base + si]; k < k1; ++k) {
+          uint e = grouped_half[k];
+          uint pos = e >> 16u;
+          cs[(pos & x_mask) * PATCH + ((pos >> pc.x_bits) & y_mask)] += unpackHalf2x16(e).x * w;
+        }
+      } else {
+        for (uint k = sample_offset[base + si]; k < k1; ++k) {
+          uvec2 e = grouped_entries[k];
+          cs[(e.x & x_mask) * PATCH + ((e.x >> pc.x_bits) & y_mask)] += uintBitsToFloat(e.y) * w;
+        }
       }
     }
   } else {

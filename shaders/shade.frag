@@ -9,16 +9,22 @@
 
 layout(constant_id = 0) const uint LOBE = WTEX_LOBE_SIMPLE;
 layout(constant_id = 1) const bool HAS_RESIDUAL = true;
+// The clamped bilinear patch lookup by the sampler's own linear filter (one
+// fetch per image) instead of four texelFetch and the weights in the shader.
+// Off only where the device cannot filter the float formats linearly
+// (FrameRenderer checks the format features).
+layout(constant_id = 2) const bool HW_FILTER = true;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(std430, set = 0, binding = 5) readonly buffer Origins { uint origins[]; };
-layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F, read with texelFetch
+layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F
 layout(set = 0, binding = 7) uniform sampler2DArray residual;   // R32F, layer = channel
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 3) flat in uint v_face;
+layout(location = 4) flat in vec2 v_origin;    // patch origin, texels
+layout(location = 5) flat in vec4 v_patch_uv;  // first and last texel centre of the patch, atlas UV
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -26,20 +32,31 @@ void main() {
   // image-space render (encoder/core/image_space_score.cpp): patch
   // coordinates are the barycentrics times m, texel centres sit at + 1/2,
   // and the footprint is clamped to the patch so edge fragments never read
-  // the neighbour's patch. m >= 2 (the atlas refuses less), so i0 + 1 < m.
-  int m = int(frame.patch_size);
-  ivec2 origin = ivec2(origins[2u * v_face], origins[2u * v_face + 1u]);
-  vec2 local = v_uv * vec2(frame.atlas_width, frame.atlas_height) - vec2(origin);
-  vec2 f = clamp(local - 0.5, vec2(0.0), vec2(float(m - 1)));
-  ivec2 i0 = min(ivec2(f), ivec2(m - 2));
-  vec2 a = f - vec2(i0);
-  ivec2 t00 = origin + i0;
-  ivec2 t10 = t00 + ivec2(1, 0), t01 = t00 + ivec2(0, 1), t11 = t00 + ivec2(1, 1);
-  // (1-ay)((1-ax) v00 + ax v10) + ay((1-ax) v01 + ax v11), the CPU's order.
-  vec4 w = vec4((1.0 - a.y) * (1.0 - a.x), (1.0 - a.y) * a.x, a.y * (1.0 - a.x), a.y * a.x);
+  // the neighbour's patch. With f = clamp(local - 1/2, 0, m - 1) that is
+  // the linear filter sampled at (origin + f + 1/2) / size, i.e. the UV
+  // clamped to [first, last texel centre]: at the last centre the filter's
+  // second tap (the neighbour) gets weight 0. m >= 2 (the atlas refuses less).
+  vec2 uvc = clamp(v_uv, v_patch_uv.xy, v_patch_uv.zw);
+  vec4 w = vec4(0.0);
+  ivec2 t00 = ivec2(0), t10 = ivec2(0), t01 = ivec2(0), t11 = ivec2(0);
+  if (!HW_FILTER) {
+    int m = int(frame.patch_size);
+    ivec2 origin = ivec2(v_origin);
+    vec2 local = v_uv * vec2(frame.atlas_width, frame.atlas_height) - vec2(origin);
+    vec2 f = clamp(local - 0.5, vec2(0.0), vec2(float(m - 1)));
+    ivec2 i0 = min(ivec2(f), ivec2(m - 2));
+    vec2 a = f - vec2(i0);
+    t00 = origin + i0;
+    t10 = t00 + ivec2(1, 0);
+    t01 = t00 + ivec2(0, 1);
+    t11 = t00 + ivec2(1, 1);
+    // (1-ay)((1-ax) v00 + ax v10) + ay((1-ax) v01 + ax v11), the CPU's order.
+    w = vec4((1.0 - a.y) * (1.0 - a.x), (1.0 - a.y) * a.x, a.y * (1.0 - a.x), a.y * a.x);
+  }
 
-  vec3 kd = w.x * texelFetch(albedo, t00, 0).rgb + w.y * texelFetch(albedo, t10, 0).rgb +
-            w.z * texelFetch(albedo, t01, 0).rgb + w.w * texelFetch(albedo, t11, 0).rgb;
+  vec3 kd = HW_FILTER ? texture(albedo, uvc).rgb
+                      : w.x * texelFetch(albedo, t00, 0).rgb + w.y * texelFetch(albedo, t10, 0).rgb +
+                            w.z * texelFetch(albedo, t01, 0).rgb + w.w * texelFetch(albedo, t11, 0).rgb;
   // A zero normal cannot come from the reader (it rejects them), but an
   // interpolated one can cancel on a crease: fall back to no reflection.
   // normalize_or_zero and direction_or_zero (brdf.glsl) mirror common/brdf/angles.h
@@ -63,8 +80,9 @@ void main() {
   vec3 r = vec3(0.0);
   if (HAS_RESIDUAL)
     for (int c = 0; c < 3; ++c)
-      r[c] = w.x * texelFetch(residual, ivec3(t00, c), 0).r + w.y * texelFetch(residual, ivec3(t10, c), 0).r +
-             w.z * texelFetch(residual, ivec3(t01, c), 0).r + w.w * texelFetch(residual, ivec3(t11, c), 0).r;
+      r[c] = HW_FILTER ? texture(residual, vec3(uvc, float(c))).r
+                       : w.x * texelFetch(residual, ivec3(t00, c), 0).r + w.y * texelFetch(residual, ivec3(t10, c), 0).r +
+                             w.z * texelFetch(residual, ivec3(t01, c), 0).r + w.w * texelFetch(residual, ivec3(t11, c), 0).r;
 
   vec3 color;
   if (frame.mode == WTEX_MODE_MODEL) color = diffuse + specular;

@@ -27,7 +27,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   using namespace wtex::runtime;
   CLI::App app{"wtex-view runtime benchmark"};
-  std::string input, device;
+  std::string input, device, precision = "fp32";
   uint32_t width = 1280, height = 720, views = 12;
   double budget = 1.0;
   bool validation = false, no_cull = false;
@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   app.add_option("--device", device, "Vulkan device index or name");
   app.add_flag("--validation", validation, "enable validation (slower; off for timing)");
   app.add_flag("--no-cull", no_cull, "decode and draw back-facing patches too");
+  app.add_option("--precision", precision, "GPU coefficient entries: fp32 | fp16 (as wtex-view --precision)");
   app.add_option("--check-view", check_view,
                  "also render captured view N on the GPU and with the CPU reference and print the PSNR over covered pixels");
   CLI11_PARSE(app, argc, argv);
@@ -49,6 +50,12 @@ int main(int argc, char** argv) {
   o.context.device = device;
   o.budget = budget;
   o.cull_back_faces = !no_cull;
+  auto pr = parse_decode_precision(precision);
+  if (!pr) {
+    std::fprintf(stderr, "bench_runtime: %s\n", pr.error().message().c_str());
+    return 1;
+  }
+  o.precision = pr.value();
   auto vr = Viewer::open(input, o);
   if (!vr) {
     std::fprintf(stderr, "bench_runtime: %s\n", vr.error().message().c_str());
@@ -63,6 +70,10 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(c.coefficients ? c.coefficients->entry_count() : 0),
               c.coefficients ? wtex::container::block_decomposition_name(c.coefficients->decomposition()) : "no");
   std::printf("decode path       %s\n", v.decode_path().c_str());
+  std::printf("draw lookup       %s\n", v.draw_lookup().c_str());
+  if (v.fp16_clamped() > 0)
+    std::printf("fp16 clamped      %llu coefficients beyond the half range, clamped to +-65504\n",
+                static_cast<unsigned long long>(v.fp16_clamped()));
   std::printf("culling           %s\n", no_cull ? "off" : "back-facing patches skipped (decode) and culled (draw)");
 
   std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms;

@@ -126,6 +126,7 @@ Result<Session> App::open_session(const std::filesystem::path& path) {
   vo.mode = shader_mode(mode_);
   vo.budget = budget_;
   vo.cull_back_faces = o_.cull_back_faces;
+  vo.precision = o_.precision;
   auto v = Viewer::open(path, vo);
   if (!v) return v.error();
   s.viewer = std::move(v.value());

@@ -22,6 +22,7 @@ struct WindowAppOptions {
   std::optional<uint32_t> view_index;    // start exactly at this captured view (default: view 0)
   bool vsync = true;
   bool cull_back_faces = true;  // ViewerOptions::cull_back_faces (--no-cull)
+  DecodePrecision precision = DecodePrecision::Fp32;  // ViewerOptions::precision (--precision)
   std::optional<std::filesystem::path> script;
   std::string timings;  // JSON of the frame figures at exit
 };

@@ -93,4 +93,34 @@ TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
   }
 }
 
+// The sampler's linear filter at the clamped UV (lavapipe's path) and the
+// shader-side bilinear (four texelFetch, for devices without linear float
+// filtering) are the same lookup: both agree with the CPU reference, and
+// with each other far beyond the 50 dB bar (lavapipe filters float32
+// textures with float weights).
+TEST(RenderAgreement, SamplerAndShaderBilinearLookupsAgree) {
+  std::vector<wtex::ImageF> frames;
+  for (bool shader_bilinear : {false, true}) {
+    ViewerOptions o = runtime_test::test_options();
+    o.shader_bilinear = shader_bilinear;
+    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    EXPECT_EQ(v.value()->draw_lookup().rfind(shader_bilinear ? "shader" : "sampler", 0), 0u) << v.value()->draw_lookup();
+    const ViewRequest req{std::nullopt, 47.0, 10.0, 4.5, 120, 90};
+    expect_render_agrees(shader_bilinear ? "shader_bilinear" : "sampler_bilinear", *v.value(), req, RenderMode::Full);
+    frames.push_back(v.value()->read_frame(true).value());
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+  double se = 0, n = 0;
+  for (size_t i = 0; i < frames[0].pixel_count(); ++i) {
+    ASSERT_EQ(frames[0].data[4 * i + 3], frames[1].data[4 * i + 3]) << "same coverage";
+    for (int k = 0; k < 3; ++k) se += std::pow(double(frames[0].data[4 * i + k]) - frames[1].data[4 * i + k], 2);
+    n += 3;
+  }
+  const double mse = se / n;  // n > 0: 120x90 pixels
+  const double psnr = mse > 0 ? 10 * std::log10(1.0 / mse) : 200.0;
+  std::printf("[ render ] sampler vs shader bilinear: %.1f dB\n", psnr);
+  EXPECT_GE(psnr, 90.0);
+}
+
 }  // namespace

@@ -64,6 +64,39 @@ fs::path sphere_container(const std::string& variant) {
   return out;
 }
 
+void write_with_coefficients(const wtex::container::ContainerView& c, wtex::container::CoefficientSet coefficients,
+                             const fs::path& out) {
+  wtex::container::ContainerContents cc;
+  cc.metadata = c.metadata;
+  cc.mesh = c.mesh;
+  cc.atlas = c.atlas;
+  cc.diffuse = c.diffuse;
+  cc.specular = c.specular;
+  cc.coefficients = std::move(coefficients);
+  auto st = wtex::container::write_container(out, cc);
+  if (!st) throw std::runtime_error(out.string() + ": " + st.error().message());
+}
+
+wtex::container::CoefficientSet dequantized_coefficients(const wtex::container::CoefficientsView& cv) {
+  wtex::container::CoefficientSet set;
+  set.encoding = wtex::container::EntryEncoding::Float32;
+  set.channels = cv.channels();
+  set.decomposition = cv.decomposition();
+  set.axes = cv.axes();
+  for (size_t b = 0; b < cv.block_count(); ++b) {
+    const wtex::container::BlockInfo info = cv.block(b);
+    wtex::container::CoefficientBlock block;
+    block.face = info.face;
+    block.channel = info.channel;
+    for (uint64_t i = info.first_entry; i < info.first_entry + info.entry_count; ++i) {
+      block.indices.push_back(cv.entry_index(i));
+      block.values.push_back(cv.entry_value(info, i));
+    }
+    set.blocks.push_back(std::move(block));
+  }
+  return set;
+}
+
 wtex::runtime::ViewerOptions test_options() {
   select_lavapipe();
   wtex::runtime::ViewerOptions o;

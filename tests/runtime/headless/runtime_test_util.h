@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/container/container_writer.h"
 #include "runtime/viewer.h"
 
 namespace runtime_test {
@@ -30,5 +31,13 @@ fs::path sphere_container(const std::string& variant = "separable");
 
 // Validation on, lavapipe; the test fails on any validation fault at the end.
 wtex::runtime::ViewerOptions test_options();
+
+// Writes a copy of `c` (mesh, atlas, reflection model, metadata) with
+// `coefficients` in place of its own; throws on failure.
+void write_with_coefficients(const wtex::container::ContainerView& c, wtex::container::CoefficientSet coefficients,
+                             const fs::path& out);
+// The coefficients of `cv` as Float32 entries holding the dequantized values
+// (scale 1), in the same order.
+wtex::container::CoefficientSet dequantized_coefficients(const wtex::container::CoefficientsView& cv);
 
 }  // namespace runtime_test
