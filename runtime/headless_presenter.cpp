@@ -1,6 +1,9 @@
 #include "runtime/headless_presenter.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <system_error>
 
 #include "common/image/image_io.h"
 
@@ -9,11 +12,29 @@ namespace wtex::runtime {
 Result<HeadlessPresenter> HeadlessPresenter::make(const std::filesystem::path& out, uint32_t frame_count) {
   auto f = image_format_from_path(out);
   if (!f) return f.error();
+  // Checked before any rendering, and so that an error names the output, not
+  // the hidden staging file beside it.
+  const std::filesystem::path folder = out.parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    return make_error(ErrorCode::NotFound, out.string() + ": the output folder " + folder.string() + " does not exist");
   HeadlessPresenter p;
   p.out_ = out;
   p.frames_ = frame_count;
   p.exr_ = f.value() == ImageFileFormat::Exr;
   return p;
+}
+
+HeadlessPresenter::HeadlessPresenter(HeadlessPresenter&& o) noexcept
+    : out_(std::move(o.out_)), frames_(o.frames_), exr_(o.exr_), staged_(std::move(o.staged_)) {
+  o.staged_.clear();  // the moved-from presenter must not remove our staged frames
+}
+
+HeadlessPresenter::~HeadlessPresenter() {
+  for (uint32_t i : staged_) {
+    std::error_code ec;
+    std::filesystem::remove(staging_path_of(i), ec);
+  }
 }
 
 std::filesystem::path HeadlessPresenter::path_of(uint32_t index) const {
@@ -25,10 +46,38 @@ std::filesystem::path HeadlessPresenter::path_of(uint32_t index) const {
   return p;
 }
 
+std::filesystem::path HeadlessPresenter::staging_path_of(uint32_t index) const {
+  const std::filesystem::path target = path_of(index);
+  std::filesystem::path p = target;
+  // Keeps the extension: write_image picks the format by it.
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on
+  // a "." + std::string chain.
+  std::string name = ".";
+  name += target.stem().string();
+  name += ".pending-";
+  name += std::to_string(::getpid());
+  name += target.extension().string();
+  p.replace_filename(name);
+  return p;
+}
+
 Status HeadlessPresenter::present(const ImageF& frame, uint32_t index) {
-  const std::filesystem::path p = path_of(index);
-  if (exr_) return write_image(frame, p, 32, TransferFunction::Linear);
-  return write_image(frame, p, 8, TransferFunction::Srgb);
+  const std::filesystem::path p = staging_path_of(index);
+  Status st = exr_ ? write_image(frame, p, 32, TransferFunction::Linear) : write_image(frame, p, 8, TransferFunction::Srgb);
+  if (!st) return make_error(st.error().code(), path_of(index).string() + ": " + st.error().detail());
+  staged_.push_back(index);
+  return ok_status();
+}
+
+Status HeadlessPresenter::commit() {
+  while (!staged_.empty()) {
+    const uint32_t i = staged_.front();
+    std::error_code ec;
+    std::filesystem::rename(staging_path_of(i), path_of(i), ec);
+    if (ec) return make_error(ErrorCode::Io, path_of(i).string() + ": cannot move the finished frame into place: " + ec.message());
+    staged_.erase(staged_.begin());
+  }
+  return ok_status();
 }
 
 }  // namespace wtex::runtime

@@ -14,10 +14,67 @@ Result<uint32_t> memory_type(const Context& ctx, uint32_t bits, VkMemoryProperty
   return make_error(ErrorCode::Unsupported, "no Vulkan memory type with the needed properties");
 }
 
+uint64_t heap_size_of(const Context& ctx, uint32_t type) {
+  VkPhysicalDeviceMemoryProperties mp;
+  vkGetPhysicalDeviceMemoryProperties(ctx.physical(), &mp);
+  return mp.memoryHeaps[mp.memoryTypes[type].heapIndex].size;
+}
+
+// Bytes per texel of the formats the runtime creates; 0 = not known here
+// (the size check below is then left to the driver).
+uint64_t texel_bytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB: return 4;
+    default: return 0;
+  }
+}
+
+// An image above the device's limits for its format is invalid usage, not a
+// failed allocation: refuse it with the limit named before vkCreateImage.
+Status check_image_limits(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
+                          VkImageUsageFlags usage) {
+  VkImageFormatProperties p{};
+  const VkResult r = vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), format, VK_IMAGE_TYPE_2D,
+                                                              VK_IMAGE_TILING_OPTIMAL, usage, 0, &p);
+  if (r == VK_ERROR_FORMAT_NOT_SUPPORTED)
+    return make_error(ErrorCode::Unsupported, "the GPU has no 2-D image of format " + std::to_string(int(format)) +
+                                                  " for this use");
+  WTEX_VK(r, "vkGetPhysicalDeviceImageFormatProperties");
+  const std::string what = "a " + std::to_string(width) + "x" + std::to_string(height) + "x" + std::to_string(layers) +
+                           " GPU image";
+  if (width > p.maxExtent.width || height > p.maxExtent.height || layers > p.maxArrayLayers)
+    return make_error(ErrorCode::LimitExceeded, what + " exceeds the device's maximum of " +
+                                                    std::to_string(p.maxExtent.width) + "x" +
+                                                    std::to_string(p.maxExtent.height) + "x" +
+                                                    std::to_string(p.maxArrayLayers));
+  // Overflow-checked: the sides are only bounded by the driver's maxima.
+  uint64_t bytes = 0;
+  const bool overflow = __builtin_mul_overflow(uint64_t(width) * height, uint64_t(layers) * texel_bytes(format), &bytes);
+  if (overflow || bytes > p.maxResourceSize)
+    return make_error(ErrorCode::LimitExceeded, what + " needs " + std::to_string(bytes) +
+                                                    " bytes, above the device's maxResourceSize of " +
+                                                    std::to_string(p.maxResourceSize) + " (use a smaller size)");
+  return ok_status();
+}
+
 Result<VkOwner<VkDeviceMemory>> allocate(const Context& ctx, const VkMemoryRequirements& req,
                                          VkMemoryPropertyFlags props) {
   auto type = memory_type(ctx, req.memoryTypeBits, props);
   if (!type) return type.error();
+  // Asking for more than the whole heap is invalid usage (validation says
+  // so); it is the same condition as running out of GPU memory, so report it
+  // as that, without the call.
+  const uint64_t heap = heap_size_of(ctx, type.value());
+  if (req.size > heap)
+    return make_error(ErrorCode::LimitExceeded, "vkAllocateMemory: " + std::to_string(req.size) +
+                                                    " bytes needed, more than the GPU memory heap's " +
+                                                    std::to_string(heap) + ": out of GPU memory");
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.allocationSize = req.size;
   ai.memoryTypeIndex = type.value();
@@ -88,6 +145,7 @@ Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint
 
 Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
                            VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  WTEX_TRY(check_image_limits(ctx, width, height, layers, format, usage));
   VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ci.imageType = VK_IMAGE_TYPE_2D;
   ci.format = format;

@@ -4,6 +4,7 @@
 //   wtex-view OBJECT.wtex [--script FILE] [--no-vsync] [options]
 #include <algorithm>
 #include <cstdio>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,10 +34,10 @@ int fail(const std::string& message) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_view(int argc, char** argv) {
   using namespace wtex::runtime;
   CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
-  std::string input, out, mode_name = "full", timings, device;
+  std::string input, out, mode_name = "full", timings, device, precision_name = "fp32";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
   std::string script;
   uint32_t width = 0, height = 0, frames = 1;
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--mode", mode_name, "full | model | residual | diffuse | specular");
   app.add_option("--budget", budget, "share of each block's largest coefficients to decode, in (0, 1]");
+  app.add_option("--precision", precision_name,
+                 "GPU coefficient entries: fp32 (default) | fp16 (half the entry bytes; separable containers; "
+                 "a coefficient beyond +-65504 is clamped there and counted as fp16_clamped)");
   app.add_option("--frames", frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
   app.add_option("--timings", timings, "write GPU timestamp medians as JSON");
   app.add_option("--device", device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
                          "--mode also takes 'error'). --width/--height size the window.\n") +
              wtex::runtime::window::script_help());
   CLI11_PARSE(app, argc, argv);
+  auto precision = parse_decode_precision(precision_name);
+  if (!precision) return fail(precision.error().message());
 
 #ifndef NDEBUG
   validation = true;
@@ -96,6 +102,7 @@ int main(int argc, char** argv) {
     w.view_index = view_index;
     w.vsync = !no_vsync;
     w.cull_back_faces = !no_cull;
+    w.precision = precision.value();
     if (!script.empty()) w.script = script;
     w.timings = timings;
     return wtex::runtime::window::run_window_app(w);
@@ -108,6 +115,9 @@ int main(int argc, char** argv) {
   if (frames < 1) return fail("--frames must be at least 1");
   if (width > uint32_t(wtex::kMaxImageDimension) || height > uint32_t(wtex::kMaxImageDimension))
     return fail("--width/--height must be at most " + std::to_string(wtex::kMaxImageDimension));
+  // The image writers' cap, checked before anything is rendered.
+  if (uint64_t(width) * height > wtex::kMaxImagePixels)
+    return fail("--width x --height must be at most " + std::to_string(wtex::kMaxImagePixels) + " pixels");
   if (view_index && frames > 1) return fail("--view-index renders one captured view; it cannot be combined with --frames");
   if (view_index && (azimuth || elevation || distance))
     return fail("--view-index cannot be combined with --azimuth/--elevation/--distance");
@@ -120,9 +130,13 @@ int main(int argc, char** argv) {
   options.mode = mode.value();
   options.budget = budget;
   options.cull_back_faces = !no_cull;
+  options.precision = precision.value();
   auto viewer = Viewer::open(input, options);
   if (!viewer) return fail(viewer.error().message());
   Viewer& v = *viewer.value();
+  if (v.fp16_clamped() > 0)
+    std::fprintf(stderr, "wtex-view: warning: %s: %llu coefficient(s) beyond the float16 range, clamped to +-65504\n",
+                 input.c_str(), static_cast<unsigned long long>(v.fp16_clamped()));
 
   std::vector<double> decode_ms, draw_ms, frame_ms, table_ms;
   for (uint32_t i = 0; i < frames; ++i) {
@@ -138,8 +152,10 @@ int main(int argc, char** argv) {
     if (frames > 1) req.azimuth_deg = azimuth.value_or(0.0) + 360.0 * i / frames;
     auto view = setup_view(v.container(), req);
     if (!view) return fail(input + ": " + view.error().message());
+    // The frame number says how far the run got (a GPU fault names only its call).
+    const std::string frame_name = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames);
     auto t = v.render(view.value());
-    if (!t) return fail(input + ": " + t.error().message());
+    if (!t) return fail(input + ": rendering " + frame_name + ": " + t.error().message());
     if (t->decoded) {
       decode_ms.push_back(t->decode_ms);
       table_ms.push_back(t->table_ms);
@@ -147,7 +163,7 @@ int main(int argc, char** argv) {
     draw_ms.push_back(t->draw_ms);
     frame_ms.push_back(t->frame_ms);
     auto img = v.read_frame();
-    if (!img) return fail(img.error().message());
+    if (!img) return fail(input + ": reading back " + frame_name + ": " + img.error().message());
     auto st = presenter->present(img.value(), i);
     if (!st) return fail(st.error().message());
   }
@@ -159,11 +175,28 @@ int main(int argc, char** argv) {
                         {"frame_ms_median", median(frame_ms)},
                         {"table_ms_median", median(table_ms)},
                         {"frames", frames},
+                        {"precision", precision_name},
+                        {"fp16_clamped", v.fp16_clamped()},
                         {"validation", v.context().validation_enabled()},
                         {"validation_messages", faults}};
     auto st = wtex::write_file_atomic(timings, j.dump(2) + "\n");
     if (!st) return fail(st.error().message());
   }
+  // Only now do the frames reach their paths: a failure at any frame above
+  // (a GPU fault, a full disk) returned with the staged ones still hidden,
+  // and the presenter's destructor removed them.
+  if (auto st = presenter->commit(); !st) return fail(st.error().message());
   if (faults > 0) return fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
   return 0;
+}
+
+int main(int argc, char** argv) {
+  // A valid but large request can still exhaust host memory (the frame
+  // read-back, its conversion): an error like any other, and the unwinding
+  // removes the staged frames.
+  try {
+    return run_view(argc, argv);
+  } catch (const std::bad_alloc&) {
+    return fail("out of host memory (std::bad_alloc); try a smaller --width/--height or object");
+  }
 }

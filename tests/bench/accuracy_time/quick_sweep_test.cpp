@@ -2,6 +2,7 @@
 // with the real programs: every output exists and the measurements are
 // consistent with each other; a failing program stops the sweep with a
 // message that names it.
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -148,7 +149,12 @@ TEST(AccuracyTimeQuick, WritesEveryOutputAndConsistentFigures) {
     EXPECT_GT(num(r, "encode_s"), 0);
     if (r.at("precision") == "float32") {
       EXPECT_GT(num(r, "decode_ms"), 0);
-      EXPECT_GE(num(r, "frame_ms"), num(r, "decode_ms"));  // frame = decode + draw
+      // Exact, not a timing race: each frame's frame_ms is its decode_ms plus
+      // a non-negative draw_ms, every frame of the orbit decodes (a new view
+      // each), so the median frame is at least the median decode (order
+      // statistics keep a per-frame >=), and CSV rounding keeps >=.
+      // (frame = decode + draw does NOT hold between the medians.)
+      EXPECT_GE(num(r, "frame_ms"), num(r, "decode_ms"));
     }
   }
   // A budget prefix decodes fewer coefficients: never better, same bytes.
@@ -173,13 +179,43 @@ TEST(AccuracyTimeQuick, WritesEveryOutputAndConsistentFigures) {
   ASSERT_EQ(by_knob["effects"].size(), 2u);
   EXPECT_GT(num(by_knob["effects"][1], "psnr_texel_db"), num(by_knob["effects"][0], "psnr_texel_db"));
 
-  // The front is non-dominated and sorted.
+  // The Pareto front. Which settings make it depends on the measured frame
+  // times (two settings of nearly equal PSNR swap places with timing noise),
+  // so only what holds by construction is checked, on the figures as the CSV
+  // prints them (frame_ms to 0.01 ms, PSNR to 0.001 dB; rounding keeps
+  // ordering but not strictness: a slower row may be better by less than
+  // 0.0005 dB and print equal):
+  //  - every front row is a timed codec choice of all.csv, figures identical;
+  //  - sorted by frame time, PSNR never decreasing along it;
+  //  - complete: every timed codec choice of all.csv is matched or beaten
+  //    in both time and PSNR by a front row (nothing non-dominated missing).
   const auto front = read_csv(out / "pareto.csv");
   ASSERT_FALSE(front.empty());
-  for (size_t i = 1; i < front.size(); ++i) {
-    EXPECT_GT(num(front[i], "frame_ms"), num(front[i - 1], "frame_ms") - 1e-9);
-    EXPECT_GT(num(front[i], "psnr_texel_db"), num(front[i - 1], "psnr_texel_db"));
+  auto timed_choice = [](const std::map<std::string, std::string>& r) {
+    return r.at("status") == "ok" && r.at("input") == "session" && !r.at("frame_ms").empty();
+  };
+  const std::vector<std::string> figures = {"psnr_texel_db", "psnr_image_db", "bytes", "decode_ms", "frame_ms"};
+  for (const auto& f : front) {
+    const bool listed = std::any_of(rows.begin(), rows.end(), [&](const auto& r) {
+      if (!timed_choice(r) || r.at("setting") != f.at("setting")) return false;
+      return std::all_of(figures.begin(), figures.end(), [&](const std::string& k) { return r.at(k) == f.at(k); });
+    });
+    EXPECT_TRUE(listed) << f.at("setting") << " is on the front but not a timed codec choice of all.csv";
   }
+  for (size_t i = 1; i < front.size(); ++i) {
+    EXPECT_GE(num(front[i], "frame_ms"), num(front[i - 1], "frame_ms")) << front[i].at("setting");
+    EXPECT_GE(num(front[i], "psnr_texel_db"), num(front[i - 1], "psnr_texel_db")) << front[i].at("setting");
+  }
+  size_t timed_choices = 0;
+  for (const auto& r : rows) {
+    if (!timed_choice(r)) continue;
+    ++timed_choices;
+    const bool covered = std::any_of(front.begin(), front.end(), [&](const auto& f) {
+      return num(f, "frame_ms") <= num(r, "frame_ms") && num(f, "psnr_texel_db") >= num(r, "psnr_texel_db");
+    });
+    EXPECT_TRUE(covered) << r.at("knob") << " " << r.at("setting") << " is dominated by no front row";
+  }
+  EXPECT_LE(front.size(), timed_choices);
   std::ifstream rep(out / "report.md");
   const std::string report((std::istreambuf_iterator<char>(rep)), {});
   EXPECT_NE(report.find("What is the fastest setting that still gives 40.0 dB?"), std::string::npos);
