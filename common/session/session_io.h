@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -116,8 +117,11 @@ class SessionWriter {
   bool overwrite_ = false;
   ExrCompression image_compression_ = ExrCompression::None;
   bool finished_ = false;
-  // (width, height) of every image written, by relative path.
+  // (width, height) of every image written, by relative path. add_image runs
+  // on several threads at once (wtex-simulate writes a shot's images in
+  // parallel), so inserts take the mutex; the moves need none (not in flight).
   std::map<std::string, std::pair<int, int>> image_sizes_;
+  std::mutex image_sizes_mutex_;
 };
 
 // One-shot form: writes the mesh to session.mesh_file (image sessions), each

@@ -193,7 +193,10 @@ Status SessionWriter::add_image(const ImageEntry& entry, const ImageF& image) {
   auto path = path_for(entry.file);
   if (!path) return path.error();
   WTEX_TRY(write_image(image, *path, entry.bit_depth, entry.transfer, image_compression_));
-  image_sizes_[entry.file] = {image.width, image.height};
+  {
+    const std::lock_guard<std::mutex> lock(image_sizes_mutex_);
+    image_sizes_[entry.file] = {image.width, image.height};
+  }
   return ok_status();
 }
 
@@ -202,7 +205,10 @@ Status SessionWriter::write_image_file(const std::string& relative, const ImageF
   auto path = path_for(relative);
   if (!path) return path.error();
   WTEX_TRY(write_image(image, *path, bit_depth, tf));
-  image_sizes_[relative] = {image.width, image.height};
+  {
+    const std::lock_guard<std::mutex> lock(image_sizes_mutex_);
+    image_sizes_[relative] = {image.width, image.height};
+  }
   return ok_status();
 }
 
