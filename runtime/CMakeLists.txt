@@ -52,7 +52,6 @@ add_library(wtex_runtime_cpu STATIC
   sample_synthesis.cpp
   patch_culling.cpp
   cpu_reference_renderer.cpp
-  float16.cpp
 )
 target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_brdf wtex_image wtex_wavelet wtex_core
                                               glm::glm nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "common/decode/block_decoder.h"
-#include "runtime/float16.h"
+#include "common/container/float16.h"
 #include "runtime/pipeline_util.h"
 #include "shaders/runtime_layout.h"
 #include "wtex_shaders/patch_decode_comp.h"
@@ -301,7 +301,7 @@ Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
         // The coefficient itself (block scale applied): an int32 of a
         // quantized block would overflow half long before its value does.
         bool over = false;
-        const uint16_t h = float16_bits(view_->entry_value(info, e), &over);
+        const uint16_t h = container::float16_bits(view_->entry_value(info, e), &over);
         clamped += over;
         grouped[size_t(at)] = ((index & position_mask) << 16) | h;
         continue;

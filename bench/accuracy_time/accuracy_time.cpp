@@ -96,10 +96,6 @@ std::vector<std::string> detect_view_float16_args(const fs::path& view_program, 
   // wtex-view --precision fp32|fp16 (runtime/residual_decoder.h): the real GPU float16 decode.
   if (help.find("--precision") != std::string::npos && help.find("fp16") != std::string::npos)
     return {"--precision", "fp16"};
-  if (help.find("--precision") != std::string::npos && help.find("float16") != std::string::npos)
-    return {"--precision", "float16"};
-  if (help.find("--fp16") != std::string::npos) return {"--fp16"};
-  if (help.find("--float16") != std::string::npos) return {"--float16"};
   return {};
 }
 

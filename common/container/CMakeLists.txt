@@ -12,6 +12,7 @@ add_library(wtex_container STATIC
   diffuse_section.cpp
   specular_section.cpp
   coefficients_section.cpp
+  float16.cpp
   compact_coefficients.cpp
   eigen_texture_section.cpp
   jpeg2000_section.cpp

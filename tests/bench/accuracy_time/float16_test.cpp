@@ -1,13 +1,13 @@
-// The float16 emulation of the precision knob: round to nearest even at
+// The float16 rounding behind the precision knob and the runtime fp16 path: round to nearest even at
 // binary16's spacing, clamped (not Inf) beyond its range.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "bench/accuracy_time/float16_container.h"
+#include "common/container/float16.h"
 
 namespace {
-using wtex::bench::round_to_float16;
+using wtex::container::round_to_float16;
 
 TEST(Float16Rounding, RepresentableValuesStay) {
   for (float v : {0.f, 1.f, -1.f, 0.5f, 1024.f, 65504.f, -65504.f, std::ldexp(1.f, -14), std::ldexp(1.f, -24)})

@@ -1,6 +1,6 @@
 // --precision fp16: the GPU decode of half-packed entries against
 //  - the CPU reference decode of a copy whose coefficients are rounded to
-//    half the same way (runtime/float16.h): the same inputs in float32
+//    half the same way (common/container/float16.h): the same inputs in float32
 //    arithmetic, so a tight 1e-6 absolute (measured 3e-8 with a peak of 0.14);
 //  - the CPU fp32 decode of the original: the half rounding itself, a
 //    stated looser tolerance (below);
@@ -12,11 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "runtime/cpu_reference_renderer.h"
-#include "runtime/float16.h"
+#include "common/container/float16.h"
 #include "runtime_test_util.h"
 
 namespace {
 using namespace wtex::runtime;
+using namespace wtex::container;  // float16_bits, float16_rounded_coefficients
 
 TEST(Float16Bits, KnownValuesAndRounding) {
   EXPECT_EQ(float16_bits(1.0f), 0x3C00);

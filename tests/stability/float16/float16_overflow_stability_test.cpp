@@ -12,11 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/cpu_reference_renderer.h"
-#include "runtime/float16.h"
+#include "common/container/float16.h"
 #include "runtime_test_util.h"
 
 namespace {
 using namespace wtex::runtime;
+using namespace wtex::container;  // float16_bits, float16_rounded_coefficients
 namespace fs = std::filesystem;
 
 constexpr float kHuge = 1e6f;

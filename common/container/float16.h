@@ -1,6 +1,6 @@
 // IEEE binary16 for the runtime's --precision fp16 decode: the CPU packs
 // every coefficient to half once per budget (ResidualDecoder), and the tests
-// decode the same rounded values on the CPU. Round to nearest even; a value
+// and wtex-bench's float16 row decode the same rounded values on the CPU. Round to nearest even; a value
 // whose rounding would give Inf is clamped to the largest finite half
 // (±65504) and reported, so a decode never meets an Inf it did not have.
 #pragma once
@@ -9,7 +9,7 @@
 
 #include "common/container/coefficients_section.h"
 
-namespace wtex::runtime {
+namespace wtex::container {
 
 inline constexpr float kMaxFloat16 = 65504.0f;
 
@@ -23,13 +23,14 @@ inline float round_to_float16(float v, bool* clamped = nullptr) { return float16
 
 struct Float16Rounding {
   uint64_t coefficients = 0;
-  uint64_t clamped = 0;  // beyond the half range, clamped to ±65504
+  uint64_t clamped = 0;       // beyond the half range, clamped to ±65504
+  uint64_t flushed_zero = 0;  // non-zero values that became 0 (below half's subnormals)
+  double max_abs_error = 0;   // largest |value − rounded value|
 };
 
 // The coefficients of `cv` as Float32 entries (scale 1) holding each
 // dequantized value rounded to half, in the same order: what the GPU fp16
 // decode sees, for a CPU reference decode of it.
-container::CoefficientSet float16_rounded_coefficients(const container::CoefficientsView& cv,
-                                                       Float16Rounding* stats = nullptr);
+CoefficientSet float16_rounded_coefficients(const CoefficientsView& cv, Float16Rounding* stats = nullptr);
 
-}  // namespace wtex::runtime
+}  // namespace wtex::container

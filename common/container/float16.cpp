@@ -1,10 +1,10 @@
-#include "runtime/float16.h"
+#include "common/container/float16.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 
-namespace wtex::runtime {
+namespace wtex::container {
 
 uint16_t float16_bits(float v, bool* clamped) {
   if (std::isnan(v)) return 0x7E00;
@@ -42,28 +42,32 @@ float float16_value(uint16_t bits) {
   return sign * std::ldexp(float(1024 + mantissa), exponent - 25);
 }
 
-container::CoefficientSet float16_rounded_coefficients(const container::CoefficientsView& cv, Float16Rounding* stats) {
-  container::CoefficientSet set;
-  set.encoding = container::EntryEncoding::Float32;
+CoefficientSet float16_rounded_coefficients(const CoefficientsView& cv, Float16Rounding* stats) {
+  CoefficientSet set;
+  set.encoding = EntryEncoding::Float32;
   set.channels = cv.channels();
   set.decomposition = cv.decomposition();  // the layout the positions refer to
   set.axes = cv.axes();
   set.blocks.reserve(cv.block_count());
   for (size_t b = 0; b < cv.block_count(); ++b) {
-    const container::BlockInfo info = cv.block(b);
-    container::CoefficientBlock block;
+    const BlockInfo info = cv.block(b);
+    CoefficientBlock block;
     block.face = info.face;
     block.channel = info.channel;
     block.scale = 1.0f;  // values are stored dequantized, as the fp16 decode packs them
     block.indices.reserve(info.entry_count);
     block.values.reserve(info.entry_count);
     for (uint64_t i = info.first_entry; i < info.first_entry + info.entry_count; ++i) {
+      const float exact = cv.entry_value(info, i);
       bool clamped = false;
+      const float h = round_to_float16(exact, &clamped);
       block.indices.push_back(cv.entry_index(i));
-      block.values.push_back(round_to_float16(cv.entry_value(info, i), &clamped));
+      block.values.push_back(h);
       if (stats) {
         ++stats->coefficients;
         stats->clamped += clamped;
+        stats->flushed_zero += exact != 0.f && h == 0.f;
+        stats->max_abs_error = std::max(stats->max_abs_error, std::fabs(double(exact) - double(h)));
       }
     }
     set.blocks.push_back(std::move(block));
@@ -71,4 +75,4 @@ container::CoefficientSet float16_rounded_coefficients(const container::Coeffici
   return set;
 }
 
-}  // namespace wtex::runtime
+}  // namespace wtex::container
