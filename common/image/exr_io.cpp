@@ -122,14 +122,12 @@ Result<ImageF> read_exr(const fs::path& path) {
     const size_t ystride = xstride * static_cast<size_t>(w);
     Imf::FrameBuffer fb;
     for (int c = 0; c < channels; ++c) {
-      // OpenEXR addresses pixel (x, y) as base + x*xstride + y*ystride with
-      // absolute data-window coordinates, so the base is shifted by the
-      // window origin.
-      char* base = reinterpret_cast<char*>(image.data.data() + c) -
-                   static_cast<ptrdiff_t>(dw.min.x) * static_cast<ptrdiff_t>(xstride) -
-                   static_cast<ptrdiff_t>(dw.min.y) * static_cast<ptrdiff_t>(ystride);
+      // OpenEXR addresses pixel (x, y) with absolute data-window
+      // coordinates. Slice::Make shifts the base by the window origin in
+      // integer arithmetic; shifting a pointer here would be undefined for a
+      // far-off origin (the EXR fuzzer found one: pointer overflow).
       fb.insert(picked[static_cast<size_t>(c)],
-                Imf::Slice(Imf::FLOAT, base, xstride, ystride, 1, 1, 0.0));
+                Imf::Slice::Make(Imf::FLOAT, image.data.data() + c, dw, xstride, ystride, 1, 1, 0.0));
     }
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
