@@ -9,6 +9,17 @@
 
 namespace wtex::encoder {
 
+namespace {
+// Where parts of a mesh interpenetrate or nearly touch (on the Duck, a fin
+// that cuts into the head just above its surface), whether a point is lit
+// depends on how far above the surface its shadow ray starts: rays from
+// 1e-5 and from 1e-4 of the object size disagree over whole rows of
+// pixels, and which one wtex-simulate (or a real light of finite size)
+// follows is not knowable here. A pixel counts as lit only when the rays
+// from both offsets, ray_offset and this many times it, reach the light.
+constexpr float kFarOffsetFactor = 100.0f;
+}  // namespace
+
 LitMaps render_lit_maps(const SamplerSetup& s, const CaptureGrid& grid, const std::vector<DepthMap>& depth,
                         int threads) {
   LitMaps out;
@@ -40,6 +51,7 @@ LitMaps render_lit_maps(const SamplerSetup& s, const CaptureGrid& grid, const st
               const glm::vec3 p(to_object * glm::dvec4(pc, 1.0));
               const glm::vec3 fn = face_normals[d.face[i]];
               const glm::vec3 origin = p + s.ray_offset * fn;
+              const glm::vec3 far_origin = p + kFarOffsetFactor * s.ray_offset * fn;
               bool blocked = false;
               for (const LightSample& l : lights) {
                 const glm::vec3 to_l = l.position - p;
@@ -52,6 +64,15 @@ LitMaps render_lit_maps(const SamplerSetup& s, const CaptureGrid& grid, const st
                 }
                 ++local;
                 if (s.occluded(origin, to_l / dl, dl - 2 * s.ray_offset)) {
+                  blocked = true;
+                  break;
+                }
+                // Lit from just above the surface; also from a little higher
+                // (see kFarOffsetFactor), or the pixel's shadow state is not
+                // decided by the geometry but by a renderer's ray offset.
+                if (!(dl > 2 * kFarOffsetFactor * s.ray_offset)) continue;  // light that close: the first ray decides
+                ++local;
+                if (s.occluded(far_origin, to_l / dl, dl - 2 * kFarOffsetFactor * s.ray_offset)) {
                   blocked = true;
                   break;
                 }
