@@ -20,10 +20,11 @@ if(WTEX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ENABLE_FUZZING)
-  # Every library the fuzz targets link carries libFuzzer's coverage hooks and
-  # ASan + UBSan; tests/fuzz adds the targets (docs/security.md).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  # Everything gets ASan + UBSan; only the parsers the fuzz targets exercise
+  # get libFuzzer's coverage hooks (tests/fuzz/CMakeLists.txt). Hooks on every
+  # comparison of the encoder's and the runtime's inner loops made the asan
+  # suite several times slower for no fuzzing benefit (docs/security.md).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

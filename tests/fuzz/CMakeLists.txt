@@ -1,6 +1,6 @@
 # libFuzzer targets (docs/security.md). Added by the top-level CMakeLists.txt
-# only with -DENABLE_FUZZING=ON, which needs clang and instruments every
-# library with coverage + ASan + UBSan; scripts/fuzz configures build/fuzz
+# only with -DENABLE_FUZZING=ON, which needs clang, builds everything with
+# ASan + UBSan and the parsers below with coverage; scripts/fuzz configures build/fuzz
 # that way and runs each target for a bounded time. The same target sources
 # are replayed over the saved corpus under the normal build by
 # tests/fuzz/replay.
@@ -8,10 +8,19 @@ find_package(glm REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
 find_package(GTest REQUIRED)
 
+# libFuzzer's coverage hooks go on the code the targets parse with: these
+# libraries and each target's own sources. The rest of the build (encoder,
+# runtime, tests) carries ASan + UBSan only, so the asan suite that shares
+# this build is not slowed by hooks nobody reads.
+foreach(lib wtex_core wtex_container wtex_tensor wtex_image wtex_session wtex_mesh)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
+
 function(wtex_add_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
