@@ -12,6 +12,18 @@ struct Scored {
   nlohmann::json encode, eval;
 };
 
+nlohmann::json eval(const fs::path& session, const std::string& name, const std::string& eval_flags,
+                    const std::string& json_name) {
+  const fs::path dir = session.parent_path();
+  std::string log;
+  EXPECT_EQ(run(bin("wtex-eval").string() + " " + (dir / (name + ".wtex")).string() + " " + session.string() +
+                    " --json " + (dir / json_name).string() + " " + eval_flags,
+                &log),
+            0)
+      << log;
+  return read_json(dir / json_name);
+}
+
 Scored encode_and_eval(const fs::path& session, const std::string& name, const std::string& flags,
                        const std::string& eval_flags = "") {
   Scored s;
@@ -22,13 +34,8 @@ Scored encode_and_eval(const fs::path& session, const std::string& name, const s
                 &log),
             0)
       << log;
-  EXPECT_EQ(run(bin("wtex-eval").string() + " " + (dir / (name + ".wtex")).string() + " " + session.string() +
-                    " --json " + (dir / (name + ".eval.json")).string() + " " + eval_flags,
-                &log),
-            0)
-      << log;
   s.encode = read_json(dir / (name + ".enc.json"));
-  s.eval = read_json(dir / (name + ".eval.json"));
+  s.eval = eval(session, name, eval_flags, name + ".eval.json");
   return s;
 }
 }  // namespace
@@ -38,15 +45,16 @@ Scored encode_and_eval(const fs::path& session, const std::string& name, const s
 TEST(Eval, IndependentDecodeAgreesWithTheEncodersMeasurement) {
   const fs::path s = simulated_session("sphere", sphere_scene());
   for (const std::string method : {"wavelet-texture", "image-based", "model-only"}) {
-    Scored r = encode_and_eval(s, method, "--method " + method + " --ratio 2");
+    // Texel space only: that is what the encoder measures (the image-space
+    // render is checked by ImageSpaceRenderingOfTheModelMatchesTheInputViews).
+    Scored r = encode_and_eval(s, method, "--method " + method + " --ratio 2", "--no-image-space");
     EXPECT_EQ(r.eval["method"], method);
     EXPECT_NEAR(r.eval["psnr_db"].get<double>(), r.encode["psnr_texel_db"].get<double>(), 0.01) << method;
     EXPECT_EQ(r.eval["bytes"].get<uint64_t>(), r.encode["container_bytes"].get<uint64_t>());
     EXPECT_EQ(r.eval["valid_samples"].get<uint64_t>(), r.encode["valid_samples"].get<uint64_t>());
     EXPECT_NEAR(r.eval["ratio"].get<double>(), r.encode["ratio"].get<double>(), 1e-9);
     EXPECT_EQ(r.eval["views"].size(), 36u);
-    std::printf("%s: texel %.2f dB, image %.2f dB\n", method.c_str(), r.eval["psnr_db"].get<double>(),
-                r.eval["psnr_image_db"].get<double>());
+    std::printf("%s: texel %.2f dB\n", method.c_str(), r.eval["psnr_db"].get<double>());
   }
 }
 
@@ -61,9 +69,10 @@ TEST(Eval, ImageSpaceRenderingOfTheModelMatchesTheInputViews) {
 
 TEST(Eval, SmallerDecodeBudgetGivesLowerPsnr) {
   const fs::path s = simulated_session("sphere", sphere_scene());
-  Scored full = encode_and_eval(s, "budget", "--ratio 2");
-  Scored half = encode_and_eval(s, "budget", "--ratio 2", "--budget 0.25");
-  EXPECT_LT(half.eval["psnr_db"].get<double>(), full.eval["psnr_db"].get<double>() - 0.1);
+  // One container, decoded with every coefficient and with a quarter of each block's.
+  Scored full = encode_and_eval(s, "budget", "--ratio 2", "--no-image-space");
+  const nlohmann::json quarter = eval(s, "budget", "--no-image-space --budget 0.25", "budget.quarter.json");
+  EXPECT_LT(quarter["psnr_db"].get<double>(), full.eval["psnr_db"].get<double>() - 0.1);
 }
 
 TEST(Eval, ContainerOfAnotherObjectIsRefused) {
@@ -72,8 +81,9 @@ TEST(Eval, ContainerOfAnotherObjectIsRefused) {
   other["mesh"]["rings"] = 6;
   const fs::path b = simulated_session("small-sphere", other);
   std::string log;
+  // Any container of sphere a will do: a fixed coefficient count needs no budget search.
   ASSERT_EQ(run(bin("wtex-encode").string() + " " + a.string() + " -o " + (a.parent_path() / "a.wtex").string() +
-                    " -q --ratio 2",
+                    " -q --coefficients 5000",
                 &log),
             0)
       << log;
