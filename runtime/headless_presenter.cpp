@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "common/core/atomic_file.h"
 #include "common/image/image_io.h"
 
 namespace wtex::runtime {
@@ -46,15 +47,23 @@ std::filesystem::path HeadlessPresenter::path_of(uint32_t index) const {
   return p;
 }
 
+namespace {
+// ".<stem>.pending-": what comes before the pid in a staged frame's name.
+std::string staging_prefix(const std::filesystem::path& target) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on
+  // a "." + std::string chain.
+  std::string prefix = ".";
+  prefix += target.stem().string();
+  prefix += ".pending-";
+  return prefix;
+}
+}  // namespace
+
 std::filesystem::path HeadlessPresenter::staging_path_of(uint32_t index) const {
   const std::filesystem::path target = path_of(index);
   std::filesystem::path p = target;
   // Keeps the extension: write_image picks the format by it.
-  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on
-  // a "." + std::string chain.
-  std::string name = ".";
-  name += target.stem().string();
-  name += ".pending-";
+  std::string name = staging_prefix(target);
   name += std::to_string(::getpid());
   name += target.extension().string();
   p.replace_filename(name);
@@ -63,6 +72,10 @@ std::filesystem::path HeadlessPresenter::staging_path_of(uint32_t index) const {
 
 Status HeadlessPresenter::present(const ImageF& frame, uint32_t index) {
   const std::filesystem::path p = staging_path_of(index);
+  // A killed run (SIGKILL: no destructor) leaves its staged frame; remove
+  // those of processes that are gone before staging this one.
+  const std::filesystem::path target = path_of(index);
+  remove_files_of_dead_processes(target.parent_path(), staging_prefix(target), target.extension().string());
   Status st = exr_ ? write_image(frame, p, 32, TransferFunction::Linear) : write_image(frame, p, 8, TransferFunction::Srgb);
   if (!st) return make_error(st.error().code(), path_of(index).string() + ": " + st.error().detail());
   staged_.push_back(index);

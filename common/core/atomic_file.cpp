@@ -19,32 +19,23 @@ AtomicFileWriter::AtomicFileWriter(fs::path target) : target_(std::move(target))
   temp_ += ".tmp." + std::to_string(::getpid());
 }
 
-namespace {
-
-// A SIGKILL or power loss between open() and commit() leaves
-// "<target>.tmp.<pid>" behind (no destructor runs). Such a file is never
-// output: readers only open the target name, which appears by rename alone.
-// The next writer of the same target removes temporaries whose process no
-// longer exists; a live pid (even one reused by an unrelated process) keeps
-// its file.
-void remove_stale_temporaries(const fs::path& target) {
-  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  const std::string prefix = target.filename().string() + ".tmp.";
+void remove_files_of_dead_processes(const fs::path& dir_in, const std::string& prefix, const std::string& suffix) {
+  const fs::path dir = dir_in.empty() ? fs::path(".") : dir_in;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));  // at most 9 digits: fits
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
     std::error_code ignored;
     fs::remove(it->path(), ignored);
   }
 }
-
-}  // namespace
 
 AtomicFileWriter::~AtomicFileWriter() {
   if (fd_ >= 0) ::close(fd_);
@@ -55,7 +46,10 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 Status AtomicFileWriter::open() {
-  remove_stale_temporaries(target_);
+  // A kill between open() and commit() leaves "<target>.tmp.<pid>"; it is
+  // never output (readers open the target name, which appears by rename
+  // alone), and the next writer of the target removes it once that pid is gone.
+  remove_files_of_dead_processes(target_.parent_path(), target_.filename().string() + ".tmp.", "");
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0)
     return make_error(ErrorCode::Io, target_.string() + ": cannot create temporary file " +

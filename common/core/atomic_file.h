@@ -40,6 +40,13 @@ class AtomicFileWriter {
   bool committed_ = false;
 };
 
+// Removes the files of `dir` named prefix + <pid> + suffix whose process no
+// longer exists: what a SIGKILL between writing a staged file and renaming it
+// leaves behind (no destructor runs). A live pid, even one reused by an
+// unrelated process, keeps its file, and so does this process's own.
+void remove_files_of_dead_processes(const std::filesystem::path& dir, const std::string& prefix,
+                                    const std::string& suffix);
+
 // Write a whole buffer atomically.
 Status write_file_atomic(const std::filesystem::path& target, const void* data, size_t size);
 Status write_file_atomic(const std::filesystem::path& target, const std::string& text);

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -13,6 +18,15 @@ fs::path scratch_dir(const char* name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
+}
+// The pid of a child that has exited and been reaped: no process has it now
+// (until the kernel hands it out again, which takes a full cycle of pids).
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return pid;
 }
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -71,4 +85,33 @@ TEST(ReadFile, RefusesAboveLimitAndMissing) {
   auto ok = wtex::read_file(d / "big", 100);
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(ok->size(), 100u);
+}
+
+TEST(AtomicFile, FilesOfDeadProcessesAreRemovedAndNoOthers) {
+  fs::path d = scratch_dir("dead");
+  const std::string dead = std::to_string(dead_pid()), self = std::to_string(::getpid());
+  const std::vector<std::string> removed = {".f.pending-" + dead + ".png"};
+  const std::vector<std::string> kept = {
+      ".f.pending-" + self + ".png",      // this process is staging it
+      ".f.pending-1.png",                 // pid 1 is alive
+      ".f.pending-" + dead + ".exr",      // another suffix
+      ".g.pending-" + dead + ".png",      // another prefix
+      ".f.pending-12ab.png",              // not a pid
+      ".f.pending-1234567890123.png",     // too many digits for a pid
+      "f.png",                            // the output itself
+  };
+  for (const auto& n : removed) std::ofstream(d / n) << "x";
+  for (const auto& n : kept) std::ofstream(d / n) << "x";
+  wtex::remove_files_of_dead_processes(d, ".f.pending-", ".png");
+  for (const auto& n : removed) EXPECT_FALSE(fs::exists(d / n)) << n;
+  for (const auto& n : kept) EXPECT_TRUE(fs::exists(d / n)) << n;
+}
+
+TEST(AtomicFile, OpenRemovesTheTemporaryOfAKilledWriter) {
+  fs::path d = scratch_dir("killed");
+  const fs::path stale = d / ("a.txt.tmp." + std::to_string(dead_pid()));
+  std::ofstream(stale) << "partial";
+  ASSERT_TRUE(wtex::write_file_atomic(d / "a.txt", std::string("new")).ok());
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_EQ(slurp(d / "a.txt"), "new");
 }

@@ -1,5 +1,8 @@
 // wtex-view end to end: outputs, timings, and bad input (clear error,
 // non-zero exit, no output file).
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -35,6 +38,25 @@ TEST(WtexView, WritesPngAndTimingsWithoutValidationMessages) {
   EXPECT_TRUE(j["validation"].get<bool>());
   EXPECT_GT(j["decode_ms_median"].get<double>(), 0.0);
   EXPECT_NE(j["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+}
+
+TEST(WtexView, StagedFrameOfAKilledRunIsRemoved) {
+  // A SIGKILL between staging a frame and renaming it leaves
+  // ".<name>.pending-<pid>.png"; the next render of that name removes it.
+  const path out = scratch() / "cli_restaged.png";
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);  // reaped: no process has this pid now
+  const path stale = scratch() / (".cli_restaged.pending-" + std::to_string(child) + ".png");
+  std::ofstream(stale) << "half a frame";
+  std::string log;
+  ASSERT_EQ(run(view_cmd() + runtime_test::sphere_container().string() + " --headless --out " + out.string() +
+                    " --view-index 2",
+                &log),
+            0)
+      << log;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(stale)) << "the killed run's staged frame is still there";
 }
 
 TEST(WtexView, OrbitFramesToExr) {
