@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the sanitizers the test drivers themselves compile at -O0: the code
+# they test (the libraries and programs) keeps the preset's -O2, and the
+# drivers' own code is not where the time goes, while -O0 compiles them about
+# three times faster (a third of the asan build is test sources), which keeps
+# CI (asan build + suite + fuzzers) well inside its 30 minutes.
+if(WTEX_SANITIZE)
+  add_compile_options(-O0)
+endif()
+
 # wtex_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
 function(wtex_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
