@@ -2,13 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "tests/support/dead_pid.h"
 
 namespace fs = std::filesystem;
 
@@ -19,15 +20,7 @@ fs::path scratch_dir(const char* name) {
   fs::create_directories(d);
   return d;
 }
-// The pid of a child that has exited and been reaped: no process has it now
-// (until the kernel hands it out again, which takes a full cycle of pids).
-pid_t dead_pid() {
-  const pid_t pid = ::fork();
-  if (pid == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return pid;
-}
+using wtex_test::dead_pid;
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};

@@ -15,6 +15,7 @@
 #include "common/mesh/gltf_io.h"
 #include "common/session/session_io.h"
 #include "tests/robustness/support/child_process.h"
+#include "tests/support/dead_pid.h"
 #include "tests/support/program_runner.h"
 
 namespace fs = std::filesystem;
@@ -40,14 +41,7 @@ void put_be32(std::string& s, size_t at, uint32_t v) {
   for (int i = 0; i < 4; ++i) s[at + static_cast<size_t>(i)] = static_cast<char>((v >> (24 - 8 * i)) & 0xFF);
 }
 
-// A pid that certainly has no process: a child that has exited and been reaped.
-pid_t dead_pid() {
-  const pid_t pid = ::fork();
-  if (pid == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return pid;
-}
+using wtex_test::dead_pid;
 
 std::string exr_head(int32_t xmin, int32_t ymin, int32_t xmax, int32_t ymax) {
   std::string s("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);

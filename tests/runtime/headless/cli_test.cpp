@@ -1,14 +1,12 @@
 // wtex-view end to end: outputs, timings, and bad input (clear error,
 // non-zero exit, no output file).
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "runtime_test_util.h"
+#include "tests/support/dead_pid.h"
 
 namespace {
 using runtime_test::bin;
@@ -44,10 +42,7 @@ TEST(WtexView, StagedFrameOfAKilledRunIsRemoved) {
   // A SIGKILL between staging a frame and renaming it leaves
   // ".<name>.pending-<pid>.png"; the next render of that name removes it.
   const path out = scratch() / "cli_restaged.png";
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  ::waitpid(child, nullptr, 0);  // reaped: no process has this pid now
-  const path stale = scratch() / (".cli_restaged.pending-" + std::to_string(child) + ".png");
+  const path stale = scratch() / (".cli_restaged.pending-" + std::to_string(wtex_test::dead_pid()) + ".png");
   std::ofstream(stale) << "half a frame";
   std::string log;
   ASSERT_EQ(run(view_cmd() + runtime_test::sphere_container().string() + " --headless --out " + out.string() +
