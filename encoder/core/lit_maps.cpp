@@ -10,8 +10,8 @@
 namespace wtex::encoder {
 
 namespace {
-// Where parts of a mesh interpenetrate or nearly touch (on the Duck, a fin
-// that cuts into the head just above its surface), whether a point is lit
+// Where parts of a mesh interpenetrate or nearly touch (on the Duck, two
+// faces of another part cut in just above the head's surface), whether a point is lit
 // depends on how far above the surface its shadow ray starts: rays from
 // 1e-5 and from 1e-4 of the object size disagree over whole rows of
 // pixels, and which one wtex-simulate (or a real light of finite size)
