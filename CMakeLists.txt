@@ -22,8 +22,8 @@ endif()
 if(ENABLE_FUZZING)
   # Everything gets ASan + UBSan; only the parsers the fuzz targets exercise
   # get libFuzzer's coverage hooks (tests/fuzz/CMakeLists.txt). Hooks on every
-  # comparison of the encoder's and the runtime's inner loops made the asan
-  # suite several times slower for no fuzzing benefit (docs/security.md).
+  # comparison of the encoder's and the runtime's inner loops cost the asan
+  # suite about a third of its time for no fuzzing benefit (docs/security.md).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

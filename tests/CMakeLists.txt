@@ -4,7 +4,8 @@ include(GoogleTest)
 # Under the sanitizers the test drivers themselves compile at -O0: the code
 # they test (the libraries and programs) keeps the preset's -O2, and the
 # drivers' own code is not where the time goes, while -O0 compiles them about
-# three times faster (a third of the asan build is test sources), which keeps
+# three times faster (test sources were half of the asan build's compile
+# time), which keeps
 # CI (asan build + suite + fuzzers) well inside its 30 minutes.
 if(WTEX_SANITIZE)
   add_compile_options(-O0)
