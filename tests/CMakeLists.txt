@@ -5,8 +5,7 @@ include(GoogleTest)
 # they test (the libraries and programs) keeps the preset's -O2, and the
 # drivers' own code is not where the time goes, while -O0 compiles them about
 # three times faster (test sources were half of the asan build's compile
-# time), which keeps
-# CI (asan build + suite + fuzzers) well inside its 30 minutes.
+# time), which keeps CI (asan build + suite + fuzzers) inside its 30 minutes.
 if(WTEX_SANITIZE)
   add_compile_options(-O0)
 endif()
