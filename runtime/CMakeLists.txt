@@ -51,6 +51,7 @@ add_library(wtex_runtime_cpu STATIC
   synthesis_table.cpp
   sample_synthesis.cpp
   patch_culling.cpp
+  entry_chunks.cpp
   cpu_reference_renderer.cpp
 )
 target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_brdf wtex_image wtex_wavelet wtex_core

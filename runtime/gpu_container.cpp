@@ -98,7 +98,8 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     g.block_count = static_cast<uint32_t>(cv.block_count());
     g.has_residual = g.block_count > 0;
     WTEX_TRY(up(g.blocks, cv.block_table_bytes(), "coefficient block table"));
-    WTEX_TRY(up(g.entries, cv.entry_bytes(), "coefficient entries"));
+    g.raw_entries_bound = cv.entry_bytes().size() <= ctx.max_binding_bytes();
+    WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
   auto residual = create_image(ctx, W, H, 3, VK_FORMAT_R32_SFLOAT,
                                VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |

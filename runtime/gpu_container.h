@@ -14,6 +14,11 @@ namespace wtex::runtime {
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;
   Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
+  // The raw entries fit one storage binding and are in `entries`. Above
+  // it `entries` is a 16-byte placeholder: the grouped separable decode
+  // splits its own copy of them (runtime/entry_chunks.h), and the paths
+  // that read raw entries refuse the container.
+  bool raw_entries_bound = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
   Image residual;          // R32F, 3 layers (channel), GENERAL layout after create
   VkOwner<VkSampler> nearest;
@@ -29,7 +34,7 @@ struct GpuContainer {
 
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
-// binding above 128 MiB, entries past 2^31).
+// mesh or block table above one storage binding, entries past 2^31).
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name);
 
 }  // namespace wtex::runtime

@@ -64,17 +64,26 @@ Result<DecodePrecision> parse_decode_precision(const std::string& name) {
 
 Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& ctx, const GpuContainer& gpu,
                                                                  const container::ContainerView& c,
-                                                                 bool group_by_sample, DecodePrecision precision) {
+                                                                 bool group_by_sample, DecodePrecision precision,
+                                                                 uint64_t binding_bytes) {
   if (!c.coefficients) return make_error(ErrorCode::InvalidArgument, "the container has no coefficient blocks");
   std::unique_ptr<ResidualDecoder> d(new ResidualDecoder(ctx, gpu));
   d->view_ = &*c.coefficients;
   d->precision_ = precision;
+  d->binding_bytes_ = binding_bytes > 0 ? std::min(binding_bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
+  // Every path but the grouped one reads the raw entries in one binding.
+  const bool grouped = group_by_sample && d->view_->decomposition() == container::BlockDecomposition::Separable;
+  if (!grouped && !gpu.raw_entries_bound)
+    return make_error(ErrorCode::LimitExceeded,
+                      "the coefficient entries (" + std::to_string(c.coefficients->entry_bytes().size()) +
+                          " bytes) exceed one storage binding's " + std::to_string(ctx.max_binding_bytes()) +
+                          "; only the separable decode with entries grouped by sample splits them across bindings");
   auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4), kStorageDst,
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!lb) return lb.error();
   d->limits_ = std::move(lb.value());
   d->separable_ = c.coefficients->decomposition() == container::BlockDecomposition::Separable;
-  // Separable only; create_separable_path clears it when the offsets do not fit.
+  // Separable only.
   d->grouped_ = group_by_sample && d->separable_;
   if (precision == DecodePrecision::Fp16 && !d->separable_)
     return make_error(ErrorCode::Unsupported,
@@ -118,29 +127,33 @@ Status ResidualDecoder::create_pipeline(std::span<const uint32_t> spirv, std::sp
   WTEX_VK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateComputePipelines");
   pipeline_ = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
 
+  return ok_status();
+}
+
+Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chunk* chunk) const {
+  const std::span<const BindingSpec> bindings(kBindings, binding_count);
   auto set = allocate_set(ctx_, set_layout_, bindings);
   if (!set) return set.error();
-  pool_ = std::move(set->pool);
-  set_ = set->set;
-  write_buffer(ctx_, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.blocks.buffer);
-  write_buffer(ctx_, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.entries.buffer);
-  write_buffer(ctx_, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, limits_.buffer);
-  write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
-  write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
-  write_image(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+  VkDescriptorSet ds = set->set;
+  write_buffer(ctx_, ds, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.blocks.buffer);
+  write_buffer(ctx_, ds, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.entries.buffer);
+  write_buffer(ctx_, ds, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, limits_.buffer);
+  write_buffer(ctx_, ds, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
+  write_buffer(ctx_, ds, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  write_image(ctx_, ds, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   if (binding_count > 6) {
-    write_buffer(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
+    write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
     // Without grouping the shader never reads 7-9, and it reads only one of
     // 8 (fp32) and 9 (fp16); the others still need a buffer.
     const bool fp16 = precision_ == DecodePrecision::Fp16;
-    write_buffer(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 grouped_ ? sample_offsets_.buffer : decode_list_.buffer);
-    write_buffer(ctx_, set_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 grouped_ && !fp16 ? grouped_entries_.buffer : decode_list_.buffer);
-    write_buffer(ctx_, set_, 9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 grouped_ && fp16 ? grouped_entries_.buffer : decode_list_.buffer);
+    write_buffer(ctx_, ds, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 chunk ? chunk->sample_offsets.buffer : decode_list_.buffer);
+    write_buffer(ctx_, ds, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 chunk && !fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
+    write_buffer(ctx_, ds, 9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 chunk && fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
   }
-  return ok_status();
+  return set;
 }
 
 Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
@@ -149,9 +162,10 @@ Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
   table_ = std::move(t.value());
   const uint64_t table_bytes = table_->coefficient_count() * c.atlas.patch_size * c.atlas.patch_size * sizeof(float);
   // Over one binding's range the table would have to be split by coefficient rows.
-  if (table_bytes > kMaxBindingBytes)
+  if (table_bytes > ctx_.max_binding_bytes())
     return make_error(ErrorCode::LimitExceeded, "the synthesis table needs " + std::to_string(table_bytes) +
-                                                    " bytes, above one binding's 128 MiB");
+                                                    " bytes, above one storage binding's " +
+                                                    std::to_string(ctx_.max_binding_bytes()));
   auto tb = create_buffer(ctx_, table_bytes, kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!tb) return tb.error();
   table_buffer_ = std::move(tb.value());
@@ -160,6 +174,9 @@ Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
   const uint32_t spec[2] = {c.atlas.patch_size,
                             c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u};
   WTEX_TRY(create_pipeline(residual_decode_comp, spec, sizeof(gpu::DecodePush), kTableBindings));
+  auto set = make_set(kTableBindings, nullptr);
+  if (!set) return set.error();
+  set_ = std::move(set.value());
   const container::IndexLayout& il = c.coefficients->index_layout();
   gpu::DecodePush push{};
   push.block_count = gpu_.block_count;
@@ -187,28 +204,14 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!dl) return dl.error();
   decode_list_ = std::move(dl.value());
-  // Grouping needs S + 1 offsets per block in one binding.
-  const uint64_t offset_bytes = uint64_t(gpu_.block_count) * (uint64_t(row_->sample_count()) + 1) * sizeof(uint32_t);
-  grouped_ = grouped_ && offset_bytes <= kMaxBindingBytes && c.coefficients->entry_bytes().size() <= kMaxBindingBytes;
   const bool fp16 = precision_ == DecodePrecision::Fp16;
   if (fp16 && !grouped_)
-    return make_error(ErrorCode::Unsupported,
-                      "--precision fp16 needs entries grouped by sample (off, or this container's per-sample "
-                      "offsets exceed one storage binding); use fp32");
+    return make_error(ErrorCode::Unsupported, "--precision fp16 needs entries grouped by sample; use fp32");
   const container::IndexLayout& layout = c.coefficients->index_layout();
   if (fp16 && layout.x_bits + layout.y_bits > 16)
     return make_error(ErrorCode::Unsupported, "--precision fp16 packs the patch position in 16 bits; patch " +
                                                   std::to_string(c.atlas.patch_size) + " needs more; use fp32");
-  if (grouped_) {
-    auto ob = create_buffer(ctx_, std::max<uint64_t>(16, offset_bytes), kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!ob) return ob.error();
-    sample_offsets_ = std::move(ob.value());
-    // fp32: (index, value) as stored, 8 bytes per entry; fp16: 4 bytes.
-    const uint64_t entry_bytes = c.coefficients->entry_count() * (fp16 ? 4 : 8);
-    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, entry_bytes), kStorageDst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!eb) return eb.error();
-    grouped_entries_ = std::move(eb.value());
-  }
+  if (grouped_) WTEX_TRY(create_chunks());
   const uint32_t spec[7] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
                             uint32_t(bank.length),
                             c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
@@ -220,6 +223,17 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
       unrolled_ = true;
     }
   WTEX_TRY(create_pipeline(spirv, spec, sizeof(gpu::PatchDecodePush), kSeparableBindings));
+  if (grouped_) {
+    for (Chunk& k : chunks_) {
+      auto set = make_set(kSeparableBindings, &k);
+      if (!set) return set.error();
+      k.set = std::move(set.value());
+    }
+  } else {
+    auto set = make_set(kSeparableBindings, nullptr);
+    if (!set) return set.error();
+    set_ = std::move(set.value());
+  }
   const container::IndexLayout& il = c.coefficients->index_layout();
   gpu::PatchDecodePush push{};
   push.x_bits = il.x_bits;
@@ -234,6 +248,35 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
   std::memcpy(push.dec_hi, hi, sizeof(hi));
   store_push(push_, push);
   return set_decode_list(std::nullopt);
+}
+
+Status ResidualDecoder::create_chunks() {
+  // fp32: (index, value) as stored, 8 bytes per entry; fp16: 4 bytes. Each
+  // block has S + 1 offsets. Planned at the full budget: every budget's
+  // prefix fits the same chunks.
+  const bool fp16 = precision_ == DecodePrecision::Fp16;
+  const uint32_t entry_bytes = fp16 ? 4 : 8;
+  const uint64_t offset_bytes = (uint64_t(row_->sample_count()) + 1) * sizeof(uint32_t);
+  std::vector<uint32_t> counts(gpu_.block_count);
+  for (uint32_t b = 0; b < gpu_.block_count; ++b) counts[b] = view_->block(b).entry_count;
+  auto plan = plan_entry_chunks(counts, entry_bytes, offset_bytes, binding_bytes_);
+  if (!plan) return plan.error();
+  chunk_plan_ = plan.value();
+  chunks_.resize(plan->size());
+  for (size_t k = 0; k < chunks_.size(); ++k) {
+    Chunk& ch = chunks_[k];
+    ch.blocks = plan.value()[k];
+    const uint32_t n = ch.blocks.end_block - ch.blocks.first_block;
+    auto ob = create_buffer(ctx_, std::max<uint64_t>(16, n * offset_bytes), kStorageDst,
+                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!ob) return ob.error();
+    ch.sample_offsets = std::move(ob.value());
+    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, ch.blocks.max_entries * entry_bytes), kStorageDst,
+                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!eb) return eb.error();
+    ch.grouped_entries = std::move(eb.value());
+  }
+  return ok_status();
 }
 
 Status ResidualDecoder::set_decode_list(const std::optional<std::vector<uint32_t>>& blocks) {
@@ -252,8 +295,14 @@ Status ResidualDecoder::set_decode_list(const std::optional<std::vector<uint32_t
   decode_count_ = static_cast<uint32_t>(list.size());
   gpu::PatchDecodePush push{};
   std::memcpy(&push, push_.data(), sizeof(push));
-  push.block_count = decode_count_;
+  push.block_count = decode_count_;  // the ungrouped dispatch; record() sets it per chunk when grouped
   store_push(push_, push);
+  if (grouped_) {
+    // One dispatch per chunk: its blocks must be contiguous in the list.
+    ChunkedList split = split_by_chunk(chunk_plan_, list);
+    list = std::move(split.list);
+    list_begin_ = std::move(split.begin);
+  }
   if (list.empty()) return ok_status();
   return update_buffer(ctx_, decode_list_, as_bytes(list));
 }
@@ -270,8 +319,9 @@ Status ResidualDecoder::set_budget(double fraction) {
 
 Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
   // Each block's budget prefix, stably sorted by sample (a counting sort), as
-  // (packed index, value as float bits); offsets[b (S + 1) + s] is where
-  // block b's entries of sample s start. Once per budget, O(entries + B S).
+  // (packed index, value as float bits); offsets[(b - first) (S + 1) + s] is
+  // where block b's entries of sample s start in its chunk's entries. Once
+  // per budget, O(entries + B S).
   const uint32_t S = row_->sample_count();
   const uint32_t shift = view_->index_layout().x_bits + view_->index_layout().y_bits;
   // fp16: one uint per entry, (position << 16) | half (patch_decode.comp FP16).
@@ -279,43 +329,46 @@ Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
   const uint32_t per_entry = fp16 ? 1 : 2;
   const uint32_t position_mask = fp16 ? (1u << shift) - 1 : 0;  // shift = x_bits + y_bits <= 16 (checked at create)
   uint64_t clamped = 0;
-  std::vector<uint32_t> offsets(size_t(gpu_.block_count) * (S + 1));
-  std::vector<uint32_t> grouped;
-  grouped.reserve(view_->entry_count() * per_entry);
   std::vector<uint32_t> count(S + 1);
-  for (uint32_t b = 0; b < gpu_.block_count; ++b) {
-    const container::BlockInfo info = view_->block(b);
-    std::fill(count.begin(), count.end(), 0u);
-    for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view_->entry_index(info.first_entry + k) >> shift) + 1];
-    uint32_t* o = &offsets[size_t(b) * (S + 1)];
-    // count[s + 1] holds the entries of sample s: the prefix sum gives starts.
-    o[0] = static_cast<uint32_t>(grouped.size() / per_entry);
-    for (uint32_t si = 1; si <= S; ++si) o[si] = o[si - 1] + count[si];
-    std::vector<uint32_t> next(o, o + S);
-    grouped.resize(grouped.size() + size_t(limits[b]) * per_entry);
-    for (uint32_t k = 0; k < limits[b]; ++k) {
-      const uint64_t e = info.first_entry + k;
-      const uint32_t index = view_->entry_index(e);
-      const uint32_t at = next[index >> shift]++;
-      if (fp16) {
-        // The coefficient itself (block scale applied): an int32 of a
-        // quantized block would overflow half long before its value does.
-        bool over = false;
-        const uint16_t h = container::float16_bits(view_->entry_value(info, e), &over);
-        clamped += over;
-        grouped[size_t(at)] = ((index & position_mask) << 16) | h;
-        continue;
+  for (const Chunk& chunk : chunks_) {
+    const uint32_t first = chunk.blocks.first_block;
+    std::vector<uint32_t> offsets(size_t(chunk.blocks.end_block - first) * (S + 1));
+    std::vector<uint32_t> grouped;
+    grouped.reserve(chunk.blocks.max_entries * per_entry);
+    for (uint32_t b = first; b < chunk.blocks.end_block; ++b) {
+      const container::BlockInfo info = view_->block(b);
+      std::fill(count.begin(), count.end(), 0u);
+      for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view_->entry_index(info.first_entry + k) >> shift) + 1];
+      uint32_t* o = &offsets[size_t(b - first) * (S + 1)];
+      // count[s + 1] holds the entries of sample s: the prefix sum gives starts.
+      o[0] = static_cast<uint32_t>(grouped.size() / per_entry);
+      for (uint32_t si = 1; si <= S; ++si) o[si] = o[si - 1] + count[si];
+      std::vector<uint32_t> next(o, o + S);
+      grouped.resize(grouped.size() + size_t(limits[b]) * per_entry);
+      for (uint32_t k = 0; k < limits[b]; ++k) {
+        const uint64_t e = info.first_entry + k;
+        const uint32_t index = view_->entry_index(e);
+        const uint32_t at = next[index >> shift]++;
+        if (fp16) {
+          // The coefficient itself (block scale applied): an int32 of a
+          // quantized block would overflow half long before its value does.
+          bool over = false;
+          const uint16_t h = container::float16_bits(view_->entry_value(info, e), &over);
+          clamped += over;
+          grouped[size_t(at)] = ((index & position_mask) << 16) | h;
+          continue;
+        }
+        grouped[2 * size_t(at)] = index;
+        // The stored value (the int32 as float for quantized entries); the
+        // shader multiplies by the block scale as before.
+        grouped[2 * size_t(at) + 1] = std::bit_cast<uint32_t>(view_->entry_stored_value(e));
       }
-      grouped[2 * size_t(at)] = index;
-      // The stored value (the int32 as float for quantized entries); the
-      // shader multiplies by the block scale as before.
-      grouped[2 * size_t(at) + 1] = std::bit_cast<uint32_t>(view_->entry_stored_value(e));
     }
+    WTEX_TRY(update_buffer(ctx_, chunk.sample_offsets, as_bytes(offsets)));
+    if (!grouped.empty()) WTEX_TRY(update_buffer(ctx_, chunk.grouped_entries, as_bytes(grouped)));
   }
   fp16_clamped_ = clamped;
-  WTEX_TRY(update_buffer(ctx_, sample_offsets_, as_bytes(offsets)));
-  if (grouped.empty()) return ok_status();
-  return update_buffer(ctx_, grouped_entries_, as_bytes(grouped));
+  return ok_status();
 }
 
 Status ResidualDecoder::set_view(const std::vector<decode::GridWeight>& weights) {
@@ -361,12 +414,29 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   }
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push_.size()), push_.data());
-  if (separable_) {
-    if (decode_count_ > 0) vkCmdDispatch(cb, (decode_count_ + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);
+  if (grouped_) {
+    // One dispatch per chunk of blocks, with that chunk's entries bound; the
+    // chunks write disjoint patches, so no barrier between them.
+    gpu::PatchDecodePush push{};
+    std::memcpy(&push, push_.data(), sizeof(push));
+    for (size_t k = 0; k < chunks_.size(); ++k) {
+      const uint32_t n = list_begin_[k + 1] - list_begin_[k];
+      if (n == 0) continue;
+      push.block_count = n;
+      push.list_base = list_begin_[k];
+      push.block_base = chunks_[k].blocks.first_block;
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunks_[k].set.set, 0, nullptr);
+      vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+      vkCmdDispatch(cb, (n + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);
+    }
   } else {
-    vkCmdDispatch(cb, gpu_.block_count, 1, 1);  // one workgroup per block
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_.set, 0, nullptr);
+    vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push_.size()), push_.data());
+    if (separable_) {
+      if (decode_count_ > 0) vkCmdDispatch(cb, (decode_count_ + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);
+    } else {
+      vkCmdDispatch(cb, gpu_.block_count, 1, 1);  // one workgroup per block
+    }
   }
   image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,

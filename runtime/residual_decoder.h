@@ -12,7 +12,9 @@
 #include <memory>
 #include <optional>
 
+#include "runtime/entry_chunks.h"
 #include "runtime/gpu_container.h"
+#include "runtime/pipeline_util.h"
 #include "runtime/sample_synthesis.h"
 #include "runtime/synthesis_table.h"
 
@@ -29,13 +31,18 @@ Result<DecodePrecision> parse_decode_precision(const std::string& name);
 class ResidualDecoder {
  public:
   // Needs c.coefficients; `gpu` must outlive the decoder.
-  // group_by_sample: allow the separable path to regroup entries by sample
-  // (off: walk the raw entries, the fallback for very large sampling grids).
+  // group_by_sample: let the separable path regroup entries by sample
+  // (off: walk the raw entries in one binding, skipping zero weights).
   // Fp16 needs the grouped separable path and a patch position of at most
   // 16 bits; Unsupported otherwise (never a silent fp32 decode).
+  // binding_bytes: the most bytes one storage binding of grouped entries or
+  // offsets may hold; 0 means the device's maxStorageBufferRange. Larger
+  // data is split into chunks of blocks (runtime/entry_chunks.h), each
+  // decoded by its own dispatch; a smaller value splits sooner (tests).
   static Result<std::unique_ptr<ResidualDecoder>> create(const Context& ctx, const GpuContainer& gpu,
                                                          const container::ContainerView& c, bool group_by_sample = true,
-                                                         DecodePrecision precision = DecodePrecision::Fp32);
+                                                         DecodePrecision precision = DecodePrecision::Fp32,
+                                                         uint64_t binding_bytes = 0);
   // Entries per block for `fraction` of each block (decode::budget_entry_count).
   Status set_budget(double fraction);
   // Builds (CPU) and uploads the synthesis table (Mallat) or row (separable) of a view.
@@ -48,8 +55,11 @@ class ResidualDecoder {
   // Separable path: the patch shape has a build-time unrolled shader.
   bool unrolled() const { return unrolled_; }
   // Separable path: entries regrouped by sample so a view visits only the
-  // samples its synthesis row uses (off when the offsets exceed a binding).
+  // samples its synthesis row uses.
   bool grouped() const { return grouped_; }
+  // Grouped path: the storage bindings the entries are split across (one
+  // dispatch each); 1 when they fit one binding, 0 without grouping.
+  size_t entry_chunk_count() const { return chunks_.size(); }
   DecodePrecision precision() const { return precision_; }
   // Fp16: coefficients of the current budget prefix beyond the half range,
   // clamped to ±65504 when packed (0 for Fp32).
@@ -66,6 +76,11 @@ class ResidualDecoder {
   Status group_entries(const std::vector<uint32_t>& limits);
   Status create_pipeline(std::span<const uint32_t> spirv, std::span<const uint32_t> spec, uint32_t push_bytes,
                          size_t binding_count);
+  // A descriptor set of the first binding_count bindings; bindings 7-9 hold
+  // `chunk`'s buffers (the decode list's where the shader does not read them).
+  struct Chunk;
+  Result<DescriptorSet> make_set(size_t binding_count, const Chunk* chunk) const;
+  Status create_chunks();
   const Context& ctx_;
   const GpuContainer& gpu_;
   const container::CoefficientsView* view_ = nullptr;
@@ -74,7 +89,16 @@ class ResidualDecoder {
   bool grouped_ = false;             // separable: entries regrouped by sample (patch_decode.comp GROUPED)
   DecodePrecision precision_ = DecodePrecision::Fp32;
   uint64_t fp16_clamped_ = 0;
-  Buffer sample_offsets_, grouped_entries_;
+  // Grouped path: per chunk of blocks its offsets, entries and set.
+  struct Chunk {
+    EntryChunk blocks;
+    Buffer sample_offsets, grouped_entries;
+    DescriptorSet set;
+  };
+  std::vector<Chunk> chunks_;
+  std::vector<EntryChunk> chunk_plan_;  // chunks_[k].blocks, for split_by_chunk
+  std::vector<uint32_t> list_begin_;  // chunk k decodes decode_list[list_begin_[k] .. list_begin_[k + 1])
+  uint64_t binding_bytes_ = 0;
   std::optional<SynthesisTable> table_;  // Mallat path
   std::optional<SampleSynthesis> row_;   // separable path
   Buffer table_buffer_, limits_, decode_list_;
@@ -82,8 +106,7 @@ class ResidualDecoder {
   VkOwner<VkDescriptorSetLayout> set_layout_;
   VkOwner<VkPipelineLayout> layout_;
   VkOwner<VkPipeline> pipeline_;
-  VkOwner<VkDescriptorPool> pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  DescriptorSet set_;  // the Mallat and ungrouped paths: one set
   std::vector<uint8_t> push_;
   double table_ms_ = 0;
 };

@@ -57,7 +57,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created
   if (v->gpu_->has_residual) {
     auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample,
-                                     options.precision);
+                                     options.precision, options.entry_binding_bytes);
     if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
     v->decoder_ = std::move(d.value());
     WTEX_TRY(v->decoder_->set_budget(options.budget));
@@ -84,7 +84,9 @@ std::string Viewer::decode_path() const {
   if (!decoder_->separable()) return "mallat (n-D table)";
   return std::string("separable (") + (decoder_->unrolled() ? "unrolled" : "loop") + ", " +
          (decoder_->grouped() ? "grouped" : "raw entries") +
-         (decoder_->precision() == DecodePrecision::Fp16 ? ", fp16" : "") + ")";
+         (decoder_->precision() == DecodePrecision::Fp16 ? ", fp16" : "") +
+         (decoder_->entry_chunk_count() > 1 ? ", " + std::to_string(decoder_->entry_chunk_count()) + " bindings" : "") +
+         ")";
 }
 
 std::string Viewer::draw_lookup() const {

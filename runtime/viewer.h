@@ -32,6 +32,11 @@ struct ViewerOptions {
   // Separable containers: the GPU entries' coefficient precision
   // (--precision; docs/runtime.md, "Float16 entries").
   DecodePrecision precision = DecodePrecision::Fp32;
+  // Separable containers, grouped entries: the most bytes one storage
+  // binding of them may hold before they are split into chunks, one
+  // dispatch each (0: the device's maxStorageBufferRange). Tests set it low
+  // to split a small container.
+  uint64_t entry_binding_bytes = 0;
   // Compute the draw's bilinear patch lookup in the shader (four texelFetch
   // per image) even where the sampler could filter: what a device without
   // linear float filtering runs; the tests compare the two lookups.
@@ -57,7 +62,8 @@ class Viewer {
   Status set_budget(double fraction);
   // Which residual decode runs: "separable (unrolled, grouped)",
   // "separable (loop, raw entries)" and the other two combinations (with
-  // ", fp16" appended under --precision fp16),
+  // ", fp16" appended under --precision fp16, and ", N bindings" when the
+  // grouped entries are split across N storage bindings),
   // "mallat (n-D table)", or "none" without a residual.
   std::string decode_path() const;
   // How the draw reads the albedo and residual patches: "sampler bilinear"

@@ -56,6 +56,10 @@ class Context {
   uint32_t queue_family() const { return queue_family_; }
   VkCommandPool command_pool() const { return pool_; }
   const VkPhysicalDeviceProperties& properties() const { return props_; }
+  // The most bytes one storage-buffer binding may cover
+  // (maxStorageBufferRange: 128 MiB on lavapipe); larger data is split
+  // across bindings (runtime/entry_chunks.h) or refused.
+  uint64_t max_binding_bytes() const { return props_.limits.maxStorageBufferRange; }
   const std::string& device_name() const { return name_; }
   uint32_t validation_faults() const { return counter_->faults.load(); }
   bool validation_enabled() const { return validation_; }

@@ -118,9 +118,11 @@ Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFla
 }
 
 Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage) {
-  if (data.size() > kMaxBindingBytes)
+  if (data.size() > ctx.max_binding_bytes())
     return make_error(ErrorCode::LimitExceeded, "a GPU buffer of " + std::to_string(data.size()) +
-                                                    " bytes exceeds one binding's 128 MiB");
+                                                    " bytes exceeds one storage binding's " +
+                                                    std::to_string(ctx.max_binding_bytes()) +
+                                                    " (maxStorageBufferRange)");
   auto dst = create_buffer(ctx, std::max<uint64_t>(data.size(), 16), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!dst) return dst.error();

@@ -11,9 +11,6 @@
 
 namespace wtex::runtime {
 
-// lavapipe's maxStorageBufferRange; larger data must be split across bindings.
-inline constexpr uint64_t kMaxBindingBytes = 128ull << 20;
-
 struct Buffer {
   VkOwner<VkBuffer> buffer;
   VkOwner<VkDeviceMemory> memory;
@@ -30,7 +27,7 @@ struct Image {
 
 Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props);
 // Device-local buffer filled through a staging buffer. LimitExceeded when the
-// data is above kMaxBindingBytes (the caller splits). Empty data gets a
+// data is above Context::max_binding_bytes (the caller splits). Empty data gets a
 // 16-byte zero buffer, so a binding always has something behind it.
 Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage);
 // Overwrites an upload_buffer's contents (same size or smaller) via staging.

@@ -53,7 +53,8 @@ layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
 // The blocks to decode this view (all of them, or those not culled).
 layout(std430, set = 0, binding = 6) readonly buffer DecodeList { uint decode_list[]; };
 // GROUPED: block b's entries of sample s are grouped_entries[o[s] .. o[s+1])
-// with o = sample_offset[b * (S + 1) ...].
+// with o = sample_offset[(b - block_base) * (S + 1) ...]: bindings 7-9 hold
+// one chunk of blocks (runtime/entry_chunks.h), offsets relative to it.
 layout(std430, set = 0, binding = 7) readonly buffer SampleOffsets { uint sample_offset[]; };
 layout(std430, set = 0, binding = 8) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
 // FP16: the same grouping, one packed uint per entry.
@@ -67,7 +68,7 @@ float tap(vec4 taps[2], uint k) { return taps[k >> 2u][k & 3u]; }
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= pc.block_count) return;
-  uint b = decode_list[i];
+  uint b = decode_list[pc.list_base + i];
   uint face = blocks[b * 8u + 0u];
   uint channel = blocks[b * 8u + 1u];
   uint first = blocks[b * 8u + 2u];  // the CPU refused containers with entries past 2^31
@@ -82,7 +83,7 @@ void main() {
   float cs[MM];
   for (uint t = 0u; t < MM; ++t) cs[t] = 0.0;
   if (GROUPED) {
-    uint base = b * (pc.sample_count + 1u);
+    uint base = (b - pc.block_base) * (pc.sample_count + 1u);  // this chunk's offsets (b >= block_base)
     for (uint a = 0u; a < pc.active_count; ++a) {
       uint si = row_bits[2u * a];  // the same for every invocation
       float w = uintBitsToFloat(row_bits[2u * a + 1u]);

@@ -66,8 +66,11 @@ struct PatchDecodePush {
   vec4 dec_lo[2];     // analysis low-pass taps 0..7 (the inverse scatters with them; unused taps 0)
   vec4 dec_hi[2];     // analysis high-pass taps
   uint sample_count;  // grouped entries: S, the padded flat sample count (offsets per block: S + 1)
-  uint reserved1;
-  uint reserved2;
+  // Grouped entries split across bindings (runtime/entry_chunks.h): one
+  // dispatch per chunk decodes decode_list[list_base ..] (block_count of
+  // them), whose offsets start at block block_base of the chunk's table.
+  uint list_base;
+  uint block_base;
   uint reserved3;
 };
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/container/container_reader.h"
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime_test_util.h"
 
@@ -40,6 +41,18 @@ void expect_atlas_agrees(Viewer& v, const std::vector<wtex::decode::GridWeight>&
   EXPECT_GT(max_abs, 1e-3) << "the residual is not trivially zero";
 }
 
+// A binding size that splits the container's grouped fp32 entries (8
+// bytes each) into about five chunks, and still holds its largest block.
+uint64_t split_binding_bytes(const std::string& path) {
+  auto c = wtex::container::read_container(path);
+  EXPECT_TRUE(c.ok());
+  if (!c.ok()) return 0;
+  const auto& cv = *c->view().coefficients;
+  uint64_t largest = 0;
+  for (size_t b = 0; b < cv.block_count(); ++b) largest = std::max<uint64_t>(largest, cv.block(b).entry_count);
+  return std::max(largest, cv.entry_count() / 5) * 8;
+}
+
 // Every decode path: separable blocks (patch_decode.comp, its unrolled build
 // for 3 levels and its loop build for 2, entries grouped by sample or raw)
 // and Mallat blocks
@@ -49,9 +62,12 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
   void SetUp() override {
     ViewerOptions o = runtime_test::test_options();
     o.cull_back_faces = false;  // the whole atlas is compared
-    // "separable_raw": the same container through the ungrouped fallback.
-    const std::string container = GetParam() == "separable_raw" ? "separable" : GetParam();
+    // "separable_raw": the same container through the ungrouped fallback;
+    // "separable_split": its grouped entries split across storage bindings.
+    const bool split = GetParam() == "separable_split";
+    const std::string container = GetParam() == "separable_raw" || split ? "separable" : GetParam();
     o.group_entries_by_sample = GetParam() != "separable_raw";
+    if (split) o.entry_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
     auto v = Viewer::open(runtime_test::sphere_container(container), o);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewer = std::move(v.value());
@@ -62,7 +78,8 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
                                       : GetParam() == "separable_l2"  ? "separable (loop, grouped)"
                                       : GetParam() == "separable_raw" ? "separable (unrolled, raw entries)"
                                                                       : "separable (unrolled, grouped)";
-    ASSERT_EQ(viewer->decode_path(), expected_path);
+    if (split) ASSERT_EQ(viewer->decode_path().substr(0, 29), "separable (unrolled, grouped,");
+    else ASSERT_EQ(viewer->decode_path(), expected_path);
   }
   void TearDown() override {
     if (viewer) {
@@ -143,7 +160,42 @@ TEST(DecodeCulling, FrontPatchesAgreeAndBackPatchesAreSkipped) {
   EXPECT_EQ(v.context().validation_faults(), 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement, ::testing::Values("separable", "separable_l2", "separable_raw", "mallat"),
+// Split entries with culling: each chunk's dispatch decodes only its own
+// visible blocks, and the atlas equals the unsplit decode's, fp32 and fp16.
+TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
+  const std::string path = runtime_test::sphere_container("separable");
+  for (DecodePrecision precision : {DecodePrecision::Fp32, DecodePrecision::Fp16}) {
+    ViewerOptions o = runtime_test::test_options();
+    o.cull_back_faces = true;
+    o.precision = precision;
+    auto whole = Viewer::open(path, o);
+    ASSERT_TRUE(whole.ok()) << whole.error().message();
+    o.entry_binding_bytes = split_binding_bytes(path) / (precision == DecodePrecision::Fp16 ? 2 : 1);
+    auto split = Viewer::open(path, o);
+    ASSERT_TRUE(split.ok()) << split.error().message();
+    EXPECT_NE(split.value()->decode_path().find(" bindings)"), std::string::npos) << split.value()->decode_path();
+    for (uint32_t view : {4u, 22u}) {
+      ViewSetup s = setup_view(whole.value()->container(), ViewRequest{view, {}, {}, {}, 32, 32}).value();
+      ASSERT_TRUE(whole.value()->render(s).value().decoded);
+      ASSERT_TRUE(split.value()->render(s).value().decoded);
+      auto a = whole.value()->read_residual_atlas().value();
+      auto b = split.value()->read_residual_atlas().value();
+      ASSERT_EQ(a.size(), b.size());
+      double max_diff = 0, max_abs = 0;
+      for (size_t i = 0; i < a.size(); ++i) {
+        max_diff = std::max(max_diff, double(std::abs(a[i] - b[i])));
+        max_abs = std::max(max_abs, double(std::abs(a[i])));
+      }
+      EXPECT_EQ(max_diff, 0.0) << "view " << view << ": the same sums in the same order";
+      EXPECT_GT(max_abs, 1e-3);
+    }
+    EXPECT_EQ(whole.value()->context().validation_faults(), 0u);
+    EXPECT_EQ(split.value()->context().validation_faults(), 0u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
+                         ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split", "mallat"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
