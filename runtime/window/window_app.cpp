@@ -423,6 +423,8 @@ Status App::write_timings() const {
                       {"present_mode", s_.presenter ? s_.presenter->present_mode_name() : ""},
                       {"swapchain_recreations", s_.presenter ? s_.presenter->swapchain_recreations() : 0},
                       {"budget_points", pts},
+                      {"decode_path", s_.viewer ? s_.viewer->decode_path() : ""},
+                      {"fp16_clamped", s_.viewer ? s_.viewer->fp16_clamped() : 0},
                       {"validation", s_.viewer && s_.viewer->context().validation_enabled()},
                       {"validation_messages", faults}};
   return write_file_atomic(o_.timings, j.dump(2) + "\n");

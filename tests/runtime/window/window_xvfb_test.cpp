@@ -102,14 +102,14 @@ struct ViewerRun {
   nlohmann::json timings;
 };
 
-ViewerRun run_script(const std::string& script_text, const std::string& tag) {
+ViewerRun run_script(const std::string& script_text, const std::string& tag, const std::string& extra_args = "") {
   runtime_test::select_lavapipe();
   const fs::path script = scratch() / (tag + "_script.txt"), timings = scratch() / (tag + "_timings.json");
   std::ofstream(script) << script_text;
   ViewerRun r;
   r.rc = run_xvfb(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
                  " --validation --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) +
-                 " --script " + script.string() + " --timings " + timings.string(),
+                 " --script " + script.string() + " --timings " + timings.string() + extra_args,
              &r.log);
   if (fs::exists(timings)) r.timings = nlohmann::json::parse(std::ifstream(timings));
   return r;
@@ -193,6 +193,32 @@ TEST(WindowXvfb, ScriptedSessionMatchesHeadlessWithoutValidationMessages) {
   // Residual mode and the heat map are other pictures again.
   EXPECT_LT(psnr(png(d / "residual.png"), win), 25.0);
   EXPECT_LT(psnr(png(d / "error.png"), win), 25.0);
+}
+
+// --precision fp16 reaches the window's decoder: the window says it decoded
+// fp16 entries, and its frame matches --headless --precision fp16 of the
+// same view as closely as the fp32 window matches fp32 headless.
+TEST(WindowXvfb, Fp16DecodeMatchesHeadlessFp16) {
+  const fs::path d = scratch();
+  const fs::path shot = d / "fp16_view3.png", headless = d / "fp16_headless3.png";
+  const ViewerRun r = run_script("0 view 3\n0.1 screenshot " + shot.string() + "\n0.2 quit\n", "fp16",
+                                 " --precision fp16");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  ASSERT_TRUE(r.timings.is_object()) << r.log;
+  EXPECT_EQ(r.timings["decode_path"].get<std::string>(), "separable (unrolled, grouped, fp16)");
+  EXPECT_EQ(r.timings["fp16_clamped"].get<int>(), 0);
+  EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
+  std::string log;
+  ASSERT_EQ(run(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
+                    " --validation --headless --precision fp16 --view-index 3 --width " + std::to_string(kSize) +
+                    " --height " + std::to_string(kSize) + " --out " + headless.string(),
+                &log),
+            0)
+      << log;
+  const wtex::ImageF win = png(shot), ref = png(headless);
+  ASSERT_EQ(win.width, kSize);
+  EXPECT_GE(psnr(win, ref), 45.0);
+  EXPECT_LE(changed_pixels(win, ref), size_t(5));
 }
 
 TEST(WindowXvfb, ResizeRecreatesTheSwapchainWithoutVsync) {
