@@ -155,13 +155,15 @@ Status FrameRenderer::create_pipeline() {
     uint32_t lobe;
     VkBool32 has_residual;
     VkBool32 hw_filter;
-  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE};
+    uint32_t residual_slots;
+  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE, 1};
   if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
   if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
-  VkSpecializationMapEntry me[3] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+  VkSpecializationMapEntry me[4] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
                                     {1, offsetof(Spec, has_residual), sizeof(VkBool32)},
-                                    {2, offsetof(Spec, hw_filter), sizeof(VkBool32)}};
-  VkSpecializationInfo si{3, me, sizeof(spec), &spec};
+                                    {2, offsetof(Spec, hw_filter), sizeof(VkBool32)},
+                                    {3, offsetof(Spec, residual_slots), sizeof(uint32_t)}};
+  VkSpecializationInfo si{4, me, sizeof(spec), &spec};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -215,19 +217,28 @@ Status FrameRenderer::create_pipeline() {
   ci.pColorBlendState = &cb;
   ci.layout = pl;
   ci.renderPass = pass_;
-  VkPipeline p;
-  WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
-  pipeline_ = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
+  // One pipeline per number of residual slots the draw sums (three more
+  // fetches per slot), so a frame pays only for the slots it uses.
+  for (uint32_t slots = 1; slots <= kResidualSlots; ++slots) {
+    spec.residual_slots = slots;
+    VkPipeline p;
+    WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
+    pipelines_[slots - 1] = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
+  }
   return ok_status();
 }
 
 Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
+  // The pipeline that reads as many residual slots as have a weight.
+  static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
+  residual_slots_ = u.residual_weights.y != 0.0f ? 2 : 1;
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));
   return update_buffer(ctx_, uniforms_, bytes);
 }
 
 void FrameRenderer::record(VkCommandBuffer cb) const {
+  const uint32_t slots = residual_slots_;  // 1 or 2 (set_uniforms)
   VkClearValue clear[2]{};
   clear[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -237,7 +248,7 @@ void FrameRenderer::record(VkCommandBuffer cb) const {
   bi.clearValueCount = 2;
   bi.pClearValues = clear;
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1]);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
   vkCmdEndRenderPass(cb);

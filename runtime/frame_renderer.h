@@ -40,7 +40,8 @@ class FrameRenderer {
   VkOwner<VkFramebuffer> framebuffer_;
   VkOwner<VkDescriptorSetLayout> set_layout_;
   VkOwner<VkPipelineLayout> layout_;
-  VkOwner<VkPipeline> pipeline_;
+  VkOwner<VkPipeline> pipelines_[kResidualSlots];  // [k]: sums k + 1 residual slots
+  uint32_t residual_slots_ = 1;                     // set by set_uniforms
   VkOwner<VkDescriptorPool> pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

@@ -101,19 +101,19 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     g.raw_entries_bound = cv.entry_bytes().size() <= ctx.max_binding_bytes();
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
-  auto residual = create_image(ctx, W, H, 3, VK_FORMAT_R32_SFLOAT,
+  auto residual = create_image(ctx, W, H, 3 * kResidualSlots, VK_FORMAT_R32_SFLOAT,
                                VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
   if (!residual) return residual.error();
   g.residual = std::move(residual.value());
   WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
-    image_barrier(cb, g.residual.image, 3, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
+    image_barrier(cb, g.residual.image, g.residual.layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
     VkClearColorValue zero{};
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, g.residual.layers};
     vkCmdClearColorImage(cb, g.residual.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-    image_barrier(cb, g.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+    image_barrier(cb, g.residual.image, g.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
   }));

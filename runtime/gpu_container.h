@@ -11,6 +11,11 @@
 
 namespace wtex::runtime {
 
+// Slots of the residual atlas: each holds a decoded residual (one grid
+// sample, or a view's blend), three layers each; the draw sums them with
+// per-frame weights (runtime/viewer.h, "atlas slots").
+inline constexpr uint32_t kResidualSlots = 2;
+
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;
   Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
@@ -20,7 +25,7 @@ struct GpuContainer {
   // that read raw entries refuse the container.
   bool raw_entries_bound = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
-  Image residual;          // R32F, 3 layers (channel), GENERAL layout after create
+  Image residual;          // R32F, 3 layers (channel) per slot, GENERAL layout after create
   VkOwner<VkSampler> nearest;
   // Bilinear, clamp to edge, no mipmaps: the draw's patch lookup (shade.frag).
   VkOwner<VkSampler> linear;

@@ -307,6 +307,18 @@ Status ResidualDecoder::set_decode_list(const std::optional<std::vector<uint32_t
   return update_buffer(ctx_, decode_list_, as_bytes(list));
 }
 
+Status ResidualDecoder::set_slot(uint32_t slot) {
+  if (slot >= kResidualSlots || (!separable_ && slot != 0))
+    return make_error(ErrorCode::InvalidArgument, "residual atlas slot " + std::to_string(slot) + " is not available on the " +
+                                                      (separable_ ? "separable" : "Mallat") + " path");
+  if (!separable_) return ok_status();
+  gpu::PatchDecodePush push{};
+  std::memcpy(&push, push_.data(), sizeof(push));
+  push.layer_base = 3 * slot;
+  store_push(push_, push);
+  return ok_status();
+}
+
 Status ResidualDecoder::set_budget(double fraction) {
   if (!(fraction > 0 && fraction <= 1)) return make_error(ErrorCode::InvalidArgument, "--budget must be in (0, 1]");
   std::vector<uint32_t> limits(gpu_.block_count);
@@ -395,20 +407,20 @@ Status ResidualDecoder::set_view(const std::vector<decode::GridWeight>& weights)
 void ResidualDecoder::record(VkCommandBuffer cb) const {
   if (!separable_) {
     VkClearColorValue zero{};
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};  // slot 0, the one it writes
     // The previous frame's draw read the atlas; faces without blocks stay 0.
-    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+    image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_SHADER_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
     vkCmdClearColorImage(cb, gpu_.residual.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+    image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   } else {
     // Every decoded block overwrites its whole patch, and faces without a
     // block stay at the zero upload_container cleared them to: no clear.
     // The previous frame's draw (and readback) must finish reading first.
-    image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+    image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                   VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
@@ -438,7 +450,7 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
       vkCmdDispatch(cb, gpu_.block_count, 1, 1);  // one workgroup per block
     }
   }
-  image_barrier(cb, gpu_.residual.image, 3, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
+  image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT);
 }

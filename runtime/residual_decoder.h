@@ -51,6 +51,10 @@ class ResidualDecoder {
   // faces that can face the camera); the others keep what they last held.
   // An empty optional restores "all blocks". InvalidArgument on the Mallat path.
   Status set_decode_list(const std::optional<std::vector<uint32_t>>& blocks);
+  // The atlas slot record() writes (layers 3 slot .. 3 slot + 2, below
+  // kResidualSlots). The Mallat path writes slot 0 only (InvalidArgument
+  // for another).
+  Status set_slot(uint32_t slot);
   bool separable() const { return separable_; }
   // Separable path: the patch shape has a build-time unrolled shader.
   bool unrolled() const { return unrolled_; }

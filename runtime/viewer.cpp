@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <numeric>
 
 #include "common/decode/block_decoder.h"
 
@@ -95,32 +96,73 @@ std::string Viewer::draw_lookup() const {
 
 Status Viewer::set_budget(double fraction) {
   options_.budget = fraction;
-  have_decoded_ = false;
+  forget_slots();
   if (decoder_) return decoder_->set_budget(fraction);
   return ok_status();
 }
 
-Result<std::array<double, 2>> Viewer::submit_timed(bool decode) {
+void Viewer::forget_slots() {
+  for (AtlasSlot& s : slots_) s = AtlasSlot{};
+}
+
+Result<double> Viewer::submit_decode_timed() {
   WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
     if (queries_) {
       vkCmdResetQueryPool(cb, queries_, 0, 3);
       vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
     }
-    if (decode && decoder_) decoder_->record(cb);
+    decoder_->record(cb);
     if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
-    if (renderer_) renderer_->record(cb);
-    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 2);
   }));
-  std::array<double, 2> ms{0, 0};
-  if (!queries_) return ms;
-  uint64_t t[3] = {};
-  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 3, sizeof(t), t, sizeof(uint64_t),
+  if (!queries_) return 0.0;
+  uint64_t t[2] = {};
+  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
           "vkGetQueryPoolResults");
-  const double ns = ctx_->timestamp_period_ns();
-  ms[0] = double(t[1] - t[0]) * ns * 1e-6;
-  ms[1] = double(t[2] - t[1]) * ns * 1e-6;
-  return ms;
+  return double(t[1] - t[0]) * ctx_->timestamp_period_ns() * 1e-6;
+}
+
+Result<double> Viewer::submit_draw_timed() {
+  WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
+    if (queries_) {
+      vkCmdResetQueryPool(cb, queries_, 0, 3);
+      vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+    }
+    renderer_->record(cb);
+    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+  }));
+  if (!queries_) return 0.0;
+  uint64_t t[2] = {};
+  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
+                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+          "vkGetQueryPoolResults");
+  return double(t[1] - t[0]) * ctx_->timestamp_period_ns() * 1e-6;
+}
+
+Status Viewer::decode_into(AtlasSlot& slot, uint32_t index, const std::vector<decode::GridWeight>& weights,
+                           const std::vector<uint32_t>& visible, FrameTimings& t) {
+  const uint32_t blocks = gpu_->block_count;
+  if (slot.decoded.size() != blocks) slot.decoded.assign(blocks, 0);
+  std::vector<uint32_t> missing;
+  for (uint32_t b : visible)
+    if (!slot.decoded[b]) missing.push_back(b);
+  if (missing.empty()) return ok_status();
+  WTEX_TRY(decoder_->set_slot(index));
+  // The Mallat path decodes every block (and clears slot 0 first).
+  if (decoder_->separable()) WTEX_TRY(decoder_->set_decode_list(missing));
+  WTEX_TRY(decoder_->set_view(weights));
+  t.table_ms += decoder_->last_table_ms();
+  auto ms = submit_decode_timed();
+  if (!ms) {
+    slot = AtlasSlot{};  // part of it may have been written
+    return ms.error();
+  }
+  t.decode_ms += ms.value();
+  for (uint32_t b : missing) slot.decoded[b] = 1;
+  t.decoded = true;
+  ++t.decodes;
+  t.decoded_blocks += decoder_->separable() ? missing.size() : blocks;
+  return ok_status();
 }
 
 Result<FrameTimings> Viewer::render(const ViewSetup& view) {
@@ -133,32 +175,81 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view) {
     height_ = view.height;
   }
   FrameTimings t;
+  float weights[kResidualSlots] = {};
   const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
-  const bool same = have_decoded_ && view.weights.size() == decoded_for_.size() &&
-                    std::equal(view.weights.begin(), view.weights.end(), decoded_for_.begin(),
-                               [](auto& a, auto& b) { return a.flat_index == b.flat_index && a.weight == b.weight; });
-  bool same_blocks = true;
-  std::vector<uint32_t> blocks;
-  if (culling_ && need_residual) {
-    blocks = culling_->visible_blocks(view.camera_position);
-    same_blocks = blocks == decoded_blocks_;
+  if (decoder_ && need_residual) {
+    std::vector<uint32_t> visible;
+    if (culling_) {
+      visible = culling_->visible_blocks(view.camera_position);
+    } else {
+      visible.resize(gpu_->block_count);
+      std::iota(visible.begin(), visible.end(), 0u);
+    }
+    std::vector<decode::GridWeight> used;  // a weight of 0 needs no slot
+    for (const decode::GridWeight& w : view.weights)
+      if (w.weight != 0.0f) used.push_back(w);
+    // Per-sample slots, except for a view that lands where no slot holds
+    // either of its samples (a jump): its blend in one decode, as fast as a
+    // view can be shown there. If the view then moves between the same two
+    // samples, they are decoded apart and the slots take over.
+    const AtlasSlot& s0 = slots_[0];
+    const bool same_blend = s0.holds == AtlasSlot::Holds::Blend && s0.blend.size() == view.weights.size() &&
+                            std::equal(view.weights.begin(), view.weights.end(), s0.blend.begin(),
+                                       [](auto& a, auto& b) { return a.flat_index == b.flat_index && a.weight == b.weight; });
+    bool held = false, blend_of_these = s0.holds == AtlasSlot::Holds::Blend;
+    for (const decode::GridWeight& w : used) {
+      for (const AtlasSlot& s : slots_) held |= s.holds == AtlasSlot::Holds::Sample && s.sample == w.flat_index;
+      blend_of_these &= std::any_of(s0.blend.begin(), s0.blend.end(),
+                                    [&](const decode::GridWeight& b) { return b.flat_index == w.flat_index; });
+    }
+    const bool jump = used.size() > 1 && !held && !blend_of_these;
+    if (options_.sample_slots && decoder_->separable() && !used.empty() && used.size() <= kResidualSlots &&
+        !same_blend && !jump) {
+      // One sample per slot: keep the slots that hold a sample the view
+      // uses, give the others to the samples no slot holds yet.
+      int slot_of[kResidualSlots] = {-1, -1};
+      bool taken[kResidualSlots] = {};
+      for (size_t i = 0; i < used.size(); ++i)
+        for (uint32_t k = 0; k < kResidualSlots; ++k)
+          if (!taken[k] && slots_[k].holds == AtlasSlot::Holds::Sample && slots_[k].sample == used[i].flat_index) {
+            slot_of[i] = int(k);
+            taken[k] = true;
+            break;
+          }
+      for (size_t i = 0; i < used.size(); ++i) {
+        if (slot_of[i] >= 0) continue;
+        for (uint32_t k = 0; k < kResidualSlots; ++k)
+          if (!taken[k]) {
+            slot_of[i] = int(k);
+            taken[k] = true;
+            slots_[k] = AtlasSlot{AtlasSlot::Holds::Sample, used[i].flat_index, {}, {}};
+            ++t.new_samples;
+            break;
+          }
+      }
+      for (size_t i = 0; i < used.size(); ++i) {
+        const uint32_t k = uint32_t(slot_of[i]);  // used.size() <= kResidualSlots: every sample got a slot
+        WTEX_TRY(decode_into(slots_[k], k, {{used[i].flat_index, 1.0f}}, visible, t));
+        weights[k] = used[i].weight;
+      }
+    } else {
+      // The view's blend in slot 0, decoded again when the weights change.
+      AtlasSlot& s = slots_[0];
+      if (!same_blend) {
+        s = AtlasSlot{AtlasSlot::Holds::Blend, 0, view.weights, {}};
+        ++t.new_samples;
+      }
+      WTEX_TRY(decode_into(s, 0, view.weights, visible, t));
+      weights[0] = 1.0f;
+    }
   }
-  t.decoded = decoder_ && need_residual && !(same && same_blocks);
-  if (t.decoded && culling_) {
-    WTEX_TRY(decoder_->set_decode_list(blocks));
-    decoded_blocks_ = std::move(blocks);
-  }
-  if (t.decoded) {
-    WTEX_TRY(decoder_->set_view(view.weights));
-    t.table_ms = decoder_->last_table_ms();
-    decoded_for_ = view.weights;
-    have_decoded_ = true;
-  }
-  WTEX_TRY(renderer_->set_uniforms(frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode)));
-  auto ms = submit_timed(t.decoded);
-  if (!ms) return ms.error();
-  t.decode_ms = ms.value()[0];
-  t.draw_ms = ms.value()[1];
+  gpu::FrameUniforms u = frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode);
+  u.residual_weights = {weights[0], weights[1], 0, 0};
+  std::copy(weights, weights + kResidualSlots, slot_weights_);
+  WTEX_TRY(renderer_->set_uniforms(u));
+  auto draw = submit_draw_timed();
+  if (!draw) return draw.error();
+  t.draw_ms = draw.value();
   t.frame_ms = t.decode_ms + t.draw_ms;
   return t;
 }
@@ -171,8 +262,14 @@ Result<ImageF> Viewer::read_frame(bool with_coverage) const {
 Result<std::vector<float>> Viewer::read_residual_atlas() const {
   auto bytes = read_image(*ctx_, gpu_->residual, 4, VK_IMAGE_LAYOUT_GENERAL);
   if (!bytes) return bytes.error();
-  std::vector<float> out(bytes->size() / 4);
-  std::memcpy(out.data(), bytes->data(), bytes->size());
+  const size_t layer = size_t(gpu_->residual.width) * gpu_->residual.height * 3;  // one slot: 3 layers
+  std::vector<float> slots(bytes->size() / 4);
+  std::memcpy(slots.data(), bytes->data(), bytes->size());
+  std::vector<float> out(layer, 0.0f);
+  for (uint32_t k = 0; k < kResidualSlots; ++k) {
+    if (slot_weights_[k] == 0.0f) continue;
+    for (size_t i = 0; i < layer; ++i) out[i] += slot_weights_[k] * slots[k * layer + i];
+  }
   return out;
 }
 
@@ -182,22 +279,17 @@ Result<std::pair<double, double>> Viewer::decode_all_samples() {
   if (!block) return block.error();
   uint32_t grid_size = 1;  // original sampling-grid points
   for (size_t a = 2; a < block->spec().shape.size(); ++a) grid_size *= static_cast<uint32_t>(block->spec().shape[a]);
-  std::unique_ptr<FrameRenderer> keep = std::move(renderer_);  // decode only, no draw
   if (decoder_->separable()) WTEX_TRY(decoder_->set_decode_list(std::nullopt));  // every patch, no culling
-  decoded_blocks_.clear();
+  forget_slots();  // slot 0 is overwritten sample after sample
+  WTEX_TRY(decoder_->set_slot(0));
   double gpu_ms = 0, cpu_ms = 0;
   for (uint32_t g = 0; g < grid_size; ++g) {
     WTEX_TRY(decoder_->set_view({{g, 1.0f}}));
     cpu_ms += decoder_->last_table_ms();
-    auto ms = submit_timed(true);
-    if (!ms) {
-      renderer_ = std::move(keep);
-      return ms.error();
-    }
-    gpu_ms += ms.value()[0];
+    auto ms = submit_decode_timed();
+    if (!ms) return ms.error();
+    gpu_ms += ms.value();
   }
-  renderer_ = std::move(keep);
-  have_decoded_ = false;
   return std::make_pair(gpu_ms, cpu_ms);
 }
 

@@ -37,6 +37,12 @@ struct ViewerOptions {
   // dispatch each (0: the device's maxStorageBufferRange). Tests set it low
   // to split a small container.
   uint64_t entry_binding_bytes = 0;
+  // Separable containers: decode each grid sample a view blends into its
+  // own atlas slot and blend them in the draw, so views between the same
+  // two samples decode nothing (render()). Off: every view's blend is
+  // decoded into slot 0 whenever the weights change (what the Mallat path
+  // always does); bench_runtime compares the two.
+  bool sample_slots = true;
   // Compute the draw's bilinear patch lookup in the shader (four texelFetch
   // per image) even where the sampler could filter: what a device without
   // linear float filtering runs; the tests compare the two lookups.
@@ -44,11 +50,16 @@ struct ViewerOptions {
 };
 
 struct FrameTimings {
-  double decode_ms = 0;  // GPU: residual clear + decode dispatch (0 when the view did not change)
+  double decode_ms = 0;  // GPU: the decode dispatches of this frame (0 when nothing had to be decoded)
   double draw_ms = 0;    // GPU: the render pass
   double frame_ms = 0;   // GPU: both
-  double table_ms = 0;   // CPU: synthesis table of a new view
-  bool decoded = false;
+  double table_ms = 0;   // CPU: synthesis tables or rows of the decodes
+  bool decoded = false;  // some residual was decoded for this frame
+  uint32_t decodes = 0;         // atlas slots decoded into (0, 1 or 2)
+  uint64_t decoded_blocks = 0;  // blocks those decodes wrote
+  // Slots that started on a new grid sample or blend this frame; the other
+  // decodes only added blocks that turned to face the camera.
+  uint32_t new_samples = 0;
 };
 
 class Viewer {
@@ -81,11 +92,24 @@ class Viewer {
   // the frame), for a presenter that copies it on the GPU; null before the
   // first frame. Replaced when the frame size changes.
   const Image* frame_target() const { return renderer_ ? &renderer_->color_target() : nullptr; }
-  // Decodes the residual when the view's weights changed, then draws.
+  // Decodes what the view's residual needs and the atlas slots do not
+  // hold yet, then draws. Atlas slots: on the separable path a view
+  // blending at most two grid samples has each sample decoded on its own
+  // (weight 1) into a slot of the residual atlas, and the fragment shader
+  // sums the slots with the view's weights; a slot keeps its sample and
+  // the blocks decoded for it, so a view moving between the same two
+  // samples decodes nothing (or only blocks that turned to face the
+  // camera), and crossing to the next pair decodes one sample. A view
+  // where no slot holds either of its samples (a jump) gets its blend in
+  // one decode; moving on between the same samples then decodes the two
+  // apart. The Mallat path and views blending more than two samples always
+  // decode the view's blend into slot 0, again when the weights change.
   Result<FrameTimings> render(const ViewSetup& view);
   // Linear RGB, or RGBA with alpha = coverage.
   Result<ImageF> read_frame(bool with_coverage = false) const;
-  // Residual atlas (3 layers of atlas width*height floats, channel-major).
+  // The last frame's residual atlas (3 layers of atlas width*height floats,
+  // channel-major): its atlas slots summed on the CPU with the weights the
+  // draw used (zero before the first frame).
   Result<std::vector<float>> read_residual_atlas() const;
   // Reconstructs every grid sample in turn (validation / benchmark); returns
   // the summed GPU decode ms and the summed CPU table ms.
@@ -93,17 +117,29 @@ class Viewer {
 
  private:
   Viewer() = default;
-  Result<std::array<double, 2>> submit_timed(bool decode);
+  // What one atlas slot holds: nothing, one grid sample at weight 1, or a
+  // view's blend; and, per block, whether it was decoded for that content.
+  struct AtlasSlot {
+    enum class Holds { Nothing, Sample, Blend } holds = Holds::Nothing;
+    uint32_t sample = 0;                    // Holds::Sample
+    std::vector<decode::GridWeight> blend;  // Holds::Blend
+    std::vector<uint8_t> decoded;           // per block
+  };
+  // Decodes `weights` into `slot` for the blocks of `visible` it lacks.
+  Status decode_into(AtlasSlot& slot, uint32_t index, const std::vector<decode::GridWeight>& weights,
+                     const std::vector<uint32_t>& visible, FrameTimings& t);
+  void forget_slots();
+  Result<double> submit_decode_timed();
+  Result<double> submit_draw_timed();
   container::Container container_;
   std::unique_ptr<Context> ctx_;
   std::optional<GpuContainer> gpu_;
   std::unique_ptr<ResidualDecoder> decoder_;
   std::unique_ptr<FrameRenderer> renderer_;
   uint32_t width_ = 0, height_ = 0;
-  std::vector<decode::GridWeight> decoded_for_;
   std::optional<PatchCulling> culling_;      // separable decode with cull_back_faces
-  std::vector<uint32_t> decoded_blocks_;     // the decode list of the last decode (culling only)
-  bool have_decoded_ = false;
+  AtlasSlot slots_[kResidualSlots];
+  float slot_weights_[kResidualSlots] = {};  // of the last frame's draw
   VkQueryPool queries_ = VK_NULL_HANDLE;
   ViewerOptions options_;
 };

@@ -48,7 +48,8 @@ layout(std430, set = 0, binding = 2) readonly buffer Limits { uint limits[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Row { uint row_bits[]; };
 // Patch origin (x, y) per face.
 layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; };
-// One layer per residual channel: blocks of one face write different channels.
+// One layer per residual channel and atlas slot (layer 3 × slot + channel):
+// blocks of one face write different channels.
 layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
 // The blocks to decode this view (all of them, or those not culled).
 layout(std430, set = 0, binding = 6) readonly buffer DecodeList { uint decode_list[]; };
@@ -157,6 +158,6 @@ void main() {
   // 3. Write the patch (x = image column, y = image row).
   ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);
   for (uint t = 0u; t < MM; ++t)
-    imageStore(residual, ivec3(origin + ivec2(t / PATCH, t % PATCH), int(channel)), vec4(c[t] * scale));
+    imageStore(residual, ivec3(origin + ivec2(t / PATCH, t % PATCH), int(channel + pc.layer_base)), vec4(c[t] * scale));
   // END generic patch
 }

@@ -43,6 +43,10 @@ struct FrameUniforms {
   uint atlas_height;
   uint patch_size;
   uint reserved0;
+  // The residual is the sum over the atlas slots of weight × slot (layers
+  // 3k .. 3k + 2 hold slot k): one slot with weight 1 for a blended decode,
+  // or one grid sample per slot blended here per fragment (runtime/viewer.h).
+  vec4 residual_weights;
 };
 
 // Push constants of the residual decode (std430 push-constant block).
@@ -71,14 +75,15 @@ struct PatchDecodePush {
   // them), whose offsets start at block block_base of the chunk's table.
   uint list_base;
   uint block_base;
-  uint reserved3;
+  uint layer_base;  // first residual layer written: 3 × the atlas slot (FrameUniforms.residual_weights)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(PatchDecodePush) == 96);
 static_assert(offsetof(PatchDecodePush, dec_lo) == 16);
 static_assert(offsetof(PatchDecodePush, dec_hi) == 48);
-static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 * WTEX_MAX_LIGHTS * 2 + 16 + 32);
+static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 * WTEX_MAX_LIGHTS * 2 + 16 + 32 + 16);
+static_assert(offsetof(FrameUniforms, residual_weights) == 96 + 32 * WTEX_MAX_LIGHTS + 32);
 static_assert(offsetof(FrameUniforms, camera_position) == 64);
 static_assert(offsetof(FrameUniforms, light_position) == 80);
 static_assert(offsetof(FrameUniforms, ks) == 80 + 32 * WTEX_MAX_LIGHTS);

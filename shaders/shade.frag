@@ -14,10 +14,15 @@ layout(constant_id = 1) const bool HAS_RESIDUAL = true;
 // Off only where the device cannot filter the float formats linearly
 // (FrameRenderer checks the format features).
 layout(constant_id = 2) const bool HW_FILTER = true;
+// Atlas slots the residual sums (FrameUniforms.residual_weights): 1 for a
+// residual decoded for this view, 2 for two grid samples decoded apart and
+// blended here, so a view moving between the same two samples decodes
+// nothing (runtime/viewer.h).
+layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F
-layout(set = 0, binding = 7) uniform sampler2DArray residual;   // R32F, layer = channel
+layout(set = 0, binding = 7) uniform sampler2DArray residual;   // R32F, layer = 3 × slot + channel
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
@@ -79,10 +84,16 @@ void main() {
   }
   vec3 r = vec3(0.0);
   if (HAS_RESIDUAL)
-    for (int c = 0; c < 3; ++c)
-      r[c] = HW_FILTER ? texture(residual, vec3(uvc, float(c))).r
-                       : w.x * texelFetch(residual, ivec3(t00, c), 0).r + w.y * texelFetch(residual, ivec3(t10, c), 0).r +
-                             w.z * texelFetch(residual, ivec3(t01, c), 0).r + w.w * texelFetch(residual, ivec3(t11, c), 0).r;
+    for (uint k = 0u; k < RESIDUAL_SLOTS; ++k)
+      for (int c = 0; c < 3; ++c) {
+        int layer = 3 * int(k) + c;
+        float s = HW_FILTER ? texture(residual, vec3(uvc, float(layer))).r
+                            : w.x * texelFetch(residual, ivec3(t00, layer), 0).r +
+                                  w.y * texelFetch(residual, ivec3(t10, layer), 0).r +
+                                  w.z * texelFetch(residual, ivec3(t01, layer), 0).r +
+                                  w.w * texelFetch(residual, ivec3(t11, layer), 0).r;
+        r[c] += frame.residual_weights[k] * s;
+      }
 
   vec3 color;
   if (frame.mode == WTEX_MODE_MODEL) color = diffuse + specular;

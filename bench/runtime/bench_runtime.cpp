@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   bool validation = false, no_cull = false;
   int check_view = -1;
   uint64_t entry_binding_bytes = 0;
+  double orbit_step = 2.5;
+  uint32_t orbit_frames = 48;
   app.add_option("container", input, "the .wtex file")->required();
   app.add_option("--width", width, "frame width");
   app.add_option("--height", height, "frame height");
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--entry-binding-bytes", entry_binding_bytes,
                  "split the grouped entries across storage bindings of at most this many bytes (0: the device's "
                  "maxStorageBufferRange), to time the split decode");
+  app.add_option("--orbit-step", orbit_step, "degrees of azimuth between the frames of the smooth orbit");
+  app.add_option("--orbit-frames", orbit_frames, "frames of the smooth orbit (0: none)");
   CLI11_PARSE(app, argc, argv);
 
   ViewerOptions o;
@@ -112,13 +116,59 @@ int main(int argc, char** argv) {
     draw_ms.push_back(t->draw_ms);
     frame_ms.push_back(t->frame_ms);
   }
-  std::printf("new-view decode   %.2f ms GPU median (+ %.2f ms CPU synthesis table)\n", median(decode_ms),
-              median(table_ms));
+  std::printf("new-view decode   %.2f ms GPU median (+ %.2f ms CPU synthesis table); views %.1f deg apart: each "
+              "lands where no atlas slot holds its samples and decodes its blend once\n",
+              median(decode_ms), median(table_ms), 360.0 / views);
   std::printf("draw %ux%u     %.2f ms GPU median\n", width, height, median(draw_ms));
   std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
   std::printf("frame wall clock  %.2f ms median for a new view (CPU setup + uploads + submit + GPU + wait); "
               "%.2f ms to redraw an unchanged view\n",
               median(wall_ms), median(redraw_wall_ms));
+
+  // A smooth orbit, as a window drag makes it: most frames stay between the
+  // same two captured views and reuse both decoded samples (Viewer::render,
+  // atlas slots); a frame that crosses to the next pair decodes one sample.
+  // The same orbit with a second viewer that decodes every view's blend
+  // (ViewerOptions::sample_slots off), alternating frame by frame.
+  if (orbit_frames > 0) {
+    ViewerOptions blend_options = o;
+    blend_options.sample_slots = false;
+    auto br = Viewer::open(input, blend_options);
+    if (!br) {
+      std::fprintf(stderr, "bench_runtime: %s\n", br.error().message().c_str());
+      return 1;
+    }
+    Viewer& blend_viewer = *br.value();
+    std::vector<double> all, blend_all, blend_decode, by_new[3], decode_one;
+    for (uint32_t i = 0; i <= orbit_frames; ++i) {
+      ViewRequest req;
+      req.azimuth_deg = 3.7 + orbit_step * i;
+      req.width = width;
+      req.height = height;
+      auto view = setup_view(c, req);
+      if (!view) return 1;
+      auto t = v.render(view.value());
+      auto tb = blend_viewer.render(view.value());
+      if (!t || !tb) {
+        std::fprintf(stderr, "bench_runtime: %s\n", (!t ? t.error() : tb.error()).message().c_str());
+        return 1;
+      }
+      if (i == 0) continue;  // the first frame decodes from scratch
+      all.push_back(t->frame_ms);
+      by_new[std::min<uint32_t>(t->new_samples, 2)].push_back(t->frame_ms);
+      if (t->new_samples == 1) decode_one.push_back(t->decode_ms);
+      blend_all.push_back(tb->frame_ms);
+      blend_decode.push_back(tb->decode_ms);
+    }
+    std::printf("smooth orbit      %u frames %.1f deg apart at %ux%u, frame (decode+draw) GPU medians:\n", orbit_frames,
+                orbit_step, width, height);
+    std::printf("  sample slots    %.2f ms; %zu frames kept both samples (decoding at most newly visible blocks): "
+                "%.2f ms; %zu decoded one new grid sample: %.2f ms (its decode %.2f ms); %zu decoded two: %.2f ms\n",
+                median(all), by_new[0].size(), median(by_new[0]), by_new[1].size(), median(by_new[1]),
+                median(decode_one), by_new[2].size(), median(by_new[2]));
+    std::printf("  blend per view  %.2f ms (decode %.2f ms): every frame decodes its blend (sample_slots off)\n",
+                median(blend_all), median(blend_decode));
+  }
 
   if (c.coefficients) {
     auto full = v.decode_all_samples();

@@ -60,7 +60,7 @@ def main():
     body += inverse(m, lx, ly, taps)
     body.append("  ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);")
     for t in range(mm):
-        body.append(f"  imageStore(residual, ivec3(origin + ivec2({t // m}, {t % m}), int(channel)), vec4(c[{t}] * scale));")
+        body.append(f"  imageStore(residual, ivec3(origin + ivec2({t // m}, {t % m}), int(channel + pc.layer_base)), vec4(c[{t}] * scale));")
     out = src[:i] + "\n".join(body) + "\n  " + src[j:]
     # The variant is fixed: m, the levels and the filter length become plain
     # constants (glslang checks constant indices against an array sized by a

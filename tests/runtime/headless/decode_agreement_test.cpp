@@ -104,6 +104,42 @@ TEST_P(DecodeAgreement, InterpolatedViews) {
   }
 }
 
+// Atlas slots (Viewer::render): a view between the same two grid samples
+// reuses both decoded samples and only reweights them; the next pair of
+// samples decodes the one sample no slot holds. The summed atlas agrees
+// with the CPU's blended decode throughout.
+TEST_P(DecodeAgreement, ViewsBetweenTheSameSamplesReuseTheirSlots) {
+  if (GetParam() == "mallat") GTEST_SKIP() << "the Mallat path decodes each view's blend into one slot";
+  const auto& axes = viewer->container().metadata.sampling_axes;
+  ViewSetup s = setup_view(viewer->container(), ViewRequest{0u, {}, {}, {}, 32, 32}).value();
+  auto frame_at = [&](double pos) {
+    s.weights = wtex::decode::interpolation_weights(axes, {pos}).value();
+    auto t = viewer->render(s);
+    EXPECT_TRUE(t.ok());
+    auto gpu = viewer->read_residual_atlas().value();
+    auto cpu = decode_residual_atlas_cpu(viewer->container(), s.weights, 1.0).value();
+    double max_err = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) max_err = std::max(max_err, double(std::abs(gpu[i] - cpu[i])));
+    EXPECT_LE(max_err, 1e-4) << "at " << pos;
+    return t.ok() ? t.value() : FrameTimings{};
+  };
+  const uint32_t blocks = viewer->container().coefficients->block_count();
+  const FrameTimings jump = frame_at(31.0);
+  EXPECT_EQ(jump.decodes, 1u) << "a jump decodes the view's blend once";
+  EXPECT_EQ(jump.decoded_blocks, uint64_t(blocks));
+  const FrameTimings apart = frame_at(33.0);
+  EXPECT_EQ(apart.decodes, 2u) << "moving between the same samples decodes them apart";
+  EXPECT_EQ(apart.decoded_blocks, 2ull * blocks);
+  const FrameTimings same_pair = frame_at(38.5);
+  EXPECT_FALSE(same_pair.decoded);
+  EXPECT_EQ(same_pair.decodes, 0u);
+  const FrameTimings next_pair = frame_at(44.0);
+  EXPECT_EQ(next_pair.decodes, 1u) << "one of the two samples is still in a slot";
+  EXPECT_EQ(next_pair.decoded_blocks, uint64_t(blocks));
+  const FrameTimings sampled = frame_at(40.0);  // exactly on the sample both pairs share
+  EXPECT_EQ(sampled.decodes, 0u);
+}
+
 TEST_P(DecodeAgreement, SmallerBudgetIsACoarserDecode) {
   ViewSetup s = setup_view(viewer->container(), ViewRequest{3u, {}, {}, {}, 32, 32}).value();
   auto full = decode_residual_atlas_cpu(viewer->container(), s.weights, 1.0).value();

@@ -93,6 +93,39 @@ TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
   }
 }
 
+// Orbiting between the same two captured views: the first frame decodes
+// the blend, the second the two samples apart, and the draw then blends
+// them per fragment and agrees with the CPU reference; the third frame
+// decodes only the few blocks that turned to face the camera.
+TEST(RenderAgreement, OrbitBetweenTwoSamplesBlendsTheirSlots) {
+  ViewerOptions o = runtime_test::test_options();
+  auto v = Viewer::open(runtime_test::sphere_container(), o);
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  Viewer& viewer = *v.value();
+  const uint32_t blocks = viewer.container().coefficients->block_count();
+  uint64_t decoded[3] = {};
+  const double azimuth[3] = {32.0, 37.0, 35.0};
+  for (int i = 0; i < 3; ++i) {
+    auto s = setup_view(viewer.container(), ViewRequest{std::nullopt, azimuth[i], 10.0, 4.5, 120, 90});
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    ASSERT_EQ(s->weights.size(), 2u);
+    auto t = viewer.render(s.value());
+    ASSERT_TRUE(t.ok()) << t.error().message();
+    decoded[i] = t->decoded_blocks;
+    auto gpu = viewer.read_frame(true);
+    ASSERT_TRUE(gpu.ok());
+    auto cpu = render_cpu_reference(viewer.container(), s.value(), RenderMode::Full, 1.0);
+    ASSERT_TRUE(cpu.ok()) << cpu.error().message();
+    const Comparison c = compare(gpu.value(), cpu.value());
+    EXPECT_GE(c.psnr, 50.0) << "azimuth " << azimuth[i];
+    EXPECT_GE(double(c.both), 0.97 * double(c.either));
+  }
+  EXPECT_GT(decoded[0], uint64_t(blocks) / 4) << "the blend, the blocks facing the camera";
+  EXPECT_GT(decoded[1], uint64_t(blocks) / 2) << "both samples apart";
+  EXPECT_LT(decoded[2], uint64_t(blocks) / 10) << "the same two samples: only newly visible blocks";
+  EXPECT_EQ(viewer.context().validation_faults(), 0u);
+}
+
 // The sampler's linear filter at the clamped UV (lavapipe's path) and the
 // shader-side bilinear (four texelFetch, for devices without linear float
 // filtering) are the same lookup: both agree with the CPU reference, and
