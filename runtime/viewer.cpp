@@ -67,7 +67,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   if (v->ctx_->timestamp_period_ns() > 0) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qi.queryCount = 3;
+    qi.queryCount = 2;
     WTEX_VK(vkCreateQueryPool(v->ctx_->device(), &qi, nullptr, &v->queries_), "vkCreateQueryPool");
   }
   return v;
@@ -105,13 +105,13 @@ void Viewer::forget_slots() {
   for (AtlasSlot& s : slots_) s = AtlasSlot{};
 }
 
-Result<double> Viewer::submit_decode_timed() {
+Result<double> Viewer::submit_timed(const std::function<void(VkCommandBuffer)>& work) {
   WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
     if (queries_) {
-      vkCmdResetQueryPool(cb, queries_, 0, 3);
+      vkCmdResetQueryPool(cb, queries_, 0, 2);
       vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
     }
-    decoder_->record(cb);
+    work(cb);
     if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
   }));
   if (!queries_) return 0.0;
@@ -122,21 +122,8 @@ Result<double> Viewer::submit_decode_timed() {
   return double(t[1] - t[0]) * ctx_->timestamp_period_ns() * 1e-6;
 }
 
-Result<double> Viewer::submit_draw_timed() {
-  WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
-    if (queries_) {
-      vkCmdResetQueryPool(cb, queries_, 0, 3);
-      vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
-    }
-    renderer_->record(cb);
-    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
-  }));
-  if (!queries_) return 0.0;
-  uint64_t t[2] = {};
-  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
-                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-          "vkGetQueryPoolResults");
-  return double(t[1] - t[0]) * ctx_->timestamp_period_ns() * 1e-6;
+Result<double> Viewer::submit_decode_timed() {
+  return submit_timed([&](VkCommandBuffer cb) { decoder_->record(cb); });
 }
 
 Status Viewer::decode_into(AtlasSlot& slot, uint32_t index, const std::vector<decode::GridWeight>& weights,
@@ -247,7 +234,7 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   u.residual_weights = {weights[0], weights[1], 0, 0};
   std::copy(weights, weights + kResidualSlots, slot_weights_);
   WTEX_TRY(renderer_->set_uniforms(u));
-  auto draw = submit_draw_timed();
+  auto draw = submit_timed([&](VkCommandBuffer cb) { renderer_->record(cb); });
   if (!draw) return draw.error();
   t.draw_ms = draw.value();
   t.frame_ms = t.decode_ms + t.draw_ms;

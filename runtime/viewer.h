@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -129,8 +130,10 @@ class Viewer {
   Status decode_into(AtlasSlot& slot, uint32_t index, const std::vector<decode::GridWeight>& weights,
                      const std::vector<uint32_t>& visible, FrameTimings& t);
   void forget_slots();
+  // Submits `work` between two timestamps and waits; the GPU ms between
+  // them (0 without timestamps).
+  Result<double> submit_timed(const std::function<void(VkCommandBuffer)>& work);
   Result<double> submit_decode_timed();
-  Result<double> submit_draw_timed();
   container::Container container_;
   std::unique_ptr<Context> ctx_;
   std::optional<GpuContainer> gpu_;

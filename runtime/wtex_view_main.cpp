@@ -156,7 +156,9 @@ static int run_view(int argc, char** argv) {
     const std::string frame_name = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames);
     auto t = v.render(view.value());
     if (!t) return fail(input + ": rendering " + frame_name + ": " + t.error().message());
-    if (t->decoded) {
+    // A decode of a new sample or blend: frames that only topped up blocks
+    // turning to face the camera count in frame_ms, not here.
+    if (t->new_samples > 0) {
       decode_ms.push_back(t->decode_ms);
       table_ms.push_back(t->table_ms);
     }

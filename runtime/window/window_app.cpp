@@ -333,7 +333,7 @@ Status App::update_probe() {
   s_.viewer->set_mode(shader_mode(mode_));
   dirty_ = true;  // the target now holds the probe
   if (!t) return t.error();
-  if (t->decoded) decode_ms_ = t->decode_ms;
+  if (t->new_samples > 0) decode_ms_ = t->decode_ms;
   auto img = s_.viewer->read_frame();
   if (!img) return img.error();
   auto cmp = compare_images(img.value(), ref->value().color, ref->value().coverage);
@@ -359,7 +359,7 @@ Status App::render_view() {
   if (!t) return t.error();
   render_wall_ms_.push_back(ms_since(start));
   last_ = t.value();
-  if (t->decoded) {
+  if (t->new_samples > 0) {  // a new sample or blend, not a top-up of newly visible blocks
     decode_ms_ = t->decode_ms;
     decode_ms_all_.push_back(t->decode_ms);
   }
