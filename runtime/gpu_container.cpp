@@ -27,7 +27,55 @@ bool filters_linearly(const Context& ctx, VkFormat format) {
 }
 }  // namespace
 
-Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name) {
+namespace {
+constexpr VkImageUsageFlags kResidualUsage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+// A CPU device whose LINEAR R32F images can be sampled with linear
+// filtering, stored to and copied, with enough layers, and small enough
+// for one storage binding.
+bool can_alias_residual(const Context& ctx, uint32_t w, uint32_t h) {
+  if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return false;
+  VkFormatProperties fp{};
+  vkGetPhysicalDeviceFormatProperties(ctx.physical(), VK_FORMAT_R32_SFLOAT, &fp);
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
+                                    VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
+                                    VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+  if ((fp.linearTilingFeatures & need) != need) return false;
+  VkImageFormatProperties p{};
+  if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), VK_FORMAT_R32_SFLOAT, VK_IMAGE_TYPE_2D,
+                                               VK_IMAGE_TILING_LINEAR, kResidualUsage, 0, &p) != VK_SUCCESS)
+    return false;
+  const uint64_t bytes = uint64_t(w) * h * 3 * kResidualSlots * 4;
+  return p.maxArrayLayers >= 3 * kResidualSlots && w <= p.maxExtent.width && h <= p.maxExtent.height &&
+         bytes <= ctx.max_binding_bytes() / 2;  // row padding stays well inside one binding
+}
+
+// The aliasing buffer and the texel addressing of a LINEAR residual atlas;
+// Unsupported when the layout is not in whole floats or exceeds a binding.
+Status alias_residual_texels(const Context& ctx, GpuContainer& g) {
+  VkSubresourceLayout l0{}, l1{};
+  VkImageSubresource s0{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0}, s1{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1};
+  vkGetImageSubresourceLayout(ctx.device(), g.residual.image, &s0, &l0);
+  vkGetImageSubresourceLayout(ctx.device(), g.residual.image, &s1, &l1);
+  const uint64_t layer_pitch = l1.offset - l0.offset;  // arrayPitch, as the layers are laid out
+  if (l0.offset % 4 || l0.rowPitch % 4 || layer_pitch % 4 || l1.offset <= l0.offset)
+    return make_error(ErrorCode::Unsupported, "the residual atlas's linear layout is not in whole floats");
+  auto b = alias_image_memory(ctx, g.residual, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  if (!b) return b.error();
+  if (b->size > ctx.max_binding_bytes())
+    return make_error(ErrorCode::Unsupported, "the residual atlas exceeds one storage binding");
+  g.residual_texels = std::move(b.value());
+  g.residual_offset = uint32_t(l0.offset / 4);
+  g.residual_row_pitch = uint32_t(l0.rowPitch / 4);
+  g.residual_layer_pitch = uint32_t(layer_pitch / 4);
+  g.residual_aliased = true;
+  return ok_status();
+}
+}  // namespace
+
+Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
+                                      bool alias_residual) {
   GpuContainer g;
   const container::MeshData& mesh = c.mesh;
   // The baselines store no reflection model and no wavelet blocks: they are
@@ -101,12 +149,17 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     g.raw_entries_bound = cv.entry_bytes().size() <= ctx.max_binding_bytes();
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
-  auto residual = create_image(ctx, W, H, 3 * kResidualSlots, VK_FORMAT_R32_SFLOAT,
-                               VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                               VK_IMAGE_ASPECT_COLOR_BIT);
+  const bool linear = alias_residual && can_alias_residual(ctx, W, H);
+  auto residual = create_image(ctx, W, H, 3 * kResidualSlots, VK_FORMAT_R32_SFLOAT, kResidualUsage,
+                               VK_IMAGE_ASPECT_COLOR_BIT, linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL);
   if (!residual) return residual.error();
   g.residual = std::move(residual.value());
+  if (linear) {
+    // The device said it supports this image; an aliasing failure is then
+    // a real error, not a reason to decode differently.
+    auto st = alias_residual_texels(ctx, g);
+    if (!st) return make_error(st.error().code(), name + ": " + st.error().detail());
+  }
   WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
     image_barrier(cb, g.residual.image, g.residual.layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);

@@ -26,6 +26,14 @@ struct GpuContainer {
   bool raw_entries_bound = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
   Image residual;          // R32F, 3 layers (channel) per slot, GENERAL layout after create
+  // CPU devices (lavapipe): the residual atlas has LINEAR tiling and
+  // `residual_texels` aliases its memory, so the separable decode writes
+  // texels with buffer stores, which llvmpipe runs far faster than
+  // imageStore (docs/performance.md). Texel (x, y) of layer l is float
+  // residual_offset + l residual_layer_pitch + y residual_row_pitch + x.
+  bool residual_aliased = false;
+  Buffer residual_texels;
+  uint32_t residual_offset = 0, residual_row_pitch = 0, residual_layer_pitch = 0;
   VkOwner<VkSampler> nearest;
   // Bilinear, clamp to edge, no mipmaps: the draw's patch lookup (shade.frag).
   VkOwner<VkSampler> linear;
@@ -40,6 +48,11 @@ struct GpuContainer {
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
 // mesh or block table above one storage binding, entries past 2^31).
-Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name);
+// alias_residual: give the residual atlas LINEAR tiling and a buffer over
+// its texels where the device is a CPU (lavapipe) that samples, filters and
+// stores such images; elsewhere (a GPU samples tiled images faster) and
+// when off, the atlas is an ordinary tiled image written with imageStore.
+Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
+                                      bool alias_residual = true);
 
 }  // namespace wtex::runtime

@@ -31,9 +31,10 @@ constexpr BindingSpec kBindings[] = {
     {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr size_t kTableBindings = 6;
-constexpr size_t kSeparableBindings = 10;
+constexpr size_t kSeparableBindings = 11;
 constexpr uint32_t kPatchGroupSize = 32;  // local_size_x of patch_decode.comp
 
 // Unrolled builds of patch_decode.comp (runtime/CMakeLists.txt): the patch
@@ -152,6 +153,9 @@ Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chun
                  chunk && !fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
     write_buffer(ctx_, ds, 9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                  chunk && fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
+    // The shader writes binding 10 only with ATLAS_BUFFER.
+    write_buffer(ctx_, ds, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 gpu_.residual_aliased ? gpu_.residual_texels.buffer : decode_list_.buffer);
   }
   return set;
 }
@@ -212,10 +216,10 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
     return make_error(ErrorCode::Unsupported, "--precision fp16 packs the patch position in 16 bits; patch " +
                                                   std::to_string(c.atlas.patch_size) + " needs more; use fp32");
   if (grouped_) WTEX_TRY(create_chunks());
-  const uint32_t spec[7] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
+  const uint32_t spec[8] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
                             uint32_t(bank.length),
                             c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
-                            grouped_ ? 1u : 0u, fp16 ? 1u : 0u};
+                            grouped_ ? 1u : 0u, fp16 ? 1u : 0u, gpu_.residual_aliased ? 1u : 0u};
   std::span<const uint32_t> spirv = patch_decode_comp;
   for (const PatchVariant& v : kPatchVariants)
     if (v.m == spec[0] && v.levels_x == spec[1] && v.levels_y == spec[2] && v.taps == spec[3]) {
@@ -239,6 +243,9 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
   push.x_bits = il.x_bits;
   push.y_bits = il.y_bits;
   push.sample_count = row_->sample_count();
+  push.atlas_offset = gpu_.residual_offset;
+  push.row_pitch = gpu_.residual_row_pitch;
+  push.layer_pitch = gpu_.residual_layer_pitch;
   float lo[8] = {}, hi[8] = {};
   for (int k = 0; k < bank.length; ++k) {
     lo[k] = static_cast<float>(bank.dec_lo[k]);
@@ -424,6 +431,10 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                   VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    if (gpu_.residual_aliased)  // the texels are written through the aliasing buffer
+      memory_barrier(cb, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   }
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   if (grouped_) {
@@ -453,6 +464,10 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
   image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT);
+  if (gpu_.residual_aliased)
+    memory_barrier(cb, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT);
 }
 
 }  // namespace wtex::runtime

@@ -52,7 +52,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   auto ctx = Context::create(options.context);
   if (!ctx) return ctx.error();
   v->ctx_ = std::move(ctx.value());
-  auto g = upload_container(*v->ctx_, v->container_.view(), path.string());
+  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), options.alias_residual_atlas);
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
   if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created
@@ -88,6 +88,12 @@ std::string Viewer::decode_path() const {
          (decoder_->precision() == DecodePrecision::Fp16 ? ", fp16" : "") +
          (decoder_->entry_chunk_count() > 1 ? ", " + std::to_string(decoder_->entry_chunk_count()) + " bindings" : "") +
          ")";
+}
+
+std::string Viewer::atlas_writes() const {
+  if (!decoder_) return "none";
+  // The Mallat shader writes with imageStore, into a linear atlas or not.
+  return gpu_->residual_aliased && decoder_->separable() ? "buffer stores (linear atlas)" : "imageStore";
 }
 
 std::string Viewer::draw_lookup() const {

@@ -44,6 +44,10 @@ struct ViewerOptions {
   // decoded into slot 0 whenever the weights change (what the Mallat path
   // always does); bench_runtime compares the two.
   bool sample_slots = true;
+  // CPU devices: a LINEAR residual atlas written through an aliasing buffer
+  // (GpuContainer::residual_aliased). Off: a tiled atlas and imageStore, the
+  // path a GPU takes; the tests run both on lavapipe.
+  bool alias_residual_atlas = true;
   // Compute the draw's bilinear patch lookup in the shader (four texelFetch
   // per image) even where the sampler could filter: what a device without
   // linear float filtering runs; the tests compare the two lookups.
@@ -81,6 +85,10 @@ class Viewer {
   // How the draw reads the albedo and residual patches: "sampler bilinear"
   // (one filtered fetch per image) or "shader bilinear" (four texelFetch).
   std::string draw_lookup() const;
+  // How the decode writes the residual atlas: "buffer stores (linear
+  // atlas)" (separable path, CPU device), "imageStore", or "none" without
+  // a residual.
+  std::string atlas_writes() const;
   // --precision fp16: coefficients of the budget prefix beyond the half
   // range, clamped to ±65504 (0 for fp32 or without a residual).
   uint64_t fp16_clamped() const { return decoder_ ? decoder_->fp16_clamped() : 0; }

@@ -38,10 +38,10 @@ uint64_t texel_bytes(VkFormat format) {
 // An image above the device's limits for its format is invalid usage, not a
 // failed allocation: refuse it with the limit named before vkCreateImage.
 Status check_image_limits(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
-                          VkImageUsageFlags usage) {
+                          VkImageUsageFlags usage, VkImageTiling tiling) {
   VkImageFormatProperties p{};
-  const VkResult r = vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), format, VK_IMAGE_TYPE_2D,
-                                                              VK_IMAGE_TILING_OPTIMAL, usage, 0, &p);
+  const VkResult r =
+      vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), format, VK_IMAGE_TYPE_2D, tiling, usage, 0, &p);
   if (r == VK_ERROR_FORMAT_NOT_SUPPORTED)
     return make_error(ErrorCode::Unsupported, "the GPU has no 2-D image of format " + std::to_string(int(format)) +
                                                   " for this use");
@@ -146,8 +146,8 @@ Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint
 }
 
 Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
-                           VkImageUsageFlags usage, VkImageAspectFlags aspect) {
-  WTEX_TRY(check_image_limits(ctx, width, height, layers, format, usage));
+                           VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImageTiling tiling) {
+  WTEX_TRY(check_image_limits(ctx, width, height, layers, format, usage, tiling));
   VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ci.imageType = VK_IMAGE_TYPE_2D;
   ci.format = format;
@@ -155,7 +155,7 @@ Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, 
   ci.mipLevels = 1;
   ci.arrayLayers = layers;
   ci.samples = VK_SAMPLE_COUNT_1_BIT;
-  ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ci.tiling = tiling;
   ci.usage = usage;
   ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkImage img;
@@ -182,6 +182,37 @@ Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, 
   WTEX_VK(vkCreateImageView(d, &vi, nullptr, &view), "vkCreateImageView");
   out.view = VkOwner<VkImageView>(view, [d](VkImageView h) { vkDestroyImageView(d, h, nullptr); });
   return out;
+}
+
+Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage) {
+  VkDevice d = ctx.device();
+  VkMemoryRequirements ireq;
+  vkGetImageMemoryRequirements(d, image.image, &ireq);
+  auto type = memory_type(ctx, ireq.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);  // as create_image chose
+  if (!type) return type.error();
+  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  ci.size = ireq.size;
+  ci.usage = usage;
+  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer b;
+  WTEX_VK(vkCreateBuffer(d, &ci, nullptr, &b), "vkCreateBuffer");
+  Buffer out;
+  out.buffer = VkOwner<VkBuffer>(b, [d](VkBuffer h) { vkDestroyBuffer(d, h, nullptr); });
+  out.size = ireq.size;
+  VkMemoryRequirements breq;
+  vkGetBufferMemoryRequirements(d, b, &breq);
+  if (!(breq.memoryTypeBits & (1u << type.value())) || breq.size > ireq.size)
+    return make_error(ErrorCode::Unsupported, "a buffer cannot share the residual atlas's memory on this device");
+  WTEX_VK(vkBindBufferMemory(d, b, image.memory, 0), "vkBindBufferMemory");
+  return out;
+}
+
+void memory_barrier(VkCommandBuffer cb, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage,
+                    VkPipelineStageFlags dst_stage) {
+  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  b.srcAccessMask = src;
+  b.dstAccessMask = dst;
+  vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 1, &b, 0, nullptr, 0, nullptr);
 }
 
 void image_barrier(VkCommandBuffer cb, VkImage image, uint32_t layers, VkImageLayout from, VkImageLayout to,

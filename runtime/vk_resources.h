@@ -33,14 +33,25 @@ Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, 
 // Overwrites an upload_buffer's contents (same size or smaller) via staging.
 Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data);
 
+// LINEAR tiling (checked against the device's limits for it) lets a buffer
+// alias the texels at the offsets vkGetImageSubresourceLayout gives.
 Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
-                           VkImageUsageFlags usage, VkImageAspectFlags aspect);
+                           VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                           VkImageTiling tiling = VK_IMAGE_TILING_OPTIMAL);
+// A buffer over a LINEAR image's memory (the image keeps owning it), for
+// writing its texels with buffer stores; Unsupported when the buffer cannot
+// share the image's memory type.
+Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage);
 // Uploads tightly packed texels to layer 0 and leaves the image in
 // SHADER_READ_ONLY_OPTIMAL.
 Status upload_image(const Context& ctx, const Image& image, std::span<const uint8_t> texels);
 void image_barrier(VkCommandBuffer cb, VkImage image, uint32_t layers, VkImageLayout from, VkImageLayout to,
                    VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage,
                    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+// A global memory dependency: for writes through a buffer that aliases an
+// image (GpuContainer::residual_texels), which an image barrier does not name.
+void memory_barrier(VkCommandBuffer cb, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage,
+                    VkPipelineStageFlags dst_stage);
 // Copies all layers of a GENERAL-layout image into host memory, tightly packed.
 Result<std::vector<uint8_t>> read_image(const Context& ctx, const Image& image, uint32_t bytes_per_texel,
                                         VkImageLayout current_layout);

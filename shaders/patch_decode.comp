@@ -34,6 +34,10 @@ layout(constant_id = 5) const bool GROUPED = true;
 // itself (block scale applied, clamped to the finite half range by the CPU)
 // as IEEE binary16 in the low 16 bits; half the bytes of (index, float).
 layout(constant_id = 6) const bool FP16 = false;
+// The residual atlas is a LINEAR image whose memory binding 10 aliases
+// (CPU devices, GpuContainer::residual_aliased): texels are written with
+// buffer stores, which llvmpipe runs far faster than imageStore.
+layout(constant_id = 7) const bool ATLAS_BUFFER = false;
 
 layout(push_constant) uniform Push { PatchDecodePush pc; };
 // BlockRecord of common/container/format.h as 8 uints: face, channel,
@@ -60,6 +64,8 @@ layout(std430, set = 0, binding = 7) readonly buffer SampleOffsets { uint sample
 layout(std430, set = 0, binding = 8) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
 // FP16: the same grouping, one packed uint per entry.
 layout(std430, set = 0, binding = 9) readonly buffer GroupedHalfEntries { uint grouped_half[]; };
+// ATLAS_BUFFER: the residual atlas's texels (PatchDecodePush addressing).
+layout(std430, set = 0, binding = 10) writeonly buffer AtlasTexels { float atlas_texels[]; };
 
 const uint MM = PATCH * PATCH;
 const bool POW2 = (PATCH & (PATCH - 1u)) == 0u;
@@ -157,7 +163,12 @@ void main() {
 
   // 3. Write the patch (x = image column, y = image row).
   ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);
-  for (uint t = 0u; t < MM; ++t)
-    imageStore(residual, ivec3(origin + ivec2(t / PATCH, t % PATCH), int(channel + pc.layer_base)), vec4(c[t] * scale));
+  if (ATLAS_BUFFER) {
+    uint at = pc.atlas_offset + (channel + pc.layer_base) * pc.layer_pitch + uint(origin.y) * pc.row_pitch + uint(origin.x);
+    for (uint t = 0u; t < MM; ++t) atlas_texels[at + (t % PATCH) * pc.row_pitch + t / PATCH] = c[t] * scale;
+  } else {
+    for (uint t = 0u; t < MM; ++t)
+      imageStore(residual, ivec3(origin + ivec2(t / PATCH, t % PATCH), int(channel + pc.layer_base)), vec4(c[t] * scale));
+  }
   // END generic patch
 }

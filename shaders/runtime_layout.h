@@ -76,10 +76,16 @@ struct PatchDecodePush {
   uint list_base;
   uint block_base;
   uint layer_base;  // first residual layer written: 3 × the atlas slot (FrameUniforms.residual_weights)
+  // ATLAS_BUFFER: texel (x, y) of layer l is atlas_texels[atlas_offset +
+  // l layer_pitch + y row_pitch + x] (floats; GpuContainer::residual_aliased).
+  uint atlas_offset;
+  uint row_pitch;
+  uint layer_pitch;
+  uint reserved4;
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(PatchDecodePush) == 96);
+static_assert(sizeof(PatchDecodePush) == 112);
 static_assert(offsetof(PatchDecodePush, dec_lo) == 16);
 static_assert(offsetof(PatchDecodePush, dec_hi) == 48);
 static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 * WTEX_MAX_LIGHTS * 2 + 16 + 32 + 16);

@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
               c.coefficients ? wtex::container::block_decomposition_name(c.coefficients->decomposition()) : "no");
   std::printf("decode path       %s\n", v.decode_path().c_str());
   std::printf("draw lookup       %s\n", v.draw_lookup().c_str());
+  std::printf("atlas writes      %s\n", v.atlas_writes().c_str());
   if (v.fp16_clamped() > 0)
     std::printf("fp16 clamped      %llu coefficients beyond the half range, clamped to +-65504\n",
                 static_cast<unsigned long long>(v.fp16_clamped()));

@@ -59,8 +59,14 @@ def main():
     body += [f"  c[{t}] = cs[{t}];" for t in range(mm)]
     body += inverse(m, lx, ly, taps)
     body.append("  ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);")
+    body.append("  if (ATLAS_BUFFER) {")
+    body.append("    uint at = pc.atlas_offset + (channel + pc.layer_base) * pc.layer_pitch + uint(origin.y) * pc.row_pitch + uint(origin.x);")
     for t in range(mm):
-        body.append(f"  imageStore(residual, ivec3(origin + ivec2({t // m}, {t % m}), int(channel + pc.layer_base)), vec4(c[{t}] * scale));")
+        body.append(f"    atlas_texels[at + {t % m}u * pc.row_pitch + {t // m}u] = c[{t}] * scale;")
+    body.append("  } else {")
+    for t in range(mm):
+        body.append(f"    imageStore(residual, ivec3(origin + ivec2({t // m}, {t % m}), int(channel + pc.layer_base)), vec4(c[{t}] * scale));")
+    body.append("  }")
     out = src[:i] + "\n".join(body) + "\n  " + src[j:]
     # The variant is fixed: m, the levels and the filter length become plain
     # constants (glslang checks constant indices against an array sized by a

@@ -63,9 +63,13 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
     ViewerOptions o = runtime_test::test_options();
     o.cull_back_faces = false;  // the whole atlas is compared
     // "separable_raw": the same container through the ungrouped fallback;
-    // "separable_split": its grouped entries split across storage bindings.
+    // "separable_split": its grouped entries split across storage bindings;
+    // "separable_image": a tiled atlas written with imageStore (what a GPU
+    // runs; lavapipe otherwise gets the linear atlas and buffer stores).
     const bool split = GetParam() == "separable_split";
-    const std::string container = GetParam() == "separable_raw" || split ? "separable" : GetParam();
+    const bool image = GetParam() == "separable_image";
+    const std::string container = GetParam() == "separable_raw" || split || image ? "separable" : GetParam();
+    o.alias_residual_atlas = !image;
     o.group_entries_by_sample = GetParam() != "separable_raw";
     if (split) o.entry_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
     auto v = Viewer::open(runtime_test::sphere_container(container), o);
@@ -80,6 +84,7 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
                                                                       : "separable (unrolled, grouped)";
     if (split) ASSERT_EQ(viewer->decode_path().substr(0, 29), "separable (unrolled, grouped,");
     else ASSERT_EQ(viewer->decode_path(), expected_path);
+    ASSERT_EQ(viewer->atlas_writes(), image || !separable ? "imageStore" : "buffer stores (linear atlas)");
   }
   void TearDown() override {
     if (viewer) {
@@ -231,7 +236,8 @@ TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
-                         ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split", "mallat"),
+                         ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split",
+                                           "separable_image", "mallat"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
