@@ -75,7 +75,7 @@ Status alias_residual_texels(const Context& ctx, GpuContainer& g) {
 }  // namespace
 
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual) {
+                                      bool alias_residual, uint64_t entry_binding_bytes) {
   GpuContainer g;
   const container::MeshData& mesh = c.mesh;
   // The baselines store no reflection model and no wavelet blocks: they are
@@ -146,7 +146,9 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     g.block_count = static_cast<uint32_t>(cv.block_count());
     g.has_residual = g.block_count > 0;
     WTEX_TRY(up(g.blocks, cv.block_table_bytes(), "coefficient block table"));
-    g.raw_entries_bound = cv.entry_bytes().size() <= ctx.max_binding_bytes();
+    const uint64_t limit = entry_binding_bytes > 0 ? std::min(entry_binding_bytes, ctx.max_binding_bytes())
+                                                   : ctx.max_binding_bytes();
+    g.raw_entries_bound = cv.entry_bytes().size() <= limit;
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
   const bool linear = alias_residual && can_alias_residual(ctx, W, H);

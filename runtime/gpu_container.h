@@ -48,11 +48,14 @@ struct GpuContainer {
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
 // mesh or block table above one storage binding, entries past 2^31).
+// entry_binding_bytes: the most bytes of raw entries one binding may hold
+// (0: the device's maxStorageBufferRange; smaller in tests), above which
+// they are not uploaded (raw_entries_bound false).
 // alias_residual: give the residual atlas LINEAR tiling and a buffer over
 // its texels where the device is a CPU (lavapipe) that samples, filters and
 // stores such images; elsewhere (a GPU samples tiled images faster) and
 // when off, the atlas is an ordinary tiled image written with imageStore.
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual = true);
+                                      bool alias_residual = true, uint64_t entry_binding_bytes = 0);
 
 }  // namespace wtex::runtime

@@ -77,7 +77,7 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   if (!grouped && !gpu.raw_entries_bound)
     return make_error(ErrorCode::LimitExceeded,
                       "the coefficient entries (" + std::to_string(c.coefficients->entry_bytes().size()) +
-                          " bytes) exceed one storage binding's " + std::to_string(ctx.max_binding_bytes()) +
+                          " bytes) exceed one storage binding's " + std::to_string(d->binding_bytes_) +
                           "; only the separable decode with entries grouped by sample splits them across bindings");
   auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4), kStorageDst,
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);

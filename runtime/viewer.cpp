@@ -52,7 +52,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   auto ctx = Context::create(options.context);
   if (!ctx) return ctx.error();
   v->ctx_ = std::move(ctx.value());
-  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), options.alias_residual_atlas);
+  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), options.alias_residual_atlas,
+                            options.entry_binding_bytes);
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
   if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created

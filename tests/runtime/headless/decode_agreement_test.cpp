@@ -235,6 +235,30 @@ TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
   }
 }
 
+// Raw entries are never split: above one binding they are not uploaded, and
+// the paths that read them (the ungrouped fallback, Mallat) refuse the
+// container with its name, while the grouped path splits its own copy.
+TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
+  for (const std::string variant : {"separable", "mallat"}) {
+    const std::string path = runtime_test::sphere_container(variant);
+    ViewerOptions o = runtime_test::test_options();
+    o.entry_binding_bytes = split_binding_bytes(path);
+    o.group_entries_by_sample = false;
+    auto refused = Viewer::open(path, o);
+    ASSERT_FALSE(refused.ok()) << variant;
+    EXPECT_EQ(refused.error().code(), wtex::ErrorCode::LimitExceeded) << variant;
+    const std::string message = refused.error().message();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("exceed one storage binding"), std::string::npos) << message;
+    if (variant == "separable") {
+      o.group_entries_by_sample = true;
+      auto grouped = Viewer::open(path, o);
+      ASSERT_TRUE(grouped.ok()) << grouped.error().message();
+      EXPECT_NE(grouped.value()->decode_path().find(" bindings)"), std::string::npos);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
                          ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split",
                                            "separable_image", "mallat"),
