@@ -272,13 +272,13 @@ Status ResidualDecoder::create_chunks() {
   chunks_.resize(plan->size());
   for (size_t k = 0; k < chunks_.size(); ++k) {
     Chunk& ch = chunks_[k];
-    ch.blocks = plan.value()[k];
-    const uint32_t n = ch.blocks.end_block - ch.blocks.first_block;
+    const EntryChunk& span = chunk_plan_[k];
+    const uint32_t n = span.end_block - span.first_block;
     auto ob = create_buffer(ctx_, std::max<uint64_t>(16, n * offset_bytes), kStorageDst,
                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!ob) return ob.error();
     ch.sample_offsets = std::move(ob.value());
-    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, ch.blocks.max_entries * entry_bytes), kStorageDst,
+    auto eb = create_buffer(ctx_, std::max<uint64_t>(16, span.max_entries * entry_bytes), kStorageDst,
                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!eb) return eb.error();
     ch.grouped_entries = std::move(eb.value());
@@ -349,12 +349,14 @@ Status ResidualDecoder::group_entries(const std::vector<uint32_t>& limits) {
   const uint32_t position_mask = fp16 ? (1u << shift) - 1 : 0;  // shift = x_bits + y_bits <= 16 (checked at create)
   uint64_t clamped = 0;
   std::vector<uint32_t> count(S + 1);
-  for (const Chunk& chunk : chunks_) {
-    const uint32_t first = chunk.blocks.first_block;
-    std::vector<uint32_t> offsets(size_t(chunk.blocks.end_block - first) * (S + 1));
+  for (size_t c = 0; c < chunks_.size(); ++c) {
+    const Chunk& chunk = chunks_[c];
+    const EntryChunk& span = chunk_plan_[c];
+    const uint32_t first = span.first_block;
+    std::vector<uint32_t> offsets(size_t(span.end_block - first) * (S + 1));
     std::vector<uint32_t> grouped;
-    grouped.reserve(chunk.blocks.max_entries * per_entry);
-    for (uint32_t b = first; b < chunk.blocks.end_block; ++b) {
+    grouped.reserve(span.max_entries * per_entry);
+    for (uint32_t b = first; b < span.end_block; ++b) {
       const container::BlockInfo info = view_->block(b);
       std::fill(count.begin(), count.end(), 0u);
       for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view_->entry_index(info.first_entry + k) >> shift) + 1];
@@ -447,7 +449,7 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
       if (n == 0) continue;
       push.block_count = n;
       push.list_base = list_begin_[k];
-      push.block_base = chunks_[k].blocks.first_block;
+      push.block_base = chunk_plan_[k].first_block;
       vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunks_[k].set.set, 0, nullptr);
       vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
       vkCmdDispatch(cb, (n + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);

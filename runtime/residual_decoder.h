@@ -93,14 +93,13 @@ class ResidualDecoder {
   bool grouped_ = false;             // separable: entries regrouped by sample (patch_decode.comp GROUPED)
   DecodePrecision precision_ = DecodePrecision::Fp32;
   uint64_t fp16_clamped_ = 0;
-  // Grouped path: per chunk of blocks its offsets, entries and set.
+  // Grouped path: per chunk of blocks (chunk_plan_[k]) its offsets, entries and set.
   struct Chunk {
-    EntryChunk blocks;
     Buffer sample_offsets, grouped_entries;
     DescriptorSet set;
   };
   std::vector<Chunk> chunks_;
-  std::vector<EntryChunk> chunk_plan_;  // chunks_[k].blocks, for split_by_chunk
+  std::vector<EntryChunk> chunk_plan_;  // the blocks of chunks_[k]
   std::vector<uint32_t> list_begin_;  // chunk k decodes decode_list[list_begin_[k] .. list_begin_[k + 1])
   uint64_t binding_bytes_ = 0;
   std::optional<SynthesisTable> table_;  // Mallat path
