@@ -147,8 +147,22 @@ Status FrameRenderer::create_pipeline() {
   layout_ = VkOwner<VkPipelineLayout>(pl, [dev](VkPipelineLayout h) { vkDestroyPipelineLayout(dev, h, nullptr); });
   auto vs = create_shader(ctx_, mesh_vert);
   if (!vs) return vs.error();
+  vertex_shader_ = std::move(vs.value());
   auto fs = create_shader(ctx_, shade_frag);
   if (!fs) return fs.error();
+  fragment_shader_ = std::move(fs.value());
+  // The common case (one slot, one light) now, so that a device that cannot
+  // build the pipeline fails at open, not at the first frame.
+  return ensure_pipeline(1, 1);
+}
+
+Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
+  if (slots < 1 || slots > kResidualSlots || lights > WTEX_MAX_LIGHTS)
+    return make_error(ErrorCode::InvalidArgument, "draw pipeline for " + std::to_string(slots) + " residual slots and " +
+                                                      std::to_string(lights) + " lights: out of range");
+  VkOwner<VkPipeline>& pipeline = pipelines_[slots - 1][lights];
+  if (pipeline.get() != VK_NULL_HANDLE) return ok_status();
+  VkDevice dev = ctx_.device();
 
   // Only the work the container calls for: no lobe, no residual fetch when absent.
   struct Spec {
@@ -156,22 +170,25 @@ Status FrameRenderer::create_pipeline() {
     VkBool32 has_residual;
     VkBool32 hw_filter;
     uint32_t residual_slots;
-  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE, 1};
+    uint32_t light_count;
+  } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE, slots,
+         lights};
   if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
   if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
-  VkSpecializationMapEntry me[4] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+  VkSpecializationMapEntry me[5] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
                                     {1, offsetof(Spec, has_residual), sizeof(VkBool32)},
                                     {2, offsetof(Spec, hw_filter), sizeof(VkBool32)},
-                                    {3, offsetof(Spec, residual_slots), sizeof(uint32_t)}};
-  VkSpecializationInfo si{4, me, sizeof(spec), &spec};
+                                    {3, offsetof(Spec, residual_slots), sizeof(uint32_t)},
+                                    {4, offsetof(Spec, light_count), sizeof(uint32_t)}};
+  VkSpecializationInfo si{5, me, sizeof(spec), &spec};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vs.value();
+  stages[0].module = vertex_shader_;
   stages[0].pName = "main";
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fs.value();
+  stages[1].module = fragment_shader_;
   stages[1].pName = "main";
   stages[1].pSpecializationInfo = &si;
 
@@ -215,16 +232,11 @@ Status FrameRenderer::create_pipeline() {
   ci.pMultisampleState = &ms;
   ci.pDepthStencilState = &ds;
   ci.pColorBlendState = &cb;
-  ci.layout = pl;
+  ci.layout = layout_;
   ci.renderPass = pass_;
-  // One pipeline per number of residual slots the draw sums (three more
-  // fetches per slot), so a frame pays only for the slots it uses.
-  for (uint32_t slots = 1; slots <= kResidualSlots; ++slots) {
-    spec.residual_slots = slots;
-    VkPipeline p;
-    WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
-    pipelines_[slots - 1] = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
-  }
+  VkPipeline p;
+  WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
+  pipeline = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
   return ok_status();
 }
 
@@ -232,13 +244,19 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   // The pipeline that reads as many residual slots as have a weight.
   static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
   residual_slots_ = u.residual_weights.y != 0.0f ? 2 : 1;
+  // One pipeline per number of residual slots the draw sums (three more
+  // fetches per slot) and per light count (shade.frag LIGHT_COUNT), so a
+  // frame pays only for what it uses. A count seen for the first time
+  // compiles its pipeline here, once.
+  WTEX_TRY(ensure_pipeline(residual_slots_, u.light_count));
+  light_count_ = u.light_count;
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));
   return update_buffer(ctx_, uniforms_, bytes);
 }
 
 void FrameRenderer::record(VkCommandBuffer cb) const {
-  const uint32_t slots = residual_slots_;  // 1 or 2 (set_uniforms)
+  const uint32_t slots = residual_slots_;  // 1 or 2, with its pipeline built (set_uniforms)
   VkClearValue clear[2]{};
   clear[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -248,7 +266,7 @@ void FrameRenderer::record(VkCommandBuffer cb) const {
   bi.clearValueCount = 2;
   bi.pClearValues = clear;
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1]);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1][light_count_]);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
   vkCmdEndRenderPass(cb);

@@ -30,6 +30,9 @@ class FrameRenderer {
   Status create_targets(uint32_t width, uint32_t height);
   Status create_pipeline();
   Status create_descriptors();
+  // Builds the pipeline for `slots` residual slots and `lights` lights
+  // unless it exists (shade.frag RESIDUAL_SLOTS, LIGHT_COUNT).
+  Status ensure_pipeline(uint32_t slots, uint32_t lights);
   const Context& ctx_;
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
@@ -40,8 +43,11 @@ class FrameRenderer {
   VkOwner<VkFramebuffer> framebuffer_;
   VkOwner<VkDescriptorSetLayout> set_layout_;
   VkOwner<VkPipelineLayout> layout_;
-  VkOwner<VkPipeline> pipelines_[kResidualSlots];  // [k]: sums k + 1 residual slots
-  uint32_t residual_slots_ = 1;                     // set by set_uniforms
+  VkOwner<VkShaderModule> vertex_shader_, fragment_shader_;
+  // [k][n]: sums k + 1 residual slots over n lights; built on first use.
+  VkOwner<VkPipeline> pipelines_[kResidualSlots][WTEX_MAX_LIGHTS + 1];
+  uint32_t residual_slots_ = 1;  // set by set_uniforms
+  uint32_t light_count_ = 1;     // set by set_uniforms
   VkOwner<VkDescriptorPool> pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

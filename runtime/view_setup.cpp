@@ -5,6 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "shaders/runtime_layout.h"
+
 namespace wtex::runtime {
 
 namespace {
@@ -168,6 +170,12 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
       }
   }
   if (request.lights) lights_on = *request.lights;
+  // The shaders hold at most WTEX_MAX_LIGHTS lights (runtime_layout.h); more
+  // would be dropped from the GPU image but not from the CPU reference.
+  if (lights_on.size() > WTEX_MAX_LIGHTS)
+    return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::LimitExceeded,
+                      std::to_string(lights_on.size()) + " lights are on; the runtime shades at most " +
+                          std::to_string(WTEX_MAX_LIGHTS));
   for (uint32_t li : lights_on) {
     if (li >= lights_r->size())
       return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::InvalidData,

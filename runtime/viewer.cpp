@@ -26,7 +26,7 @@ gpu::FrameUniforms frame_uniforms(const ViewSetup& v, const container::Container
       u.view_proj.m[col * 4 + r] = static_cast<float>(s);
     }
   u.camera_position = {float(v.camera_position[0]), float(v.camera_position[1]), float(v.camera_position[2]), 1};
-  u.light_count = static_cast<uint32_t>(std::min<size_t>(v.lights.size(), WTEX_MAX_LIGHTS));
+  u.light_count = static_cast<uint32_t>(std::min<size_t>(v.lights.size(), WTEX_MAX_LIGHTS));  // setup_view refuses more
   for (uint32_t i = 0; i < u.light_count; ++i) {
     const FrameLight& l = v.lights[i];
     u.light_position[i] = {float(l.position[0]), float(l.position[1]), float(l.position[2]), 1};

@@ -19,6 +19,12 @@ layout(constant_id = 2) const bool HW_FILTER = true;
 // blended here, so a view moving between the same two samples decodes
 // nothing (runtime/viewer.h).
 layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;
+// Lights that are on (frame.light_count), as a constant so the loop unrolls
+// and each light's uniforms are loaded at a fixed offset: with a runtime
+// bound llvmpipe indexes the light arrays per lane, which cost 3-4 ms of a
+// 1280x720 draw (docs/performance.md, "Light count as a constant").
+// FrameRenderer builds one pipeline per count on first use.
+layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F
@@ -71,7 +77,7 @@ void main() {
 
   vec3 diffuse = vec3(0.0), specular = vec3(0.0);
   if (dot(n, v) > 0.0) {  // the camera sees the front: otherwise no reflection
-    for (uint i = 0u; i < frame.light_count; ++i) {
+    for (uint i = 0u; i < LIGHT_COUNT; ++i) {
       vec3 l = direction_or_zero(v_position, frame.light_position[i].xyz);
       vec3 li = frame.light_intensity[i].rgb;
       // The geometry does not depend on the channel: evaluate each term once

@@ -94,6 +94,11 @@ TEST(WtexView, LightOverride) {
   EXPECT_TRUE(std::filesystem::exists(out));
   expect_clean_failure(runtime_test::sphere_container().string() + " --view-index 2 --light 7", scratch() / "l7.png",
                        "light 7");
+  // The shaders hold at most 8 lights: a ninth is refused, not dropped.
+  std::string nine;
+  for (int i = 0; i < 9; ++i) nine += " --light 0";
+  expect_clean_failure(runtime_test::sphere_container().string() + " --view-index 2" + nine, scratch() / "l9.png",
+                       "at most 8");
 }
 
 TEST(WtexView, MissingFile) {

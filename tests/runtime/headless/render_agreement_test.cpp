@@ -93,6 +93,32 @@ TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
   }
 }
 
+// The fragment shader loops over a light count fixed per pipeline
+// (shade.frag LIGHT_COUNT): a frame with another count builds its own
+// pipeline and must still agree with the CPU reference. The sphere has one
+// rig light; switching it on three times is three equal lights.
+TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
+  ViewerOptions o = runtime_test::test_options();
+  auto v = Viewer::open(runtime_test::sphere_container(), o);
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  double mean[2] = {0, 0};
+  const std::vector<uint32_t> counts[] = {{0u}, {0u, 0u, 0u}, {0u}};
+  for (int i = 0; i < 3; ++i) {
+    ViewRequest req{4u, {}, {}, {}, 0, 0};
+    req.lights = counts[i];
+    expect_render_agrees("lights" + std::to_string(counts[i].size()) + "_" + std::to_string(i), *v.value(), req,
+                         RenderMode::Model);
+    auto img = v.value()->read_frame(false);
+    ASSERT_TRUE(img.ok());
+    double sum = 0;
+    for (float x : img->data) sum += x;
+    if (i < 2) mean[i] = sum / double(img->data.size());
+  }
+  // Three lights are brighter than one: the loop ran over all three.
+  EXPECT_GT(mean[1], 2.5 * mean[0]);
+  EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+}
+
 // Orbiting between the same two captured views: the first frame decodes
 // the blend, the second the two samples apart, and the draw then blends
 // them per fragment and agrees with the CPU reference; the third frame
