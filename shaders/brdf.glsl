@@ -22,16 +22,49 @@ const float kFloatMax = 3.40282347e38;
 // Angle between unit vectors via atan2(|a×b|, a·b): accurate near 0 and π,
 // where acos(a·b) loses half its digits. GLSL leaves atan(0, 0) undefined, so
 // a zero vector returns 0 explicitly (as angles.cpp does).
+//
+// The atan2 is written out: llvmpipe's built-in cost 5 % of the fish draw.
+// With s = |a×b| >= 0 the angle is atan(q) or π/2 − atan(q) for
+// q = min(s, |c|) / max(s, |c|) in [0, 1], reflected to π − angle when c < 0.
+// atan(q) = q P(q²), P of degree 7 fitted to atan(q)/q on Chebyshev nodes
+// of [0, 1] (weighted least squares): at most 1.4e-7 rad from atan in
+// float32, about one ulp of π/2 (tests/stability/brdf allows 1e-6 rad).
+float atan_unit(float q) {  // q in [0, 1]
+  float q2 = q * q;
+  return q * (0.99999922513961792 +
+              q2 * (-0.33329537510871887 +
+                    q2 * (0.19943080842494965 +
+                          q2 * (-0.13892041146755219 +
+                                q2 * (0.09601656347513199 +
+                                      q2 * (-0.05538170039653778 +
+                                            q2 * (0.021509254351258278 + q2 * -0.0039602573961019516)))))));
+}
 float angle_between(vec3 a, vec3 b) {
   float s = length(cross(a, b)), c = dot(a, b);
-  if (s == 0.0 && c == 0.0) return 0.0;
-  return atan(s, c);
+  float ac = abs(c);
+  float hi = max(s, ac), lo = min(s, ac);
+  if (hi == 0.0) return 0.0;  // s = c = 0: a zero vector
+  float t = atan_unit(lo / hi);  // hi > 0 checked above
+  if (s > ac) t = 1.5707963267948966 - t;
+  if (c < 0.0) t = 3.1415926535897932 - t;
+  return t;
 }
 
 // angles.cpp normalize_or_zero: v/|v|, or zero when |v| <= min_length or v is
-// not finite. Scaled by the largest component so |v|² neither overflows nor
-// goes subnormal (a GPU may flush subnormals to 0, the CPU does not).
+// not finite. Where |v|² is a normal float far from overflow (every normal
+// and direction of a real frame), v·inversesqrt(|v|²) directly; otherwise
+// scaled by the largest component so |v|² neither overflows nor goes
+// subnormal (a GPU may flush subnormals to 0, the CPU does not). The direct
+// path is what makes the guard cheap per fragment: the scaled one costs two
+// divisions and measured 3 % of the fish draw on llvmpipe.
+const float kMinDirectLength2 = 1e-30;  // well above FLT_MIN (1.2e-38)
+const float kMaxDirectLength2 = 1e30;   // well below FLT_MAX (3.4e38)
 vec3 normalize_or_zero(vec3 v, float min_length) {
+  float len2 = dot(v, v);
+  if (len2 > kMinDirectLength2 && len2 < kMaxDirectLength2) {  // false for NaN and inf
+    float inv = inversesqrt(len2);                              // len2 > 0 checked
+    return len2 * inv > min_length ? v * inv : vec3(0.0);       // len2 · inv = |v|
+  }
   vec3 a = abs(v);
   float m = max(a.x, max(a.y, a.z));
   // |v| < 2m, so m <= min_length/2 means too short; the negation catches NaN.
