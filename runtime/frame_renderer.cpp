@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "common/container/float16.h"
 #include "runtime/pipeline_util.h"
 #include "wtex_shaders/mesh_vert.h"
 #include "wtex_shaders/shade_frag.h"
@@ -20,14 +21,23 @@ constexpr BindingSpec kBindings[] = {
     {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
 };
-constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 }  // namespace
 
+Result<FrameFormat> parse_frame_format(const std::string& name) {
+  if (name == "half") return FrameFormat::Half;
+  if (name == "float") return FrameFormat::Float;
+  return make_error(ErrorCode::InvalidArgument, "unknown --frame-format '" + name + "' (half, float)");
+}
+
+const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "half" : "float"; }
+
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
-                                                             uint32_t width, uint32_t height, bool cull_back_faces) {
+                                                             uint32_t width, uint32_t height, bool cull_back_faces,
+                                                             FrameFormat format) {
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
   r->cull_ = cull_back_faces;
+  r->color_format_ = format == FrameFormat::Half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
   WTEX_TRY(r->create_targets(width, height));
   WTEX_TRY(r->create_descriptors());
   WTEX_TRY(r->create_pipeline());
@@ -37,7 +47,7 @@ Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx,
 Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   width_ = width;
   height_ = height;
-  auto c = create_image(ctx_, width, height, 1, kColorFormat,
+  auto c = create_image(ctx_, width, height, 1, color_format_,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
   if (!c) return c.error();
   color_ = std::move(c.value());
@@ -47,7 +57,7 @@ Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   depth_ = std::move(d.value());
 
   VkAttachmentDescription att[2]{};
-  att[0].format = kColorFormat;
+  att[0].format = color_format_;
   att[0].samples = VK_SAMPLE_COUNT_1_BIT;
   att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -273,13 +283,20 @@ void FrameRenderer::record(VkCommandBuffer cb) const {
 }
 
 Result<ImageF> FrameRenderer::read_color(bool with_coverage) const {
-  auto bytes = read_image(ctx_, color_, 16, VK_IMAGE_LAYOUT_GENERAL);
+  const bool half = color_format_ == VK_FORMAT_R16G16B16A16_SFLOAT;
+  auto bytes = read_image(ctx_, color_, half ? 8 : 16, VK_IMAGE_LAYOUT_GENERAL);
   if (!bytes) return bytes.error();
   const int ch = with_coverage ? 4 : 3;
   ImageF img(int(width_), int(height_), ch);
-  const float* p = reinterpret_cast<const float*>(bytes->data());
-  for (size_t i = 0; i < img.pixel_count(); ++i)
-    for (int k = 0; k < ch; ++k) img.data[ch * i + k] = p[4 * i + k];
+  if (half) {
+    const uint16_t* p = reinterpret_cast<const uint16_t*>(bytes->data());
+    for (size_t i = 0; i < img.pixel_count(); ++i)
+      for (int k = 0; k < ch; ++k) img.data[ch * i + k] = container::float16_value(p[4 * i + k]);
+  } else {
+    const float* p = reinterpret_cast<const float*>(bytes->data());
+    for (size_t i = 0; i < img.pixel_count(); ++i)
+      for (int k = 0; k < ch; ++k) img.data[ch * i + k] = p[4 * i + k];
+  }
   return img;
 }
 

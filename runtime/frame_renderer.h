@@ -1,6 +1,6 @@
-// The draw: one render pass into an RGBA32F colour target (+ D32 depth),
-// per-face vertex pulling and the reflection-model fragment shader,
-// specialized for the container's lobe and residual.
+// The draw: one render pass into an RGBA16F or RGBA32F colour target (+ D32
+// depth), per-face vertex pulling and the reflection-model fragment shader,
+// specialized for the container's lobe, residual, slots and lights.
 #pragma once
 
 #include <memory>
@@ -11,12 +11,23 @@
 
 namespace wtex::runtime {
 
+// The colour target's format (--frame-format). Half keeps 11 significant
+// bits (within 2^-10 relative: Vulkan lets the write round toward zero;
+// far below an 8-bit PNG step) and made the fish draw 16 % faster on
+// llvmpipe than Float (docs/performance.md); Float keeps the shader's
+// float32 result for EXR output.
+enum class FrameFormat { Half, Float };
+// "half" / "float"; InvalidArgument names the option otherwise.
+Result<FrameFormat> parse_frame_format(const std::string& name);
+const char* frame_format_name(FrameFormat f);
+
 class FrameRenderer {
  public:
   // cull_back_faces: drop faces whose outward side (upload_container winds
   // every face outward) points away from the camera, as the decode does.
   static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
-                                                       uint32_t height, bool cull_back_faces = false);
+                                                       uint32_t height, bool cull_back_faces = false,
+                                                       FrameFormat format = FrameFormat::Half);
   Status set_uniforms(const gpu::FrameUniforms& u);
   void record(VkCommandBuffer cb) const;
   // The colour target as linear RGB, or RGBA with alpha = 1 where a face
@@ -24,6 +35,7 @@ class FrameRenderer {
   Result<ImageF> read_color(bool with_coverage = false) const;
   // The colour target itself (GENERAL layout once a frame has finished).
   const Image& color_target() const { return color_; }
+  VkFormat color_format() const { return color_format_; }
 
  private:
   FrameRenderer(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
@@ -37,6 +49,7 @@ class FrameRenderer {
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
   bool cull_ = false;
+  VkFormat color_format_ = VK_FORMAT_R16G16B16A16_SFLOAT;
   Image color_, depth_;
   Buffer uniforms_;
   VkOwner<VkRenderPass> pass_;

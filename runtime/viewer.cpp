@@ -162,7 +162,8 @@ Status Viewer::decode_into(AtlasSlot& slot, uint32_t index, const std::vector<de
 Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   if (!renderer_ || view.width != width_ || view.height != height_) {
     renderer_.reset();
-    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, options_.cull_back_faces);
+    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, options_.cull_back_faces,
+                                   options_.frame_format);
     if (!r) return r.error();
     renderer_ = std::move(r.value());
     width_ = view.width;

@@ -53,6 +53,9 @@ struct ViewerOptions {
   // per image) even where the sampler could filter: what a device without
   // linear float filtering runs; the tests compare the two lookups.
   bool shader_bilinear = false;
+  // The colour target (--frame-format): RGBA16F by default, RGBA32F to keep
+  // the shader's float32 result (runtime/frame_renderer.h).
+  FrameFormat frame_format = FrameFormat::Half;
 };
 
 struct FrameTimings {

@@ -25,6 +25,7 @@ uint64_t heap_size_of(const Context& ctx, uint32_t type) {
 uint64_t texel_bytes(VkFormat format) {
   switch (format) {
     case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
     case VK_FORMAT_R32_SFLOAT:
     case VK_FORMAT_D32_SFLOAT:
     case VK_FORMAT_R8G8B8A8_UNORM:

@@ -37,7 +37,7 @@ int fail(const std::string& message) {
 static int run_view(int argc, char** argv) {
   using namespace wtex::runtime;
   CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
-  std::string input, out, mode_name = "full", timings, device, precision_name = "fp32";
+  std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
   std::string script;
   uint32_t width = 0, height = 0, frames = 1;
@@ -62,6 +62,9 @@ static int run_view(int argc, char** argv) {
   app.add_option("--precision", precision_name,
                  "GPU coefficient entries: fp32 (default) | fp16 (half the entry bytes; separable containers; "
                  "a coefficient beyond +-65504 is clamped there and counted as fp16_clamped)");
+  app.add_option("--frame-format", frame_format_name,
+                 "colour target: half (default; RGBA16F, 11 significant bits, faster) | float (RGBA32F: the "
+                 "shader's float32 result, for EXR output that keeps it)");
   app.add_option("--frames", frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
   app.add_option("--timings", timings, "write GPU timestamp medians as JSON");
   app.add_option("--device", device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
@@ -79,6 +82,8 @@ static int run_view(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   auto precision = parse_decode_precision(precision_name);
   if (!precision) return fail(precision.error().message());
+  auto frame_format = parse_frame_format(frame_format_name);
+  if (!frame_format) return fail(frame_format.error().message());
 
 #ifndef NDEBUG
   validation = true;
@@ -103,6 +108,7 @@ static int run_view(int argc, char** argv) {
     w.vsync = !no_vsync;
     w.cull_back_faces = !no_cull;
     w.precision = precision.value();
+    w.frame_format = frame_format.value();
     if (!script.empty()) w.script = script;
     w.timings = timings;
     return wtex::runtime::window::run_window_app(w);
@@ -131,6 +137,7 @@ static int run_view(int argc, char** argv) {
   options.budget = budget;
   options.cull_back_faces = !no_cull;
   options.precision = precision.value();
+  options.frame_format = frame_format.value();
   auto viewer = Viewer::open(input, options);
   if (!viewer) return fail(viewer.error().message());
   Viewer& v = *viewer.value();
@@ -178,6 +185,7 @@ static int run_view(int argc, char** argv) {
                         {"table_ms_median", median(table_ms)},
                         {"frames", frames},
                         {"precision", precision_name},
+                        {"frame_format", frame_format_name},
                         {"fp16_clamped", v.fp16_clamped()},
                         {"validation", v.context().validation_enabled()},
                         {"validation_messages", faults}};

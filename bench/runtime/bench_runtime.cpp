@@ -86,7 +86,18 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(v.fp16_clamped()));
   std::printf("culling           %s\n", no_cull ? "off" : "back-facing patches skipped (decode) and culled (draw)");
 
-  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms;
+  // What the float target costs: a second viewer with an RGBA32F target
+  // (--frame-format float) draws every view right after the first, so the
+  // two draws of a view are measured seconds apart at most.
+  ViewerOptions float_options = o;
+  float_options.frame_format = FrameFormat::Float;
+  auto fr = Viewer::open(input, float_options);
+  if (!fr) {
+    std::fprintf(stderr, "bench_runtime: %s\n", fr.error().message().c_str());
+    return 1;
+  }
+  Viewer& float_viewer = *fr.value();
+  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms, float_draw_ms, float_ratio;
   for (uint32_t i = 0; i < views; ++i) {
     // Azimuths between the captured samples: each one is a new blend.
     ViewRequest req;
@@ -107,9 +118,17 @@ int main(int argc, char** argv) {
     }
     // The same view again: no decode, the draw alone (what a window redraw costs).
     const auto r0 = std::chrono::steady_clock::now();
-    if (!v.render(view.value()).ok()) return 1;
+    auto redrawn = v.render(view.value());
+    if (!redrawn) return 1;
     const double redraw = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
+    // The float target: its own decode, then a redraw timed against ours.
+    if (!float_viewer.render(view.value()).ok()) return 1;
+    auto float_redrawn = float_viewer.render(view.value());
+    if (!float_redrawn) return 1;
     if (i == 0) continue;  // first frame: pipeline warm-up
+    float_draw_ms.push_back(float_redrawn->draw_ms);
+    // Both redraws > 0: timestamps of a render pass that drew the mesh.
+    if (redrawn->draw_ms > 0) float_ratio.push_back(float_redrawn->draw_ms / redrawn->draw_ms);
     wall_ms.push_back(wall);
     redraw_wall_ms.push_back(redraw);
     decode_ms.push_back(t->decode_ms);
@@ -120,7 +139,10 @@ int main(int argc, char** argv) {
   std::printf("new-view decode   %.2f ms GPU median (+ %.2f ms CPU synthesis table); views %.1f deg apart: each "
               "lands where no atlas slot holds its samples and decodes its blend once\n",
               median(decode_ms), median(table_ms), 360.0 / views);
-  std::printf("draw %ux%u     %.2f ms GPU median\n", width, height, median(draw_ms));
+  std::printf("draw %ux%u     %.2f ms GPU median (RGBA16F target, the default)\n", width, height, median(draw_ms));
+  std::printf("  float target    %.2f ms GPU median redraw with --frame-format float (RGBA32F); median ratio to "
+              "the half target's redraw of the same view %.3f\n",
+              median(float_draw_ms), median(float_ratio));
   std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
   std::printf("frame wall clock  %.2f ms median for a new view (CPU setup + uploads + submit + GPU + wait); "
               "%.2f ms to redraw an unchanged view\n",

@@ -127,6 +127,7 @@ Result<Session> App::open_session(const std::filesystem::path& path) {
   vo.budget = budget_;
   vo.cull_back_faces = o_.cull_back_faces;
   vo.precision = o_.precision;
+  vo.frame_format = o_.frame_format;
   auto v = Viewer::open(path, vo);
   if (!v) return v.error();
   s.viewer = std::move(v.value());

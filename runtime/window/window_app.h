@@ -23,6 +23,7 @@ struct WindowAppOptions {
   bool vsync = true;
   bool cull_back_faces = true;  // ViewerOptions::cull_back_faces (--no-cull)
   DecodePrecision precision = DecodePrecision::Fp32;  // ViewerOptions::precision (--precision)
+  FrameFormat frame_format = FrameFormat::Half;       // ViewerOptions::frame_format (--frame-format)
   std::optional<std::filesystem::path> script;
   std::string timings;  // JSON of the frame figures at exit
 };

@@ -97,11 +97,15 @@ Status WindowPresenter::choose_format() {
   // Only sRGB targets: the blit then encodes linear to sRGB exactly like
   // the headless PNG writer, so the window shows what --headless writes.
   if (!found) return make_error(ErrorCode::Unsupported, "the window surface offers no 8-bit sRGB format");
-  VkFormatProperties dst, src;
+  VkFormatProperties dst, src32, src16;
   vkGetPhysicalDeviceFormatProperties(ctx_.physical(), format_.format, &dst);
-  vkGetPhysicalDeviceFormatProperties(ctx_.physical(), VK_FORMAT_R32G32B32A32_SFLOAT, &src);
+  // The sources: the viewer's frame target (either --frame-format) and the
+  // RGBA32F upload of CPU-side frames.
+  vkGetPhysicalDeviceFormatProperties(ctx_.physical(), VK_FORMAT_R32G32B32A32_SFLOAT, &src32);
+  vkGetPhysicalDeviceFormatProperties(ctx_.physical(), VK_FORMAT_R16G16B16A16_SFLOAT, &src16);
   if (!(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT) ||
-      !(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
+      !(src32.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
+      !(src16.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
     return make_error(ErrorCode::Unsupported, "device '" + ctx_.device_name() + "' cannot blit float frames to the swapchain");
   uint32_t pn = 0;
   vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface_, &pn, nullptr);

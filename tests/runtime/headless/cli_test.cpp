@@ -36,6 +36,7 @@ TEST(WtexView, WritesPngAndTimingsWithoutValidationMessages) {
   EXPECT_TRUE(j["validation"].get<bool>());
   EXPECT_GT(j["decode_ms_median"].get<double>(), 0.0);
   EXPECT_NE(j["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+  EXPECT_EQ(j["frame_format"].get<std::string>(), "half");
 }
 
 TEST(WtexView, StagedFrameOfAKilledRunIsRemoved) {
@@ -140,6 +141,7 @@ TEST(WtexView, BadOptions) {
   const std::string c = runtime_test::sphere_container().string();
   expect_clean_failure(c + " --budget 0", scratch() / "b1.png", "--budget");
   expect_clean_failure(c + " --mode sparkle", scratch() / "b2.png", "sparkle");
+  expect_clean_failure(c + " --frame-format quarter", scratch() / "b4.png", "--frame-format 'quarter'");
   expect_clean_failure(c + " --view-index 999", scratch() / "b3.png", "999");
   std::string log;
   EXPECT_NE(run(view_cmd() + c + " --headless --out " + (scratch() / "x.jpg").string(), &log), 0);

@@ -107,7 +107,7 @@ TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
     ViewRequest req{4u, {}, {}, {}, 0, 0};
     req.lights = counts[i];
     expect_render_agrees("lights" + std::to_string(counts[i].size()) + "_" + std::to_string(i), *v.value(), req,
-                         RenderMode::Model);
+                         RenderMode::Full);
     auto img = v.value()->read_frame(false);
     ASSERT_TRUE(img.ok());
     double sum = 0;
@@ -117,6 +117,36 @@ TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
   // Three lights are brighter than one: the loop ran over all three.
   EXPECT_GT(mean[1], 2.5 * mean[0]);
   EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+}
+
+// The default RGBA16F target holds the shader's float32 result rounded to
+// half: within one half ulp, 2^-10 relative, of the RGBA32F target
+// (--frame-format float) at every pixel (Vulkan lets the attachment write
+// round toward zero, and llvmpipe does), and both agree with the CPU
+// reference.
+TEST(RenderAgreement, HalfTargetIsTheFloatTargetRoundedToHalf) {
+  wtex::ImageF frames[2];
+  const FrameFormat formats[2] = {FrameFormat::Half, FrameFormat::Float};
+  for (int k = 0; k < 2; ++k) {
+    ViewerOptions o = runtime_test::test_options();
+    o.frame_format = formats[k];
+    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    expect_render_agrees(std::string("target_") + frame_format_name(formats[k]), *v.value(),
+                         ViewRequest{std::nullopt, 33.0, 15.0, 4.0, 96, 80}, RenderMode::Full);
+    auto img = v.value()->read_frame(true);
+    ASSERT_TRUE(img.ok()) << img.error().message();
+    frames[k] = std::move(img.value());
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+  size_t differ = 0;
+  for (size_t i = 0; i < frames[0].data.size(); ++i) {
+    const float h = frames[0].data[i], f = frames[1].data[i];
+    // One half ulp: relative 2^-10, or 2^-24 absolute below half's normal range.
+    ASSERT_LE(std::fabs(h - f), std::fabs(f) * 0x1p-10f + 0x1p-24f) << "value " << i;
+    if (h != f) ++differ;
+  }
+  EXPECT_GT(differ, frames[0].data.size() / 10) << "the float target should keep bits the half target drops";
 }
 
 // Orbiting between the same two captured views: the first frame decodes
