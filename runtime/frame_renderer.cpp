@@ -34,9 +34,10 @@ const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "
 
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
                                                              uint32_t width, uint32_t height, bool cull_back_faces,
-                                                             FrameFormat format) {
+                                                             FrameFormat format, bool clear_object_rect) {
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
   r->cull_ = cull_back_faces;
+  r->object_rect_ = clear_object_rect;
   r->color_format_ = format == FrameFormat::Half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
   WTEX_TRY(r->create_targets(width, height));
   WTEX_TRY(r->create_descriptors());
@@ -63,12 +64,16 @@ Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  // Not UNDEFINED: the pass clears only its render area (the mesh's screen
+  // rectangle, record()), and the pixels outside must keep the background.
   // GENERAL so read_image can copy from it without knowing the pass.
+  att[0].initialLayout = VK_IMAGE_LAYOUT_GENERAL;
   att[0].finalLayout = VK_IMAGE_LAYOUT_GENERAL;
   att[1] = att[0];
   att[1].format = kDepthFormat;
+  // Depth outside the render area is never tested (no fragment lies there).
   att[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   VkAttachmentReference cref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   VkAttachmentReference dref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
@@ -114,6 +119,18 @@ Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   VkFramebuffer f;
   WTEX_VK(vkCreateFramebuffer(dev, &fb, nullptr, &f), "vkCreateFramebuffer");
   framebuffer_ = VkOwner<VkFramebuffer>(f, [dev](VkFramebuffer h) { vkDestroyFramebuffer(dev, h, nullptr); });
+  // The layouts the pass starts from; the first frame clears the whole
+  // target (last_drawn_), so the undefined contents never show.
+  WTEX_TRY(ctx_.submit_and_wait([&](VkCommandBuffer cb) {
+    image_barrier(cb, color_.image, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
+                  VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                  VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);
+    image_barrier(cb, depth_.image, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, 0,
+                  VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                  VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  }));
+  last_drawn_ = full_rect(width, height);
+  area_ = drawn_ = last_drawn_;
   return ok_status();
 }
 
@@ -232,6 +249,11 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &cba;
+  // The scissor is the frame's render area (record()).
+  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dyn.dynamicStateCount = 1;
+  dyn.pDynamicStates = dynamic;
   VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   ci.stageCount = 2;
   ci.pStages = stages;
@@ -242,6 +264,7 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   ci.pMultisampleState = &ms;
   ci.pDepthStencilState = &ds;
   ci.pColorBlendState = &cb;
+  ci.pDynamicState = &dyn;
   ci.layout = layout_;
   ci.renderPass = pass_;
   VkPipeline p;
@@ -260,26 +283,37 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   // compiles its pipeline here, once.
   WTEX_TRY(ensure_pipeline(residual_slots_, u.light_count));
   light_count_ = u.light_count;
+  // Clear and render only where this frame's mesh can be and where the
+  // last frame's was (it may have left pixels there).
+  drawn_ = object_rect_ ? project_box(u.view_proj.m, gpu_.bounds_lo, gpu_.bounds_hi, width_, height_)
+                        : full_rect(width_, height_);
+  area_ = unite(last_drawn_, drawn_);
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));
   return update_buffer(ctx_, uniforms_, bytes);
 }
 
-void FrameRenderer::record(VkCommandBuffer cb) const {
+void FrameRenderer::record(VkCommandBuffer cb) {
   const uint32_t slots = residual_slots_;  // 1 or 2, with its pipeline built (set_uniforms)
   VkClearValue clear[2]{};
   clear[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   bi.renderPass = pass_;
   bi.framebuffer = framebuffer_;
-  bi.renderArea = {{0, 0}, {width_, height_}};
+  // A render area must not be empty: an off-screen mesh that was off-screen
+  // last frame too clears one pixel of background.
+  const PixelRect a = area_.empty() ? PixelRect{0, 0, 1, 1} : area_;
+  const VkRect2D rect{{int32_t(a.x0), int32_t(a.y0)}, {a.x1 - a.x0, a.y1 - a.y0}};
+  bi.renderArea = rect;
   bi.clearValueCount = 2;
   bi.pClearValues = clear;
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1][light_count_]);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdSetScissor(cb, 0, 1, &rect);
   vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
   vkCmdEndRenderPass(cb);
+  last_drawn_ = drawn_;
 }
 
 Result<ImageF> FrameRenderer::read_color(bool with_coverage) const {

@@ -7,6 +7,7 @@
 
 #include "common/image/image.h"
 #include "runtime/gpu_container.h"
+#include "runtime/screen_rect.h"
 #include "shaders/runtime_layout.h"
 
 namespace wtex::runtime {
@@ -27,9 +28,14 @@ class FrameRenderer {
   // every face outward) points away from the camera, as the decode does.
   static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
                                                        uint32_t height, bool cull_back_faces = false,
-                                                       FrameFormat format = FrameFormat::Half);
+                                                       FrameFormat format = FrameFormat::Half,
+                                                       bool clear_object_rect = true);
   Status set_uniforms(const gpu::FrameUniforms& u);
-  void record(VkCommandBuffer cb) const;
+  // The render pass over the rectangle set_uniforms chose; the pixels
+  // outside it keep the background the target was cleared to.
+  void record(VkCommandBuffer cb);
+  // The rectangle the last record() cleared and rendered.
+  PixelRect render_area() const { return area_; }
   // The colour target as linear RGB, or RGBA with alpha = 1 where a face
   // was drawn (after the frame finished).
   Result<ImageF> read_color(bool with_coverage = false) const;
@@ -49,6 +55,12 @@ class FrameRenderer {
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
   bool cull_ = false;
+  // clear_object_rect: each frame clears and renders only the union of its
+  // mesh's screen rectangle and the previous frame's (the pixels the
+  // previous frame may have drawn); off: the whole target every frame.
+  bool object_rect_ = true;
+  PixelRect area_, last_drawn_;  // last_drawn_ starts as the whole target
+  PixelRect drawn_;              // this frame's mesh rectangle (set_uniforms)
   VkFormat color_format_ = VK_FORMAT_R16G16B16A16_SFLOAT;
   Image color_, depth_;
   Buffer uniforms_;

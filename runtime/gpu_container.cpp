@@ -1,5 +1,6 @@
 #include "runtime/gpu_container.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "runtime/patch_culling.h"
@@ -96,6 +97,13 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     return ok_status();
   };
   WTEX_TRY(up(g.positions, as_bytes(mesh.positions), "positions"));
+  // The reader checks that positions are finite.
+  if (mesh.positions.size() >= 3) g.bounds_lo = g.bounds_hi = {mesh.positions[0], mesh.positions[1], mesh.positions[2]};
+  for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      g.bounds_lo[k] = std::min(g.bounds_lo[k], mesh.positions[i + k]);
+      g.bounds_hi[k] = std::max(g.bounds_hi[k], mesh.positions[i + k]);
+    }
   WTEX_TRY(up(g.normals, as_bytes(mesh.normals), "normals"));
   // Every face wound outward (to the side of its vertex normals), so the
   // draw can cull back faces exactly where the decode skips patches

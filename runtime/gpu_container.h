@@ -3,6 +3,8 @@
 // bytes), and the images the decode writes and the draw reads.
 #pragma once
 
+#include <array>
+
 #include <optional>
 
 #include "common/container/container_reader.h"
@@ -41,6 +43,9 @@ struct GpuContainer {
   // the draw computes the bilinear weights itself from four texelFetch.
   bool linear_filter = false;
   uint32_t face_count = 0, block_count = 0;
+  // Object-space bounding box of the mesh: the draw's screen rectangle
+  // (runtime/screen_rect.h).
+  std::array<float, 3> bounds_lo{}, bounds_hi{};
   bool has_residual = false;
   decode::Lobe lobe;
 };

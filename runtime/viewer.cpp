@@ -163,7 +163,7 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   if (!renderer_ || view.width != width_ || view.height != height_) {
     renderer_.reset();
     auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, options_.cull_back_faces,
-                                   options_.frame_format);
+                                   options_.frame_format, options_.clear_object_rect);
     if (!r) return r.error();
     renderer_ = std::move(r.value());
     width_ = view.width;

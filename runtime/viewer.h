@@ -56,6 +56,10 @@ struct ViewerOptions {
   // The colour target (--frame-format): RGBA16F by default, RGBA32F to keep
   // the shader's float32 result (runtime/frame_renderer.h).
   FrameFormat frame_format = FrameFormat::Half;
+  // Clear and render only the mesh's screen rectangle (with the previous
+  // frame's): the rest of the target keeps its background. Off: the whole
+  // target every frame; bench_runtime and the tests compare the two.
+  bool clear_object_rect = true;
 };
 
 struct FrameTimings {
@@ -105,6 +109,8 @@ class Viewer {
   // the frame), for a presenter that copies it on the GPU; null before the
   // first frame. Replaced when the frame size changes.
   const Image* frame_target() const { return renderer_ ? &renderer_->color_target() : nullptr; }
+  // The rectangle the last frame cleared and rendered (ViewerOptions::clear_object_rect).
+  PixelRect last_render_area() const { return renderer_ ? renderer_->render_area() : PixelRect{}; }
   // Decodes what the view's residual needs and the atlas slots do not
   // hold yet, then draws. Atlas slots: on the separable path a view
   // blending at most two grid samples has each sample decoded on its own

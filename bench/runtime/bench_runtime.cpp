@@ -86,18 +86,29 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(v.fp16_clamped()));
   std::printf("culling           %s\n", no_cull ? "off" : "back-facing patches skipped (decode) and culled (draw)");
 
-  // What the float target costs: a second viewer with an RGBA32F target
-  // (--frame-format float) draws every view right after the first, so the
-  // two draws of a view are measured seconds apart at most.
-  ViewerOptions float_options = o;
-  float_options.frame_format = FrameFormat::Float;
-  auto fr = Viewer::open(input, float_options);
-  if (!fr) {
-    std::fprintf(stderr, "bench_runtime: %s\n", fr.error().message().c_str());
-    return 1;
+  // What two draw choices cost: a viewer per variant draws every view right
+  // after the main one, so the draws of a view are seconds apart at most.
+  struct DrawVariant {
+    const char* label;
+    std::unique_ptr<Viewer> viewer;
+    std::vector<double> draw_ms, ratio;
+  };
+  DrawVariant variants[2] = {{"float target    ", nullptr, {}, {}}, {"whole clear     ", nullptr, {}, {}}};
+  const char* variant_notes[2] = {"--frame-format float (RGBA32F target)",
+                                  "the whole target cleared and rendered every frame (clear_object_rect off)"};
+  for (int k = 0; k < 2; ++k) {
+    ViewerOptions vo = o;
+    if (k == 0) vo.frame_format = FrameFormat::Float;
+    if (k == 1) vo.clear_object_rect = false;
+    auto r = Viewer::open(input, vo);
+    if (!r) {
+      std::fprintf(stderr, "bench_runtime: %s\n", r.error().message().c_str());
+      return 1;
+    }
+    variants[k].viewer = std::move(r.value());
   }
-  Viewer& float_viewer = *fr.value();
-  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms, float_draw_ms, float_ratio;
+  std::vector<double> area_share;
+  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms;
   for (uint32_t i = 0; i < views; ++i) {
     // Azimuths between the captured samples: each one is a new blend.
     ViewRequest req;
@@ -121,14 +132,18 @@ int main(int argc, char** argv) {
     auto redrawn = v.render(view.value());
     if (!redrawn) return 1;
     const double redraw = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
-    // The float target: its own decode, then a redraw timed against ours.
-    if (!float_viewer.render(view.value()).ok()) return 1;
-    auto float_redrawn = float_viewer.render(view.value());
-    if (!float_redrawn) return 1;
+    // Each variant: its own decode, then a redraw timed against ours.
+    for (DrawVariant& dv : variants) {
+      if (!dv.viewer->render(view.value()).ok()) return 1;
+      auto vr = dv.viewer->render(view.value());
+      if (!vr) return 1;
+      if (i == 0) continue;
+      dv.draw_ms.push_back(vr->draw_ms);
+      // Both redraws > 0: timestamps of a render pass that drew the mesh.
+      if (redrawn->draw_ms > 0) dv.ratio.push_back(vr->draw_ms / redrawn->draw_ms);
+    }
     if (i == 0) continue;  // first frame: pipeline warm-up
-    float_draw_ms.push_back(float_redrawn->draw_ms);
-    // Both redraws > 0: timestamps of a render pass that drew the mesh.
-    if (redrawn->draw_ms > 0) float_ratio.push_back(float_redrawn->draw_ms / redrawn->draw_ms);
+    area_share.push_back(double(v.last_render_area().area()) / (double(width) * height));  // sizes >= 1
     wall_ms.push_back(wall);
     redraw_wall_ms.push_back(redraw);
     decode_ms.push_back(t->decode_ms);
@@ -140,9 +155,11 @@ int main(int argc, char** argv) {
               "lands where no atlas slot holds its samples and decodes its blend once\n",
               median(decode_ms), median(table_ms), 360.0 / views);
   std::printf("draw %ux%u     %.2f ms GPU median (RGBA16F target, the default)\n", width, height, median(draw_ms));
-  std::printf("  float target    %.2f ms GPU median redraw with --frame-format float (RGBA32F); median ratio to "
-              "the half target's redraw of the same view %.3f\n",
-              median(float_draw_ms), median(float_ratio));
+  std::printf("  render area     %.0f %% of the frame (median): the mesh's screen rectangle with the last frame's\n",
+              100.0 * median(area_share));
+  for (int k = 0; k < 2; ++k)
+    std::printf("  %s%.2f ms GPU median redraw with %s; median ratio to the default's redraw of the same view %.3f\n",
+                variants[k].label, median(variants[k].draw_ms), variant_notes[k], median(variants[k].ratio));
   std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
   std::printf("frame wall clock  %.2f ms median for a new view (CPU setup + uploads + submit + GPU + wait); "
               "%.2f ms to redraw an unchanged view\n",

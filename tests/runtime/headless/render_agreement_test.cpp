@@ -149,6 +149,50 @@ TEST(RenderAgreement, HalfTargetIsTheFloatTargetRoundedToHalf) {
   EXPECT_GT(differ, frames[0].data.size() / 10) << "the float target should keep bits the half target drops";
 }
 
+// Clearing and rendering only the mesh's screen rectangle (with the last
+// frame's) must leave exactly the image of clearing the whole target, while
+// the sphere jumps across the frame, comes close enough that the camera is
+// inside its bounding box, and moves away again.
+TEST(RenderAgreement, ObjectRectClearEqualsWholeTargetClear) {
+  std::unique_ptr<Viewer> viewers[2];
+  for (int k = 0; k < 2; ++k) {
+    ViewerOptions o = runtime_test::test_options();
+    o.clear_object_rect = k == 0;
+    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    viewers[k] = std::move(v.value());
+  }
+  struct Step {
+    double azimuth, distance, pan_x;
+    bool partial;  // the rectangle (this frame's with the last one's) is less than the frame
+  };
+  const Step steps[] = {{10, 4.0, 0.0, false},   // first frame: the whole target
+                        {20, 6.0, -1.5, false},  // the whole target again: the last frame's rectangle
+                        {35, 6.0, 1.5, true},    {50, 6.0, 1.5, true},
+                        {65, 0.9, 0.0, false},   // the camera inside the box: the whole frame
+                        {80, 8.0, -2.0, false},  {95, 8.0, -2.0, true}};
+  const uint32_t frame_pixels = 128 * 96;
+  for (const Step& st : steps) {
+    ViewRequest req{std::nullopt, st.azimuth, 5.0, st.distance, 128, 96};
+    req.target_offset = {st.pan_x, 0.0, 0.0};
+    wtex::ImageF img[2];
+    for (int k = 0; k < 2; ++k) {
+      auto s = setup_view(viewers[k]->container(), req);
+      ASSERT_TRUE(s.ok()) << s.error().message();
+      ASSERT_TRUE(viewers[k]->render(s.value()).ok());
+      auto f = viewers[k]->read_frame(true);
+      ASSERT_TRUE(f.ok());
+      img[k] = std::move(f.value());
+    }
+    ASSERT_EQ(img[0].data, img[1].data) << "azimuth " << st.azimuth;
+    EXPECT_EQ(viewers[1]->last_render_area().area(), frame_pixels);
+    if (st.partial) {
+      EXPECT_LT(viewers[0]->last_render_area().area(), frame_pixels) << "azimuth " << st.azimuth;
+    }
+  }
+  for (auto& v : viewers) EXPECT_EQ(v->context().validation_faults(), 0u);
+}
+
 // Orbiting between the same two captured views: the first frame decodes
 // the blend, the second the two samples apart, and the draw then blends
 // them per fragment and agrees with the CPU reference; the third frame
