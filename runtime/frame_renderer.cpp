@@ -178,9 +178,10 @@ Status FrameRenderer::create_pipeline() {
   auto fs = create_shader(ctx_, shade_frag);
   if (!fs) return fs.error();
   fragment_shader_ = std::move(fs.value());
-  // The common case (one slot, one light) now, so that a device that cannot
-  // build the pipeline fails at open, not at the first frame.
-  return ensure_pipeline(1, 1);
+  // The common case (one light) now, so that a device that cannot build the
+  // pipelines fails at open, not at the first frame.
+  for (uint32_t slots = 1; slots <= kResidualSlots; ++slots) WTEX_TRY(ensure_pipeline(slots, 1));
+  return ok_status();
 }
 
 Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
@@ -279,9 +280,10 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   residual_slots_ = u.residual_weights.y != 0.0f ? 2 : 1;
   // One pipeline per number of residual slots the draw sums (three more
   // fetches per slot) and per light count (shade.frag LIGHT_COUNT), so a
-  // frame pays only for what it uses. A count seen for the first time
-  // compiles its pipeline here, once.
-  WTEX_TRY(ensure_pipeline(residual_slots_, u.light_count));
+  // frame pays only for what it uses. A light count seen for the first time
+  // compiles its pipelines here, once, for both slot counts: a window drag
+  // that starts blending two slots then does not stall on a compile.
+  for (uint32_t slots = 1; slots <= kResidualSlots; ++slots) WTEX_TRY(ensure_pipeline(slots, u.light_count));
   light_count_ = u.light_count;
   // Clear and render only where this frame's mesh can be and where the
   // last frame's was (it may have left pixels there).
