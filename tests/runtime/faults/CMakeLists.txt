@@ -23,7 +23,8 @@ file(GENERATE OUTPUT ${wtex_fault_layer_dir}/VkLayer_wtex_fault.json CONTENT [[{
 ]])
 
 wtex_add_test(test_runtime_faults
-  SOURCES fault_injection_test.cpp fault_env.cpp ../headless/runtime_test_util.cpp
+  SOURCES fault_injection_test.cpp window_fault_test.cpp fault_env.cpp ../headless/runtime_test_util.cpp
+          ../window/xvfb_run.cpp
   LIBS wtex_runtime)
 target_compile_definitions(test_runtime_faults PRIVATE WTEX_FAULT_LAYER_DIR="${wtex_fault_layer_dir}")
 add_dependencies(test_runtime_faults VkLayer_wtex_fault wtex-view wtex-simulate wtex-encode)

@@ -6,6 +6,6 @@ wtex_add_test(test_window_core
 add_dependencies(test_window_core wtex-simulate wtex-encode)
 
 wtex_add_test(test_window_xvfb
-  SOURCES window_xvfb_test.cpp ../headless/runtime_test_util.cpp
+  SOURCES window_xvfb_test.cpp xvfb_run.cpp ../headless/runtime_test_util.cpp
   LIBS wtex_runtime wtex_image)
 add_dependencies(test_window_xvfb wtex-view wtex-simulate wtex-encode)

@@ -1,0 +1,69 @@
+// GPU faults in the window (wtex-view without --headless, under Xvfb): the
+// same layer as fault_injection_test.cpp fails one call while a scripted
+// orbit runs. The window must print an error naming the call, exit 1 (not
+// crash, not hang, not keep presenting) and tear the device and instance
+// down.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "fault_env.h"
+#include "tests/runtime/headless/runtime_test_util.h"
+#include "tests/runtime/window/xvfb_run.h"
+
+namespace {
+namespace fs = std::filesystem;
+using fault_test::Fault;
+
+// Four orbit steps and a quit: a few dozen frames on lavapipe.
+std::string window_cmd(const fs::path& report, const std::optional<Fault>& fault) {
+  runtime_test::select_lavapipe();
+  const fs::path script = runtime_test::scratch() / "window_fault_script.txt";
+  std::ofstream(script) << "0.0 orbit 10 0\n0.2 orbit 10 0\n0.4 orbit 10 0\n0.6 orbit 10 0\n0.8 quit\n";
+  // env: xvfb-run runs its arguments as a command, not as a shell line.
+  return "env " + fault_test::layer_env_prefix(fault, report) + "timeout 120 " + runtime_test::bin("wtex-view").string() + " " +
+         runtime_test::sphere_container().string() + " --validation --width 160 --height 160 --script " +
+         script.string();
+}
+
+fs::path fresh_report(const std::string& name) {
+  const fs::path p = runtime_test::scratch() / ("window_fault_report_" + name + ".txt");
+  fs::remove(p);
+  return p;
+}
+
+TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
+  // A clean run first: how many of each call the session makes.
+  const fs::path clean = fresh_report("clean");
+  std::string log;
+  ASSERT_EQ(window_test::run_xvfb(window_cmd(clean, std::nullopt), &log), 0) << log;
+  auto counts = fault_test::read_counts(clean);
+  ASSERT_GT(counts["vkQueueSubmit"], 20) << "the window should have rendered and presented frames";
+  ASSERT_GT(counts["vkWaitForFences"], 10);
+  const Fault faults[] = {
+      {"vkQueueSubmit", counts["vkQueueSubmit"] / 2, "VK_ERROR_DEVICE_LOST"},      // mid-orbit
+      {"vkWaitForFences", counts["vkWaitForFences"] / 2, "VK_ERROR_DEVICE_LOST"},  // the presenter's frame fence
+      {"vkAllocateMemory", counts["vkAllocateMemory"] - 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
+      {"vkGetQueryPoolResults", counts["vkGetQueryPoolResults"] / 2, "VK_ERROR_DEVICE_LOST"},
+  };
+  for (const Fault& f : faults) {
+    SCOPED_TRACE(f.call + " #" + std::to_string(f.after) + " " + f.result);
+    const fs::path report = fresh_report("fault");
+    const int rc = window_test::run_xvfb(window_cmd(report, f), &log);
+    ASSERT_TRUE(fault_test::report_has(report, "injected " + f.call + " " + std::to_string(f.after) + " " + f.result))
+        << "the layer did not fire; log:\n" << log;
+    EXPECT_EQ(rc, 1) << log;  // 1 = reported error; 124 = hung until timeout; 128+ = a signal
+    EXPECT_NE(log.find("wtex-view: "), std::string::npos) << log;
+    // "vkQueueSubmit (window frame) failed (VkResult -4, ...": the call, then what it was for.
+    const size_t call_at = log.find("wtex-view: ");
+    EXPECT_NE(log.find(f.call, call_at == std::string::npos ? 0 : call_at), std::string::npos) << log;
+    EXPECT_NE(log.find(" failed (VkResult "), std::string::npos) << log;
+    EXPECT_NE(log.find(f.result), std::string::npos) << log;
+    EXPECT_EQ(log.find("vulkan validation:"), std::string::npos) << "the error path broke a Vulkan rule:\n" << log;
+    EXPECT_TRUE(fault_test::report_has(report, "destroyed device")) << log;
+    EXPECT_TRUE(fault_test::report_has(report, "destroyed instance")) << log;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,56 @@
+#include "xvfb_run.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "../headless/runtime_test_util.h"
+
+namespace window_test {
+
+namespace {
+namespace fs = std::filesystem;
+using runtime_test::run;
+using runtime_test::scratch;
+
+// Under the asan preset (LSAN_OPTIONS names a suppressions file) the
+// viewer also gets the X11/GLFW suppressions of lsan_window.supp, merged
+// into one file because LSAN_OPTIONS takes a single one.
+std::string lsan_env() {
+  const char* opts = std::getenv("LSAN_OPTIONS");
+  if (!opts) return "";
+  const std::string o = opts;
+  const size_t at = o.find("suppressions=");
+  std::string merged_text;
+  if (at != std::string::npos) {
+    const size_t end = o.find(':', at);
+    const std::string file = o.substr(at + 13, end == std::string::npos ? std::string::npos : end - at - 13);
+    std::ifstream in(file);
+    merged_text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ifstream mine(fs::path(WTEX_SOURCE_DIR) / "tests/runtime/window/lsan_window.supp");
+  merged_text += '\n';
+  merged_text.append(std::istreambuf_iterator<char>(mine), std::istreambuf_iterator<char>());
+  const fs::path merged = scratch() / "lsan_merged.supp";
+  std::ofstream(merged) << merged_text;
+  return "LSAN_OPTIONS=suppressions=" + merged.string() + ":print_suppressions=0 ";
+}
+
+std::string xvfb() { return lsan_env() + "xvfb-run -a -s '-screen 0 1024x768x24' "; }
+
+}  // namespace
+
+// xvfb-run -a picks a free display number, racing with other X servers that
+// start at the same moment (ctest -j): a server that failed to start is
+// retried; the viewer's own exit status is returned as it is.
+int run_xvfb(const std::string& args, std::string* log) {
+  int rc = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    rc = run(xvfb() + args, log);
+    if (log->find("Xvfb failed to start") == std::string::npos) break;
+  }
+  return rc;
+}
+
+}  // namespace window_test
