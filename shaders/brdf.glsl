@@ -51,20 +51,9 @@ float angle_between(vec3 a, vec3 b) {
 }
 
 // angles.cpp normalize_or_zero: v/|v|, or zero when |v| <= min_length or v is
-// not finite. Where |v|² is a normal float far from overflow (every normal
-// and direction of a real frame), v·inversesqrt(|v|²) directly; otherwise
-// scaled by the largest component so |v|² neither overflows nor goes
-// subnormal (a GPU may flush subnormals to 0, the CPU does not). The direct
-// path is what makes the guard cheap per fragment: the scaled one costs two
-// divisions and measured 3 % of the fish draw on llvmpipe.
-const float kMinDirectLength2 = 1e-30;  // well above FLT_MIN (1.2e-38)
-const float kMaxDirectLength2 = 1e30;   // well below FLT_MAX (3.4e38)
+// not finite. Scaled by the largest component so |v|² neither overflows nor
+// goes subnormal (a GPU may flush subnormals to 0, the CPU does not).
 vec3 normalize_or_zero(vec3 v, float min_length) {
-  float len2 = dot(v, v);
-  if (len2 > kMinDirectLength2 && len2 < kMaxDirectLength2) {  // false for NaN and inf
-    float inv = inversesqrt(len2);                              // len2 > 0 checked
-    return len2 * inv > min_length ? v * inv : vec3(0.0);       // len2 · inv = |v|
-  }
   vec3 a = abs(v);
   float m = max(a.x, max(a.y, a.z));
   // |v| < 2m, so m <= min_length/2 means too short; the negation catches NaN.
