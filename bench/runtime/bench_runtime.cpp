@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_runtime: %s\n", t.error().message().c_str());
       return 1;
     }
+    // What the new view's draw cleared and rendered: its mesh rectangle with the last view's.
+    const double area = double(v.last_render_area().area()) / (double(width) * height);  // sizes >= 1
     // The same view again: no decode, the draw alone (what a window redraw costs).
     const auto r0 = std::chrono::steady_clock::now();
     auto redrawn = v.render(view.value());
@@ -143,7 +145,7 @@ int main(int argc, char** argv) {
       if (redrawn->draw_ms > 0) dv.ratio.push_back(vr->draw_ms / redrawn->draw_ms);
     }
     if (i == 0) continue;  // first frame: pipeline warm-up
-    area_share.push_back(double(v.last_render_area().area()) / (double(width) * height));  // sizes >= 1
+    area_share.push_back(area);
     wall_ms.push_back(wall);
     redraw_wall_ms.push_back(redraw);
     decode_ms.push_back(t->decode_ms);
@@ -155,7 +157,8 @@ int main(int argc, char** argv) {
               "lands where no atlas slot holds its samples and decodes its blend once\n",
               median(decode_ms), median(table_ms), 360.0 / views);
   std::printf("draw %ux%u     %.2f ms GPU median (RGBA16F target, the default)\n", width, height, median(draw_ms));
-  std::printf("  render area     %.0f %% of the frame (median): the mesh's screen rectangle with the last frame's\n",
+  std::printf("  render area     %.0f %% of the frame (median) for a new view: its mesh's screen rectangle with the "
+              "last view's\n",
               100.0 * median(area_share));
   for (int k = 0; k < 2; ++k)
     std::printf("  %s%.2f ms GPU median redraw with %s; median ratio to the default's redraw of the same view %.3f\n",
