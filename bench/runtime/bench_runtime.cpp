@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     variants[k].viewer = std::move(r.value());
   }
   std::vector<double> area_share;
-  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms;
+  std::vector<double> decode_ms, table_ms, draw_ms, frame_ms, wall_ms, redraw_wall_ms, redraw_ms;
   for (uint32_t i = 0; i < views; ++i) {
     // Azimuths between the captured samples: each one is a new blend.
     ViewRequest req;
@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
     }
     if (i == 0) continue;  // first frame: pipeline warm-up
     area_share.push_back(area);
+    redraw_ms.push_back(redrawn->draw_ms);
     wall_ms.push_back(wall);
     redraw_wall_ms.push_back(redraw);
     decode_ms.push_back(t->decode_ms);
@@ -157,6 +158,9 @@ int main(int argc, char** argv) {
               "lands where no atlas slot holds its samples and decodes its blend once\n",
               median(decode_ms), median(table_ms), 360.0 / views);
   std::printf("draw %ux%u     %.2f ms GPU median (RGBA16F target, the default)\n", width, height, median(draw_ms));
+  std::printf("  redraw          %.2f ms GPU median: the same view drawn again (no decode; what the variants below "
+              "are compared with)\n",
+              median(redraw_ms));
   std::printf("  render area     %.0f %% of the frame (median) for a new view: its mesh's screen rectangle with the "
               "last view's\n",
               100.0 * median(area_share));
