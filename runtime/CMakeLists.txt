@@ -87,4 +87,10 @@ add_subdirectory(window)
 if(WTEX_BUILD_BENCH)
   add_executable(bench_runtime ${PROJECT_SOURCE_DIR}/bench/runtime/bench_runtime.cpp)
   target_link_libraries(bench_runtime PRIVATE wtex_runtime CLI11::CLI11)
+  # Variants of the draw side by side in one process: edits copies of
+  # shaders/ and compiles them with the same glslangValidator as the build.
+  add_executable(bench_draw_variants ${PROJECT_SOURCE_DIR}/bench/runtime/bench_draw_variants.cpp)
+  target_link_libraries(bench_draw_variants PRIVATE wtex_runtime CLI11::CLI11)
+  target_compile_definitions(bench_draw_variants PRIVATE WTEX_SHADER_DIR="${wtex_shader_dir}"
+                                                         WTEX_GLSLANG="${WTEX_GLSLANG}")
 endif()

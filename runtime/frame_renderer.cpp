@@ -33,12 +33,12 @@ Result<FrameFormat> parse_frame_format(const std::string& name) {
 const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "half" : "float"; }
 
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
-                                                             uint32_t width, uint32_t height, bool cull_back_faces,
-                                                             FrameFormat format, bool clear_object_rect) {
+                                                             uint32_t width, uint32_t height,
+                                                             const FrameRendererOptions& options) {
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
-  r->cull_ = cull_back_faces;
-  r->object_rect_ = clear_object_rect;
-  r->color_format_ = format == FrameFormat::Half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
+  r->options_ = options;
+  r->color_format_ =
+      options.format == FrameFormat::Half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
   WTEX_TRY(r->create_targets(width, height));
   WTEX_TRY(r->create_descriptors());
   WTEX_TRY(r->create_pipeline());
@@ -175,7 +175,8 @@ Status FrameRenderer::create_pipeline() {
   auto vs = create_shader(ctx_, mesh_vert);
   if (!vs) return vs.error();
   vertex_shader_ = std::move(vs.value());
-  auto fs = create_shader(ctx_, shade_frag);
+  auto fs = options_.fragment_spirv.empty() ? create_shader(ctx_, shade_frag)
+                                            : create_shader(ctx_, options_.fragment_spirv);
   if (!fs) return fs.error();
   fragment_shader_ = std::move(fs.value());
   // The common case (one light) now, so that a device that cannot build the
@@ -236,7 +237,7 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   // test alone resolves visibility. Outward faces project counter-clockwise
   // in Vulkan's framebuffer (y down) under the OpenCV camera (x right, y
   // down, z forward).
-  rs.cullMode = cull_ ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+  rs.cullMode = options_.cull_back_faces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
   rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
@@ -287,8 +288,9 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   light_count_ = u.light_count;
   // Clear and render only where this frame's mesh can be and where the
   // last frame's was (it may have left pixels there).
-  drawn_ = object_rect_ ? project_box(u.view_proj.m, gpu_.bounds_lo, gpu_.bounds_hi, width_, height_)
-                        : full_rect(width_, height_);
+  drawn_ = options_.clear_object_rect
+               ? project_box(u.view_proj.m, gpu_.bounds_lo, gpu_.bounds_hi, width_, height_)
+               : full_rect(width_, height_);
   area_ = unite(last_drawn_, drawn_);
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "common/image/image.h"
 #include "runtime/gpu_container.h"
@@ -14,22 +15,33 @@ namespace wtex::runtime {
 
 // The colour target's format (--frame-format). Half keeps 11 significant
 // bits (within 2^-10 relative: Vulkan lets the write round toward zero;
-// far below an 8-bit PNG step) and made the fish draw 16 % faster on
-// llvmpipe than Float (docs/performance.md); Float keeps the shader's
-// float32 result for EXR output.
+// far below an 8-bit PNG step); Float keeps the shader's float32 result
+// for EXR output and made the fish draw 6-15 % slower on llvmpipe
+// (docs/performance.md).
 enum class FrameFormat { Half, Float };
 // "half" / "float"; InvalidArgument names the option otherwise.
 Result<FrameFormat> parse_frame_format(const std::string& name);
 const char* frame_format_name(FrameFormat f);
 
+struct FrameRendererOptions {
+  // Drop faces whose outward side (upload_container winds every face
+  // outward) points away from the camera, as the decode does.
+  bool cull_back_faces = false;
+  FrameFormat format = FrameFormat::Half;
+  // Each frame clears and renders only the union of its mesh's screen
+  // rectangle and the previous frame's (the pixels the previous frame may
+  // have drawn); off: the whole target every frame.
+  bool clear_object_rect = true;
+  // SPIR-V of a variant of shaders/shade.frag with the same interface, for
+  // a benchmark that times what each part of the shader costs
+  // (bench_draw_variants); empty: the built-in shader.
+  std::vector<uint32_t> fragment_spirv;
+};
+
 class FrameRenderer {
  public:
-  // cull_back_faces: drop faces whose outward side (upload_container winds
-  // every face outward) points away from the camera, as the decode does.
   static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
-                                                       uint32_t height, bool cull_back_faces = false,
-                                                       FrameFormat format = FrameFormat::Half,
-                                                       bool clear_object_rect = true);
+                                                       uint32_t height, const FrameRendererOptions& options);
   Status set_uniforms(const gpu::FrameUniforms& u);
   // The render pass over the rectangle set_uniforms chose; the pixels
   // outside it keep the background the target was cleared to.
@@ -54,11 +66,7 @@ class FrameRenderer {
   const Context& ctx_;
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
-  bool cull_ = false;
-  // clear_object_rect: each frame clears and renders only the union of its
-  // mesh's screen rectangle and the previous frame's (the pixels the
-  // previous frame may have drawn); off: the whole target every frame.
-  bool object_rect_ = true;
+  FrameRendererOptions options_;
   PixelRect area_, last_drawn_;  // last_drawn_ starts as the whole target
   PixelRect drawn_;              // this frame's mesh rectangle (set_uniforms)
   VkFormat color_format_ = VK_FORMAT_R16G16B16A16_SFLOAT;

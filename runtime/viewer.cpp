@@ -162,8 +162,12 @@ Status Viewer::decode_into(AtlasSlot& slot, uint32_t index, const std::vector<de
 Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   if (!renderer_ || view.width != width_ || view.height != height_) {
     renderer_.reset();
-    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, options_.cull_back_faces,
-                                   options_.frame_format, options_.clear_object_rect);
+    FrameRendererOptions fo;
+    fo.cull_back_faces = options_.cull_back_faces;
+    fo.format = options_.frame_format;
+    fo.clear_object_rect = options_.clear_object_rect;
+    fo.fragment_spirv = options_.fragment_spirv;
+    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, fo);
     if (!r) return r.error();
     renderer_ = std::move(r.value());
     width_ = view.width;

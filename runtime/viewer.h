@@ -60,6 +60,9 @@ struct ViewerOptions {
   // frame's): the rest of the target keeps its background. Off: the whole
   // target every frame; bench_runtime and the tests compare the two.
   bool clear_object_rect = true;
+  // A variant of shaders/shade.frag as SPIR-V (FrameRendererOptions); empty:
+  // the built-in shader. Only bench_draw_variants sets it.
+  std::vector<uint32_t> fragment_spirv;
 };
 
 struct FrameTimings {

@@ -23,7 +23,9 @@ const float kFloatMax = 3.40282347e38;
 // where acos(a·b) loses half its digits. GLSL leaves atan(0, 0) undefined, so
 // a zero vector returns 0 explicitly (as angles.cpp does).
 //
-// The atan2 is written out: llvmpipe's built-in cost 5 % of the fish draw.
+// The atan2 is written out for accuracy: llvmpipe's built-in is off by up to
+// 3.3e-6 rad on the hard cases of tests/stability/brdf, this by 2.4e-7, and
+// it is the same on every device; it draws as fast (bench_draw_variants).
 // With s = |a×b| >= 0 the angle is atan(q) or π/2 − atan(q) for
 // q = min(s, |c|) / max(s, |c|) in [0, 1], reflected to π − angle when c < 0.
 // atan(q) = q P(q²), P of degree 7 fitted to atan(q)/q on Chebyshev nodes

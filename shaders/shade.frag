@@ -21,9 +21,10 @@ layout(constant_id = 2) const bool HW_FILTER = true;
 layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;
 // Lights that are on (frame.light_count), as a constant so the loop unrolls
 // and each light's uniforms are loaded at a fixed offset: with a runtime
-// bound llvmpipe indexes the light arrays per lane, which cost 13-16 % of
-// the 1280x720 fish draw (docs/performance.md, "Draw costs, in one
-// process"). FrameRenderer builds the pipelines of a count on first use.
+// bound llvmpipe indexes the light arrays per lane, and the fish draw at
+// 1280x720 took 16-21 % longer (bench_draw_variants; docs/performance.md,
+// "Draw costs, in one process"). FrameRenderer builds the pipelines of a
+// count on first use.
 layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
