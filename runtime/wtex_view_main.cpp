@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/median.h"
 #include "runtime/headless_presenter.h"
 #include "runtime/viewer.h"
 #include "runtime/window/viewer_script.h"
@@ -20,12 +21,7 @@
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);  // n >= 2 in the even case
-}
+using wtex::median;
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "wtex-view: %s\n", message.c_str());

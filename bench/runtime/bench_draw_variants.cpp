@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/median.h"
 #include "runtime/viewer.h"
 
 namespace {
@@ -104,11 +105,7 @@ std::vector<uint32_t> compile_variant(const Variant& v, const fs::path& shader_d
   return words;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using wtex::median;
 
 }  // namespace
 

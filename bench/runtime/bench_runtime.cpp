@@ -11,17 +11,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/median.h"
 #include "common/core/parallel.h"
 #include "common/decode/block_decoder.h"
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime/viewer.h"
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using wtex::median;
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/median.h"
 #include "common/image/srgb.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/glfw_window.h"
@@ -31,12 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);  // n >= 2 in the even case
-}
+using wtex::median;
 
 // ImGui's colours are meant as sRGB codes; the swapchain is an sRGB format
 // that encodes on write, so the style is converted to linear once.
