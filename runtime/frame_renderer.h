@@ -53,7 +53,6 @@ class FrameRenderer {
   Result<ImageF> read_color(bool with_coverage = false) const;
   // The colour target itself (GENERAL layout once a frame has finished).
   const Image& color_target() const { return color_; }
-  VkFormat color_format() const { return color_format_; }
 
  private:
   FrameRenderer(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}

@@ -120,7 +120,7 @@ TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
 }
 
 // The default RGBA16F target holds the shader's float32 result rounded to
-// half: within one half ulp, 2^-10 relative, of the RGBA32F target
+// half: within one ulp of half precision, 2^-10 relative, of the RGBA32F target
 // (--frame-format float) at every pixel (Vulkan lets the attachment write
 // round toward zero, and llvmpipe does), and both agree with the CPU
 // reference.
@@ -142,7 +142,7 @@ TEST(RenderAgreement, HalfTargetIsTheFloatTargetRoundedToHalf) {
   size_t differ = 0;
   for (size_t i = 0; i < frames[0].data.size(); ++i) {
     const float h = frames[0].data[i], f = frames[1].data[i];
-    // One half ulp: relative 2^-10, or 2^-24 absolute below half's normal range.
+    // One ulp of half precision: relative 2^-10, or 2^-24 absolute below its normal range.
     ASSERT_LE(std::fabs(h - f), std::fabs(f) * 0x1p-10f + 0x1p-24f) << "value " << i;
     if (h != f) ++differ;
   }
