@@ -8,19 +8,30 @@
 namespace wtex::runtime {
 
 Error vk_error(VkResult r, const std::string& what) {
-  // The results a working program can still meet at run time get a name and
-  // a hint, so that running out of GPU memory or losing the device reads as
-  // what it is.
+  // The results a working program can still meet at run time get a name, a
+  // hint and their own error code, so that running out of GPU memory or
+  // losing the device reads as what it is; the rest are Unsupported (the
+  // device cannot do what was asked).
   std::string name;
+  ErrorCode code = ErrorCode::Unsupported;
   switch (r) {
-    case VK_ERROR_OUT_OF_HOST_MEMORY: name = "VK_ERROR_OUT_OF_HOST_MEMORY: out of host memory"; break;
-    case VK_ERROR_OUT_OF_DEVICE_MEMORY: name = "VK_ERROR_OUT_OF_DEVICE_MEMORY: out of GPU memory (try a smaller --budget or object)"; break;
-    case VK_ERROR_DEVICE_LOST: name = "VK_ERROR_DEVICE_LOST: the GPU device was lost (driver reset or hang)"; break;
+    case VK_ERROR_OUT_OF_HOST_MEMORY:
+      name = "VK_ERROR_OUT_OF_HOST_MEMORY: out of host memory";
+      code = ErrorCode::OutOfMemory;
+      break;
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY:
+      name = "VK_ERROR_OUT_OF_DEVICE_MEMORY: out of GPU memory (try a smaller --budget or object)";
+      code = ErrorCode::OutOfMemory;
+      break;
+    case VK_ERROR_DEVICE_LOST:
+      name = "VK_ERROR_DEVICE_LOST: the GPU device was lost (driver reset or hang)";
+      code = ErrorCode::DeviceLost;
+      break;
     case VK_ERROR_INITIALIZATION_FAILED: name = "VK_ERROR_INITIALIZATION_FAILED"; break;
     default: break;
   }
-  return make_error(ErrorCode::Unsupported, what + " failed (VkResult " + std::to_string(static_cast<int>(r)) +
-                                                (name.empty() ? "" : ", " + name) + ")");
+  return make_error(code, what + " failed (VkResult " + std::to_string(static_cast<int>(r)) +
+                              (name.empty() ? "" : ", " + name) + ")");
 }
 
 namespace {

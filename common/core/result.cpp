@@ -15,6 +15,8 @@ const char* error_code_name(ErrorCode code) {
     case ErrorCode::InvalidData: return "InvalidData";
     case ErrorCode::Unsupported: return "Unsupported";
     case ErrorCode::NotFound: return "NotFound";
+    case ErrorCode::OutOfMemory: return "OutOfMemory";
+    case ErrorCode::DeviceLost: return "DeviceLost";
   }
   return "UnknownError";
 }

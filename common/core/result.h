@@ -23,6 +23,8 @@ enum class ErrorCode {
   InvalidData,         // well-formed bytes with impossible content (NaN, …)
   Unsupported,         // valid input that this build cannot handle
   NotFound,            // a named file, section or key is missing
+  OutOfMemory,         // host or GPU memory ran out (VK_ERROR_OUT_OF_*_MEMORY)
+  DeviceLost,          // the GPU device stopped working mid-run (VK_ERROR_DEVICE_LOST)
 };
 
 const char* error_code_name(ErrorCode code);

@@ -74,6 +74,9 @@ void expect_clean_failure(const Fault& fault, const std::string& extra, const st
   EXPECT_NE(log.find("wtex-view: "), std::string::npos) << log;
   EXPECT_NE(log.find(fault.call + " failed"), std::string::npos) << log;
   EXPECT_NE(log.find(fault.result + ": " + words), std::string::npos) << log;
+  // The error's category says what happened, not "Unsupported".
+  const std::string code = fault.result == "VK_ERROR_DEVICE_LOST" ? "DeviceLost: " : "OutOfMemory: ";
+  EXPECT_NE(log.find(code), std::string::npos) << log;
   if (!where.empty()) {
     EXPECT_NE(log.find(where), std::string::npos) << log;
   }
@@ -181,6 +184,7 @@ TEST_F(ViewerFaults, OpenReportsOutOfGpuMemory) {
     ASSERT_FALSE(v.ok());
     EXPECT_NE(v.error().message().find("vkAllocateMemory failed"), std::string::npos) << v.error().message();
     EXPECT_NE(v.error().message().find(kOomWords), std::string::npos) << v.error().message();
+    EXPECT_EQ(v.error().code(), wtex::ErrorCode::OutOfMemory) << v.error().message();
   }
   EXPECT_TRUE(fault_test::report_has(report, "injected vkAllocateMemory 3 VK_ERROR_OUT_OF_DEVICE_MEMORY"));
   EXPECT_TRUE(fault_test::report_has(report, "destroyed instance"));
@@ -201,10 +205,12 @@ TEST_F(ViewerFaults, DeviceLostInRenderStaysAnErrorAndTearsDownCleanly) {
     ASSERT_FALSE(first.ok());
     EXPECT_NE(first.error().message().find("vkQueueWaitIdle failed"), std::string::npos) << first.error().message();
     EXPECT_NE(first.error().message().find(kLostWords), std::string::npos) << first.error().message();
+    EXPECT_EQ(first.error().code(), wtex::ErrorCode::DeviceLost) << first.error().message();
     // The loss is sticky: the next frame and a read-back fail at once.
     auto second = v.value()->render(view.value());
     ASSERT_FALSE(second.ok());
     EXPECT_NE(second.error().message().find(kLost), std::string::npos) << second.error().message();
+    EXPECT_EQ(second.error().code(), wtex::ErrorCode::DeviceLost) << second.error().message();
     auto frame = v.value()->read_frame();
     ASSERT_FALSE(frame.ok());
     EXPECT_NE(frame.error().message().find(kLost), std::string::npos) << frame.error().message();

@@ -60,6 +60,7 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
     EXPECT_NE(log.find(f.call, call_at == std::string::npos ? 0 : call_at), std::string::npos) << log;
     EXPECT_NE(log.find(" failed (VkResult "), std::string::npos) << log;
     EXPECT_NE(log.find(f.result), std::string::npos) << log;
+    EXPECT_NE(log.find(f.result == "VK_ERROR_DEVICE_LOST" ? "DeviceLost: " : "OutOfMemory: "), std::string::npos) << log;
     EXPECT_EQ(log.find("vulkan validation:"), std::string::npos) << "the error path broke a Vulkan rule:\n" << log;
     EXPECT_TRUE(fault_test::report_has(report, "destroyed device")) << log;
     EXPECT_TRUE(fault_test::report_has(report, "destroyed instance")) << log;
