@@ -153,9 +153,11 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
       return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
     g.block_count = static_cast<uint32_t>(cv.block_count());
     g.has_residual = g.block_count > 0;
-    WTEX_TRY(up(g.blocks, cv.block_table_bytes(), "coefficient block table"));
     const uint64_t limit = entry_binding_bytes > 0 ? std::min(entry_binding_bytes, ctx.max_binding_bytes())
                                                    : ctx.max_binding_bytes();
+    g.block_table_bound = cv.block_table_bytes().size() <= limit;
+    WTEX_TRY(up(g.blocks, g.block_table_bound ? cv.block_table_bytes() : std::span<const uint8_t>{},
+                "coefficient block table"));
     g.raw_entries_bound = cv.entry_bytes().size() <= limit;
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }

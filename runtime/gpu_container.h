@@ -25,6 +25,11 @@ struct GpuContainer {
   // splits its own copy of them (runtime/entry_chunks.h), and the paths
   // that read raw entries refuse the container.
   bool raw_entries_bound = true;
+  // The same for the block table (32 bytes per block: about 4.2 million
+  // blocks fill 128 MiB): above one binding `blocks` is a placeholder, the
+  // grouped separable decode binds its own copy of each chunk's records,
+  // and the other paths refuse the container.
+  bool block_table_bound = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
   Image residual;          // R32F, 3 layers (channel) per slot, GENERAL layout after create
   // CPU devices (lavapipe): the residual atlas has LINEAR tiling and
@@ -51,10 +56,11 @@ struct GpuContainer {
 
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
-// mesh or block table above one storage binding, entries past 2^31).
-// entry_binding_bytes: the most bytes of raw entries one binding may hold
-// (0: the device's maxStorageBufferRange; smaller in tests), above which
-// they are not uploaded (raw_entries_bound false).
+// mesh above one storage binding, entries past 2^31).
+// entry_binding_bytes: the most bytes of raw entries, or of the block table,
+// one binding may hold (0: the device's maxStorageBufferRange; smaller in
+// tests), above which they are not uploaded (raw_entries_bound,
+// block_table_bound false).
 // alias_residual: give the residual atlas LINEAR tiling and a buffer over
 // its texels where the device is a CPU (lavapipe) that samples, filters and
 // stores such images; elsewhere (a GPU samples tiled images faster) and

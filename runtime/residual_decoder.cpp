@@ -8,6 +8,7 @@
 
 #include "common/decode/block_decoder.h"
 #include "common/container/float16.h"
+#include "common/container/format.h"
 #include "runtime/pipeline_util.h"
 #include "shaders/runtime_layout.h"
 #include "wtex_shaders/patch_decode_comp.h"
@@ -36,6 +37,7 @@ constexpr BindingSpec kBindings[] = {
 constexpr size_t kTableBindings = 6;
 constexpr size_t kSeparableBindings = 11;
 constexpr uint32_t kPatchGroupSize = 32;  // local_size_x of patch_decode.comp
+constexpr uint64_t kBlockRecordBytes = sizeof(container::BlockRecord);
 
 // Unrolled builds of patch_decode.comp (runtime/CMakeLists.txt): the patch
 // stays in registers. Other shapes use the generic loop build.
@@ -74,11 +76,15 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   d->binding_bytes_ = binding_bytes > 0 ? std::min(binding_bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
   // Every path but the grouped one reads the raw entries in one binding.
   const bool grouped = group_by_sample && d->view_->decomposition() == container::BlockDecomposition::Separable;
-  if (!grouped && !gpu.raw_entries_bound)
+  if (!grouped && (!gpu.raw_entries_bound || !gpu.block_table_bound)) {
+    const bool entries = !gpu.raw_entries_bound;
+    const size_t bytes = entries ? c.coefficients->entry_bytes().size() : c.coefficients->block_table_bytes().size();
     return make_error(ErrorCode::LimitExceeded,
-                      "the coefficient entries (" + std::to_string(c.coefficients->entry_bytes().size()) +
-                          " bytes) exceed one storage binding's " + std::to_string(d->binding_bytes_) +
+                      std::string(entries ? "the coefficient entries (" : "the coefficient block table (") +
+                          std::to_string(bytes) + " bytes) exceed one storage binding's " +
+                          std::to_string(d->binding_bytes_) +
                           "; only the separable decode with entries grouped by sample splits them across bindings");
+  }
   auto lb = create_buffer(ctx, std::max<uint64_t>(16, uint64_t(gpu.block_count) * 4), kStorageDst,
                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!lb) return lb.error();
@@ -136,7 +142,9 @@ Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chun
   auto set = allocate_set(ctx_, set_layout_, bindings);
   if (!set) return set.error();
   VkDescriptorSet ds = set->set;
-  write_buffer(ctx_, ds, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.blocks.buffer);
+  // Grouped: the chunk's own block records (patch_decode.comp reads them
+  // from block_base), so the block table never has to fit one binding.
+  write_buffer(ctx_, ds, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, chunk ? chunk->blocks.buffer : gpu_.blocks.buffer);
   write_buffer(ctx_, ds, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.entries.buffer);
   write_buffer(ctx_, ds, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, limits_.buffer);
   write_buffer(ctx_, ds, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
@@ -264,9 +272,12 @@ Status ResidualDecoder::create_chunks() {
   const bool fp16 = precision_ == DecodePrecision::Fp16;
   const uint32_t entry_bytes = fp16 ? 4 : 8;
   const uint64_t offset_bytes = (uint64_t(row_->sample_count()) + 1) * sizeof(uint32_t);
+  // A chunk also binds its blocks' records (one binding): it fits when the
+  // larger of the two per-block costs does.
+  const uint64_t per_block_bytes = std::max<uint64_t>(offset_bytes, kBlockRecordBytes);
   std::vector<uint32_t> counts(gpu_.block_count);
   for (uint32_t b = 0; b < gpu_.block_count; ++b) counts[b] = view_->block(b).entry_count;
-  auto plan = plan_entry_chunks(counts, entry_bytes, offset_bytes, binding_bytes_);
+  auto plan = plan_entry_chunks(counts, entry_bytes, per_block_bytes, binding_bytes_);
   if (!plan) return plan.error();
   chunk_plan_ = plan.value();
   chunks_.resize(plan->size());
@@ -274,6 +285,11 @@ Status ResidualDecoder::create_chunks() {
     Chunk& ch = chunks_[k];
     const EntryChunk& span = chunk_plan_[k];
     const uint32_t n = span.end_block - span.first_block;
+    auto bb = upload_buffer(ctx_, view_->block_table_bytes().subspan(size_t(span.first_block) * kBlockRecordBytes,
+                                                                     size_t(n) * kBlockRecordBytes),
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (!bb) return bb.error();
+    ch.blocks = std::move(bb.value());
     auto ob = create_buffer(ctx_, std::max<uint64_t>(16, n * offset_bytes), kStorageDst,
                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!ob) return ob.error();

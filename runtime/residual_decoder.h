@@ -95,7 +95,9 @@ class ResidualDecoder {
   uint64_t fp16_clamped_ = 0;
   // Grouped path: per chunk of blocks (chunk_plan_[k]) its offsets, entries and set.
   struct Chunk {
-    Buffer sample_offsets, grouped_entries;
+    // Its blocks' records (a slice of the block table, from block
+    // first_block), its per-sample offsets and its grouped entries.
+    Buffer blocks, sample_offsets, grouped_entries;
     DescriptorSet set;
   };
   std::vector<Chunk> chunks_;

@@ -33,11 +33,13 @@ struct ViewerOptions {
   // Separable containers: the GPU entries' coefficient precision
   // (--precision; docs/runtime.md, "Float16 entries").
   DecodePrecision precision = DecodePrecision::Fp32;
-  // The most bytes of coefficient entries one storage binding may hold
-  // (0: the device's maxStorageBufferRange). Grouped separable entries
-  // above it are split into chunks, one dispatch each; raw entries above it
-  // are not uploaded, and the paths that read them (Mallat, ungrouped)
-  // refuse the container. Tests set it low to split or refuse a small one.
+  // The most bytes of coefficient entries, or of the block table, one
+  // storage binding may hold (0: the device's maxStorageBufferRange).
+  // Grouped separable entries above it are split into chunks, one dispatch
+  // each, with each chunk's block records bound on their own; raw entries
+  // or a block table above it are not uploaded, and the paths that read
+  // them (Mallat, ungrouped) refuse the container. Tests set it low to
+  // split or refuse a small one.
   uint64_t entry_binding_bytes = 0;
   // Separable containers: decode each grid sample a view blends into its
   // own atlas slot and blend them in the draw, so views between the same

@@ -41,7 +41,8 @@ layout(constant_id = 7) const bool ATLAS_BUFFER = false;
 
 layout(push_constant) uniform Push { PatchDecodePush pc; };
 // BlockRecord of common/container/format.h as 8 uints: face, channel,
-// first_entry (lo, hi), entry_count, scale bits, reserved x2.
+// first_entry (lo, hi), entry_count, scale bits, reserved x2. GROUPED: the
+// records of the bound chunk's blocks only, the first being block_base.
 layout(std430, set = 0, binding = 0) readonly buffer Blocks { uint blocks[]; };
 // EntryRecord: (packed index, value bits).
 layout(std430, set = 0, binding = 1) readonly buffer Entries { uvec2 entries[]; };
@@ -76,11 +77,13 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= pc.block_count) return;
   uint b = decode_list[pc.list_base + i];
-  uint face = blocks[b * 8u + 0u];
-  uint channel = blocks[b * 8u + 1u];
-  uint first = blocks[b * 8u + 2u];  // the CPU refused containers with entries past 2^31
+  // GROUPED binds the chunk's own block records, from its first block.
+  uint r = GROUPED ? b - pc.block_base : b;
+  uint face = blocks[r * 8u + 0u];
+  uint channel = blocks[r * 8u + 1u];
+  uint first = blocks[r * 8u + 2u];  // the CPU refused containers with entries past 2^31
   // FP16 entries hold the coefficient with the block scale already applied.
-  float scale = FP16 ? 1.0 : uintBitsToFloat(blocks[b * 8u + 5u]);
+  float scale = FP16 ? 1.0 : uintBitsToFloat(blocks[r * 8u + 5u]);
   uint n = limits[b];
   uint x_mask = (1u << pc.x_bits) - 1u;
   uint y_mask = (1u << pc.y_bits) - 1u;

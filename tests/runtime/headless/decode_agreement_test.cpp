@@ -259,6 +259,43 @@ TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
   }
 }
 
+// A block table above one binding: the grouped decode binds each chunk's
+// own block records and still agrees with the CPU at sampled and blended
+// views and two budgets; the ungrouped path, which reads the whole table
+// in one binding, refuses the container and says why.
+TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
+  const std::string path = runtime_test::sphere_container("separable_sparse");
+  auto c = wtex::container::read_container(path);
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  const auto& cv = *c->view().coefficients;
+  uint64_t largest = 0;
+  for (size_t b = 0; b < cv.block_count(); ++b) largest = std::max<uint64_t>(largest, cv.block(b).entry_count);
+  const uint64_t binding = cv.block_table_bytes().size() / 2;
+  ASSERT_GE(binding, largest * 8) << "the sphere's largest block must fit the test's binding";
+  ViewerOptions o = runtime_test::test_options();
+  o.cull_back_faces = false;  // the whole atlas is compared
+  o.entry_binding_bytes = binding;
+  {
+    auto v = Viewer::open(path, o);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    EXPECT_NE(v.value()->decode_path().find(" bindings)"), std::string::npos) << v.value()->decode_path();
+    for (double budget : {1.0, 0.3}) {
+      expect_atlas_agrees(*v.value(), {{0u, 1.0f}}, budget);
+      expect_atlas_agrees(*v.value(), {{13u, 0.25f}, {14u, 0.75f}}, budget);
+    }
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+  o.group_entries_by_sample = false;
+  auto refused = Viewer::open(path, o);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code(), wtex::ErrorCode::LimitExceeded);
+  const std::string message = refused.error().message();
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  ASSERT_LE(cv.entry_bytes().size(), binding) << "the raw entries must fit, so that the table is what is refused";
+  EXPECT_NE(message.find("the coefficient block table"), std::string::npos) << message;
+  EXPECT_NE(message.find("exceed one storage binding"), std::string::npos) << message;
+}
+
 INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
                          ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split",
                                            "separable_image", "mallat"),

@@ -22,9 +22,11 @@ fs::path scratch() { return wtex_test::process_scratch("wtex_runtime_test"); }
 namespace {
 // Encoder flags of each container variant.
 std::string variant_flags(const std::string& variant) {
-  if (variant == "mallat") return " --decomposition mallat";
-  if (variant == "separable_l2") return " --decomposition separable --levels 2";  // no unrolled shader: loop build
-  if (variant == "separable") return " --decomposition separable";
+  if (variant == "mallat") return " --decomposition mallat --coefficients 20000";
+  if (variant == "separable_l2") return " --decomposition separable --levels 2 --coefficients 20000";  // no unrolled shader: loop build
+  if (variant == "separable") return " --decomposition separable --coefficients 20000";
+  // Few entries per block: the raw entries take fewer bytes than the block table.
+  if (variant == "separable_sparse") return " --decomposition separable --coefficients 600";
   throw std::runtime_error("unknown sphere container variant " + variant);
 }
 }  // namespace
@@ -37,7 +39,7 @@ fs::path sphere_container(const std::string& variant) {
   if (fs::exists(dir / "session" / "session.json")) {
     std::string log;
     if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + out.string() +
-                " --coefficients 20000 -m 8" + variant_flags(variant),
+                " -m 8" + variant_flags(variant),
             &log) != 0)
       throw std::runtime_error("wtex-encode failed: " + log);
     return out;
@@ -58,7 +60,7 @@ fs::path sphere_container(const std::string& variant) {
           &log) != 0)
     throw std::runtime_error("wtex-simulate failed: " + log);
   if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + out.string() +
-              " --coefficients 20000 -m 8" + variant_flags(variant),
+              " -m 8" + variant_flags(variant),
           &log) != 0)
     throw std::runtime_error("wtex-encode failed: " + log);
   return out;
