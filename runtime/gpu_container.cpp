@@ -32,23 +32,27 @@ namespace {
 constexpr VkImageUsageFlags kResidualUsage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                              VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
-// A CPU device whose LINEAR R32F images can be sampled with linear
-// filtering, stored to and copied, with enough layers, and small enough
+// Formats of the two residual atlas layouts (GpuContainer::residual).
+constexpr VkFormat kPackedFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kTiledFormat = VK_FORMAT_R32_SFLOAT;
+
+// A CPU device whose LINEAR RGBA32F images can be sampled with linear
+// filtering, stored to and copied, with a layer per slot, and small enough
 // for one storage binding.
 bool can_alias_residual(const Context& ctx, uint32_t w, uint32_t h) {
   if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return false;
   VkFormatProperties fp{};
-  vkGetPhysicalDeviceFormatProperties(ctx.physical(), VK_FORMAT_R32_SFLOAT, &fp);
+  vkGetPhysicalDeviceFormatProperties(ctx.physical(), kPackedFormat, &fp);
   const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
                                     VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
                                     VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   if ((fp.linearTilingFeatures & need) != need) return false;
   VkImageFormatProperties p{};
-  if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), VK_FORMAT_R32_SFLOAT, VK_IMAGE_TYPE_2D,
+  if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), kPackedFormat, VK_IMAGE_TYPE_2D,
                                                VK_IMAGE_TILING_LINEAR, kResidualUsage, 0, &p) != VK_SUCCESS)
     return false;
-  const uint64_t bytes = uint64_t(w) * h * 3 * kResidualSlots * 4;
-  return p.maxArrayLayers >= 3 * kResidualSlots && w <= p.maxExtent.width && h <= p.maxExtent.height &&
+  const uint64_t bytes = uint64_t(w) * h * kResidualSlots * 16;
+  return p.maxArrayLayers >= kResidualSlots && w <= p.maxExtent.width && h <= p.maxExtent.height &&
          bytes <= ctx.max_binding_bytes() / 2;  // row padding stays well inside one binding
 }
 
@@ -162,7 +166,8 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
   const bool linear = alias_residual && can_alias_residual(ctx, W, H);
-  auto residual = create_image(ctx, W, H, 3 * kResidualSlots, VK_FORMAT_R32_SFLOAT, kResidualUsage,
+  auto residual = create_image(ctx, W, H, linear ? kResidualSlots : 3 * kResidualSlots,
+                               linear ? kPackedFormat : kTiledFormat, kResidualUsage,
                                VK_IMAGE_ASPECT_COLOR_BIT, linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL);
   if (!residual) return residual.error();
   g.residual = std::move(residual.value());
@@ -188,7 +193,7 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
   auto l = make_sampler(ctx, VK_FILTER_LINEAR);
   if (!l) return l.error();
   g.linear = std::move(l.value());
-  g.linear_filter = filters_linearly(ctx, VK_FORMAT_R32G32B32A32_SFLOAT) && filters_linearly(ctx, VK_FORMAT_R32_SFLOAT);
+  g.linear_filter = filters_linearly(ctx, VK_FORMAT_R32G32B32A32_SFLOAT) && filters_linearly(ctx, g.residual.format);
   return g;
 }
 

@@ -13,7 +13,7 @@
 namespace wtex::runtime {
 
 // Slots of the residual atlas: each holds a decoded residual (one grid
-// sample, or a view's blend), three layers each; the draw sums them with
+// sample, or a view's blend); the draw sums them with
 // per-frame weights (runtime/viewer.h, "atlas slots").
 inline constexpr uint32_t kResidualSlots = 2;
 
@@ -31,15 +31,21 @@ struct GpuContainer {
   // and the other paths refuse the container.
   bool block_table_bound = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
-  Image residual;          // R32F, 3 layers (channel) per slot, GENERAL layout after create
-  // CPU devices (lavapipe): the residual atlas has LINEAR tiling and
-  // `residual_texels` aliases its memory, so the separable decode writes
-  // texels with buffer stores, which llvmpipe runs far faster than
-  // imageStore (docs/performance.md). Texel (x, y) of layer l is float
-  // residual_offset + l residual_layer_pitch + y residual_row_pitch + x.
-  bool residual_aliased = false;
+  // The residual atlas, GENERAL layout after create, in one of two layouts:
+  //  - tiled (GPUs): R32F, layer 3 slot + channel, written with imageStore;
+  //  - packed (CPU devices, lavapipe): RGBA32F with LINEAR tiling, layer =
+  //    slot, channels in RGB (A unused). `residual_texels` aliases its
+  //    memory, so the decode writes texels with buffer stores, which
+  //    llvmpipe runs far faster than imageStore, and the draw fetches a
+  //    slot once instead of once per channel (docs/performance.md).
+  //    Channel c of texel (x, y) of slot k is float residual_offset +
+  //    k residual_layer_pitch + y residual_row_pitch + 4 x + c.
+  Image residual;
+  bool residual_aliased = false;  // the packed layout
   Buffer residual_texels;
   uint32_t residual_offset = 0, residual_row_pitch = 0, residual_layer_pitch = 0;
+  // Image layers per slot: 3 tiled (a channel each), 1 packed.
+  uint32_t residual_layers_per_slot() const { return residual_aliased ? 1u : 3u; }
   VkOwner<VkSampler> nearest;
   // Bilinear, clamp to edge, no mipmaps: the draw's patch lookup (shade.frag).
   VkOwner<VkSampler> linear;
@@ -61,10 +67,11 @@ struct GpuContainer {
 // one binding may hold (0: the device's maxStorageBufferRange; smaller in
 // tests), above which they are not uploaded (raw_entries_bound,
 // block_table_bound false).
-// alias_residual: give the residual atlas LINEAR tiling and a buffer over
-// its texels where the device is a CPU (lavapipe) that samples, filters and
-// stores such images; elsewhere (a GPU samples tiled images faster) and
-// when off, the atlas is an ordinary tiled image written with imageStore.
+// alias_residual: give the residual atlas the packed layout (LINEAR tiling,
+// RGBA32F, a buffer over its texels) where the device is a CPU (lavapipe)
+// that samples, filters and stores such images; elsewhere (a GPU samples
+// tiled images faster) and when off, the atlas is an ordinary tiled R32F
+// image written with imageStore.
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
                                       bool alias_residual = true, uint64_t entry_binding_bytes = 0);
 

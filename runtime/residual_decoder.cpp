@@ -34,7 +34,7 @@ constexpr BindingSpec kBindings[] = {
     {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
 };
-constexpr size_t kTableBindings = 6;
+constexpr size_t kTableBindings = 7;
 constexpr size_t kSeparableBindings = 11;
 constexpr uint32_t kPatchGroupSize = 32;  // local_size_x of patch_decode.comp
 constexpr uint64_t kBlockRecordBytes = sizeof(container::BlockRecord);
@@ -150,7 +150,11 @@ Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chun
   write_buffer(ctx_, ds, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
   write_buffer(ctx_, ds, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
   write_image(ctx_, ds, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-  if (binding_count > 6) {
+  if (!separable_) {
+    // The table shader writes binding 6 only with ATLAS_BUFFER.
+    write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 gpu_.residual_aliased ? gpu_.residual_texels.buffer : table_buffer_.buffer);
+  } else {
     write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
     // Without grouping the shader never reads 7-9, and it reads only one of
     // 8 (fp32) and 9 (fp16); the others still need a buffer.
@@ -182,9 +186,10 @@ Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
   if (!tb) return tb.error();
   table_buffer_ = std::move(tb.value());
   // The patch size sets the texel loop of each workgroup; the entry encoding
-  // how values are read.
-  const uint32_t spec[2] = {c.atlas.patch_size,
-                            c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u};
+  // how values are read; the atlas layout how texels are written.
+  const uint32_t spec[3] = {c.atlas.patch_size,
+                            c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
+                            gpu_.residual_aliased ? 1u : 0u};
   WTEX_TRY(create_pipeline(residual_decode_comp, spec, sizeof(gpu::DecodePush), kTableBindings));
   auto set = make_set(kTableBindings, nullptr);
   if (!set) return set.error();
@@ -197,6 +202,8 @@ Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
   push.y_length = il.y_length;
   push.sample_count = static_cast<uint32_t>(il.sample_count);
   push.quantized = c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u;
+  push.atlas_offset = gpu_.residual_offset;
+  push.row_pitch = gpu_.residual_row_pitch;
   store_push(push_, push);
   return ok_status();
 }
@@ -337,7 +344,8 @@ Status ResidualDecoder::set_slot(uint32_t slot) {
   if (!separable_) return ok_status();
   gpu::PatchDecodePush push{};
   std::memcpy(&push, push_.data(), sizeof(push));
-  push.layer_base = 3 * slot;
+  push.layer_base = 3 * slot;  // tiled atlas
+  push.slot = slot;            // packed atlas
   store_push(push_, push);
   return ok_status();
 }
@@ -432,7 +440,8 @@ Status ResidualDecoder::set_view(const std::vector<decode::GridWeight>& weights)
 void ResidualDecoder::record(VkCommandBuffer cb) const {
   if (!separable_) {
     VkClearColorValue zero{};
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 3};  // slot 0, the one it writes
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0,
+                                  gpu_.residual_layers_per_slot()};  // slot 0, the one it writes
     // The previous frame's draw read the atlas; faces without blocks stay 0.
     image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_SHADER_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
@@ -441,6 +450,9 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
     image_barrier(cb, gpu_.residual.image, gpu_.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    if (gpu_.residual_aliased)  // the shader writes over the cleared texels through the aliasing buffer
+      memory_barrier(cb, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   } else {
     // Every decoded block overwrites its whole patch, and faces without a
     // block stay at the zero upload_container cleared them to: no clear.

@@ -93,8 +93,7 @@ std::string Viewer::decode_path() const {
 
 std::string Viewer::atlas_writes() const {
   if (!decoder_) return "none";
-  // The Mallat shader writes with imageStore, into a linear atlas or not.
-  return gpu_->residual_aliased && decoder_->separable() ? "buffer stores (linear atlas)" : "imageStore";
+  return gpu_->residual_aliased ? "buffer stores (packed linear atlas)" : "imageStore";
 }
 
 std::string Viewer::draw_lookup() const {
@@ -259,15 +258,23 @@ Result<ImageF> Viewer::read_frame(bool with_coverage) const {
 }
 
 Result<std::vector<float>> Viewer::read_residual_atlas() const {
-  auto bytes = read_image(*ctx_, gpu_->residual, 4, VK_IMAGE_LAYOUT_GENERAL);
+  const Image& atlas = gpu_->residual;
+  const bool packed = gpu_->residual_aliased;
+  auto bytes = read_image(*ctx_, atlas, packed ? 16 : 4, VK_IMAGE_LAYOUT_GENERAL);
   if (!bytes) return bytes.error();
-  const size_t layer = size_t(gpu_->residual.width) * gpu_->residual.height * 3;  // one slot: 3 layers
-  std::vector<float> slots(bytes->size() / 4);
-  std::memcpy(slots.data(), bytes->data(), bytes->size());
-  std::vector<float> out(layer, 0.0f);
+  const size_t texels = size_t(atlas.width) * atlas.height;
+  std::vector<float> layers(bytes->size() / 4);
+  std::memcpy(layers.data(), bytes->data(), bytes->size());
+  // Channel-major (3 layers of width*height) whichever layout the atlas has:
+  // packed, slot k's texel i holds the channels at 4 (k texels + i) + c;
+  // tiled, channel c of slot k is layer 3k + c.
+  std::vector<float> out(3 * texels, 0.0f);
   for (uint32_t k = 0; k < kResidualSlots; ++k) {
-    if (slot_weights_[k] == 0.0f) continue;
-    for (size_t i = 0; i < layer; ++i) out[i] += slot_weights_[k] * slots[k * layer + i];
+    const float w = slot_weights_[k];
+    if (w == 0.0f) continue;
+    for (size_t c = 0; c < 3; ++c)
+      for (size_t i = 0; i < texels; ++i)
+        out[c * texels + i] += w * (packed ? layers[4 * (k * texels + i) + c] : layers[(3 * k + c) * texels + i]);
   }
   return out;
 }

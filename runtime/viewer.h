@@ -98,9 +98,9 @@ class Viewer {
   // How the draw reads the albedo and residual patches: "sampler bilinear"
   // (one filtered fetch per image) or "shader bilinear" (four texelFetch).
   std::string draw_lookup() const;
-  // How the decode writes the residual atlas: "buffer stores (linear
-  // atlas)" (separable path, CPU device), "imageStore", or "none" without
-  // a residual.
+  // How the decode writes the residual atlas: "buffer stores (packed
+  // linear atlas)" (CPU device, GpuContainer::residual_aliased),
+  // "imageStore" (the tiled atlas), or "none" without a residual.
   std::string atlas_writes() const;
   // --precision fp16: coefficients of the budget prefix beyond the half
   // range, clamped to ±65504 (0 for fp32 or without a residual).

@@ -34,9 +34,11 @@ layout(constant_id = 5) const bool GROUPED = true;
 // itself (block scale applied, clamped to the finite half range by the CPU)
 // as IEEE binary16 in the low 16 bits; half the bytes of (index, float).
 layout(constant_id = 6) const bool FP16 = false;
-// The residual atlas is a LINEAR image whose memory binding 10 aliases
-// (CPU devices, GpuContainer::residual_aliased): texels are written with
-// buffer stores, which llvmpipe runs far faster than imageStore.
+// The residual atlas is the packed LINEAR RGBA32F image whose memory
+// binding 10 aliases (CPU devices, GpuContainer::residual_aliased): texels
+// are written with buffer stores, which llvmpipe runs far faster than
+// imageStore, and each block writes its own channel of them (an imageStore
+// writes all four and would overwrite the face's other channels).
 layout(constant_id = 7) const bool ATLAS_BUFFER = false;
 
 layout(push_constant) uniform Push { PatchDecodePush pc; };
@@ -53,8 +55,9 @@ layout(std430, set = 0, binding = 2) readonly buffer Limits { uint limits[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Row { uint row_bits[]; };
 // Patch origin (x, y) per face.
 layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; };
-// One layer per residual channel and atlas slot (layer 3 × slot + channel):
-// blocks of one face write different channels.
+// The tiled atlas (not ATLAS_BUFFER): one layer per residual channel and
+// atlas slot (layer 3 × slot + channel), blocks of one face write different
+// channels.
 layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
 // The blocks to decode this view (all of them, or those not culled).
 layout(std430, set = 0, binding = 6) readonly buffer DecodeList { uint decode_list[]; };
@@ -167,8 +170,8 @@ void main() {
   // 3. Write the patch (x = image column, y = image row).
   ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);
   if (ATLAS_BUFFER) {
-    uint at = pc.atlas_offset + (channel + pc.layer_base) * pc.layer_pitch + uint(origin.y) * pc.row_pitch + uint(origin.x);
-    for (uint t = 0u; t < MM; ++t) atlas_texels[at + (t % PATCH) * pc.row_pitch + t / PATCH] = c[t] * scale;
+    uint at = pc.atlas_offset + pc.slot * pc.layer_pitch + uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;
+    for (uint t = 0u; t < MM; ++t) atlas_texels[at + (t % PATCH) * pc.row_pitch + 4u * (t / PATCH)] = c[t] * scale;
   } else {
     for (uint t = 0u; t < MM; ++t)
       imageStore(residual, ivec3(origin + ivec2(t / PATCH, t % PATCH), int(channel + pc.layer_base)), vec4(c[t] * scale));

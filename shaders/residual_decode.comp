@@ -34,8 +34,14 @@ layout(std430, set = 0, binding = 2) readonly buffer Limits { uint limits[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Table { float table[]; };
 // Patch origin (x, y) per face.
 layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; };
-// One layer per residual channel: blocks of one face write different channels.
+// The tiled atlas (not ATLAS_BUFFER): one layer per residual channel,
+// blocks of one face write different channels.
 layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
+// The packed LINEAR RGBA32F atlas whose memory binding 6 aliases (CPU
+// devices, GpuContainer::residual_aliased): each block writes its own
+// channel with buffer stores (an imageStore writes all four channels).
+layout(constant_id = 2) const bool ATLAS_BUFFER = false;
+layout(std430, set = 0, binding = 6) writeonly buffer AtlasTexels { float atlas_texels[]; };
 
 const uint MM = PATCH * PATCH;
 
@@ -61,6 +67,10 @@ void main() {
       uint s = entry.x >> (pc.x_bits + pc.y_bits);
       acc += v * table[((x * pc.y_length + y) * pc.sample_count + s) * MM + o];
     }
-    imageStore(residual, ivec3(origin + ivec2(o / PATCH, o % PATCH), int(channel)), vec4(acc));
+    ivec2 texel = origin + ivec2(o / PATCH, o % PATCH);
+    if (ATLAS_BUFFER)  // slot 0
+      atlas_texels[pc.atlas_offset + uint(texel.y) * pc.row_pitch + 4u * uint(texel.x) + channel] = acc;
+    else
+      imageStore(residual, ivec3(texel, int(channel)), vec4(acc));
   }
 }

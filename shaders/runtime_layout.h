@@ -43,8 +43,9 @@ struct FrameUniforms {
   uint atlas_height;
   uint patch_size;
   uint reserved0;
-  // The residual is the sum over the atlas slots of weight × slot (layers
-  // 3k .. 3k + 2 hold slot k): one slot with weight 1 for a blended decode,
+  // The residual is the sum over the atlas slots of weight × slot (layer k
+  // of the packed atlas, layers 3k .. 3k + 2 of the tiled one hold slot k;
+  // runtime/gpu_container.h): one slot with weight 1 for a blended decode,
   // or one grid sample per slot blended here per fragment (runtime/viewer.h).
   vec4 residual_weights;
 };
@@ -57,8 +58,9 @@ struct DecodePush {
   uint y_length;       // padded y length: coefficient (x, y, s) is row (x*y_length + y)*sample_count + s
   uint sample_count;   // padded product of the sampling-axis lengths
   uint quantized;      // 1: int32 entry values (informational; the shader uses its QUANTIZED specialization constant)
-  uint reserved0;
-  uint reserved1;
+  // ATLAS_BUFFER: slot 0 of the packed atlas, addressed as in PatchDecodePush.
+  uint atlas_offset;
+  uint row_pitch;
 };
 
 // Push constants of the separable patch decode (shaders/patch_decode.comp).
@@ -75,13 +77,14 @@ struct PatchDecodePush {
   // them), whose offsets start at block block_base of the chunk's table.
   uint list_base;
   uint block_base;
-  uint layer_base;  // first residual layer written: 3 × the atlas slot (FrameUniforms.residual_weights)
-  // ATLAS_BUFFER: texel (x, y) of layer l is atlas_texels[atlas_offset +
-  // l layer_pitch + y row_pitch + x] (floats; GpuContainer::residual_aliased).
+  uint layer_base;  // tiled atlas: first residual layer written, 3 × the atlas slot (FrameUniforms.residual_weights)
+  // ATLAS_BUFFER (the packed atlas, GpuContainer::residual_aliased): channel
+  // c of texel (x, y) of slot k is atlas_texels[atlas_offset + k layer_pitch
+  // + y row_pitch + 4 x + c] (floats).
   uint atlas_offset;
   uint row_pitch;
   uint layer_pitch;
-  uint reserved4;
+  uint slot;  // packed atlas: the slot written
 };
 
 #ifdef __cplusplus

@@ -26,10 +26,16 @@ layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;
 // "Draw costs, in one process"). FrameRenderer builds the pipelines of a
 // count on first use.
 layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
+// The residual atlas layout (runtime/gpu_container.h): packed, slot k is
+// layer k with the channels in RGB, one fetch per slot; otherwise (the
+// tiled atlas) channel c of slot k is layer 3k + c, a fetch per channel.
+// Packed, the fish draw at 1280x720 is about an eighth faster on llvmpipe,
+// whose cost per fetch hardly depends on its channels (docs/performance.md).
+layout(constant_id = 5) const bool PACKED_RESIDUAL = false;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F
-layout(set = 0, binding = 7) uniform sampler2DArray residual;   // R32F, layer = 3 × slot + channel
+layout(set = 0, binding = 7) uniform sampler2DArray residual;   // RGBA32F packed or R32F tiled (PACKED_RESIDUAL)
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
@@ -90,7 +96,15 @@ void main() {
     }
   }
   vec3 r = vec3(0.0);
-  if (HAS_RESIDUAL)
+  if (HAS_RESIDUAL && PACKED_RESIDUAL)
+    for (uint k = 0u; k < RESIDUAL_SLOTS; ++k) {
+      vec3 s = HW_FILTER ? texture(residual, vec3(uvc, float(k))).rgb
+                         : w.x * texelFetch(residual, ivec3(t00, k), 0).rgb + w.y * texelFetch(residual, ivec3(t10, k), 0).rgb +
+                               w.z * texelFetch(residual, ivec3(t01, k), 0).rgb +
+                               w.w * texelFetch(residual, ivec3(t11, k), 0).rgb;
+      r += frame.residual_weights[k] * s;
+    }
+  else if (HAS_RESIDUAL)
     for (uint k = 0u; k < RESIDUAL_SLOTS; ++k)
       for (int c = 0; c < 3; ++c) {
         int layer = 3 * int(k) + c;

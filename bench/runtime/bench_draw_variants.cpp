@@ -37,9 +37,15 @@ struct Variant {
   bool recompile = false;   // compile the unedited sources (checks the method)
   FrameFormat format = FrameFormat::Half;
   bool clear_object_rect = true;
+  // The packed RGBA32F residual atlas (one fetch per slot); false: the tiled
+  // R32F one a GPU gets (one fetch per channel), ViewerOptions::alias_residual_atlas.
+  bool packed_atlas = true;
 };
 
 std::vector<Variant> variants() {
+  // The draw of the smooth orbit, which blends two atlas slots.
+  const std::vector<Edit> two_slots = {{"shade.frag", "layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;",
+                                        "layout(constant_id = 3) const uint RESIDUAL_SLOTS_SPEC = 1u;\nconst uint RESIDUAL_SLOTS = 2u;"}};
   return {
       {"as built", {}},
       {"as built, recompiled from shaders/", {}, true},
@@ -50,15 +56,16 @@ std::vector<Variant> variants() {
       {"no albedo fetch (K_d = 0.5)",
        {{"shade.frag", "vec3 kd = HW_FILTER ? texture(albedo, uvc).rgb", "vec3 kd = HW_FILTER ? vec3(0.5)"}}},
       {"no residual fetches",
-       {{"shade.frag", "float s = HW_FILTER ? texture(residual, vec3(uvc, float(layer))).r", "float s = HW_FILTER ? 0.0"}}},
+       {{"shade.frag", "vec3 s = HW_FILTER ? texture(residual, vec3(uvc, float(k))).rgb", "vec3 s = HW_FILTER ? vec3(0.0)"},
+        {"shade.frag", "float s = HW_FILTER ? texture(residual, vec3(uvc, float(layer))).r", "float s = HW_FILTER ? 0.0"}}},
       {"no specular lobe", {{"shade.frag", "if (LOBE == WTEX_LOBE_SIMPLE) specular +=", "if (false) specular +="}}},
-      {"two residual slots (six residual fetches)",
-       {{"shade.frag", "layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;",
-         "layout(constant_id = 3) const uint RESIDUAL_SLOTS_SPEC = 1u;\nconst uint RESIDUAL_SLOTS = 2u;"}}},
+      {"two residual slots", two_slots},
       {"constant colour (no fetch, no reflection model)",
        {{"shade.frag", "out_color = vec4(color, 1.0);", "out_color = vec4(0.5, 0.5, 0.5, 1.0);"}}},
       {"RGBA32F target (--frame-format float)", {}, false, FrameFormat::Float},
       {"whole target cleared every frame", {}, false, FrameFormat::Half, false},
+      {"tiled R32F residual atlas (a fetch per channel)", {}, false, FrameFormat::Half, true, false},
+      {"tiled R32F residual atlas, two slots", two_slots, false, FrameFormat::Half, true, false},
   };
 }
 
@@ -141,6 +148,7 @@ int main(int argc, char** argv) {
     o.context.validation = validation;
     o.frame_format = vs[k].format;
     o.clear_object_rect = vs[k].clear_object_rect;
+    o.alias_residual_atlas = vs[k].packed_atlas;
     if (!vs[k].edits.empty() || vs[k].recompile) {
       std::string error;
       o.fragment_spirv = compile_variant(vs[k], shader_dir, work_root / std::to_string(k), glslang, &error);

@@ -60,9 +60,9 @@ def main():
     body += inverse(m, lx, ly, taps)
     body.append("  ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);")
     body.append("  if (ATLAS_BUFFER) {")
-    body.append("    uint at = pc.atlas_offset + (channel + pc.layer_base) * pc.layer_pitch + uint(origin.y) * pc.row_pitch + uint(origin.x);")
+    body.append("    uint at = pc.atlas_offset + pc.slot * pc.layer_pitch + uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;")
     for t in range(mm):
-        body.append(f"    atlas_texels[at + {t % m}u * pc.row_pitch + {t // m}u] = c[{t}] * scale;")
+        body.append(f"    atlas_texels[at + {t % m}u * pc.row_pitch + {4 * (t // m)}u] = c[{t}] * scale;")
     body.append("  } else {")
     for t in range(mm):
         body.append(f"    imageStore(residual, ivec3(origin + ivec2({t // m}, {t % m}), int(channel + pc.layer_base)), vec4(c[{t}] * scale));")

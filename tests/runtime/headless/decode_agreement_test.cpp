@@ -64,11 +64,14 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
     o.cull_back_faces = false;  // the whole atlas is compared
     // "separable_raw": the same container through the ungrouped fallback;
     // "separable_split": its grouped entries split across storage bindings;
-    // "separable_image": a tiled atlas written with imageStore (what a GPU
-    // runs; lavapipe otherwise gets the linear atlas and buffer stores).
+    // "separable_image" / "mallat_image": the tiled R32F atlas written with
+    // imageStore (what a GPU runs; lavapipe otherwise gets the packed linear
+    // RGBA32F atlas and buffer stores).
     const bool split = GetParam() == "separable_split";
-    const bool image = GetParam() == "separable_image";
-    const std::string container = GetParam() == "separable_raw" || split || image ? "separable" : GetParam();
+    const bool image = GetParam() == "separable_image" || GetParam() == "mallat_image";
+    const bool mallat = GetParam() == "mallat" || GetParam() == "mallat_image";
+    const std::string container =
+        mallat ? "mallat" : GetParam() == "separable_raw" || split || image ? "separable" : GetParam();
     o.alias_residual_atlas = !image;
     o.group_entries_by_sample = GetParam() != "separable_raw";
     if (split) o.entry_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
@@ -77,14 +80,14 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
     viewer = std::move(v.value());
     const bool separable =
         viewer->container().coefficients->decomposition() == wtex::container::BlockDecomposition::Separable;
-    ASSERT_EQ(separable, GetParam() != "mallat");
-    const std::string expected_path = GetParam() == "mallat"          ? "mallat (n-D table)"
+    ASSERT_EQ(separable, !mallat);
+    const std::string expected_path = mallat                          ? "mallat (n-D table)"
                                       : GetParam() == "separable_l2"  ? "separable (loop, grouped)"
                                       : GetParam() == "separable_raw" ? "separable (unrolled, raw entries)"
                                                                       : "separable (unrolled, grouped)";
     if (split) ASSERT_EQ(viewer->decode_path().substr(0, 29), "separable (unrolled, grouped,");
     else ASSERT_EQ(viewer->decode_path(), expected_path);
-    ASSERT_EQ(viewer->atlas_writes(), image || !separable ? "imageStore" : "buffer stores (linear atlas)");
+    ASSERT_EQ(viewer->atlas_writes(), image ? "imageStore" : "buffer stores (packed linear atlas)");
   }
   void TearDown() override {
     if (viewer) {
@@ -114,7 +117,7 @@ TEST_P(DecodeAgreement, InterpolatedViews) {
 // samples decodes the one sample no slot holds. The summed atlas agrees
 // with the CPU's blended decode throughout.
 TEST_P(DecodeAgreement, ViewsBetweenTheSameSamplesReuseTheirSlots) {
-  if (GetParam() == "mallat") GTEST_SKIP() << "the Mallat path decodes each view's blend into one slot";
+  if (GetParam().starts_with("mallat")) GTEST_SKIP() << "the Mallat path decodes each view's blend into one slot";
   const auto& axes = viewer->container().metadata.sampling_axes;
   ViewSetup s = setup_view(viewer->container(), ViewRequest{0u, {}, {}, {}, 32, 32}).value();
   auto frame_at = [&](double pos) {
@@ -298,7 +301,7 @@ TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
 
 INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
                          ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split",
-                                           "separable_image", "mallat"),
+                                           "separable_image", "mallat", "mallat_image"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
