@@ -37,9 +37,9 @@ constexpr VkFormat kPackedFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kTiledFormat = VK_FORMAT_R32_SFLOAT;
 
 // A CPU device whose LINEAR RGBA32F images can be sampled with linear
-// filtering, stored to and copied, with a layer per slot, and small enough
-// for one storage binding.
-bool can_alias_residual(const Context& ctx, uint32_t w, uint32_t h) {
+// filtering, stored to and copied, with a layer per slot, each small enough
+// for one storage binding (the decode binds one slot's texels at a time).
+bool can_alias_residual(const Context& ctx, uint32_t w, uint32_t h, uint64_t binding_bytes) {
   if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return false;
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical(), kPackedFormat, &fp);
@@ -51,38 +51,60 @@ bool can_alias_residual(const Context& ctx, uint32_t w, uint32_t h) {
   if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical(), kPackedFormat, VK_IMAGE_TYPE_2D,
                                                VK_IMAGE_TILING_LINEAR, kResidualUsage, 0, &p) != VK_SUCCESS)
     return false;
-  const uint64_t bytes = uint64_t(w) * h * kResidualSlots * 16;
+  // A slot's rows, with up to 256 bytes of padding each; the layout's own
+  // figures are checked once the image exists (alias_residual_texels).
+  const uint64_t slot_bytes = (uint64_t(w) * 16 + 256) * h;
   return p.maxArrayLayers >= kResidualSlots && w <= p.maxExtent.width && h <= p.maxExtent.height &&
-         bytes <= ctx.max_binding_bytes() / 2;  // row padding stays well inside one binding
+         slot_bytes <= binding_bytes;
 }
 
 // The aliasing buffer and the texel addressing of a LINEAR residual atlas;
-// Unsupported when the layout is not in whole floats or exceeds a binding.
-Status alias_residual_texels(const Context& ctx, GpuContainer& g) {
-  VkSubresourceLayout l0{}, l1{};
-  VkImageSubresource s0{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0}, s1{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1};
-  vkGetImageSubresourceLayout(ctx.device(), g.residual.image, &s0, &l0);
-  vkGetImageSubresourceLayout(ctx.device(), g.residual.image, &s1, &l1);
-  const uint64_t layer_pitch = l1.offset - l0.offset;  // arrayPitch, as the layers are laid out
-  if (l0.offset % 4 || l0.rowPitch % 4 || layer_pitch % 4 || l1.offset <= l0.offset)
+// Unsupported when the layout is not in whole floats, a slot exceeds a
+// binding or does not start at a storage-buffer offset the device allows.
+Status alias_residual_texels(const Context& ctx, GpuContainer& g, uint64_t binding_bytes) {
+  VkSubresourceLayout l[kResidualSlots]{};
+  for (uint32_t k = 0; k < kResidualSlots; ++k) {
+    VkImageSubresource sub{VK_IMAGE_ASPECT_COLOR_BIT, 0, k};
+    vkGetImageSubresourceLayout(ctx.device(), g.residual.image, &sub, &l[k]);
+  }
+  static_assert(kResidualSlots == 2, "one layer pitch between the two slots");
+  const uint64_t layer_pitch = l[1].offset - l[0].offset;  // arrayPitch, as the layers are laid out
+  if (l[0].rowPitch % 4 || l[1].offset <= l[0].offset)
     return make_error(ErrorCode::Unsupported, "the residual atlas's linear layout is not in whole floats");
+  const uint64_t align = std::max<uint64_t>(ctx.properties().limits.minStorageBufferOffsetAlignment, 1);
+  if (l[0].offset % align || layer_pitch % align)
+    return make_error(ErrorCode::Unsupported, "the residual atlas's layers do not start at storage-buffer offsets "
+                                              "(minStorageBufferOffsetAlignment " + std::to_string(align) + ")");
+  const uint64_t window = l[0].rowPitch * g.residual.height;  // one slot's rows
+  if (window > binding_bytes || window > layer_pitch)
+    return make_error(ErrorCode::Unsupported, "a residual atlas slot exceeds one storage binding");
+  // The decode picks the slot with a 32-bit dynamic offset.
+  if (layer_pitch * (kResidualSlots - 1) > UINT32_MAX)
+    return make_error(ErrorCode::Unsupported, "the residual atlas's layer pitch exceeds a dynamic offset");
   auto b = alias_image_memory(ctx, g.residual, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   if (!b) return b.error();
-  if (b->size > ctx.max_binding_bytes())
-    return make_error(ErrorCode::Unsupported, "the residual atlas exceeds one storage binding");
+  if (l[kResidualSlots - 1].offset + window > b->size)
+    return make_error(ErrorCode::Unsupported, "the residual atlas's last slot lies outside its memory");
   g.residual_texels = std::move(b.value());
-  g.residual_offset = uint32_t(l0.offset / 4);
-  g.residual_row_pitch = uint32_t(l0.rowPitch / 4);
-  g.residual_layer_pitch = uint32_t(layer_pitch / 4);
+  g.residual_base_bytes = l[0].offset;
+  g.residual_layer_bytes = layer_pitch;
+  g.residual_window_bytes = window;
+  g.residual_row_pitch = uint32_t(l[0].rowPitch / 4);
   g.residual_aliased = true;
   return ok_status();
 }
 }  // namespace
 
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual, uint64_t entry_binding_bytes) {
+                                      bool alias_residual, uint64_t coefficient_binding_bytes,
+                                      uint64_t atlas_binding_bytes) {
   GpuContainer g;
   const container::MeshData& mesh = c.mesh;
+  // Test limits below the device's, where given.
+  const auto binding_limit = [&](uint64_t bytes) {
+    return bytes > 0 ? std::min(bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
+  };
+  const uint64_t limit = binding_limit(coefficient_binding_bytes);
   // The baselines store no reflection model and no wavelet blocks: they are
   // for wtex-eval's comparisons, not for viewing.
   if (c.eigen_texture || c.jpeg2000)
@@ -157,15 +179,14 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
       return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
     g.block_count = static_cast<uint32_t>(cv.block_count());
     g.has_residual = g.block_count > 0;
-    const uint64_t limit = entry_binding_bytes > 0 ? std::min(entry_binding_bytes, ctx.max_binding_bytes())
-                                                   : ctx.max_binding_bytes();
     g.block_table_bound = cv.block_table_bytes().size() <= limit;
     WTEX_TRY(up(g.blocks, g.block_table_bound ? cv.block_table_bytes() : std::span<const uint8_t>{},
                 "coefficient block table"));
     g.raw_entries_bound = cv.entry_bytes().size() <= limit;
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
-  const bool linear = alias_residual && can_alias_residual(ctx, W, H);
+  const uint64_t atlas_limit = binding_limit(atlas_binding_bytes);
+  const bool linear = alias_residual && can_alias_residual(ctx, W, H, atlas_limit);
   auto residual = create_image(ctx, W, H, linear ? kResidualSlots : 3 * kResidualSlots,
                                linear ? kPackedFormat : kTiledFormat, kResidualUsage,
                                VK_IMAGE_ASPECT_COLOR_BIT, linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL);
@@ -174,7 +195,7 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
   if (linear) {
     // The device said it supports this image; an aliasing failure is then
     // a real error, not a reason to decode differently.
-    auto st = alias_residual_texels(ctx, g);
+    auto st = alias_residual_texels(ctx, g, atlas_limit);
     if (!st) return make_error(st.error().code(), name + ": " + st.error().detail());
   }
   WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {

@@ -38,12 +38,16 @@ struct GpuContainer {
   //    memory, so the decode writes texels with buffer stores, which
   //    llvmpipe runs far faster than imageStore, and the draw fetches a
   //    slot once instead of once per channel (docs/performance.md).
-  //    Channel c of texel (x, y) of slot k is float residual_offset +
-  //    k residual_layer_pitch + y residual_row_pitch + 4 x + c.
+  //    Slot k's texels are the window of residual_window_bytes at byte
+  //    residual_base_bytes + k residual_layer_bytes of `residual_texels`;
+  //    channel c of texel (x, y) is float y residual_row_pitch + 4 x + c of
+  //    it. The decode binds one window at a time, so only a slot, not the
+  //    whole atlas, has to fit one storage binding.
   Image residual;
   bool residual_aliased = false;  // the packed layout
   Buffer residual_texels;
-  uint32_t residual_offset = 0, residual_row_pitch = 0, residual_layer_pitch = 0;
+  uint64_t residual_base_bytes = 0, residual_layer_bytes = 0, residual_window_bytes = 0;
+  uint32_t residual_row_pitch = 0;  // floats
   // Image layers per slot: 3 tiled (a channel each), 1 packed.
   uint32_t residual_layers_per_slot() const { return residual_aliased ? 1u : 3u; }
   VkOwner<VkSampler> nearest;
@@ -63,16 +67,18 @@ struct GpuContainer {
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
 // mesh above one storage binding, entries past 2^31).
-// entry_binding_bytes: the most bytes of raw entries, or of the block table,
-// one binding may hold (0: the device's maxStorageBufferRange; smaller in
-// tests), above which they are not uploaded (raw_entries_bound,
-// block_table_bound false).
+// coefficient_binding_bytes: the most bytes of raw entries or of the block
+// table one binding may hold (0: the device's maxStorageBufferRange;
+// smaller in tests), above which they are not uploaded (raw_entries_bound,
+// block_table_bound false). atlas_binding_bytes: the same for one slot of
+// the packed residual atlas, above which the atlas is the tiled one.
 // alias_residual: give the residual atlas the packed layout (LINEAR tiling,
 // RGBA32F, a buffer over its texels) where the device is a CPU (lavapipe)
 // that samples, filters and stores such images; elsewhere (a GPU samples
 // tiled images faster) and when off, the atlas is an ordinary tiled R32F
 // image written with imageStore.
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual = true, uint64_t entry_binding_bytes = 0);
+                                      bool alias_residual = true, uint64_t coefficient_binding_bytes = 0,
+                                      uint64_t atlas_binding_bytes = 0);
 
 }  // namespace wtex::runtime

@@ -48,8 +48,9 @@ Result<DescriptorSet> allocate_set(const Context& ctx, VkDescriptorSetLayout lay
   return out;
 }
 
-void write_buffer(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer) {
-  VkDescriptorBufferInfo bi{buffer, 0, VK_WHOLE_SIZE};
+void write_buffer(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                  uint64_t offset, uint64_t range) {
+  VkDescriptorBufferInfo bi{buffer, offset, range};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set;
   w.dstBinding = binding;

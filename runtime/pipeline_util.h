@@ -24,7 +24,9 @@ struct DescriptorSet {
 };
 Result<DescriptorSet> allocate_set(const Context& ctx, VkDescriptorSetLayout layout, std::span<const BindingSpec> bindings);
 
-void write_buffer(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer);
+// The whole buffer, or `range` bytes from `offset`.
+void write_buffer(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                  uint64_t offset = 0, uint64_t range = VK_WHOLE_SIZE);
 void write_image(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,
                  VkSampler sampler, VkImageLayout layout);
 

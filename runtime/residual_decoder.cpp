@@ -32,7 +32,9 @@ constexpr BindingSpec kBindings[] = {
     {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
     {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-    {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    // The packed atlas's texels, one slot's window at a time (the dynamic
+    // offset picks the slot: record()).
+    {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr size_t kTableBindings = 7;
 constexpr size_t kSeparableBindings = 11;
@@ -151,9 +153,12 @@ Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chun
   write_buffer(ctx_, ds, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
   write_image(ctx_, ds, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu_.residual.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   if (!separable_) {
-    // The table shader writes binding 6 only with ATLAS_BUFFER.
-    write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 gpu_.residual_aliased ? gpu_.residual_texels.buffer : table_buffer_.buffer);
+    // The table shader writes binding 6 only with ATLAS_BUFFER: slot 0's window.
+    if (gpu_.residual_aliased)
+      write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.residual_texels.buffer,
+                   gpu_.residual_base_bytes, gpu_.residual_window_bytes);
+    else
+      write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, table_buffer_.buffer);
   } else {
     write_buffer(ctx_, ds, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, decode_list_.buffer);
     // Without grouping the shader never reads 7-9, and it reads only one of
@@ -165,9 +170,13 @@ Result<DescriptorSet> ResidualDecoder::make_set(size_t binding_count, const Chun
                  chunk && !fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
     write_buffer(ctx_, ds, 9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                  chunk && fp16 ? chunk->grouped_entries.buffer : decode_list_.buffer);
-    // The shader writes binding 10 only with ATLAS_BUFFER.
-    write_buffer(ctx_, ds, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 gpu_.residual_aliased ? gpu_.residual_texels.buffer : decode_list_.buffer);
+    // The shader writes binding 10 only with ATLAS_BUFFER: one slot's
+    // window, from slot 0 plus the dynamic offset.
+    if (gpu_.residual_aliased)
+      write_buffer(ctx_, ds, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, gpu_.residual_texels.buffer,
+                   gpu_.residual_base_bytes, gpu_.residual_window_bytes);
+    else
+      write_buffer(ctx_, ds, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, decode_list_.buffer);
   }
   return set;
 }
@@ -202,7 +211,6 @@ Status ResidualDecoder::create_table_path(const container::ContainerView& c) {
   push.y_length = il.y_length;
   push.sample_count = static_cast<uint32_t>(il.sample_count);
   push.quantized = c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u;
-  push.atlas_offset = gpu_.residual_offset;
   push.row_pitch = gpu_.residual_row_pitch;
   store_push(push_, push);
   return ok_status();
@@ -258,9 +266,7 @@ Status ResidualDecoder::create_separable_path(const container::ContainerView& c)
   push.x_bits = il.x_bits;
   push.y_bits = il.y_bits;
   push.sample_count = row_->sample_count();
-  push.atlas_offset = gpu_.residual_offset;
   push.row_pitch = gpu_.residual_row_pitch;
-  push.layer_pitch = gpu_.residual_layer_pitch;
   float lo[8] = {}, hi[8] = {};
   for (int k = 0; k < bank.length; ++k) {
     lo[k] = static_cast<float>(bank.dec_lo[k]);
@@ -345,8 +351,8 @@ Status ResidualDecoder::set_slot(uint32_t slot) {
   gpu::PatchDecodePush push{};
   std::memcpy(&push, push_.data(), sizeof(push));
   push.layer_base = 3 * slot;  // tiled atlas
-  push.slot = slot;            // packed atlas
   store_push(push_, push);
+  slot_ = slot;  // packed atlas: the window record() binds
   return ok_status();
 }
 
@@ -467,6 +473,10 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
                      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   }
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  // The separable path's dynamic binding 10: the packed atlas's slot window
+  // (alias_residual_texels checked that the layer pitch is a storage-buffer
+  // offset the device allows and fits 32 bits with the window).
+  const uint32_t window = gpu_.residual_aliased ? uint32_t(slot_ * gpu_.residual_layer_bytes) : 0u;
   if (grouped_) {
     // One dispatch per chunk of blocks, with that chunk's entries bound; the
     // chunks write disjoint patches, so no barrier between them.
@@ -478,12 +488,13 @@ void ResidualDecoder::record(VkCommandBuffer cb) const {
       push.block_count = n;
       push.list_base = list_begin_[k];
       push.block_base = chunk_plan_[k].first_block;
-      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunks_[k].set.set, 0, nullptr);
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunks_[k].set.set, 1, &window);
       vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
       vkCmdDispatch(cb, (n + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);
     }
   } else {
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_.set, 0, nullptr);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_.set, separable_ ? 1 : 0,
+                            &window);
     vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push_.size()), push_.data());
     if (separable_) {
       if (decode_count_ > 0) vkCmdDispatch(cb, (decode_count_ + kPatchGroupSize - 1) / kPatchGroupSize, 1, 1);

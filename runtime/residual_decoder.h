@@ -51,9 +51,9 @@ class ResidualDecoder {
   // faces that can face the camera); the others keep what they last held.
   // An empty optional restores "all blocks". InvalidArgument on the Mallat path.
   Status set_decode_list(const std::optional<std::vector<uint32_t>>& blocks);
-  // The atlas slot record() writes (layers 3 slot .. 3 slot + 2, below
-  // kResidualSlots). The Mallat path writes slot 0 only (InvalidArgument
-  // for another).
+  // The atlas slot record() writes, below kResidualSlots (packed: layer
+  // slot; tiled: layers 3 slot .. 3 slot + 2). The Mallat path writes slot 0
+  // only (InvalidArgument for another).
   Status set_slot(uint32_t slot);
   bool separable() const { return separable_; }
   // Separable path: the patch shape has a build-time unrolled shader.
@@ -104,6 +104,7 @@ class ResidualDecoder {
   std::vector<EntryChunk> chunk_plan_;  // the blocks of chunks_[k]
   std::vector<uint32_t> list_begin_;  // chunk k decodes decode_list[list_begin_[k] .. list_begin_[k + 1])
   uint64_t binding_bytes_ = 0;
+  uint32_t slot_ = 0;  // the atlas slot record() writes (set_slot)
   std::optional<SynthesisTable> table_;  // Mallat path
   std::optional<SampleSynthesis> row_;   // separable path
   Buffer table_buffer_, limits_, decode_list_;

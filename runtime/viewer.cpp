@@ -53,13 +53,13 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   if (!ctx) return ctx.error();
   v->ctx_ = std::move(ctx.value());
   auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), options.alias_residual_atlas,
-                            options.entry_binding_bytes);
+                            options.coefficient_binding_bytes, options.atlas_binding_bytes);
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
   if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created
   if (v->gpu_->has_residual) {
     auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample,
-                                     options.precision, options.entry_binding_bytes);
+                                     options.precision, options.coefficient_binding_bytes);
     if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
     v->decoder_ = std::move(d.value());
     WTEX_TRY(v->decoder_->set_budget(options.budget));

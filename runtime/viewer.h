@@ -40,7 +40,12 @@ struct ViewerOptions {
   // or a block table above it are not uploaded, and the paths that read
   // them (Mallat, ungrouped) refuse the container. Tests set it low to
   // split or refuse a small one.
-  uint64_t entry_binding_bytes = 0;
+  uint64_t coefficient_binding_bytes = 0;
+  // The most bytes of one packed residual atlas slot one storage binding
+  // may hold (0: maxStorageBufferRange): the decode binds one slot's
+  // window at a time, so the atlas may exceed it; a slot above it gets the
+  // tiled atlas (GpuContainer::residual). Tests set it low.
+  uint64_t atlas_binding_bytes = 0;
   // Separable containers: decode each grid sample a view blends into its
   // own atlas slot and blend them in the draw, so views between the same
   // two samples decode nothing (render()). Off: every view's blend is

@@ -68,7 +68,8 @@ layout(std430, set = 0, binding = 7) readonly buffer SampleOffsets { uint sample
 layout(std430, set = 0, binding = 8) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
 // FP16: the same grouping, one packed uint per entry.
 layout(std430, set = 0, binding = 9) readonly buffer GroupedHalfEntries { uint grouped_half[]; };
-// ATLAS_BUFFER: the residual atlas's texels (PatchDecodePush addressing).
+// ATLAS_BUFFER: the texels of the atlas slot written (a dynamic window of
+// the aliasing buffer; PatchDecodePush addressing).
 layout(std430, set = 0, binding = 10) writeonly buffer AtlasTexels { float atlas_texels[]; };
 
 const uint MM = PATCH * PATCH;
@@ -170,7 +171,7 @@ void main() {
   // 3. Write the patch (x = image column, y = image row).
   ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);
   if (ATLAS_BUFFER) {
-    uint at = pc.atlas_offset + pc.slot * pc.layer_pitch + uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;
+    uint at = uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;
     for (uint t = 0u; t < MM; ++t) atlas_texels[at + (t % PATCH) * pc.row_pitch + 4u * (t / PATCH)] = c[t] * scale;
   } else {
     for (uint t = 0u; t < MM; ++t)

@@ -37,7 +37,7 @@ layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; }
 // The tiled atlas (not ATLAS_BUFFER): one layer per residual channel,
 // blocks of one face write different channels.
 layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
-// The packed LINEAR RGBA32F atlas whose memory binding 6 aliases (CPU
+// The packed LINEAR RGBA32F atlas whose slot 0 binding 6 aliases (CPU
 // devices, GpuContainer::residual_aliased): each block writes its own
 // channel with buffer stores (an imageStore writes all four channels).
 layout(constant_id = 2) const bool ATLAS_BUFFER = false;
@@ -69,7 +69,7 @@ void main() {
     }
     ivec2 texel = origin + ivec2(o / PATCH, o % PATCH);
     if (ATLAS_BUFFER)  // slot 0
-      atlas_texels[pc.atlas_offset + uint(texel.y) * pc.row_pitch + 4u * uint(texel.x) + channel] = acc;
+      atlas_texels[uint(texel.y) * pc.row_pitch + 4u * uint(texel.x) + channel] = acc;
     else
       imageStore(residual, ivec3(texel, int(channel)), vec4(acc));
   }

@@ -59,8 +59,8 @@ struct DecodePush {
   uint sample_count;   // padded product of the sampling-axis lengths
   uint quantized;      // 1: int32 entry values (informational; the shader uses its QUANTIZED specialization constant)
   // ATLAS_BUFFER: slot 0 of the packed atlas, addressed as in PatchDecodePush.
-  uint atlas_offset;
   uint row_pitch;
+  uint reserved0;
 };
 
 // Push constants of the separable patch decode (shaders/patch_decode.comp).
@@ -79,12 +79,12 @@ struct PatchDecodePush {
   uint block_base;
   uint layer_base;  // tiled atlas: first residual layer written, 3 × the atlas slot (FrameUniforms.residual_weights)
   // ATLAS_BUFFER (the packed atlas, GpuContainer::residual_aliased): channel
-  // c of texel (x, y) of slot k is atlas_texels[atlas_offset + k layer_pitch
-  // + y row_pitch + 4 x + c] (floats).
-  uint atlas_offset;
+  // c of texel (x, y) is atlas_texels[y row_pitch + 4 x + c] (floats) of
+  // the bound slot's window.
   uint row_pitch;
-  uint layer_pitch;
-  uint slot;  // packed atlas: the slot written
+  uint reserved2;
+  uint reserved3;
+  uint reserved4;
 };
 
 #ifdef __cplusplus

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   double budget = 1.0;
   bool validation = false, no_cull = false;
   int check_view = -1;
-  uint64_t entry_binding_bytes = 0;
+  uint64_t coefficient_binding_bytes = 0;
   double orbit_step = 2.5;
   uint32_t orbit_frames = 48;
   app.add_option("container", input, "the .wtex file")->required();
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--precision", precision, "GPU coefficient entries: fp32 | fp16 (as wtex-view --precision)");
   app.add_option("--check-view", check_view,
                  "also render captured view N on the GPU and with the CPU reference and print the PSNR over covered pixels");
-  app.add_option("--entry-binding-bytes", entry_binding_bytes,
+  app.add_option("--coefficient-binding-bytes", coefficient_binding_bytes,
                  "split the grouped entries across storage bindings of at most this many bytes (0: the device's "
                  "maxStorageBufferRange), to time the split decode");
   app.add_option("--orbit-step", orbit_step, "degrees of azimuth between the frames of the smooth orbit");
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   o.context.device = device;
   o.budget = budget;
   o.cull_back_faces = !no_cull;
-  o.entry_binding_bytes = entry_binding_bytes;
+  o.coefficient_binding_bytes = coefficient_binding_bytes;
   auto pr = parse_decode_precision(precision);
   if (!pr) {
     std::fprintf(stderr, "bench_runtime: %s\n", pr.error().message().c_str());

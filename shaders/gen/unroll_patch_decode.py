@@ -60,7 +60,7 @@ def main():
     body += inverse(m, lx, ly, taps)
     body.append("  ivec2 origin = ivec2(origins[2u * face], origins[2u * face + 1u]);")
     body.append("  if (ATLAS_BUFFER) {")
-    body.append("    uint at = pc.atlas_offset + pc.slot * pc.layer_pitch + uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;")
+    body.append("    uint at = uint(origin.y) * pc.row_pitch + 4u * uint(origin.x) + channel;")
     for t in range(mm):
         body.append(f"    atlas_texels[at + {t % m}u * pc.row_pitch + {4 * (t // m)}u] = c[{t}] * scale;")
     body.append("  } else {")

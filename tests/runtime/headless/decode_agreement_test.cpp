@@ -43,6 +43,18 @@ void expect_atlas_agrees(Viewer& v, const std::vector<wtex::decode::GridWeight>&
 
 // A binding size that splits the container's grouped fp32 entries (8
 // bytes each) into about five chunks, and still holds its largest block.
+// A binding limit that holds one packed atlas slot (rows of RGBA32F texels
+// plus the padding can_alias_residual allows) but not the two slots.
+uint64_t one_slot_binding_bytes(const std::string& path) {
+  auto c = wtex::container::read_container(path);
+  EXPECT_TRUE(c.ok());
+  if (!c.ok()) return 0;
+  const uint64_t w = c->view().atlas.width, h = c->view().atlas.height;
+  const uint64_t bytes = (w * 16 + 256) * h;
+  EXPECT_LT(bytes, 2 * w * h * 16) << "the limit must be below the whole packed atlas";
+  return bytes;
+}
+
 uint64_t split_binding_bytes(const std::string& path) {
   auto c = wtex::container::read_container(path);
   EXPECT_TRUE(c.ok());
@@ -67,14 +79,18 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
     // "separable_image" / "mallat_image": the tiled R32F atlas written with
     // imageStore (what a GPU runs; lavapipe otherwise gets the packed linear
     // RGBA32F atlas and buffer stores).
+    // "separable_window": the packed atlas with a binding limit that holds
+    // one slot but not the whole atlas (the decode binds a slot's window).
     const bool split = GetParam() == "separable_split";
+    const bool window = GetParam() == "separable_window";
     const bool image = GetParam() == "separable_image" || GetParam() == "mallat_image";
     const bool mallat = GetParam() == "mallat" || GetParam() == "mallat_image";
     const std::string container =
-        mallat ? "mallat" : GetParam() == "separable_raw" || split || image ? "separable" : GetParam();
+        mallat ? "mallat" : GetParam() == "separable_raw" || split || image || window ? "separable" : GetParam();
     o.alias_residual_atlas = !image;
     o.group_entries_by_sample = GetParam() != "separable_raw";
-    if (split) o.entry_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
+    if (split) o.coefficient_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
+    if (window) o.atlas_binding_bytes = one_slot_binding_bytes(runtime_test::sphere_container(container));
     auto v = Viewer::open(runtime_test::sphere_container(container), o);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewer = std::move(v.value());
@@ -214,7 +230,7 @@ TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
     o.precision = precision;
     auto whole = Viewer::open(path, o);
     ASSERT_TRUE(whole.ok()) << whole.error().message();
-    o.entry_binding_bytes = split_binding_bytes(path) / (precision == DecodePrecision::Fp16 ? 2 : 1);
+    o.coefficient_binding_bytes = split_binding_bytes(path) / (precision == DecodePrecision::Fp16 ? 2 : 1);
     auto split = Viewer::open(path, o);
     ASSERT_TRUE(split.ok()) << split.error().message();
     EXPECT_NE(split.value()->decode_path().find(" bindings)"), std::string::npos) << split.value()->decode_path();
@@ -245,7 +261,7 @@ TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
   for (const std::string variant : {"separable", "mallat"}) {
     const std::string path = runtime_test::sphere_container(variant);
     ViewerOptions o = runtime_test::test_options();
-    o.entry_binding_bytes = split_binding_bytes(path);
+    o.coefficient_binding_bytes = split_binding_bytes(path);
     o.group_entries_by_sample = false;
     auto refused = Viewer::open(path, o);
     ASSERT_FALSE(refused.ok()) << variant;
@@ -266,6 +282,20 @@ TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
 // own block records and still agrees with the CPU at sampled and blended
 // views and two budgets; the ungrouped path, which reads the whole table
 // in one binding, refuses the container and says why.
+// A packed atlas slot above the binding limit: the tiled atlas instead,
+// said by atlas_writes(), and the decode still agrees.
+TEST(DecodeSplit, PackedAtlasSlotAboveOneBindingGetsTheTiledAtlas) {
+  const std::string path = runtime_test::sphere_container("separable");
+  ViewerOptions o = runtime_test::test_options();
+  o.cull_back_faces = false;
+  o.atlas_binding_bytes = one_slot_binding_bytes(path) / 2;
+  auto v = Viewer::open(path, o);
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_EQ(v.value()->atlas_writes(), "imageStore");
+  expect_atlas_agrees(*v.value(), {{3u, 1.0f}}, 1.0);
+  EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+}
+
 TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
   const std::string path = runtime_test::sphere_container("separable_sparse");
   auto c = wtex::container::read_container(path);
@@ -277,7 +307,7 @@ TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
   ASSERT_GE(binding, largest * 8) << "the sphere's largest block must fit the test's binding";
   ViewerOptions o = runtime_test::test_options();
   o.cull_back_faces = false;  // the whole atlas is compared
-  o.entry_binding_bytes = binding;
+  o.coefficient_binding_bytes = binding;
   {
     auto v = Viewer::open(path, o);
     ASSERT_TRUE(v.ok()) << v.error().message();
@@ -301,7 +331,7 @@ TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
 
 INSTANTIATE_TEST_SUITE_P(Decompositions, DecodeAgreement,
                          ::testing::Values("separable", "separable_l2", "separable_raw", "separable_split",
-                                           "separable_image", "mallat", "mallat_image"),
+                                           "separable_image", "separable_window", "mallat", "mallat_image"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
