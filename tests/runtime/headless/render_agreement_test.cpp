@@ -199,9 +199,20 @@ TEST(RenderAgreement, ObjectRectClearEqualsWholeTargetClear) {
 // decodes only the few blocks that turned to face the camera.
 TEST(RenderAgreement, OrbitBetweenTwoSamplesBlendsTheirSlots) {
   ViewerOptions o = runtime_test::test_options();
+  // Float targets: the two viewers' frames are compared far below a
+  // half-float step.
+  o.frame_format = FrameFormat::Float;
   auto v = Viewer::open(runtime_test::sphere_container(), o);
   ASSERT_TRUE(v.ok()) << v.error().message();
   Viewer& viewer = *v.value();
+  // The same views with each view's blend decoded into one slot: the same
+  // rasterization, so the frames may differ only by the rounding of the
+  // two sums (the CPU reference is 50 dB away, which a small residual drawn
+  // wrong could stay within).
+  o.sample_slots = false;
+  auto b = Viewer::open(runtime_test::sphere_container(), o);
+  ASSERT_TRUE(b.ok()) << b.error().message();
+  Viewer& blended = *b.value();
   const uint32_t blocks = viewer.container().coefficients->block_count();
   uint64_t decoded[3] = {};
   const double azimuth[3] = {32.0, 37.0, 35.0};
@@ -219,11 +230,19 @@ TEST(RenderAgreement, OrbitBetweenTwoSamplesBlendsTheirSlots) {
     const Comparison c = compare(gpu.value(), cpu.value());
     EXPECT_GE(c.psnr, 50.0) << "azimuth " << azimuth[i];
     EXPECT_GE(double(c.both), 0.97 * double(c.either));
+    ASSERT_TRUE(blended.render(s.value()).ok());
+    auto one_slot = blended.read_frame(true);
+    ASSERT_TRUE(one_slot.ok());
+    float max_diff = 0;
+    for (size_t k = 0; k < gpu->data.size(); ++k)
+      max_diff = std::max(max_diff, std::abs(gpu->data[k] - one_slot->data[k]));
+    EXPECT_LE(max_diff, 1e-5f) << "azimuth " << azimuth[i] << ": two slots against the blend in one";
   }
   EXPECT_GT(decoded[0], uint64_t(blocks) / 4) << "the blend, the blocks facing the camera";
   EXPECT_GT(decoded[1], uint64_t(blocks) / 2) << "both samples apart";
   EXPECT_LT(decoded[2], uint64_t(blocks) / 10) << "the same two samples: only newly visible blocks";
   EXPECT_EQ(viewer.context().validation_faults(), 0u);
+  EXPECT_EQ(blended.context().validation_faults(), 0u);
 }
 
 // The sampler's linear filter at the clamped UV (lavapipe's path) and the
