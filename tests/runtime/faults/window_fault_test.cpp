@@ -17,10 +17,12 @@ namespace fs = std::filesystem;
 using fault_test::Fault;
 
 // Four orbit steps and a quit: a few dozen frames on lavapipe.
-std::string window_cmd(const fs::path& report, const std::optional<Fault>& fault) {
+constexpr const char* kOrbit = "0.0 orbit 10 0\n0.2 orbit 10 0\n0.4 orbit 10 0\n0.6 orbit 10 0\n0.8 quit\n";
+
+std::string window_cmd(const fs::path& report, const std::optional<Fault>& fault, const char* script_text = kOrbit) {
   runtime_test::select_lavapipe();
   const fs::path script = runtime_test::scratch() / "window_fault_script.txt";
-  std::ofstream(script) << "0.0 orbit 10 0\n0.2 orbit 10 0\n0.4 orbit 10 0\n0.6 orbit 10 0\n0.8 quit\n";
+  std::ofstream(script) << script_text;
   // env: xvfb-run runs its arguments as a command, not as a shell line.
   return "env " + fault_test::layer_env_prefix(fault, report) + "timeout 120 " + runtime_test::bin("wtex-view").string() + " " +
          runtime_test::sphere_container().string() + " --validation --width 160 --height 160 --script " +
@@ -41,10 +43,22 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
   auto counts = fault_test::read_counts(clean);
   ASSERT_GT(counts["vkQueueSubmit"], 20) << "the window should have rendered and presented frames";
   ASSERT_GT(counts["vkWaitForFences"], 10);
+  // A session that quits at once: what opening and the first frame allocate.
+  // How many frames the orbit gets through depends on the machine's speed
+  // (an ASan build is slower), and so do the allocations after the first
+  // frame: the fault goes half-way between the two counts, which every run
+  // reaches, rather than at the clean run's last allocation.
+  const fs::path opened = fresh_report("opened");
+  ASSERT_EQ(window_test::run_xvfb(window_cmd(opened, std::nullopt, "0.0 quit\n"), &log), 0) << log;
+  const long open_allocations = fault_test::read_counts(opened)["vkAllocateMemory"];
+  const long session_allocations = counts["vkAllocateMemory"];
+  std::printf("[ window ] vkAllocateMemory: %ld to open and draw once, %ld in the orbit\n", open_allocations,
+              session_allocations);
+  ASSERT_GT(session_allocations, open_allocations) << "the orbit should allocate after the first frame";
   const Fault faults[] = {
       {"vkQueueSubmit", counts["vkQueueSubmit"] / 2, "VK_ERROR_DEVICE_LOST"},      // mid-orbit
       {"vkWaitForFences", counts["vkWaitForFences"] / 2, "VK_ERROR_DEVICE_LOST"},  // the presenter's frame fence
-      {"vkAllocateMemory", counts["vkAllocateMemory"] - 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
+      {"vkAllocateMemory", (open_allocations + session_allocations) / 2, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
       {"vkGetQueryPoolResults", counts["vkGetQueryPoolResults"] / 2, "VK_ERROR_DEVICE_LOST"},
   };
   for (const Fault& f : faults) {
