@@ -16,9 +16,26 @@ namespace {
 constexpr VkImageUsageFlags kSwapUsage =
     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 bool bgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB; }
+// ImGui's Vulkan backend cannot return a failed call: it hands the result
+// to check_vk and carries on. Carrying on after a failed vkAllocateMemory
+// binds and draws a buffer without memory, which crashed lavapipe (found by
+// WindowFaults). So check_vk throws, and every call into the backend goes
+// through imgui_backend(), which turns the throw into an error that ends
+// the frame. The backend does not say which of its calls failed.
+struct ImGuiBackendFailure {
+  VkResult result;
+};
 void check_vk(VkResult r) {
-  // ImGui's backend reports failures here; there is no way to return them, so they are printed.
-  if (r != VK_SUCCESS) std::fprintf(stderr, "wtex-view: imgui vulkan backend: VkResult %d\n", int(r));
+  if (r < 0) throw ImGuiBackendFailure{r};  // negative results are errors; positive ones are not failures
+}
+template <typename F>
+Status imgui_backend(const char* what, F&& call) {
+  try {
+    call();
+  } catch (const ImGuiBackendFailure& e) {
+    return vk_error(e.result, std::string("the ImGui Vulkan backend (") + what + ")");
+  }
+  return ok_status();
 }
 }  // namespace
 
@@ -59,7 +76,8 @@ Result<std::unique_ptr<WindowPresenter>> WindowPresenter::create(const Context& 
 WindowPresenter::~WindowPresenter() {
   VkDevice dev = ctx_.device();
   vkDeviceWaitIdle(dev);
-  if (imgui_ready_) ImGui_ImplVulkan_Shutdown();
+  // Shutdown only destroys; a destructor must not throw all the same.
+  if (imgui_ready_) (void)imgui_backend("shutting down", [] { ImGui_ImplVulkan_Shutdown(); });
   if (imgui_pool_) vkDestroyDescriptorPool(dev, imgui_pool_, nullptr);
   destroy_swapchain_views();
   if (swapchain_) vkDestroySwapchainKHR(dev, swapchain_, nullptr);
@@ -241,7 +259,7 @@ Status WindowPresenter::create_swapchain() {
                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   if (!rb) return rb.error();
   readback_ = std::move(rb.value());
-  if (imgui_ready_) ImGui_ImplVulkan_SetMinImageCount(min_images_);
+  if (imgui_ready_) WTEX_TRY(imgui_backend("resizing", [&] { ImGui_ImplVulkan_SetMinImageCount(min_images_); }));
   ++recreations_;
   stale_ = false;
   return ok_status();
@@ -277,9 +295,15 @@ Status WindowPresenter::init_imgui() {
   info.ImageCount = uint32_t(images_.size());
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = check_vk;
-  if (!ImGui_ImplVulkan_Init(&info, pass_)) return make_error(ErrorCode::Unsupported, "the ImGui Vulkan backend did not start");
+  bool started = false;
+  WTEX_TRY(imgui_backend("starting", [&] { started = ImGui_ImplVulkan_Init(&info, pass_); }));
+  if (!started) return make_error(ErrorCode::Unsupported, "the ImGui Vulkan backend did not start");
   imgui_ready_ = true;
-  WTEX_TRY(ctx_.submit_and_wait([](VkCommandBuffer cb) { ImGui_ImplVulkan_CreateFontsTexture(cb); }));
+  Status font = ok_status();
+  WTEX_TRY(ctx_.submit_and_wait([&](VkCommandBuffer cb) {
+    font = imgui_backend("uploading its font", [&] { ImGui_ImplVulkan_CreateFontsTexture(cb); });
+  }));
+  WTEX_TRY(font);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
   return ok_status();
 }
@@ -412,7 +436,8 @@ Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, cons
   rb.framebuffer = framebuffers_[index];
   rb.renderArea = {{0, 0}, {extent_w_, extent_h_}};
   vkCmdBeginRenderPass(cb, &rb, VK_SUBPASS_CONTENTS_INLINE);
-  if (ImDrawData* dd = ImGui::GetDrawData(); dd && dd->Valid) ImGui_ImplVulkan_RenderDrawData(dd, cb);
+  if (ImDrawData* dd = ImGui::GetDrawData(); dd && dd->Valid)
+    WTEX_TRY(imgui_backend("drawing the overlay", [&] { ImGui_ImplVulkan_RenderDrawData(dd, cb); }));
   vkCmdEndRenderPass(cb);
   layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   access = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;

@@ -150,7 +150,13 @@ VKAPI_ATTR VkResult VKAPI_CALL AllocateMemory(VkDevice device, const VkMemoryAll
     std::lock_guard<std::mutex> lock(g_mutex);
     DeviceData& d = device_of(device);
     VkResult r;
-    if (should_fail(d, "vkAllocateMemory", &r)) return r;
+    // A failed call's output is undefined; drivers leave a null handle, and
+    // so does the layer (code that frees what it got back must not free a
+    // stale handle because of the layer).
+    if (should_fail(d, "vkAllocateMemory", &r)) {
+      *mem = VK_NULL_HANDLE;
+      return r;
+    }
     next = d.allocate_memory;
   }
   return next(device, info, alloc, mem);
@@ -163,7 +169,10 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateBuffer(VkDevice device, const VkBufferCreat
     std::lock_guard<std::mutex> lock(g_mutex);
     DeviceData& d = device_of(device);
     VkResult r;
-    if (should_fail(d, "vkCreateBuffer", &r)) return r;
+    if (should_fail(d, "vkCreateBuffer", &r)) {
+      *buffer = VK_NULL_HANDLE;  // as for vkAllocateMemory
+      return r;
+    }
     next = d.create_buffer;
   }
   return next(device, info, alloc, buffer);
@@ -176,7 +185,10 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateImage(VkDevice device, const VkImageCreateI
     std::lock_guard<std::mutex> lock(g_mutex);
     DeviceData& d = device_of(device);
     VkResult r;
-    if (should_fail(d, "vkCreateImage", &r)) return r;
+    if (should_fail(d, "vkCreateImage", &r)) {
+      *image = VK_NULL_HANDLE;  // as for vkAllocateMemory
+      return r;
+    }
     next = d.create_image;
   }
   return next(device, info, alloc, image);

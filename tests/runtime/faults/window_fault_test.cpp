@@ -5,6 +5,7 @@
 // down.
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -55,12 +56,18 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
   std::printf("[ window ] vkAllocateMemory: %ld to open and draw once, %ld in the orbit\n", open_allocations,
               session_allocations);
   ASSERT_GT(session_allocations, open_allocations) << "the orbit should allocate after the first frame";
-  const Fault faults[] = {
+  std::vector<Fault> faults = {
       {"vkQueueSubmit", counts["vkQueueSubmit"] / 2, "VK_ERROR_DEVICE_LOST"},      // mid-orbit
       {"vkWaitForFences", counts["vkWaitForFences"] / 2, "VK_ERROR_DEVICE_LOST"},  // the presenter's frame fence
-      {"vkAllocateMemory", (open_allocations + session_allocations) / 2, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
       {"vkGetQueryPoolResults", counts["vkGetQueryPoolResults"] / 2, "VK_ERROR_DEVICE_LOST"},
   };
+  // Out of GPU memory at allocations spread over the first half of the
+  // orbit: the frame's staging uploads, and the overlay's vertex buffers
+  // that ImGui's Vulkan backend allocates as they grow.
+  for (long j = 1; j <= 4; ++j)
+    faults.push_back({"vkAllocateMemory", open_allocations + (session_allocations - open_allocations) * j / 8,
+                      "VK_ERROR_OUT_OF_DEVICE_MEMORY"});
+  int in_imgui = 0;
   for (const Fault& f : faults) {
     SCOPED_TRACE(f.call + " #" + std::to_string(f.after) + " " + f.result);
     const fs::path report = fresh_report("fault");
@@ -69,9 +76,13 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
         << "the layer did not fire; log:\n" << log;
     EXPECT_EQ(rc, 1) << log;  // 1 = reported error; 124 = hung until timeout; 128+ = a signal
     EXPECT_NE(log.find("wtex-view: "), std::string::npos) << log;
-    // "vkQueueSubmit (window frame) failed (VkResult -4, ...": the call, then what it was for.
+    // "vkQueueSubmit (window frame) failed (VkResult -4, ...": the call, then
+    // what it was for; inside ImGui's backend, which does not say which of
+    // its calls failed, the backend and what it was doing.
     const size_t call_at = log.find("wtex-view: ");
-    EXPECT_NE(log.find(f.call, call_at == std::string::npos ? 0 : call_at), std::string::npos) << log;
+    const bool imgui = log.find("the ImGui Vulkan backend (", call_at == std::string::npos ? 0 : call_at) != std::string::npos;
+    in_imgui += imgui;
+    EXPECT_TRUE(imgui || log.find(f.call, call_at == std::string::npos ? 0 : call_at) != std::string::npos) << log;
     EXPECT_NE(log.find(" failed (VkResult "), std::string::npos) << log;
     EXPECT_NE(log.find(f.result), std::string::npos) << log;
     EXPECT_NE(log.find(f.result == "VK_ERROR_DEVICE_LOST" ? "DeviceLost: " : "OutOfMemory: "), std::string::npos) << log;
@@ -79,6 +90,7 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
     EXPECT_TRUE(fault_test::report_has(report, "destroyed device")) << log;
     EXPECT_TRUE(fault_test::report_has(report, "destroyed instance")) << log;
   }
+  std::printf("[ window ] %d of the injected faults came from inside ImGui's Vulkan backend\n", in_imgui);
 }
 
 }  // namespace
