@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+
+#include <unistd.h>
 
 #include "../headless/runtime_test_util.h"
 
@@ -43,13 +46,27 @@ std::string xvfb() { return lsan_env() + "xvfb-run -a -s '-screen 0 1024x768x24'
 
 // xvfb-run -a picks a free display number, racing with other X servers that
 // start at the same moment (ctest -j): a server that failed to start is
-// retried; the viewer's own exit status is returned as it is.
+// retried. xvfb-run exits 5 of its own when it fails to remove its
+// temporary directory, after the command has run (seen under the asan
+// preset), so the command writes its exit status to a file, and that is
+// what is returned; xvfb-run's status only when the command never ran.
 int run_xvfb(const std::string& args, std::string* log) {
+  static int calls = 0;
+  const fs::path status_file =
+      scratch() / ("xvfb_status_" + std::to_string(getpid()) + "_" + std::to_string(calls++) + ".txt");
+  std::string quoted;  // args inside single quotes for sh -c
+  for (char c : args) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string command = "sh -c '" + quoted + "; echo $? > " + status_file.string() + "'";
   int rc = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    rc = run(xvfb() + args, log);
+    fs::remove(status_file);
+    rc = run(xvfb() + command, log);
     if (log->find("Xvfb failed to start") == std::string::npos) break;
   }
+  std::ifstream in(status_file);
+  int status = 0;
+  if (in >> status) rc = status;
+  fs::remove(status_file);
   return rc;
 }
 
