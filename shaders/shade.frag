@@ -29,8 +29,9 @@ layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
 // The residual atlas layout (runtime/gpu_container.h): packed, slot k is
 // layer k with the channels in RGB, one fetch per slot; otherwise (the
 // tiled atlas) channel c of slot k is layer 3k + c, a fetch per channel.
-// Packed, the fish draw at 1280x720 is about an eighth faster on llvmpipe,
-// whose cost per fetch hardly depends on its channels (docs/performance.md).
+// On llvmpipe a fetch costs about in proportion to its channels: one slot
+// draws as fast either way, two slots 4-6 % faster packed (fish, 1280x720;
+// docs/performance.md, "One fetch per residual slot").
 layout(constant_id = 5) const bool PACKED_RESIDUAL = false;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
