@@ -11,8 +11,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -40,7 +42,15 @@ struct Variant {
   // The packed RGBA32F residual atlas (one fetch per slot); false: the tiled
   // R32F one a GPU gets (one fetch per channel), ViewerOptions::alias_residual_atlas.
   bool packed_atlas = true;
+  // llvmpipe's rasterizer and compute threads for this viewer's device
+  // (LP_NUM_THREADS, read when the device is created); null: the driver's
+  // default, one per core. With one thread the binning and the rasterizing
+  // run one after the other, so the time is the draw's CPU work.
+  const char* lp_threads = nullptr;
 };
+
+constexpr const char* kOneThread = "as built, one llvmpipe thread (LP_NUM_THREADS=1)";
+constexpr const char* kOneThreadTwoSlots = "two residual slots, one llvmpipe thread";
 
 std::vector<Variant> variants() {
   // The draw of the smooth orbit, which blends two atlas slots.
@@ -60,12 +70,16 @@ std::vector<Variant> variants() {
         {"shade.frag", "float s = HW_FILTER ? texture(residual, vec3(uvc, float(layer))).r", "float s = HW_FILTER ? 0.0"}}},
       {"no specular lobe", {{"shade.frag", "if (LOBE == WTEX_LOBE_SIMPLE) specular +=", "if (false) specular +="}}},
       {"two residual slots", two_slots},
+      {"albedo and residual fetches only (no reflection model)",
+       {{"shade.frag", "out_color = vec4(color, 1.0);", "out_color = vec4(kd + r, 1.0);"}}},
       {"constant colour (no fetch, no reflection model)",
        {{"shade.frag", "out_color = vec4(color, 1.0);", "out_color = vec4(0.5, 0.5, 0.5, 1.0);"}}},
       {"RGBA32F target (--frame-format float)", {}, false, FrameFormat::Float},
       {"whole target cleared every frame", {}, false, FrameFormat::Half, false},
       {"tiled R32F residual atlas (a fetch per channel)", {}, false, FrameFormat::Half, true, false},
       {"tiled R32F residual atlas, two slots", two_slots, false, FrameFormat::Half, true, false},
+      {kOneThread, {}, false, FrameFormat::Half, true, true, "1"},
+      {kOneThreadTwoSlots, two_slots, false, FrameFormat::Half, true, true, "1"},
   };
 }
 
@@ -114,6 +128,47 @@ std::vector<uint32_t> compile_variant(const Variant& v, const fs::path& shader_d
 
 using wtex::median;
 
+// Sets LP_NUM_THREADS while a viewer's device is created and puts back what
+// was there (the variable is read once, when llvmpipe creates its screen).
+class ScopedLpThreads {
+ public:
+  explicit ScopedLpThreads(const char* threads) : set_(threads != nullptr) {
+    if (!set_) return;
+    if (const char* old = std::getenv("LP_NUM_THREADS")) old_ = old;
+    setenv("LP_NUM_THREADS", threads, 1);
+  }
+  ~ScopedLpThreads() {
+    if (!set_) return;
+    if (old_) setenv("LP_NUM_THREADS", old_->c_str(), 1);
+    else unsetenv("LP_NUM_THREADS");
+  }
+
+ private:
+  bool set_;
+  std::optional<std::string> old_;
+};
+
+// The least time a frame could take on this machine's cores if the work a
+// single llvmpipe thread does were spread over all of them with no
+// overhead: one thread's time divided by the cores. A frame target below
+// it cannot be met by scheduling, only by doing less work.
+void print_floor(const std::vector<Variant>& vs, const std::vector<double>& redraw,
+                 const std::vector<double>& decode) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());  // 0: unknown, take 1
+  size_t one = vs.size(), two = vs.size();
+  for (size_t k = 0; k < vs.size(); ++k) {
+    if (std::string(vs[k].name) == kOneThread) one = k;
+    if (std::string(vs[k].name) == kOneThreadTwoSlots) two = k;
+  }
+  if (one == vs.size() || two == vs.size()) return;
+  std::printf("one llvmpipe thread: redraw %.2f ms, two-slot redraw %.2f ms, new-view decode %.2f ms "
+              "(as built: %.2f ms decode)\n",
+              redraw[one], redraw[two], decode[one], decode[0]);
+  std::printf("floor on %u cores (one thread's work spread over every core, no overhead): redraw %.2f ms, "
+              "new view (decode + redraw) %.2f ms, smooth-orbit redraw (two slots) %.2f ms\n",
+              cores, redraw[one] / cores, (decode[one] + redraw[one]) / cores, redraw[two] / cores);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,8 +184,10 @@ int main(int argc, char** argv) {
   app.add_option("--shader-dir", shader_dir, "the shaders/ folder the variants edit");
   app.add_option("--glslang", glslang, "glslangValidator to compile them with");
   app.add_flag("--validation", validation, "enable validation (slower; off for timing); any message fails the run");
-  app.footer("Each row: the median over views of the variant's redraw (GPU timestamps, no decode) and the median "
-             "of its ratio to 'as built' for the same view. Views are 8 azimuths between captured samples, cycled.");
+  app.footer("Each row: the median over views of the variant's redraw (GPU timestamps, no decode), the median "
+             "of its ratio to 'as built' for the same view, and the median decode of a new view (the frame before "
+             "the redraw). Views are 8 azimuths between captured samples, cycled. On llvmpipe two rows run with one "
+             "thread (LP_NUM_THREADS=1): their time is the CPU work, and the last line divides it by the cores.");
   CLI11_PARSE(app, argc, argv);
   constexpr uint32_t kAzimuths = 8;
   if (views <= kAzimuths) {
@@ -158,7 +215,10 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    auto r = Viewer::open(input, o);
+    auto r = [&] {
+      ScopedLpThreads threads(vs[k].lp_threads);
+      return Viewer::open(input, o);
+    }();
     if (!r) {
       std::fprintf(stderr, "bench_draw_variants: %s\n", r.error().message().c_str());
       fs::remove_all(work_root);
@@ -168,7 +228,7 @@ int main(int argc, char** argv) {
   }
   fs::remove_all(work_root);
 
-  std::vector<std::vector<double>> draw(vs.size()), ratio(vs.size());
+  std::vector<std::vector<double>> draw(vs.size()), ratio(vs.size()), decode(vs.size());
   for (uint32_t i = 0; i < views; ++i) {
     ViewRequest req;
     req.azimuth_deg = 360.0 * ((i % kAzimuths) + 0.37) / kAzimuths;
@@ -179,13 +239,15 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_draw_variants: %s\n", view.error().message().c_str());
       return 1;
     }
-    std::vector<double> d(vs.size());
+    std::vector<double> d(vs.size()), dec(vs.size());
     for (size_t k = 0; k < vs.size(); ++k) {
       // The view's decode first, then the redraw that is timed.
-      if (auto t = viewers[k]->render(view.value()); !t) {
-        std::fprintf(stderr, "bench_draw_variants: %s\n", t.error().message().c_str());
+      auto first = viewers[k]->render(view.value());
+      if (!first) {
+        std::fprintf(stderr, "bench_draw_variants: %s\n", first.error().message().c_str());
         return 1;
       }
+      dec[k] = first->decoded ? first->decode_ms : -1;
       auto t = viewers[k]->render(view.value());
       if (!t) {
         std::fprintf(stderr, "bench_draw_variants: %s\n", t.error().message().c_str());
@@ -196,14 +258,22 @@ int main(int argc, char** argv) {
     if (i < kAzimuths) continue;  // warm-up: first frames of every viewer
     for (size_t k = 0; k < vs.size(); ++k) {
       draw[k].push_back(d[k]);
+      if (dec[k] >= 0) decode[k].push_back(dec[k]);
       if (d[0] > 0) ratio[k].push_back(d[k] / d[0]);  // d[0] > 0: a render pass that drew the mesh
     }
   }
   std::printf("device            %s\n", viewers[0]->context().device_name().c_str());
   std::printf("container         %s, %ux%u, %u views counted\n", input.c_str(), width, height, views - kAzimuths);
-  std::printf("%-50s %12s %10s\n", "variant", "redraw (ms)", "ratio");
-  for (size_t k = 0; k < vs.size(); ++k)
-    std::printf("%-50s %12.2f %10.3f\n", vs[k].name, median(draw[k]), median(ratio[k]));
+  std::printf("%-55s %12s %10s %12s\n", "variant", "redraw (ms)", "ratio", "decode (ms)");
+  std::vector<double> redraw_ms(vs.size()), decode_ms(vs.size());
+  for (size_t k = 0; k < vs.size(); ++k) {
+    redraw_ms[k] = median(draw[k]);
+    decode_ms[k] = median(decode[k]);
+    std::printf("%-55s %12.2f %10.3f %12.2f\n", vs[k].name, redraw_ms[k], median(ratio[k]), decode_ms[k]);
+  }
+  // LP_NUM_THREADS means nothing to another driver.
+  if (viewers[0]->context().device_name().find("llvmpipe") != std::string::npos)
+    print_floor(vs, redraw_ms, decode_ms);
   uint32_t faults = 0;
   for (const auto& v : viewers) faults += v->context().validation_faults();
   if (faults > 0) {

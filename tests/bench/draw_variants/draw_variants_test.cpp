@@ -1,6 +1,8 @@
 // bench_draw_variants end to end on the small sphere: it prints a ratio for
-// every variant (the built-in shader's is 1), and a variant whose edit is no
+// every variant (the built-in shader's is 1) and, on lavapipe, the floor of
+// each kind of frame from its one-thread rows; a variant whose edit is no
 // longer in the shader stops the program instead of timing the unedited one.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,8 +26,26 @@ TEST(BenchDrawVariants, PrintsEveryVariantWithARatio) {
   for (const char* name : {"as built, recompiled from shaders/", "light loop bound read from the uniform buffer",
                            "llvmpipe's atan(s, c) for the lobe angle", "no residual fetches",
                            "constant colour (no fetch, no reflection model)", "RGBA32F target (--frame-format float)",
-                           "whole target cleared every frame"})
+                           "whole target cleared every frame", "albedo and residual fetches only (no reflection model)",
+                           "as built, one llvmpipe thread (LP_NUM_THREADS=1)", "two residual slots, one llvmpipe thread"})
     EXPECT_NE(log.find(name), std::string::npos) << name << "\n" << log;
+  // On lavapipe the one-thread rows give the floor: one thread's work over
+  // the cores, a positive time for each kind of frame.
+  const size_t floor_at = log.find("floor on ");
+  ASSERT_NE(floor_at, std::string::npos) << log;
+  unsigned cores = 0;
+  double redraw = 0, new_view = 0, orbit = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + floor_at,
+                        "floor on %u cores (one thread's work spread over every core, no overhead): redraw %lf ms, "
+                        "new view (decode + redraw) %lf ms, smooth-orbit redraw (two slots) %lf ms",
+                        &cores, &redraw, &new_view, &orbit),
+            4)
+      << log;
+  EXPECT_GE(cores, 1u);
+  EXPECT_GT(redraw, 0.0);
+  // The new view adds its decode to the same redraw.
+  EXPECT_GT(new_view, redraw);
+  EXPECT_GT(orbit, 0.0);
   // The first row is the reference: its ratio to itself is exactly 1.
   std::istringstream lines(log);
   std::string line;
