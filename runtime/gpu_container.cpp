@@ -96,15 +96,14 @@ Status alias_residual_texels(const Context& ctx, GpuContainer& g, uint64_t bindi
 }  // namespace
 
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual, uint64_t coefficient_binding_bytes,
-                                      uint64_t atlas_binding_bytes) {
+                                      const UploadOptions& options) {
   GpuContainer g;
   const container::MeshData& mesh = c.mesh;
   // Test limits below the device's, where given.
   const auto binding_limit = [&](uint64_t bytes) {
     return bytes > 0 ? std::min(bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
   };
-  const uint64_t limit = binding_limit(coefficient_binding_bytes);
+  const uint64_t limit = binding_limit(options.coefficient_binding_bytes);
   // The baselines store no reflection model and no wavelet blocks: they are
   // for wtex-eval's comparisons, not for viewing.
   if (c.eigen_texture || c.jpeg2000)
@@ -179,14 +178,15 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
       return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
     g.block_count = static_cast<uint32_t>(cv.block_count());
     g.has_residual = g.block_count > 0;
-    g.block_table_bound = cv.block_table_bytes().size() <= limit;
+    g.raw_coefficients = options.raw_coefficients;
+    g.block_table_bound = g.raw_coefficients && cv.block_table_bytes().size() <= limit;
     WTEX_TRY(up(g.blocks, g.block_table_bound ? cv.block_table_bytes() : std::span<const uint8_t>{},
                 "coefficient block table"));
-    g.raw_entries_bound = cv.entry_bytes().size() <= limit;
+    g.raw_entries_bound = g.raw_coefficients && cv.entry_bytes().size() <= limit;
     WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
   }
-  const uint64_t atlas_limit = binding_limit(atlas_binding_bytes);
-  const bool linear = alias_residual && can_alias_residual(ctx, W, H, atlas_limit);
+  const uint64_t atlas_limit = binding_limit(options.atlas_binding_bytes);
+  const bool linear = options.alias_residual && can_alias_residual(ctx, W, H, atlas_limit);
   auto residual = create_image(ctx, W, H, linear ? kResidualSlots : 3 * kResidualSlots,
                                linear ? kPackedFormat : kTiledFormat, kResidualUsage,
                                VK_IMAGE_ASPECT_COLOR_BIT, linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL);

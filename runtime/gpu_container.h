@@ -30,6 +30,9 @@ struct GpuContainer {
   // grouped separable decode binds its own copy of each chunk's records,
   // and the other paths refuse the container.
   bool block_table_bound = true;
+  // Whether the raw entries and block table were uploaded at all
+  // (UploadOptions::raw_coefficients); when not, both are placeholders.
+  bool raw_coefficients = true;
   Image albedo;            // RGBA32F atlas (zero without a diffuse section)
   // The residual atlas, GENERAL layout after create, in one of two layouts:
   //  - tiled (GPUs): R32F, layer 3 slot + channel, written with imageStore;
@@ -64,21 +67,33 @@ struct GpuContainer {
   decode::Lobe lobe;
 };
 
+struct UploadOptions {
+  // Give the residual atlas the packed layout (LINEAR tiling, RGBA32F, a
+  // buffer over its texels) where the device is a CPU (lavapipe) that
+  // samples, filters and stores such images; elsewhere (a GPU samples
+  // tiled images faster) and when off, the atlas is an ordinary tiled R32F
+  // image written with imageStore.
+  bool alias_residual = true;
+  // The most bytes of raw entries or of the block table one binding may
+  // hold (0: the device's maxStorageBufferRange; smaller in tests), above
+  // which they are not uploaded (raw_entries_bound, block_table_bound false).
+  uint64_t coefficient_binding_bytes = 0;
+  // The same for one slot of the packed residual atlas, above which the
+  // atlas is the tiled one.
+  uint64_t atlas_binding_bytes = 0;
+  // Upload the raw entries and the block table, which the Mallat and the
+  // ungrouped separable decodes read. The grouped separable decode uploads
+  // its own regrouped copies and per-chunk block records
+  // (runtime/entry_chunks.h) and never reads these: the viewer turns this
+  // off for it, which saves 8 bytes per entry and 32 per block of device
+  // memory and upload (fish at 20:1: 9.1 MB and 0.4 MB).
+  bool raw_coefficients = true;
+};
+
 // Unsupported / InvalidData / LimitExceeded with the container's name when
 // something cannot be drawn (no normals, more than 3 residual channels, a
 // mesh above one storage binding, entries past 2^31).
-// coefficient_binding_bytes: the most bytes of raw entries or of the block
-// table one binding may hold (0: the device's maxStorageBufferRange;
-// smaller in tests), above which they are not uploaded (raw_entries_bound,
-// block_table_bound false). atlas_binding_bytes: the same for one slot of
-// the packed residual atlas, above which the atlas is the tiled one.
-// alias_residual: give the residual atlas the packed layout (LINEAR tiling,
-// RGBA32F, a buffer over its texels) where the device is a CPU (lavapipe)
-// that samples, filters and stores such images; elsewhere (a GPU samples
-// tiled images faster) and when off, the atlas is an ordinary tiled R32F
-// image written with imageStore.
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      bool alias_residual = true, uint64_t coefficient_binding_bytes = 0,
-                                      uint64_t atlas_binding_bytes = 0);
+                                      const UploadOptions& options = {});
 
 }  // namespace wtex::runtime

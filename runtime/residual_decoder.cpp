@@ -78,6 +78,10 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   d->binding_bytes_ = binding_bytes > 0 ? std::min(binding_bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
   // Every path but the grouped one reads the raw entries in one binding.
   const bool grouped = group_by_sample && d->view_->decomposition() == container::BlockDecomposition::Separable;
+  if (!grouped && !gpu.raw_coefficients)
+    return make_error(ErrorCode::InvalidArgument,
+                      "this decode reads the raw coefficient entries and block table, which were not uploaded "
+                      "(UploadOptions::raw_coefficients off)");
   if (!grouped && (!gpu.raw_entries_bound || !gpu.block_table_bound)) {
     const bool entries = !gpu.raw_entries_bound;
     const size_t bytes = entries ? c.coefficients->entry_bytes().size() : c.coefficients->block_table_bytes().size();

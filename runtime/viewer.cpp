@@ -52,8 +52,15 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   auto ctx = Context::create(options.context);
   if (!ctx) return ctx.error();
   v->ctx_ = std::move(ctx.value());
-  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), options.alias_residual_atlas,
-                            options.coefficient_binding_bytes, options.atlas_binding_bytes);
+  UploadOptions up;
+  up.alias_residual = options.alias_residual_atlas;
+  up.coefficient_binding_bytes = options.coefficient_binding_bytes;
+  up.atlas_binding_bytes = options.atlas_binding_bytes;
+  // The grouped decode reads its own copies of the entries and block records.
+  const auto& coefficients = v->container_.view().coefficients;
+  up.raw_coefficients = !(options.group_entries_by_sample && coefficients &&
+                          coefficients->decomposition() == container::BlockDecomposition::Separable);
+  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), up);
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));
   if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created

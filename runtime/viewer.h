@@ -107,6 +107,9 @@ class Viewer {
   // linear atlas)" (CPU device, GpuContainer::residual_aliased),
   // "imageStore" (the tiled atlas), or "none" without a residual.
   std::string atlas_writes() const;
+  // Whether the raw coefficient entries and block table are on the device:
+  // only the Mallat and ungrouped decodes read them (UploadOptions).
+  bool raw_coefficients_uploaded() const { return gpu_ && gpu_->raw_coefficients; }
   // --precision fp16: coefficients of the budget prefix beyond the half
   // range, clamped to ±65504 (0 for fp32 or without a residual).
   uint64_t fp16_clamped() const { return decoder_ ? decoder_->fp16_clamped() : 0; }

@@ -7,6 +7,8 @@
 
 #include "common/container/container_reader.h"
 #include "runtime/cpu_reference_renderer.h"
+#include "runtime/gpu_container.h"
+#include "runtime/residual_decoder.h"
 #include "runtime_test_util.h"
 
 namespace {
@@ -276,6 +278,49 @@ TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
       EXPECT_NE(grouped.value()->decode_path().find(" bindings)"), std::string::npos);
     }
   }
+}
+
+// The grouped decode reads its own copies of the entries and block records,
+// so the raw ones are not uploaded for it (placeholders of at most 16
+// bytes); the ungrouped decode gets them whole, and refuses a GPU container
+// uploaded without them instead of reading a placeholder.
+TEST(DecodeSplit, GroupedDecodeUploadsNoRawCoefficients) {
+  const std::string path = runtime_test::sphere_container("separable");
+  auto c = wtex::container::read_container(path);
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  const wtex::container::CoefficientsView& cv = *c->view().coefficients;
+  auto ctx = Context::create(runtime_test::test_options().context);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().message();
+  UploadOptions up;
+  auto whole = upload_container(*ctx.value(), c->view(), path, up);
+  ASSERT_TRUE(whole.ok()) << whole.error().message();
+  EXPECT_EQ(whole->entries.size, cv.entry_bytes().size());
+  EXPECT_EQ(whole->blocks.size, cv.block_table_bytes().size());
+  EXPECT_GT(cv.entry_bytes().size(), 16u);
+  up.raw_coefficients = false;
+  auto lean = upload_container(*ctx.value(), c->view(), path, up);
+  ASSERT_TRUE(lean.ok()) << lean.error().message();
+  EXPECT_LE(lean->entries.size, 16u);
+  EXPECT_LE(lean->blocks.size, 16u);
+  EXPECT_FALSE(lean->raw_coefficients);
+  auto grouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), true, DecodePrecision::Fp32, 0);
+  EXPECT_TRUE(grouped.ok()) << grouped.error().message();
+  auto ungrouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), false, DecodePrecision::Fp32, 0);
+  ASSERT_FALSE(ungrouped.ok());
+  EXPECT_NE(ungrouped.error().message().find("were not uploaded"), std::string::npos) << ungrouped.error().message();
+  EXPECT_EQ(ctx.value()->validation_faults(), 0u);
+  // The viewer uploads them only for a decode that reads them.
+  ViewerOptions o = runtime_test::test_options();
+  auto v = Viewer::open(path, o);
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_FALSE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
+  o.group_entries_by_sample = false;
+  v = Viewer::open(path, o);
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_TRUE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
+  v = Viewer::open(runtime_test::sphere_container("mallat"), runtime_test::test_options());
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_TRUE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
 }
 
 // A block table above one binding: the grouped decode binds each chunk's
