@@ -1,8 +1,9 @@
 #include "common/core/parallel.h"
 
 #include <algorithm>
-#include <optional>
 #include <cstdlib>
+#include <exception>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -25,16 +26,33 @@ void parallel_for(size_t n, const std::function<void(size_t, size_t)>& fn, int t
     fn(0, n);
     return;
   }
+  // An exception in a chunk (std::bad_alloc when host memory runs out)
+  // would end the process from a worker thread: each chunk keeps its own,
+  // every thread is joined, and the lowest chunk's is rethrown here, on the
+  // caller's thread, where the tool's main turns it into an error message.
+  const size_t chunk = (n + t - 1) / t;
+  std::vector<std::exception_ptr> thrown(t);
+  const auto run = [&fn, &thrown, chunk, n](size_t i) {
+    try {
+      fn(i * chunk, std::min(n, i * chunk + chunk));
+    } catch (...) {
+      thrown[i] = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
-  pool.reserve(t - 1);
-  size_t chunk = (n + t - 1) / t;
-  for (size_t i = 1; i < t; ++i) {
-    size_t b = i * chunk, e = std::min(n, b + chunk);
-    if (b >= e) break;
-    pool.emplace_back([&fn, b, e] { fn(b, e); });
+  try {
+    pool.reserve(t - 1);
+    for (size_t i = 1; i < t && i * chunk < n; ++i) pool.emplace_back(run, i);
+  } catch (...) {
+    // No thread to be had (or no memory for one): the chunks that did not
+    // get one run on this thread below instead.
   }
-  fn(0, std::min(n, chunk));
+  const size_t started = pool.size() + 1;
+  run(0);
+  for (size_t i = started; i < t && i * chunk < n; ++i) run(i);
   for (auto& th : pool) th.join();
+  for (const std::exception_ptr& e : thrown)
+    if (e) std::rethrow_exception(e);
 }
 
 Status parallel_for_status(size_t n, const std::function<Status(size_t, size_t)>& fn, int threads) {

@@ -13,7 +13,10 @@ namespace wtex {
 int default_thread_count();
 
 // Calls fn(begin, end) on disjoint chunks covering [0, n). threads <= 0 means
-// default_thread_count(). With one thread (or n small) it runs inline.
+// default_thread_count(). With one thread (or n small) it runs inline; a
+// chunk that gets no thread (none can be created) runs on the caller's. An
+// exception from any chunk is rethrown on the caller's thread once every
+// chunk has ended (the lowest chunk's, when several throw).
 void parallel_for(size_t n, const std::function<void(size_t, size_t)>& fn, int threads = 0);
 
 // The same for work that can fail: fn(begin, end) returns a Status. Every

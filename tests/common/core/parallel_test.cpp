@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <new>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 TEST(ParallelFor, CoversEveryIndexExactlyOnce) {
@@ -36,4 +39,37 @@ TEST(ParallelForStatus, ReturnsTheErrorOfTheLowestFailingChunk) {
   }
   EXPECT_TRUE(wtex::parallel_for_status(10, [](size_t, size_t) { return wtex::ok_status(); }, 2).ok());
   EXPECT_TRUE(wtex::parallel_for_status(0, [](size_t, size_t) { return wtex::ok_status(); }, 2).ok());
+}
+
+// An exception in a worker's chunk (host memory running out) must reach the
+// caller, after every chunk has ended, instead of ending the process from
+// the worker thread; with several, the lowest chunk's.
+TEST(ParallelFor, AnExceptionInAnyChunkReachesTheCallerAfterEveryChunkEnded) {
+  for (int threads : {1, 2, 4}) {
+    std::atomic<int> finished{0};
+    bool caught = false;
+    try {
+      wtex::parallel_for(
+          100,
+          [&](size_t b, size_t e) {
+            for (size_t i = b; i < e; ++i)
+              if (i == 60) throw std::bad_alloc();  // in the last chunk's thread for 2 and 4 threads
+            finished++;
+          },
+          threads);
+    } catch (const std::bad_alloc&) {
+      caught = true;
+    }
+    EXPECT_TRUE(caught) << threads;
+    // Every chunk that did not throw ran to its end before the rethrow.
+    EXPECT_EQ(finished.load(), threads == 1 ? 0 : threads - 1) << threads;
+  }
+  // Two chunks throw: the lower one's exception is the one the caller sees.
+  try {
+    wtex::parallel_for(
+        4, [](size_t b, size_t) { throw std::runtime_error("chunk " + std::to_string(b)); }, 4);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "chunk 0");
+  }
 }
