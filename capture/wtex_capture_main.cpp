@@ -19,6 +19,7 @@
 #include "capture/replay_source.h"
 #include "capture/v4l2_list.h"
 #include "capture/v4l2_source.h"
+#include "common/core/guarded_main.h"
 #include "common/mesh/gltf_io.h"
 
 namespace fs = std::filesystem;
@@ -34,7 +35,7 @@ int fail(const std::string& msg, int code = 1) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-capture: record a capture session (linear EXR images + session.json) from a V4L2 camera "
                "looking through a linear polarizer at an object on a turntable."};
   std::string output, calibration_file, mesh_file, device = "/dev/video0", replay, format = "yuyv", response_file,
@@ -193,3 +194,6 @@ int main(int argc, char** argv) {
   if (!job.quiet) std::fprintf(stderr, "session written: %s\n", output.c_str());
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-capture", [&] { return run_tool(argc, argv); }); }

@@ -3,6 +3,7 @@ add_library(wtex_core STATIC
   core/result.cpp
   core/atomic_file.cpp
   core/parallel.cpp
+  core/guarded_main.cpp
   core/progress_bar.cpp
 )
 target_link_libraries(wtex_core PUBLIC Threads::Threads)

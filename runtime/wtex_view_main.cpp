@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/guarded_main.h"
 #include "common/core/median.h"
 #include "runtime/headless_presenter.h"
 #include "runtime/viewer.h"
@@ -200,9 +201,6 @@ int main(int argc, char** argv) {
   // A valid but large request can still exhaust host memory (the frame
   // read-back, its conversion): an error like any other, and the unwinding
   // removes the staged frames.
-  try {
-    return run_view(argc, argv);
-  } catch (const std::bad_alloc&) {
-    return fail("out of host memory (std::bad_alloc); try a smaller --width/--height or object");
-  }
+  return wtex::guarded_main("wtex-view", [&] { return run_view(argc, argv); },
+                            "try a smaller --width/--height or object");
 }

@@ -22,7 +22,7 @@ function(wtex_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-wtex_add_test(test_core SOURCES common/core/atomic_file_test.cpp common/core/parallel_test.cpp common/core/progress_bar_test.cpp LIBS wtex_core)
+wtex_add_test(test_core SOURCES common/core/atomic_file_test.cpp common/core/parallel_test.cpp common/core/progress_bar_test.cpp common/core/guarded_main_test.cpp LIBS wtex_core)
 
 file(GLOB wtex_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/*)
 foreach(dir ${wtex_test_dirs})

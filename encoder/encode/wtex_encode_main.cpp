@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
 #include "encoder/core/encoder.h"
 
@@ -41,7 +42,7 @@ void print_report(const wtex::encoder::EncodeReport& r) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-encode: compress a capture session into a .wtex container (Wavelet-Texture method)."};
   std::string session_dir, output, timings, method = "wavelet-texture", storage = "compact", wavelet = "db2",
                                             padding = "zero", specular = "torrance-sparrow",
@@ -139,3 +140,6 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-encode", [&] { return run_tool(argc, argv); }); }

@@ -6,9 +6,10 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/guarded_main.h"
 #include "encoder/core/evaluation.h"
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-eval: decode a .wtex container on the CPU and score it against the capture session it was "
                "encoded from (texel-space PSNR over every valid sample, MAX = 255 on 8-bit-scaled values)."};
   std::string container, session, json_out;
@@ -89,3 +90,6 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-eval", [&] { return run_tool(argc, argv); }); }

@@ -10,13 +10,14 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/atomic_file.h"
+#include "common/core/guarded_main.h"
 #include "common/wavelet/transform_spec.h"
 #include "encoder/rd/rd_sweep.h"
 #include "encoder/rd/rd_table.h"
 
 namespace fs = std::filesystem;
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-rd: encode a capture session with every method at matched compression ratios and report "
                "texel-space PSNR (docs/results.md defines ratio and PSNR)."};
   std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "compact",
@@ -103,3 +104,6 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-rd", [&] { return run_tool(argc, argv); }); }

@@ -5,10 +5,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/guarded_main.h"
 #include "encoder/simulate/scene_parse.h"
 #include "encoder/simulate/simulate.h"
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{
       "Render a scene (docs/scene.md) into a capture session (docs/session.md) with known ground truth.\n"
       "Only the effects the scene lists are computed; rays, BRDF evaluations and time per stage are printed\n"
@@ -46,3 +47,6 @@ int main(int argc, char** argv) {
   if (!quiet) std::printf("wrote %s\n%s", out_dir.c_str(), stats.summary().c_str());
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-simulate", [&] { return run_tool(argc, argv); }); }

@@ -8,10 +8,11 @@
 #include "common/container/container_layout.h"
 #include "common/container/container_reader.h"
 #include "common/container/container_report.h"
+#include "common/core/guarded_main.h"
 
 namespace wc = wtex::container;
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"Print the header, sections and section summaries of a .wtex container"};
   std::string path;
   bool as_json = false;
@@ -36,3 +37,6 @@ int main(int argc, char** argv) {
   if (!view) return emit(wc::describe_container(path, &*layout, nullptr, &view.error()));
   return emit(wc::describe_container(path, &view->layout, &*view, nullptr));
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-inspect", [&] { return run_tool(argc, argv); }); }

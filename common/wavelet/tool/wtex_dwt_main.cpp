@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/core/guarded_main.h"
 #include "common/wavelet/tool/dwt_commands.h"
 
 namespace {
@@ -20,7 +21,7 @@ void add_common(CLI::App* cmd, wtex::wavelet::tool::CommonArgs& a, const char* i
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{
       "n-D Daubechies wavelet transform of .npy tensors (float32/float64).\n"
       "Periodization mode; every chosen axis must be divisible by 2^levels.\n"
@@ -74,3 +75,6 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-dwt", [&] { return run_tool(argc, argv); }); }
