@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -133,6 +134,9 @@ Result<ImageF> read_exr(const fs::path& path) {
     file.readPixels(dw.min.y, dw.max.y);
     WTEX_TRY(check_image_finite(image, name));
     return image;
+  } catch (const std::bad_alloc&) {
+    // Memory ran out: the file need not be at fault, so not InvalidData.
+    return make_error(ErrorCode::OutOfMemory, name + ": out of host memory reading the image (std::bad_alloc)");
   } catch (const std::exception& e) {
     return make_error(ErrorCode::InvalidData, name + ": OpenEXR: " + e.what());
   }
@@ -166,6 +170,8 @@ Status write_exr(const ImageF& image, const fs::path& path, ExrCompression compr
     Imf::OutputFile out(stream, header);
     out.setFrameBuffer(fb);
     out.writePixels(image.height);
+  } catch (const std::bad_alloc&) {
+    return make_error(ErrorCode::OutOfMemory, name + ": out of host memory writing the image (std::bad_alloc)");
   } catch (const std::exception& e) {
     return make_error(ErrorCode::Io, name + ": OpenEXR: " + e.what());
   }

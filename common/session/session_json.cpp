@@ -2,6 +2,7 @@
 // into enums; value ranges, files and the grid are checked by
 // validate_session (session_validate.cpp), which also runs on sessions built
 // in code before they are written.
+#include <new>
 #include <string>
 
 #include "common/session/json_fields.h"
@@ -332,6 +333,8 @@ Result<Session> session_from_json(const json& j, const std::string& what) {
   const FieldReader r(what);
   try {
     return parse_session(j, r);
+  } catch (const std::bad_alloc&) {
+    return make_error(ErrorCode::OutOfMemory, what + ": out of host memory (std::bad_alloc)");
   } catch (const std::exception& e) {
     // The typed readers check before every get<>(), so this is a bug guard.
     return make_error(ErrorCode::InvalidData, what + ": " + e.what());

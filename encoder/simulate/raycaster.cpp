@@ -16,6 +16,25 @@ struct Raycaster::Impl {
   }
 };
 
+namespace {
+// Embree's error code as ours: memory that ran out is OutOfMemory (the
+// input is fine; the machine is short of memory), the rest Unsupported.
+Error embree_error(const std::string& what, RTCError e) {
+  const char* name = "unknown error";
+  switch (e) {
+    case RTC_ERROR_NONE: name = "no error code"; break;
+    case RTC_ERROR_UNKNOWN: name = "RTC_ERROR_UNKNOWN"; break;
+    case RTC_ERROR_INVALID_ARGUMENT: name = "RTC_ERROR_INVALID_ARGUMENT"; break;
+    case RTC_ERROR_INVALID_OPERATION: name = "RTC_ERROR_INVALID_OPERATION"; break;
+    case RTC_ERROR_OUT_OF_MEMORY: name = "RTC_ERROR_OUT_OF_MEMORY"; break;
+    case RTC_ERROR_UNSUPPORTED_CPU: name = "RTC_ERROR_UNSUPPORTED_CPU"; break;
+    case RTC_ERROR_CANCELLED: name = "RTC_ERROR_CANCELLED"; break;
+  }
+  return make_error(e == RTC_ERROR_OUT_OF_MEMORY ? ErrorCode::OutOfMemory : ErrorCode::Unsupported,
+                    "Embree: " + what + " (" + name + ")");
+}
+}  // namespace
+
 Raycaster::Raycaster(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Raycaster::Raycaster(Raycaster&&) noexcept = default;
 Raycaster& Raycaster::operator=(Raycaster&&) noexcept = default;
@@ -24,7 +43,8 @@ Raycaster::~Raycaster() = default;
 Result<Raycaster> Raycaster::build(const Mesh& mesh) {
   auto impl = std::make_unique<Impl>();
   impl->device = rtcNewDevice(nullptr);
-  if (!impl->device) return make_error(ErrorCode::Unsupported, "Embree: rtcNewDevice failed");
+  // Without a device the error is the thread's, read with a null device.
+  if (!impl->device) return embree_error("rtcNewDevice failed", rtcGetDeviceError(nullptr));
   impl->scene = rtcNewScene(impl->device);
   rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -34,8 +54,7 @@ Result<Raycaster> Raycaster::build(const Mesh& mesh) {
                                                               3 * sizeof(uint32_t), mesh.triangle_count()));
   if (!verts || !tris) {
     rtcReleaseGeometry(geom);
-    return make_error(ErrorCode::Unsupported, "Embree: could not allocate geometry buffers (error " +
-                                                  std::to_string(rtcGetDeviceError(impl->device)) + ")");
+    return embree_error("could not allocate geometry buffers", rtcGetDeviceError(impl->device));
   }
   for (size_t i = 0; i < mesh.vertex_count(); ++i)
     for (int k = 0; k < 3; ++k) verts[3 * i + static_cast<size_t>(k)] = mesh.positions[i][k];
@@ -45,8 +64,7 @@ Result<Raycaster> Raycaster::build(const Mesh& mesh) {
   rtcReleaseGeometry(geom);
   rtcCommitScene(impl->scene);
   const RTCError err = rtcGetDeviceError(impl->device);
-  if (err != RTC_ERROR_NONE)
-    return make_error(ErrorCode::Unsupported, "Embree: scene build failed (error " + std::to_string(err) + ")");
+  if (err != RTC_ERROR_NONE) return embree_error("scene build failed", err);
   return Raycaster(std::move(impl));
 }
 
