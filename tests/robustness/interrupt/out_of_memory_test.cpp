@@ -1,0 +1,89 @@
+// Host memory running out (an address-space limit, ulimit -v) in the real
+// wtex-encode: at each limit, from one it fits in down to the first it does
+// not, it either encodes a valid container or stops with an OutOfMemory
+// error and exit 1, never an abort, and leaves no output and no temporary
+// file. On the small sphere the ray caster's device runs out first; with
+// 64-texel patches the encoder's own buffers do, a std::bad_alloc that
+// reaches main (common/core/guarded_main.h; parallel_for brings one thrown
+// on a worker thread back to the caller's).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "common/container/container_reader.h"
+#include "tests/robustness/support/child_process.h"
+#include "tests/robustness/support/small_session.h"
+
+using namespace wtex_robust;
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// The last output of a run that ran out of memory, or "" when every limit
+// down to 64 MB encoded.
+std::string encode_until_out_of_memory(const std::vector<std::string>& extra, const std::string& name) {
+  const fs::path session = small_session();
+  // From a limit the encode fits in down to ones it cannot, stopping at the
+  // first out-of-memory error (lower still, the loader cannot map the
+  // program's libraries, which is not the program's doing).
+  for (long limit_mb : {2048L, 1024L, 512L, 384L, 320L, 256L, 224L, 192L, 160L, 128L, 96L, 64L}) {
+    const fs::path dir = scratch() / (name + "_" + std::to_string(limit_mb));
+    fs::create_directories(dir);
+    const fs::path out = dir / "object.wtex";
+    ChildOptions opt;
+    opt.shell_prefix = "ulimit -v " + std::to_string(limit_mb * 1024);
+    std::vector<std::string> args = {tool("wtex-encode"), session.string(), "-o", out.string(), "--ratio", "10", "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_child(args, dir / "encode.log", opt);
+    EXPECT_TRUE(r.exited) << limit_mb << " MB: killed by signal " << r.signal << ":\n" << r.output;
+    if (!r.exited) return r.output;
+    if (r.exit_code == 0) {
+      auto c = wtex::container::read_container(out);
+      EXPECT_TRUE(c.ok()) << limit_mb << " MB: " << (c.ok() ? "" : c.error().message());
+      continue;
+    }
+    EXPECT_EQ(r.exit_code, 1) << limit_mb << " MB:\n" << r.output;
+    EXPECT_NE(r.output.find("wtex-encode: OutOfMemory: "), std::string::npos) << limit_mb << " MB:\n" << r.output;
+    EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << limit_mb << " MB";
+    EXPECT_TRUE(entries_containing(dir, ".tmp.").empty()) << limit_mb << " MB";
+    std::printf("%s, %ld MB: %s", name.c_str(), limit_mb, r.output.c_str());
+    return r.output;
+  }
+  return "";
+}
+
+bool skip_under_asan() { return kAddressSanitizer; }
+constexpr const char* kAsanSkip =
+    "AddressSanitizer reserves terabytes of address space, so no ulimit -v lets it start; the release build runs "
+    "this test";
+
+// With the shadow test the ray caster's device (Embree) is the first to ask
+// for much memory: its error says so by name.
+TEST(HostMemory, EncodeUnderShrinkingAddressSpaceEitherSucceedsOrFailsCleanly) {
+  if (skip_under_asan()) GTEST_SKIP() << kAsanSkip;
+  const std::string out = encode_until_out_of_memory({}, "shadow");
+  EXPECT_NE(out, "") << "no limit down to 64 MB made the encode run out of memory";
+}
+
+// Without it the encoder's own allocations run out: a std::bad_alloc,
+// on the main thread or a worker's, that reaches main.
+TEST(HostMemory, BadAllocInTheEncoderIsAnErrorLineNotAnAbort) {
+  if (skip_under_asan()) GTEST_SKIP() << kAsanSkip;
+  const std::string out = encode_until_out_of_memory({"-m", "64"}, "m64");
+  EXPECT_NE(out.find("out of host memory"), std::string::npos) << out;
+}
+
+}  // namespace
