@@ -97,6 +97,22 @@ Status AtomicFileWriter::commit() {
   return ok_status();
 }
 
+Status check_output_file(const fs::path& target) {
+  const std::string name = target.string();
+  if (target.empty()) return make_error(ErrorCode::InvalidArgument, "the output path is empty");
+  std::error_code ec;
+  if (fs::is_directory(target, ec))
+    return make_error(ErrorCode::InvalidArgument, name + ": is a folder; give the path of the file to write");
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::exists(parent, ec))
+    return make_error(ErrorCode::NotFound, name + ": its folder " + parent.string() + " does not exist");
+  if (!fs::is_directory(parent, ec))
+    return make_error(ErrorCode::Io, name + ": " + parent.string() + " is not a folder");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    return make_error(ErrorCode::Io, name + ": cannot write in " + parent.string() + ": " + std::strerror(errno));
+  return ok_status();
+}
+
 Status write_file_atomic(const fs::path& target, const void* data, size_t size) {
   AtomicFileWriter w(target);
   WTEX_TRY(w.open());

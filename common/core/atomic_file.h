@@ -47,6 +47,12 @@ class AtomicFileWriter {
 void remove_files_of_dead_processes(const std::filesystem::path& dir, const std::string& prefix,
                                     const std::string& suffix);
 
+// Whether an atomic write to `target` can start, checked before long work
+// so that a mistyped output path fails in a moment, not after an encode:
+// the target is not a folder, and its folder exists, is a folder and is
+// writable (the temporary file goes there).
+Status check_output_file(const std::filesystem::path& target);
+
 // Write a whole buffer atomically.
 Status write_file_atomic(const std::filesystem::path& target, const void* data, size_t size);
 Status write_file_atomic(const std::filesystem::path& target, const std::string& text);

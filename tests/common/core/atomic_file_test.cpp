@@ -108,3 +108,39 @@ TEST(AtomicFile, OpenRemovesTheTemporaryOfAKilledWriter) {
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_EQ(slurp(d / "a.txt"), "new");
 }
+
+// Checked before long work: a folder as the target, a missing or
+// unwritable folder, each named; a new or existing file in a writable
+// folder passes and nothing is created.
+TEST(AtomicFile, CheckOutputFileNamesWhatIsWrongWithThePath) {
+  const fs::path d = scratch_dir("check_output");
+  EXPECT_TRUE(wtex::check_output_file(d / "new.wtex").ok());
+  EXPECT_FALSE(fs::exists(d / "new.wtex"));
+  std::ofstream(d / "old.wtex") << "x";
+  EXPECT_TRUE(wtex::check_output_file(d / "old.wtex").ok());
+
+  auto folder = wtex::check_output_file(d);
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.error().message().find("is a folder"), std::string::npos) << folder.error().message();
+
+  auto missing = wtex::check_output_file(d / "no_such_folder" / "x.wtex");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().code(), wtex::ErrorCode::NotFound);
+  EXPECT_NE(missing.error().message().find("no_such_folder does not exist"), std::string::npos)
+      << missing.error().message();
+
+  auto under_file = wtex::check_output_file(d / "old.wtex" / "x.wtex");
+  ASSERT_FALSE(under_file.ok());
+  EXPECT_NE(under_file.error().message().find("is not a folder"), std::string::npos) << under_file.error().message();
+
+  EXPECT_FALSE(wtex::check_output_file("").ok());
+  if (::geteuid() != 0) {  // root writes anywhere
+    const fs::path ro = d / "read_only";
+    fs::create_directories(ro);
+    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+    auto denied = wtex::check_output_file(ro / "x.wtex");
+    fs::permissions(ro, fs::perms::owner_all);
+    ASSERT_FALSE(denied.ok());
+    EXPECT_NE(denied.error().message().find("cannot write in"), std::string::npos) << denied.error().message();
+  }
+}
