@@ -143,6 +143,15 @@ void gather_fit_data(const SampledSession& s, const EncodeOptions& o, FitData& f
 
 }  // namespace
 
+// The budget values no session can make valid.
+static Status check_budget(const Budget& b) {
+  if (b.kind == Budget::Kind::Ratio && !(b.value > 0))
+    return make_error(ErrorCode::InvalidArgument, "--ratio must be positive");
+  if (b.kind == Budget::Kind::Psnr && !(b.value > 0 && b.value < 200))
+    return make_error(ErrorCode::InvalidArgument, "--psnr must be between 0 and 200 dB");
+  return ok_status();
+}
+
 SamplingOptions sampling_options(const EncodeOptions& o) {
   SamplingOptions so;
   so.patch_size = o.patch_size;
@@ -156,6 +165,10 @@ SamplingOptions sampling_options(const EncodeOptions& o) {
 
 Result<EncodeReport> encode_session(const fs::path& session_dir, const fs::path& output, const EncodeOptions& o,
                                     const ProgressFn& progress) {
+  // What can be checked without the session, before loading it: a wrong
+  // budget or output path then fails at once, not after the sampling.
+  WTEX_TRY(check_budget(o.budget));
+  WTEX_TRY(check_output_file(output));
   SamplingOptions so = sampling_options(o);
   // Image-based coding uses no fit, so it needs no cast-shadow rays.
   so.shadow_test = so.shadow_test && o.method != Method::ImageBased && !is_baseline_method(o.method);
@@ -172,10 +185,7 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   EncodeReport report;
   report.method = method_name(o.method);
   report.storage = storage_name(o.storage);
-  if (o.budget.kind == Budget::Kind::Ratio && !(o.budget.value > 0))
-    return make_error(ErrorCode::InvalidArgument, "--ratio must be positive");
-  if (o.budget.kind == Budget::Kind::Psnr && !(o.budget.value > 0 && o.budget.value < 200))
-    return make_error(ErrorCode::InvalidArgument, "--psnr must be between 0 and 200 dB");
+  WTEX_TRY(check_budget(o.budget));
   if (in.geometry.atlas.patch_size != o.patch_size)
     return make_error(ErrorCode::InvalidArgument, "the session was sampled with patch size " +
                                                       std::to_string(in.geometry.atlas.patch_size) + ", not " +

@@ -47,6 +47,13 @@ static int run_tool(int argc, char** argv) {
     }
     o.holdout = h.value();
   }
+  // The output files' paths, before the decode and the scoring.
+  for (const std::string& out : {json_out, albedo_csv})
+    if (!out.empty())
+      if (auto st = wtex::check_output_file(out); !st.ok()) {
+        std::fprintf(stderr, "wtex-eval: %s\n", st.error().message().c_str());
+        return 1;
+      }
 
   auto r = wtex::encoder::evaluate_container(container, session, o);
   if (!r.ok()) {

@@ -81,6 +81,22 @@ TEST(EncodeBadInput, ImpossibleBudgetExplainsTheLimit) {
   expect_clean_failure(s, "--ratio 100000", "impossible budget");
 }
 
+// What needs no session is checked before the session is read: with an
+// image missing as well, the error is the output path's or the budget's.
+TEST(EncodeBadInput, OutputPathAndBudgetAreCheckedBeforeTheSessionIsRead) {
+  const fs::path s = copy_session("checked_first");
+  const auto j = read_json(s / "session.json");
+  fs::remove(s / std::string(j["images"][0]["file"]));
+  std::string log;
+  EXPECT_EQ(run(bin("wtex-encode").string() + " " + s.string() + " -o " + s.parent_path().string() + " -q", &log), 1);
+  EXPECT_NE(log.find(s.parent_path().string() + ": is a folder"), std::string::npos) << log;
+  EXPECT_EQ(run(bin("wtex-encode").string() + " " + s.string() + " -o " + (s / "no_such" / "x.wtex").string() + " -q",
+                &log),
+            1);
+  EXPECT_NE(log.find("no_such does not exist"), std::string::npos) << log;
+  expect_clean_failure(s, "--ratio 0", "--ratio must be positive");
+}
+
 TEST(EncodeBadInput, MissingSessionFolder) {
   expect_clean_failure(scratch_root() / "no_such_session", "", "no_such_session");
 }
