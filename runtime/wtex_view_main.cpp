@@ -45,8 +45,16 @@ static int run_view(int argc, char** argv) {
   app.add_option("container", input, "the .wtex file")->required();
   app.add_flag("--headless", headless, "render to --out without a window");
   app.add_option("--out", out, "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is appended");
-  app.add_option("--width", width, "image width (default: the captured camera's)");
-  app.add_option("--height", height, "image height (default: the captured camera's)");
+  // 0 would read as "unset": leaving the option out is how to get the camera's size.
+  const CLI::Validator pixels(
+      [](std::string& v) -> std::string {
+        return v.find_first_not_of("0") == std::string::npos
+                   ? "must be at least 1 pixel (leave it out for the captured camera's size)"
+                   : "";
+      },
+      "PIXELS");
+  app.add_option("--width", width, "image width (default: the captured camera's)")->check(pixels);
+  app.add_option("--height", height, "image height (default: the captured camera's)")->check(pixels);
   app.add_option("--view-index", view_index, "render exactly the camera and lights of captured view N");
   app.add_option("--azimuth", azimuth, "orbit camera azimuth in degrees about object +y (default: view 0's)");
   app.add_option("--elevation", elevation, "orbit camera elevation in degrees (default: view 0's)");

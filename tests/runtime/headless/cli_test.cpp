@@ -143,6 +143,9 @@ TEST(WtexView, BadOptions) {
   expect_clean_failure(c + " --mode sparkle", scratch() / "b2.png", "sparkle");
   expect_clean_failure(c + " --frame-format quarter", scratch() / "b4.png", "--frame-format 'quarter'");
   expect_clean_failure(c + " --view-index 999", scratch() / "b3.png", "999");
+  // 0 is not "the captured camera's size" (that is leaving it out).
+  expect_clean_failure(c + " --width 0", scratch() / "b5.png", "--width");
+  expect_clean_failure(c + " --height 0", scratch() / "b6.png", "--height");
   std::string log;
   EXPECT_NE(run(view_cmd() + c + " --headless --out " + (scratch() / "x.jpg").string(), &log), 0);
   EXPECT_NE(log.find("x.jpg"), std::string::npos) << log;
