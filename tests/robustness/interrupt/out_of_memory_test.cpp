@@ -65,23 +65,23 @@ std::string encode_until_out_of_memory(const std::vector<std::string>& extra, co
   return "";
 }
 
-bool skip_under_asan() { return kAddressSanitizer; }
 constexpr const char* kAsanSkip =
     "AddressSanitizer reserves terabytes of address space, so no ulimit -v lets it start; the release build runs "
     "this test";
 
-// With the shadow test the ray caster's device (Embree) is the first to ask
-// for much memory: its error says so by name.
+// On the small sphere the ray caster's device (Embree) is the first to ask
+// for much memory: its OutOfMemory error names Embree.
 TEST(HostMemory, EncodeUnderShrinkingAddressSpaceEitherSucceedsOrFailsCleanly) {
-  if (skip_under_asan()) GTEST_SKIP() << kAsanSkip;
+  if (kAddressSanitizer) GTEST_SKIP() << kAsanSkip;
   const std::string out = encode_until_out_of_memory({}, "shadow");
   EXPECT_NE(out, "") << "no limit down to 64 MB made the encode run out of memory";
 }
 
-// Without it the encoder's own allocations run out: a std::bad_alloc,
-// on the main thread or a worker's, that reaches main.
+// With 64-texel patches the encoder's own buffers outgrow the limit before
+// Embree's device does: a std::bad_alloc, on the main thread or a worker's,
+// that reaches main.
 TEST(HostMemory, BadAllocInTheEncoderIsAnErrorLineNotAnAbort) {
-  if (skip_under_asan()) GTEST_SKIP() << kAsanSkip;
+  if (kAddressSanitizer) GTEST_SKIP() << kAsanSkip;
   const std::string out = encode_until_out_of_memory({"-m", "64"}, "m64");
   EXPECT_NE(out.find("out of host memory"), std::string::npos) << out;
 }
