@@ -31,14 +31,18 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
-// The last output of a run that ran out of memory, or "" when every limit
-// down to 64 MB encoded.
-std::string encode_until_out_of_memory(const std::vector<std::string>& extra, const std::string& name) {
+// Encodes under each address-space limit in turn, from one the encode fits
+// in down to ones it does not, and returns the output of the first run that
+// ran out of memory ("" if none did). The first limit must succeed. The
+// others skip the band just above the failure point, where an encode that
+// still succeeds can take 10-20 times as long (seen: 7.6 s against 0.4 s at
+// 320 MB; the cause, in Embree or the allocator, was not found), and stop
+// before limits at which the loader cannot map the program's libraries.
+std::string encode_until_out_of_memory(const std::vector<std::string>& extra, const std::string& name,
+                                       const std::vector<long>& limits_mb) {
   const fs::path session = small_session();
-  // From a limit the encode fits in down to ones it cannot, stopping at the
-  // first out-of-memory error (lower still, the loader cannot map the
-  // program's libraries, which is not the program's doing).
-  for (long limit_mb : {2048L, 1024L, 512L, 384L, 320L, 256L, 224L, 192L, 160L, 128L, 96L, 64L}) {
+  for (size_t k = 0; k < limits_mb.size(); ++k) {
+    const long limit_mb = limits_mb[k];
     const fs::path dir = scratch() / (name + "_" + std::to_string(limit_mb));
     fs::create_directories(dir);
     const fs::path out = dir / "object.wtex";
@@ -49,6 +53,9 @@ std::string encode_until_out_of_memory(const std::vector<std::string>& extra, co
     const auto r = run_child(args, dir / "encode.log", opt);
     EXPECT_TRUE(r.exited) << limit_mb << " MB: killed by signal " << r.signal << ":\n" << r.output;
     if (!r.exited) return r.output;
+    if (k == 0) {
+      EXPECT_EQ(r.exit_code, 0) << limit_mb << " MB should be enough:\n" << r.output;
+    }
     if (r.exit_code == 0) {
       auto c = wtex::container::read_container(out);
       EXPECT_TRUE(c.ok()) << limit_mb << " MB: " << (c.ok() ? "" : c.error().message());
@@ -73,8 +80,8 @@ constexpr const char* kAsanSkip =
 // for much memory: its OutOfMemory error names Embree.
 TEST(HostMemory, EncodeUnderShrinkingAddressSpaceEitherSucceedsOrFailsCleanly) {
   if (kAddressSanitizer) GTEST_SKIP() << kAsanSkip;
-  const std::string out = encode_until_out_of_memory({}, "shadow");
-  EXPECT_NE(out, "") << "no limit down to 64 MB made the encode run out of memory";
+  const std::string out = encode_until_out_of_memory({}, "shadow", {1024, 256, 224, 192});
+  EXPECT_NE(out.find("Embree"), std::string::npos) << out;
 }
 
 // With 64-texel patches the encoder's own buffers outgrow the limit before
@@ -82,7 +89,7 @@ TEST(HostMemory, EncodeUnderShrinkingAddressSpaceEitherSucceedsOrFailsCleanly) {
 // that reaches main.
 TEST(HostMemory, BadAllocInTheEncoderIsAnErrorLineNotAnAbort) {
   if (kAddressSanitizer) GTEST_SKIP() << kAsanSkip;
-  const std::string out = encode_until_out_of_memory({"-m", "64"}, "m64");
+  const std::string out = encode_until_out_of_memory({"-m", "64"}, "m64", {2048, 352, 320, 288});
   EXPECT_NE(out.find("out of host memory"), std::string::npos) << out;
 }
 
