@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/accuracy_time/accuracy_time.h"
+#include "common/core/guarded_main.h"
 
 namespace {
 
@@ -25,7 +26,7 @@ fs::path own_bin_dir() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-bench: sweeps over the project's programs (run as subprocesses)"};
   app.require_subcommand(1);
   auto* at = app.add_subcommand(
@@ -107,3 +108,6 @@ int main(int argc, char** argv) {
               r->not_run, r->wall_seconds / 60, r->written.size(), out.c_str());
   return 0;
 }
+
+// An escaped exception (out of host memory) is an error line, not an abort.
+int main(int argc, char** argv) { return wtex::guarded_main("wtex-bench", [&] { return run_tool(argc, argv); }); }
