@@ -77,7 +77,7 @@ Result<std::unique_ptr<ResidualDecoder>> ResidualDecoder::create(const Context& 
   d->precision_ = precision;
   d->binding_bytes_ = binding_bytes > 0 ? std::min(binding_bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
   // Every path but the grouped one reads the raw entries in one binding.
-  const bool grouped = group_by_sample && d->view_->decomposition() == container::BlockDecomposition::Separable;
+  const bool grouped = !reads_raw_coefficients(*d->view_, group_by_sample);
   if (!grouped && !gpu.raw_coefficients)
     return make_error(ErrorCode::InvalidArgument,
                       "this decode reads the raw coefficient entries and block table, which were not uploaded "

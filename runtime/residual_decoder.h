@@ -43,6 +43,12 @@ class ResidualDecoder {
                                                          const container::ContainerView& c, bool group_by_sample = true,
                                                          DecodePrecision precision = DecodePrecision::Fp32,
                                                          uint64_t binding_bytes = 0);
+  // Whether the decode create() picks for these coefficients reads the raw
+  // entries and block table (Mallat, and separable without grouping); the
+  // grouped separable decode uploads its own copies (UploadOptions).
+  static bool reads_raw_coefficients(const container::CoefficientsView& c, bool group_by_sample) {
+    return !(group_by_sample && c.decomposition() == container::BlockDecomposition::Separable);
+  }
   // Entries per block for `fraction` of each block (decode::budget_entry_count).
   Status set_budget(double fraction);
   // Builds (CPU) and uploads the synthesis table (Mallat) or row (separable) of a view.

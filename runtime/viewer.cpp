@@ -56,10 +56,9 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, 
   up.alias_residual = options.alias_residual_atlas;
   up.coefficient_binding_bytes = options.coefficient_binding_bytes;
   up.atlas_binding_bytes = options.atlas_binding_bytes;
-  // The grouped decode reads its own copies of the entries and block records.
   const auto& coefficients = v->container_.view().coefficients;
-  up.raw_coefficients = !(options.group_entries_by_sample && coefficients &&
-                          coefficients->decomposition() == container::BlockDecomposition::Separable);
+  up.raw_coefficients =
+      coefficients && ResidualDecoder::reads_raw_coefficients(*coefficients, options.group_entries_by_sample);
   auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), up);
   if (!g) return g.error();
   v->gpu_.emplace(std::move(g.value()));

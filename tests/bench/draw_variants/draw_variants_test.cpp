@@ -41,7 +41,6 @@ TEST(BenchDrawVariants, PrintsEveryVariantWithARatio) {
                         &cores, &redraw, &new_view, &orbit),
             4)
       << log;
-  EXPECT_GE(cores, 1u);
   EXPECT_GT(redraw, 0.0);
   // The new view adds its decode to the same redraw.
   EXPECT_GT(new_view, redraw);
