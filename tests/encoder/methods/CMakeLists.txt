@@ -1,0 +1,7 @@
+# Every encoding method end to end on small scenes, compared byte for byte
+# with the containers the encoder wrote before its methods became objects
+# (golden_containers.json): a refactor of the pipeline must not change a bit.
+wtex_add_test(test_encoder_methods
+  SOURCES container_identity_test.cpp
+  LIBS nlohmann_json::nlohmann_json PkgConfig::XXHASH)
+add_dependencies(test_encoder_methods wtex-encode wtex-simulate)
