@@ -1,9 +1,9 @@
-# Offline tools: no Vulkan here. Each subfolder with a CMakeLists.txt is one
-# part: simulate (wtex-simulate), core (the encoder pipeline), encode
-# (wtex-encode). The simulator comes first: the pipeline uses its ray caster.
+# Offline tools: no Vulkan here. Libraries from the bottom up: core (the
+# pipeline's building blocks and the Method interface), budget (the budget
+# solvers), methods (one class per encoding method, make_method), pipeline
+# (the stage list: encode_session); then the programs wtex-encode, wtex-eval
+# and wtex-rd.
 add_subdirectory(simulate)
-foreach(part core baselines encode eval rd)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+foreach(part core budget methods pipeline encode eval rd)
+  add_subdirectory(${part})
 endforeach()

@@ -1,7 +1,8 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
-# The encoder pipeline (docs/encoder.md): atlas, sampling, separation,
-# fitting, residual, wavelet selection and container assembly.
+# The encoder's building blocks (docs/encoder.md, "Pipeline"): atlas,
+# sampling, separation, fitting, residual, coefficient passes, container
+# assembly, and the Method interface the methods implement.
 add_library(wtex_encoder_core STATIC
   atlas.cpp
   texel_geometry.cpp
@@ -19,15 +20,16 @@ add_library(wtex_encoder_core STATIC
   residual_blocks.cpp
   block_transform.cpp
   coefficient_passes.cpp
-  compact_budget.cpp
   container_assembly.cpp
   encode_options.cpp
-  encoder.cpp
+  encode_report.cpp
+  model_fit.cpp
+  method.cpp
   evaluation.cpp
   albedo_score.cpp
   image_space_score.cpp
   holdout.cpp
 )
 target_link_libraries(wtex_encoder_core
-  PUBLIC wtex_core wtex_mesh wtex_session wtex_brdf wtex_wavelet wtex_container wtex_decode Eigen3::Eigen glm::glm
+  PUBLIC wtex_core wtex_mesh wtex_session wtex_brdf wtex_wavelet wtex_container wtex_decode wtex_baselines Eigen3::Eigen glm::glm
   PRIVATE wtex_simulate)

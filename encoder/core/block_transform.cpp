@@ -20,7 +20,7 @@ container::WaveletId wavelet_id(wavelet::Wavelet w) {
 }
 }  // namespace
 
-Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const EncodeOptions& o) {
+Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const TransformOptions& o) {
   BlockTransform t;
   t.wavelet = o.wavelet;
   t.spec.shape = {static_cast<size_t>(m), static_cast<size_t>(m)};

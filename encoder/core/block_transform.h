@@ -27,7 +27,7 @@ struct BlockTransform {
 // sampling axis gets what its factors of two allow (36 → 2), never padding;
 // an open sampling axis gets min(levels, floor(log2 n)) and is padded to a
 // multiple of 2^L with the chosen policy.
-Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const EncodeOptions& options);
+Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const TransformOptions& options);
 
 // Forward transform of one block (values in [x][y][g] order, original
 // shape). One thread: callers run many blocks in parallel.

@@ -64,13 +64,13 @@ std::vector<float> albedo_atlas_rgb(const TexelGeometry& geometry, const std::ve
 // Lossy albedo (compact storage). The decoded albedo comes from running the
 // decoder on the blob, so the residual is taken against exactly what
 // wtex-eval and the runtime will see.
-Status code_albedo_compact(const TexelGeometry& geometry, const EncodeOptions& o, const std::vector<glm::vec3>& albedo,
+Status code_albedo_compact(const TexelGeometry& geometry, float albedo_step, const std::vector<glm::vec3>& albedo,
                            container::DiffuseParams& d, ContainerParts& parts) {
   const AtlasLayout& atlas = geometry.atlas;
   const int m = atlas.patch_size;
   decode::AlbedoCodingOptions co;
   co.tile = static_cast<uint32_t>(m);
-  co.step = o.albedo_step > 0 ? o.albedo_step : kDefaultAlbedoStep;
+  co.step = albedo_step > 0 ? albedo_step : kDefaultAlbedoStep;
   auto coded = decode::encode_albedo(albedo_atlas_rgb(geometry, albedo), d.width, d.height, co);
   if (!coded.ok()) return coded.error();
   d = std::move(coded.value());
@@ -89,41 +89,36 @@ Status code_albedo_compact(const TexelGeometry& geometry, const EncodeOptions& o
   return ok_status();
 }
 
-}  // namespace
-
-Status assemble_fixed_parts(const Session& session, const CaptureGrid& grid, const Mesh& mesh, const TexelGeometry& geometry,
-                            const EncodeOptions& o, const std::vector<bool>& face_unobserved,
-                            const std::vector<glm::vec3>& albedo, const SpecularLobe& lobe,
-                            const BlockTransform* transform, ContainerParts& parts) {
-  const AtlasLayout& atlas = geometry.atlas;
-  const int m = atlas.patch_size;
-  container::ContainerContents& c = parts.contents;
-
-  c.metadata.method = method_name(o.method);
-  for (const SamplingAxis& a : session.axes) c.metadata.sampling_axes.push_back({a.name, a.unit, a.periodic, a.values});
-  c.metadata.encoder = {{"storage", storage_name(o.storage)},
-                        {"patch_size", o.patch_size},
-                        {"wavelet", wavelet::wavelet_name(o.wavelet)},
-                        {"levels", o.levels},
-                        {"padding", wavelet::padding_name(o.padding)},
-                        {"specular_model", specular_model_name(lobe.model)},
-                        // The sampler settings decide which texel samples are
-                        // valid; wtex-eval re-samples with the same ones.
-                        // (min_cos_incidence: the diffuse fit's, for its albedo score.)
-                        {"sampling", {{"min_cos_view", o.min_cos_view},
-                                      {"depth_tolerance_px", o.depth_tolerance_px},
-                                      {"min_cos_incidence", o.min_cos_incidence}}}};
+// The encoder block of the metadata: the settings a decoder or wtex-eval
+// needs to reproduce the sampling and read the coefficients.
+nlohmann::json encoder_metadata(const EncodeOptions& o, SpecularModel model) {
+  nlohmann::json e = {{"storage", storage_name(o.storage)},
+                      {"patch_size", o.sampling.patch_size},
+                      {"wavelet", wavelet::wavelet_name(o.transform.wavelet)},
+                      {"levels", o.transform.levels},
+                      {"padding", wavelet::padding_name(o.transform.padding)},
+                      {"specular_model", specular_model_name(model)},
+                      // The sampler settings decide which texel samples are
+                      // valid; wtex-eval re-samples with the same ones.
+                      // (min_cos_incidence: the diffuse fit's, for its albedo score.)
+                      {"sampling", {{"min_cos_view", o.sampling.min_cos_view},
+                                    {"depth_tolerance_px", o.sampling.depth_tolerance_px},
+                                    {"min_cos_incidence", o.fit.min_cos_incidence}}}};
   // Held-out encodes record which axis-0 samples they kept (holdout.h).
-  if (o.holdout.enabled()) c.metadata.encoder["holdout"] = {{"every", o.holdout.every}, {"axis", 0}};
-  c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session.dir.string()}};
+  if (o.sampling.holdout.enabled()) e["holdout"] = {{"every", o.sampling.holdout.every}, {"axis", 0}};
+  return e;
+}
+
+// What a viewer needs to re-render the captured views (--view-index) and to
+// place lights: the light rig, the calibrated camera, and which view and
+// lights each grid point (row-major over the sampling axes) was seen with.
+nlohmann::json session_extra(const Session& session, const CaptureGrid& grid) {
   nlohmann::json lights = nlohmann::json::array();
   for (const PointLight& l : session.lights)
     lights.push_back({{"position", {l.position.x, l.position.y, l.position.z}},
                       {"frame", light_frame_name(l.frame)},
                       {"intensity", {l.intensity.x, l.intensity.y, l.intensity.z}},
                       {"falloff", light_falloff_name(l.falloff)}});
-  // What a viewer needs to re-render the captured views (--view-index) and
-  // to place lights: the calibrated camera and the light rig.
   nlohmann::json camera = nlohmann::json::object();
   if (session.camera) {
     const Intrinsics& k = session.camera->intrinsics;
@@ -136,81 +131,119 @@ Status assemble_fixed_parts(const Session& session, const CaptureGrid& grid, con
     camera = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"width", k.width}, {"height", k.height},
               {"poses", poses}};
   }
-  // Grid point g (row-major over the sampling axes) was seen from view
-  // grid[g].view with the listed lights on.
   nlohmann::json points = nlohmann::json::array();
   for (const GridPoint& g : grid.points) points.push_back({{"view", g.view}, {"lights", g.lights}});
-  c.metadata.extra = {{"lights", lights}, {"camera", camera}, {"grid_points", points}};
+  return {{"lights", lights}, {"camera", camera}, {"grid_points", points}};
+}
 
-  c.mesh = mesh_data(mesh, atlas);
-  c.atlas.patch_size = static_cast<uint32_t>(m);
-  c.atlas.width = static_cast<uint32_t>(atlas.width());
-  c.atlas.height = static_cast<uint32_t>(atlas.height());
+container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleCache& cache) {
+  container::AtlasLayout a;
+  a.patch_size = static_cast<uint32_t>(atlas.patch_size);
+  a.width = static_cast<uint32_t>(atlas.width());
+  a.height = static_cast<uint32_t>(atlas.height());
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 p = atlas.patch_origin(f);
-    c.atlas.origins.push_back({static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y)});
-    c.atlas.face_flags.push_back(face_unobserved[f] ? container::kFaceUnobserved : 0u);
+    a.origins.push_back({static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y)});
+    a.face_flags.push_back(cache.faces[f].empty() ? container::kFaceUnobserved : 0u);
   }
+  return a;
+}
 
-  parts.decoded_albedo = albedo;
-  parts.decoded_lobe = lobe;
-  parts.entry_encoding =
-      o.storage == Storage::Compact ? container::EntryEncoding::Compact : container::EntryEncoding::QuantizedInt32;
-  if (o.method != Method::ImageBased) {
-    // Albedo atlas: unused half-patches mirror the used half (as the residual does).
-    container::DiffuseParams d;
-    d.width = c.atlas.width;
-    d.height = c.atlas.height;
-    d.channels = 3;
-    float max_kd = 0;
-    for (const glm::vec3& k : albedo) max_kd = std::max({max_kd, k.r, k.g, k.b});
-    if (o.storage == Storage::Compact) {
-      WTEX_TRY(code_albedo_compact(geometry, o, albedo, d, parts));
-    } else {
-      d.codec = container::DiffuseCodec::UInt8Scaled;
-      d.scale = byte_scale(max_kd);
-      d.quantized.assign(static_cast<size_t>(d.width) * d.height * 3, 0);
-      for (size_t f = 0; f < atlas.faces; ++f) {
-        const glm::ivec2 org = atlas.patch_origin(f);
-        for (int y = 0; y < m; ++y)
-          for (int x = 0; x < m; ++x) {
-            const glm::ivec2 src = mirror_texel(x, y, m);
-            const size_t gi = geometry.index(f, src.x, src.y);
-            const size_t ai = (static_cast<size_t>(org.y + y) * d.width + static_cast<size_t>(org.x + x)) * 3;
-            for (int ch = 0; ch < 3; ++ch) {
-              const uint8_t q = to_byte(albedo[gi][ch], d.scale);
-              d.quantized[ai + ch] = q;
-              parts.decoded_albedo[geometry.index(f, x, y)][ch] = static_cast<float>(q) * d.scale;
-            }
-          }
+// Paper storage: 1 byte per albedo value with one scale (paper §3.3).
+void code_albedo_paper(const TexelGeometry& geometry, const std::vector<glm::vec3>& albedo, container::DiffuseParams& d,
+                       ContainerParts& parts) {
+  const AtlasLayout& atlas = geometry.atlas;
+  const int m = atlas.patch_size;
+  float max_kd = 0;
+  for (const glm::vec3& k : albedo) max_kd = std::max({max_kd, k.r, k.g, k.b});
+  d.codec = container::DiffuseCodec::UInt8Scaled;
+  d.scale = byte_scale(max_kd);
+  d.quantized.assign(static_cast<size_t>(d.width) * d.height * 3, 0);
+  for (size_t f = 0; f < atlas.faces; ++f) {
+    const glm::ivec2 org = atlas.patch_origin(f);
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) {
+        const glm::ivec2 src = mirror_texel(x, y, m);
+        const size_t gi = geometry.index(f, src.x, src.y);
+        const size_t ai = (static_cast<size_t>(org.y + y) * d.width + static_cast<size_t>(org.x + x)) * 3;
+        for (int ch = 0; ch < 3; ++ch) {
+          const uint8_t q = to_byte(albedo[gi][ch], d.scale);
+          d.quantized[ai + ch] = q;
+          parts.decoded_albedo[geometry.index(f, x, y)][ch] = static_cast<float>(q) * d.scale;
+        }
       }
-      parts.albedo_bytes = d.quantized.size();
-    }
-    c.diffuse = std::move(d);
-
-    container::SpecularParams s;
-    s.model = container_model(lobe.model);
-    s.channels = 3;
-    if (lobe.model != SpecularModel::None) {
-      s.codec = container::SpecularCodec::Paper;
-      s.ks_scale = byte_scale(std::max({lobe.ks.r, lobe.ks.g, lobe.ks.b}));
-      for (int ch = 0; ch < 3; ++ch) {
-        s.ks_quantized[ch] = to_byte(lobe.ks[ch], s.ks_scale);
-        parts.decoded_lobe.ks[ch] = static_cast<float>(s.ks_quantized[ch]) * s.ks_scale;
-      }
-      s.sigma = lobe.sigma;
-      if (lobe.model == SpecularModel::TorranceSparrowFull) s.fresnel_ior = lobe.eta;
-    }
-    c.specular = s;
   }
+  parts.albedo_bytes = d.quantized.size();
+}
 
-  if (transform) {
-    std::vector<container::CoefficientBlock> empty(atlas.faces * 3);
+// The lobe as stored: K_s in 1 byte per channel with one scale, σ as float32.
+container::SpecularParams code_lobe(const SpecularLobe& lobe, SpecularLobe& decoded) {
+  container::SpecularParams s;
+  s.model = container_model(lobe.model);
+  s.channels = 3;
+  if (lobe.model == SpecularModel::None) return s;
+  s.codec = container::SpecularCodec::Paper;
+  s.ks_scale = byte_scale(std::max({lobe.ks.r, lobe.ks.g, lobe.ks.b}));
+  for (int ch = 0; ch < 3; ++ch) {
+    s.ks_quantized[ch] = to_byte(lobe.ks[ch], s.ks_scale);
+    decoded.ks[ch] = static_cast<float>(s.ks_quantized[ch]) * s.ks_scale;
+  }
+  s.sigma = lobe.sigma;
+  if (lobe.model == SpecularModel::TorranceSparrowFull) s.fresnel_ior = lobe.eta;
+  return s;
+}
+
+// The albedo and lobe sections, and what a decoder reconstructs from them.
+Status code_reflection_parameters(const TexelGeometry& geometry, const EncodeOptions& o, float albedo_step,
+                                  const FittedModel& model, ContainerParts& parts) {
+  container::ContainerContents& c = parts.contents;
+  // Albedo atlas: unused half-patches mirror the used half (as the residual does).
+  container::DiffuseParams d;
+  d.width = c.atlas.width;
+  d.height = c.atlas.height;
+  d.channels = 3;
+  if (o.storage == Storage::Compact) WTEX_TRY(code_albedo_compact(geometry, albedo_step, model.albedo, d, parts));
+  else code_albedo_paper(geometry, model.albedo, d, parts);
+  c.diffuse = std::move(d);
+  c.specular = code_lobe(model.lobe, parts.decoded_lobe);
+  return ok_status();
+}
+
+}  // namespace
+
+ParameterCoder::ParameterCoder(const SampledSession& session, const EncodeOptions& options, bool with_model,
+                               const BlockTransform* transform)
+    : session_(session), options_(options), with_model_(with_model), transform_(transform) {}
+
+Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albedo_step) const {
+  ContainerParts parts;
+  container::ContainerContents& c = parts.contents;
+  c.metadata.method = method_name(options_.method);
+  for (const SamplingAxis& a : session_.session.axes)
+    c.metadata.sampling_axes.push_back({a.name, a.unit, a.periodic, a.values});
+  c.metadata.encoder = encoder_metadata(options_, model.lobe.model);
+  c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session_.session.dir.string()}};
+  c.metadata.extra = session_extra(session_.session, session_.grid);
+  c.mesh = mesh_data(session_.mesh, session_.geometry.atlas);
+  c.atlas = atlas_section(session_.geometry.atlas, session_.cache);
+
+  parts.decoded_albedo = model.albedo;
+  parts.decoded_lobe = model.lobe;
+  parts.entry_encoding = options_.storage == Storage::Compact ? container::EntryEncoding::Compact
+                                                              : container::EntryEncoding::QuantizedInt32;
+  if (with_model_) WTEX_TRY(code_reflection_parameters(session_.geometry, options_, albedo_step, model, parts));
+  WTEX_TRY(measure_fixed_bytes(parts));
+  return parts;
+}
+
+Status ParameterCoder::measure_fixed_bytes(ContainerParts& parts) const {
+  if (transform_) {
+    std::vector<container::CoefficientBlock> empty(session_.geometry.atlas.faces * 3);
     for (size_t i = 0; i < empty.size(); ++i) {
       empty[i].face = static_cast<uint32_t>(i / 3);
       empty[i].channel = static_cast<uint32_t>(i % 3);
     }
-    WTEX_TRY(attach_coefficients(*transform, std::move(empty), parts));
+    WTEX_TRY(attach_coefficients(*transform_, std::move(empty), parts));
   }
   auto built = build_container_bytes(parts);
   if (!built.ok()) return built.error();

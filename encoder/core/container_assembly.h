@@ -14,7 +14,9 @@
 #include "encoder/core/block_transform.h"
 #include "encoder/core/capture_grid.h"
 #include "encoder/core/encode_options.h"
+#include "encoder/core/model_fit.h"
 #include "encoder/core/reflection_model.h"
+#include "encoder/core/session_sampling.h"
 #include "encoder/core/texel_geometry.h"
 
 namespace wtex::encoder {
@@ -32,15 +34,29 @@ struct ContainerParts {
   uint64_t albedo_bytes = 0;  // the albedo blob (compact) or byte array (paper)
 };
 
-// Codes the albedo and lobe per options.storage, fills metadata, mesh and
-// atlas, and (when `transform` is given) measures the fixed size with an
-// empty coefficient block per (face, channel). Compact storage codes the
-// albedo with albedo_codec.h at options.albedo_step (kDefaultAlbedoStep when
-// 0); decoded_albedo is then what decode_albedo() returns for the file.
-Status assemble_fixed_parts(const Session& session, const CaptureGrid& grid, const Mesh& mesh, const TexelGeometry& geometry,
-                            const EncodeOptions& options, const std::vector<bool>& face_unobserved,
-                            const std::vector<glm::vec3>& albedo, const SpecularLobe& lobe,
-                            const BlockTransform* transform, ContainerParts& parts);
+// Codes the parameter sections of one encode: metadata, mesh, atlas and
+// (for the model-based methods) the albedo and lobe as stored.
+class ParameterCoder {
+ public:
+  // `with_model`: write the albedo and lobe sections (false for image-based
+  // coding and the baselines). `transform`, when given, is the block
+  // transform whose (empty) coefficient table the fixed size includes.
+  ParameterCoder(const SampledSession& session, const EncodeOptions& options, bool with_model,
+                 const BlockTransform* transform);
+
+  // The sections for this model. Compact storage codes the albedo with
+  // albedo_codec.h at `albedo_step` (kDefaultAlbedoStep when 0);
+  // decoded_albedo is then what decode_albedo() returns for the file.
+  Result<ContainerParts> code(const FittedModel& model, float albedo_step) const;
+
+ private:
+  Status measure_fixed_bytes(ContainerParts& parts) const;
+
+  const SampledSession& session_;
+  const EncodeOptions& options_;
+  bool with_model_;
+  const BlockTransform* transform_;
+};
 
 Status attach_coefficients(const BlockTransform& transform, std::vector<container::CoefficientBlock> blocks,
                            ContainerParts& parts);
@@ -48,6 +64,8 @@ Status attach_coefficients(const BlockTransform& transform, std::vector<containe
 struct BuiltContainer {
   std::vector<uint8_t> file;
   uint64_t mesh_bytes = 0;  // the mesh section including its alignment padding
+  // What the budget counts: the file without its mesh section.
+  uint64_t container_bytes() const { return file.size() - mesh_bytes; }
 };
 Result<BuiltContainer> build_container_bytes(const ContainerParts& parts);
 

@@ -2,19 +2,20 @@
 
 namespace wtex::encoder {
 
-const char* method_name(Method m) {
+const char* method_name(MethodId m) {
   switch (m) {
-    case Method::WaveletTexture: return "wavelet-texture";
-    case Method::ModelOnly: return "model-only";
-    case Method::ImageBased: return "image-based";
-    case Method::EigenTexture: return "eigen-texture";
-    case Method::Jpeg2000: return "jpeg2000";
+    case MethodId::WaveletTexture: return "wavelet-texture";
+    case MethodId::ModelOnly: return "model-only";
+    case MethodId::ImageBased: return "image-based";
+    case MethodId::EigenTexture: return "eigen-texture";
+    case MethodId::Jpeg2000: return "jpeg2000";
   }
   return "unknown";
 }
 
-Result<Method> parse_method(const std::string& name) {
-  for (Method m : {Method::WaveletTexture, Method::ModelOnly, Method::ImageBased, Method::EigenTexture, Method::Jpeg2000})
+Result<MethodId> parse_method(const std::string& name) {
+  for (MethodId m : {MethodId::WaveletTexture, MethodId::ModelOnly, MethodId::ImageBased, MethodId::EigenTexture,
+                     MethodId::Jpeg2000})
     if (name == method_name(m)) return m;
   return make_error(ErrorCode::InvalidArgument, "unknown method '" + name +
                                                     "' (expected wavelet-texture, model-only, image-based, "

@@ -98,8 +98,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   SamplingOptions so;
   so.patch_size = static_cast<int>(v.atlas.patch_size);
   so.shadow_test = false;  // only the fits use shadow tests
-  so.threads = options.threads;
-  float min_cos_incidence = EncodeOptions{}.min_cos_incidence;
+  float min_cos_incidence = FitOptions{}.min_cos_incidence;
   const nlohmann::json& sampling = v.metadata.encoder.contains("sampling") ? v.metadata.encoder["sampling"] : nlohmann::json();
   if (sampling.is_object()) {
     so.min_cos_view = sampling.value("min_cos_view", so.min_cos_view);
@@ -111,7 +110,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   // (A session.json that does not load fails in sample_session with its error.)
   if (auto meta = load_session(session_dir); meta.ok() && meta->ground_truth && !meta->ground_truth->albedo_file.empty())
     so.shadow_test = true;
-  auto sampled = sample_session(session_dir, so, progress);
+  auto sampled = sample_session(session_dir, so, options.threads, progress);
   if (!sampled.ok()) return sampled.error();
   SampledSession& s = *sampled.value();
   if (s.geometry.atlas.faces != v.atlas.face_count())

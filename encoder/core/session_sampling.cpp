@@ -43,7 +43,7 @@ Status load_images(SampledSession& s, int threads, const StageProgress& progress
 
 }  // namespace
 
-Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, const SamplingOptions& o,
+Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, const SamplingOptions& o, int threads,
                                                        const StageProgress& progress) {
   auto out = std::make_unique<SampledSession>();
   SampledSession& s = *out;
@@ -65,7 +65,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   auto grid = build_capture_grid(s.session, json_path);
   if (!grid.ok()) return grid.error();
   s.grid = std::move(grid.value());
-  WTEX_TRY(load_images(s, o.threads, progress));
+  WTEX_TRY(load_images(s, threads, progress));
   s.stats.load_seconds = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -93,10 +93,10 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
                                 else info.t = std::numeric_limits<float>::infinity();
                                 return info;
                               },
-                              o.threads);
+                              threads);
   s.setup.depth = &s.depth;
   if (o.shadow_test) {
-    s.lit = std::make_unique<LitMaps>(render_lit_maps(s.setup, s.grid, s.depth, o.threads));
+    s.lit = std::make_unique<LitMaps>(render_lit_maps(s.setup, s.grid, s.depth, threads));
     s.setup.lit = s.lit.get();
     s.stats.shadow_rays += s.lit->rays;
   }
@@ -119,7 +119,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
           cache_face_samples(fs, s.cache.faces[f]);
         }
       },
-      o.threads);
+      threads);
   if (progress) progress("sample+separate", faces, faces);
   s.stats.shadow_rays += counters.shadow_rays;
   s.stats.saturated_samples = counters.saturated_samples;

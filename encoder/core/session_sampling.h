@@ -16,6 +16,7 @@
 #include "encoder/core/capture_grid.h"
 #include "encoder/core/depth_map.h"
 #include "encoder/core/holdout.h"
+#include "encoder/core/sampling_options.h"
 #include "encoder/core/sample_cache.h"
 #include "encoder/core/texel_geometry.h"
 #include "encoder/core/texel_sampler.h"
@@ -25,17 +26,6 @@ class Raycaster;
 }
 
 namespace wtex::encoder {
-
-struct SamplingOptions {
-  int patch_size = 16;
-  bool shadow_test = true;         // trace cast-shadow rays (fits leave shadowed samples out)
-  float min_cos_view = 0.15f;      // texel_sampler.h
-  float depth_tolerance_px = 2.0f;
-  int threads = 0;
-  // Encode-side hold-out: sample only the kept images (holdout.h). The
-  // evaluator samples the full session and interpolates instead.
-  HoldoutSpec holdout;
-};
 
 struct SamplingStats {
   double load_seconds = 0, depth_seconds = 0, sample_seconds = 0;
@@ -69,7 +59,8 @@ using StageProgress = std::function<void(const std::string& stage, size_t done, 
 // Loads, validates and samples the session. Errors name the file: a missing
 // or damaged image, a size that does not match the camera, a view that sees
 // no texel, a session that is not an image session.
+// `threads`: worker threads (0: all cores).
 Result<std::unique_ptr<SampledSession>> sample_session(const std::filesystem::path& dir, const SamplingOptions& options,
-                                                       const StageProgress& progress = {});
+                                                       int threads, const StageProgress& progress = {});
 
 }  // namespace wtex::encoder

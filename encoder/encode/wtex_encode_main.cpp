@@ -11,7 +11,7 @@
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
-#include "encoder/core/encoder.h"
+#include "encoder/pipeline/encoder.h"
 
 namespace {
 
@@ -50,7 +50,7 @@ static int run_tool(int argc, char** argv) {
   double ratio = 0, psnr = 0;
   long long coefficients = -1;
   wtex::encoder::EncodeOptions o;
-  bool quiet = false, no_shadow_test = false;
+  bool quiet = false, verbose = false, no_shadow_test = false;
   std::string holdout;
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
   app.add_option("-o,--output", output, "output .wtex file (written atomically)")->required();
@@ -59,7 +59,7 @@ static int run_tool(int argc, char** argv) {
   auto* c = app.add_option("--coefficients", coefficients, "budget: number of wavelet coefficients to keep");
   r->excludes(p)->excludes(c);
   p->excludes(c);
-  app.add_option("--psnr-tolerance", o.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB")->capture_default_str();
+  app.add_option("--psnr-tolerance", o.search.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB")->capture_default_str();
   app.add_option("--method", method,
                  "wavelet-texture | model-only | image-based | eigen-texture (per-triangle PCA baseline; --ratio or "
                  "--coefficients = eigen-vectors) | jpeg2000 (OpenJPEG per view baseline; --ratio)")->capture_default_str();
@@ -68,15 +68,15 @@ static int run_tool(int argc, char** argv) {
                  "between albedo and residual for the best PSNR) | paper (1-byte albedo, 1-byte K_s, 4-byte sigma, "
                  "4-byte coefficients)")
       ->capture_default_str();
-  app.add_option("--albedo-step", o.albedo_step,
+  app.add_option("--albedo-step", o.search.albedo_step,
                  "compact: albedo quantization step in albedo units (0: chosen by the byte split for --ratio, 1/255 "
                  "otherwise)")
       ->capture_default_str();
-  app.add_option("--size-tolerance", o.size_tolerance, "compact --ratio: allowed relative miss of raw / R")
+  app.add_option("--size-tolerance", o.search.size_tolerance, "compact --ratio: allowed relative miss of raw / R")
       ->capture_default_str();
-  app.add_option("--patch-size,-m", o.patch_size, "texels per patch side m")->capture_default_str();
+  app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m")->capture_default_str();
   app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
-  app.add_option("--levels", o.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
+  app.add_option("--levels", o.transform.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
   app.add_option("--padding", padding, "padding of non-periodic sampling axes: zero | smooth")->capture_default_str();
   app.add_option("--decomposition", decomposition,
                  "block transform: separable (2-D over the patch x 1-D/n-D over the sampling axes; the runtime decodes a "
@@ -84,7 +84,7 @@ static int run_tool(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--specular", specular, "none | torrance-sparrow (eq. 13) | torrance-sparrow-full (eq. 9)")
       ->capture_default_str();
-  app.add_option("--fit-iterations", o.fit_iterations, "Levenberg-Marquardt iterations of the lobe fit")->capture_default_str();
+  app.add_option("--fit-iterations", o.fit.iterations, "Levenberg-Marquardt iterations of the lobe fit")->capture_default_str();
   app.add_flag("--no-shadow-test", no_shadow_test, "do not leave cast-shadowed samples out of the fits");
   app.add_option("--holdout", holdout,
                  "every=K: encode only every K-th sample of the first sampling axis (the turntable), so that wtex-eval "
@@ -92,6 +92,7 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
   app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.add_flag("-v,--verbose", verbose, "print every step of the budget search on stderr");
   CLI11_PARSE(app, argc, argv);
 
   auto fail = [](const std::string& msg) {
@@ -104,33 +105,33 @@ static int run_tool(int argc, char** argv) {
   auto st = wtex::encoder::parse_storage(storage);
   if (!st.ok()) return fail(st.error().message());
   o.storage = st.value();
-  if (!(o.albedo_step >= 0)) return fail("--albedo-step must be >= 0");
-  if (!(o.size_tolerance > 0 && o.size_tolerance < 1)) return fail("--size-tolerance must be in (0, 1)");
   auto w = wtex::wavelet::parse_wavelet(wavelet);
   if (!w.ok()) return fail(w.error().message());
-  o.wavelet = w.value();
+  o.transform.wavelet = w.value();
   auto pad = wtex::wavelet::parse_padding(padding);
   if (!pad.ok()) return fail(pad.error().message());
-  o.padding = pad.value();
+  o.transform.padding = pad.value();
   auto dec = wtex::wavelet::parse_decomposition(decomposition);
   if (!dec.ok()) return fail(dec.error().message());
-  o.decomposition = dec.value();
+  o.transform.decomposition = dec.value();
   auto sp = wtex::encoder::parse_specular_model(specular);
   if (!sp.ok()) return fail(sp.error().message());
-  o.specular = sp.value();
-  o.shadow_test = !no_shadow_test;
+  o.fit.specular = sp.value();
+  o.sampling.shadow_test = !no_shadow_test;
   if (!holdout.empty()) {
     auto h = wtex::encoder::parse_holdout(holdout);
     if (!h.ok()) return fail(h.error().message());
-    o.holdout = h.value();
+    o.sampling.holdout = h.value();
   }
   if (*p) o.budget = {wtex::encoder::Budget::Kind::Psnr, psnr};
   else if (*c) o.budget = {wtex::encoder::Budget::Kind::Coefficients, static_cast<double>(coefficients)};
   else o.budget = {wtex::encoder::Budget::Kind::Ratio, *r ? ratio : 20.0};
 
   wtex::ProgressBar bar(stderr, !quiet);
-  auto progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
-  auto report = wtex::encoder::encode_session(session_dir, output, o, progress);
+  wtex::encoder::EncodeObserver observer;
+  observer.progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
+  if (verbose) observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  auto report = wtex::encoder::encode_session(session_dir, output, o, observer);
   bar.finish();
   if (!report.ok()) return fail(report.error().message());
   print_report(report.value());

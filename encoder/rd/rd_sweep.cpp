@@ -21,9 +21,9 @@ nlohmann::json RdSweep::to_json() const {
   return {{"session", session}, {"storage", storage}, {"raw_bytes", raw_bytes}, {"points", pts}};
 }
 
-Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<Method>& methods, const std::vector<double>& ratios,
+Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<MethodId>& methods, const std::vector<double>& ratios,
                              const EncodeOptions& base, const fs::path& scratch, const ProgressFn& progress) {
-  auto sampled = sample_session(session, sampling_options(base), progress);
+  auto sampled = sample_session(session, sampling_options(base), base.threads, progress);
   if (!sampled.ok()) return sampled.error();
   sampled.value()->images.clear();
   RdSweep sweep;
@@ -36,9 +36,9 @@ Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<Method>&
   size_t total = 0;
   // In paper storage model-only has one size (1-byte albedo + lobe); compact
   // storage codes its albedo lossily and so sizes it to every ratio.
-  auto fixed_size_method = [&](Method m) { return m == Method::ModelOnly && base.storage == Storage::Paper; };
-  for (Method m : methods) total += fixed_size_method(m) ? 1 : ratios.size();
-  for (Method m : methods) {
+  auto fixed_size_method = [&](MethodId m) { return m == MethodId::ModelOnly && base.storage == Storage::Paper; };
+  for (MethodId m : methods) total += fixed_size_method(m) ? 1 : ratios.size();
+  for (MethodId m : methods) {
     const bool fixed_size = fixed_size_method(m);
     const std::vector<double> targets = fixed_size ? std::vector<double>{0.0} : ratios;
     for (double r : targets) {
@@ -50,7 +50,7 @@ Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<Method>&
       p.target_ratio = r;
       const fs::path out = scratch / (p.method + "_" + std::to_string(static_cast<int>(r)) + ".wtex");
       const auto t0 = std::chrono::steady_clock::now();
-      auto rep = encode_sampled(*sampled.value(), out, o, {});
+      auto rep = encode_sampled(*sampled.value(), out, o);
       p.encode_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (rep.ok()) {
         p.reached = true;

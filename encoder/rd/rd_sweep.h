@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "encoder/core/encoder.h"
+#include "encoder/pipeline/encoder.h"
 
 namespace wtex::encoder {
 
@@ -31,7 +31,7 @@ struct RdSweep {
   nlohmann::json to_json() const;
 };
 
-Result<RdSweep> run_rd_sweep(const std::filesystem::path& session, const std::vector<Method>& methods,
+Result<RdSweep> run_rd_sweep(const std::filesystem::path& session, const std::vector<MethodId>& methods,
                              const std::vector<double>& ratios, const EncodeOptions& base,
                              const std::filesystem::path& scratch_dir, const ProgressFn& progress = {});
 

@@ -46,14 +46,14 @@ static int run_tool(int argc, char** argv) {
   base.storage = st.value();
   auto dec = wtex::wavelet::parse_decomposition(decomposition);
   if (!dec.ok()) return fail(dec.error().message());
-  base.decomposition = dec.value();
-  std::vector<wtex::encoder::Method> ms;
+  base.transform.decomposition = dec.value();
+  std::vector<wtex::encoder::MethodId> ms;
   if (methods == "all") {
-    ms = {wtex::encoder::Method::WaveletTexture, wtex::encoder::Method::ImageBased, wtex::encoder::Method::ModelOnly};
+    ms = {wtex::encoder::MethodId::WaveletTexture, wtex::encoder::MethodId::ImageBased, wtex::encoder::MethodId::ModelOnly};
     // The baselines have one storage of their own, compared with compact
     // storage; the paper-storage sweep is the paper's own comparison.
     if (base.storage == wtex::encoder::Storage::Compact)
-      ms.insert(ms.end(), {wtex::encoder::Method::EigenTexture, wtex::encoder::Method::Jpeg2000});
+      ms.insert(ms.end(), {wtex::encoder::MethodId::EigenTexture, wtex::encoder::MethodId::Jpeg2000});
   } else {
     std::stringstream ss(methods);
     for (std::string item; std::getline(ss, item, ',');) {

@@ -97,7 +97,7 @@ TEST(CompactEncode, CompactBeatsPaperAtTheSameRatio) {
 // 47 dB), so the residual has to make up the difference.
 TEST(CompactEncode, PsnrTargetIsMetWithinTolerance) {
   const fs::path s = simulated_session("sphere", sphere_scene());
-  EncodeRun model = encode(s, "compact_psnr_model", "--method model-only --coefficients 0", false);
+  EncodeRun model = encode(s, "compact_psnr_model", "--method model-only --albedo-step 0.00392157", false);
   ASSERT_EQ(model.rc, 0) << model.log;
   const double target = std::ceil(model.encode["psnr_texel_db"].get<double>()) + 3.0;
   EncodeRun c = encode(s, "compact_psnr", "--psnr " + std::to_string(target), true);

@@ -54,9 +54,7 @@ struct BlockScene {
           }
     residual.setup = &setup;
     residual.content = BlockContent::Input;
-    EncodeOptions o;
-    o.patch_size = m;
-    transform = make_block_transform(m, grid, o).value();
+    transform = make_block_transform(m, grid, TransformOptions{}).value();
     ctx.residual = &residual;
     ctx.cache = &cache;
     ctx.transform = &transform;

@@ -1,4 +1,4 @@
-#include "encoder/baselines/baseline_common.h"
+#include "encoder/methods/baseline_common.h"
 
 #include <atomic>
 #include <cstdio>
@@ -11,20 +11,25 @@
 
 namespace wtex::encoder {
 
+Status check_baseline_storage(const EncodeOptions& o) {
+  if (o.storage == Storage::Compact) return ok_status();
+  return make_error(ErrorCode::InvalidArgument,
+                    std::string(method_name(o.method)) +
+                        " has no paper storage mode (the paper has no such baseline); it always stores its own "
+                        "quantized, entropy-coded data: use --storage compact");
+}
+
 Status baseline_base_parts(const SampledSession& in, const EncodeOptions& o, ContainerParts& parts) {
-  // Image-based assembly writes no albedo and no lobe; the method and the
-  // encoder block are then set for the baseline.
-  EncodeOptions plain = o;
-  plain.method = Method::ImageBased;
-  std::vector<bool> unobserved(in.cache.faces.size());
-  for (size_t f = 0; f < unobserved.size(); ++f) unobserved[f] = in.cache.faces[f].empty();
-  std::vector<glm::vec3> no_albedo(in.geometry.position.size(), glm::vec3(0.0f));
-  WTEX_TRY(assemble_fixed_parts(in.session, in.grid, in.mesh, in.geometry, plain, unobserved, no_albedo, SpecularLobe{},
-                                nullptr, parts));
-  container::Metadata& md = parts.contents.metadata;
-  md.method = method_name(o.method);
-  md.encoder = {{"patch_size", o.patch_size},
-                {"sampling", {{"min_cos_view", o.min_cos_view}, {"depth_tolerance_px", o.depth_tolerance_px}}}};
+  if (in.cache.valid_samples() == 0)
+    return make_error(ErrorCode::InvalidArgument, in.session.dir.string() + ": the session has no valid texel sample");
+  auto coded = ParameterCoder(in, o, false, nullptr).code(empty_model(in), 0.0f);
+  if (!coded.ok()) return coded.error();
+  parts = std::move(coded.value());
+  // The encoder block of a baseline names only what its decoder and
+  // wtex-eval's re-sampling need.
+  parts.contents.metadata.encoder = {
+      {"patch_size", o.sampling.patch_size},
+      {"sampling", {{"min_cos_view", o.sampling.min_cos_view}, {"depth_tolerance_px", o.sampling.depth_tolerance_px}}}};
   parts.contents.diffuse.reset();
   parts.contents.specular.reset();
   parts.contents.coefficients.reset();
@@ -41,16 +46,13 @@ void baseline_face_input(const SampledSession& in, size_t face, std::vector<floa
   build_face_blocks(ctx, face, in.cache.faces[face], blocks, present);
 }
 
-Result<MeasuredFile> build_baseline_file(const ContainerParts& parts) {
+Result<BuiltContainer> build_baseline_file(const ContainerParts& parts) {
   auto built = build_container_bytes(parts);
   if (!built.ok()) return built.error();
   // The reader's own cross-section checks, before any byte is counted or written.
   auto check = container::parse_container(built->file, "baseline container (before writing)");
   if (!check.ok()) return check.error();
-  MeasuredFile m;
-  m.container_bytes = built->file.size() - built->mesh_bytes;
-  m.file = std::move(built->file);
-  return m;
+  return built;
 }
 
 Result<double> score_baseline_file(const SampledSession& in, const std::vector<uint8_t>& file, int threads) {

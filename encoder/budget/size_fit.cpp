@@ -1,9 +1,8 @@
-#include "encoder/core/compact_budget.h"
+#include "encoder/budget/size_fit.h"
 
 #include <bit>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace wtex::encoder {
@@ -24,9 +23,9 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
 }
 
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
-                               double target_bytes, const EncodeOptions& o,
-                               const std::function<double(double)>& step_for, int& iterations,
-                               double* bytes_per_coefficient, SizeSearchCalibration* calibration) {
+                               const SizeSearch& search, int& iterations, double* bytes_per_coefficient,
+                               SizeSearchCalibration* calibration) {
+  double target_bytes = search.target_bytes;
   const double fixed = static_cast<double>(parts.fixed_bytes_without_entries);
   // With a calibration the search builds at kSearchZstdLevel and aims at the
   // file target divided by the measured level factor.
@@ -51,7 +50,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   for (int it = 0; it < 8; ++it) {
     ++iterations;
     const double thr = threshold_from_histogram(hist, static_cast<uint64_t>(std::max(1.0, request)));
-    auto ap = apply_pass(ctx, thr, Quantization::Compact, step_for(thr));
+    auto ap = apply_pass(ctx, thr, Quantization::Compact, search.coding.step_for(thr));
     if (!ap.ok()) return ap.error();
     ContainerParts trial = parts;
     WTEX_TRY(attach_coefficients(*ctx.transform, ap->blocks, trial));
@@ -79,10 +78,14 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     tries += (tries.empty() ? "" : ", ") + std::to_string(bytes);
     const double psnr = wavelet::psnr_db(ap->valid_squared_error, 1.0, ap->valid_values);
     const uint64_t kept = ap->stats.kept;
-    const bool inside = std::fabs(rel) <= o.size_tolerance;
-    if (std::getenv("WTEX_DEBUG_SIZE"))
-      std::fprintf(stderr, "size fit: request %.0f thr %.6g kept %llu bytes %llu (%+.2f%%) psnr %.3f\n", request, thr,
-                   static_cast<unsigned long long>(kept), static_cast<unsigned long long>(bytes), rel * 100, psnr);
+    const bool inside = std::fabs(rel) <= search.size_tolerance;
+    if (search.trace) {
+      char line[160];
+      std::snprintf(line, sizeof line, "size fit: request %.0f thr %.6g kept %llu bytes %llu (%+.2f%%) psnr %.3f",
+                    request, thr, static_cast<unsigned long long>(kept), static_cast<unsigned long long>(bytes),
+                    rel * 100, psnr);
+      search.trace(line);
+    }
     // Below the target with everything kept is as good as the budget gets.
     const bool all_kept = kept >= total && rel < 0;
     if ((inside || all_kept) && (!best.applied || psnr > best.psnr_db)) {
@@ -91,7 +94,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       best.psnr_db = psnr;
       best.container_bytes = bytes;
     }
-    if ((inside && std::fabs(rel) <= o.size_tolerance / 2) || all_kept) break;
+    if ((inside && std::fabs(rel) <= search.size_tolerance / 2) || all_kept) break;
     // Correct the request by the measured cost per kept coefficient, and by
     // how far the histogram's count was from the count actually kept.
     if (kept == 0 || !(bytes > fixed)) {
@@ -114,16 +117,16 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   }
   if (!best.applied)
     return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
-                                                    std::to_string(o.size_tolerance * 100) + "% of " +
+                                                    std::to_string(search.size_tolerance * 100) + "% of " +
                                                     std::to_string(static_cast<uint64_t>(target_bytes)) +
                                                     " bytes (tried " + tries + ")");
   return best;
 }
 
 Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist,
-                                        CompactFit fit, double target_bytes, const EncodeOptions& o,
-                                        const std::function<double(double)>& step_for, int& iterations,
+                                        CompactFit fit, const SizeSearch& search, int& iterations,
                                         SizeSearchCalibration& calibration, BuiltContainer& file) {
+  const double target_bytes = search.target_bytes;
   for (int attempt = 0;; ++attempt) {
     if (!fit.parts.contents.coefficients)
       return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");
@@ -133,35 +136,31 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
     if (!built.ok()) return built.error();
     const uint64_t bytes = built->file.size() - built->mesh_bytes;
     const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > 0 (checked by the caller)
-    if (std::getenv("WTEX_DEBUG_SIZE"))
-      std::fprintf(stderr, "size fit: file level %d: bytes %llu (%+.2f%%)\n", calibration.file_level,
-                   static_cast<unsigned long long>(bytes), rel * 100);
+    if (search.trace) {
+      char line[96];
+      std::snprintf(line, sizeof line, "size fit: file level %d: bytes %llu (%+.2f%%)", calibration.file_level,
+                    static_cast<unsigned long long>(bytes), rel * 100);
+      search.trace(line);
+    }
     // Below the target with everything kept is as good as the budget gets.
     const bool all_kept = fit.applied && fit.applied->stats.kept >= hist.total_count() && rel < 0;
-    if (std::fabs(rel) <= o.size_tolerance || all_kept) {
+    if (std::fabs(rel) <= search.size_tolerance || all_kept) {
       fit.container_bytes = bytes;
       file = std::move(built.value());
       return fit;
     }
     if (attempt == 3)
       return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
-                                                      std::to_string(o.size_tolerance * 100) + "% of " +
+                                                      std::to_string(search.size_tolerance * 100) + "% of " +
                                                       std::to_string(static_cast<uint64_t>(target_bytes)) +
                                                       " bytes at zstd level " + std::to_string(calibration.file_level) +
                                                       " (last " + std::to_string(bytes) + ")");
     // The level factor differs at this size: take the one just measured.
     calibration.file_over_search = static_cast<double>(bytes) / std::max<double>(1.0, static_cast<double>(search_bytes));
-    auto again = fit_to_size(ctx, hist, std::move(fit.parts), target_bytes, o, step_for, iterations, nullptr, &calibration);
+    auto again = fit_to_size(ctx, hist, std::move(fit.parts), search, iterations, nullptr, &calibration);
     if (!again.ok()) return again.error();
     fit = std::move(again.value());
   }
-}
-
-std::vector<float> albedo_step_candidates(const EncodeOptions& o) {
-  if (o.albedo_step > 0) return {o.albedo_step};
-  std::vector<float> steps;
-  for (float s : {1.f, 2.f, 4.f, 8.f, 16.f, 32.f, 64.f, 128.f}) steps.push_back(s / 255.0f);
-  return steps;
 }
 
 }  // namespace wtex::encoder

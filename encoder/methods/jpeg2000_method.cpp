@@ -1,15 +1,13 @@
-#include "encoder/baselines/jpeg2000_encoder.h"
+#include "encoder/methods/jpeg2000_method.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <optional>
 #include <cstdio>
-#include <cstdlib>
 
 #include "common/baselines/jpeg2000_codec.h"
-#include "common/core/atomic_file.h"
 #include "common/core/parallel.h"
-#include "encoder/baselines/baseline_common.h"
+#include "encoder/methods/baseline_common.h"
 
 namespace wtex::encoder {
 
@@ -17,18 +15,8 @@ namespace {
 
 constexpr uint32_t kPrecision = 12;  // bits per sample: 16× finer than the 8-bit input
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The atlas of every view, planar 12-bit samples. Atlas slots without a face
-// (the last row) copy the patch above them so they add no edge.
-struct ViewAtlases {
-  uint32_t width = 0, height = 0;
-  float scale = 0;  // linear value = sample × scale
-  std::vector<baselines::J2kImage> views;
-};
-
+// Atlas slots without a face (the last row) copy the patch above them so
+// they add no edge.
 ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
   const AtlasLayout& atlas = in.geometry.atlas;
   const size_t G = in.grid.size(), m = static_cast<size_t>(atlas.patch_size);
@@ -97,98 +85,118 @@ ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
 
 }  // namespace
 
-Result<EncodeReport> encode_jpeg2000(const SampledSession& in, const std::filesystem::path& output,
-                                     const EncodeOptions& o, const ProgressFn& progress, EncodeReport report) {
+Status Jpeg2000Method::check(const EncodeOptions& o) {
+  WTEX_TRY(check_baseline_storage(o));
   if (o.budget.kind != Budget::Kind::Ratio)
     return make_error(ErrorCode::InvalidArgument, "jpeg2000 takes its budget as --ratio (OpenJPEG's rate control); "
                                                   "--psnr and --coefficients are not supported for it");
-  const double target = static_cast<double>(report.raw_bytes) / o.budget.value;
-  auto t0 = std::chrono::steady_clock::now();
+  return ok_status();
+}
+
+std::unique_ptr<Method> Jpeg2000Method::create(const EncodeOptions& options) {
+  return std::unique_ptr<Method>(new Jpeg2000Method(options));
+}
+
+Result<FittedModel> Jpeg2000Method::fit(const StageContext& ctx) { return empty_model(ctx.session); }
+
+Result<ContainerParts> Jpeg2000Method::code_parameters(const StageContext& ctx, const FittedModel&) {
+  StageClock clock(ctx.report, "view atlases");
   ContainerParts parts;
-  WTEX_TRY(baseline_base_parts(in, o, parts));
-  const ViewAtlases atlases = build_view_atlases(in, o.threads);
-  const size_t G = atlases.views.size();
+  WTEX_TRY(baseline_base_parts(ctx.session, options_, parts));
+  atlases_ = build_view_atlases(ctx.session, options_.threads);
   parts.contents.jpeg2000 = container::Jpeg2000Params{};
   container::Jpeg2000Params& j = *parts.contents.jpeg2000;
-  j.width = atlases.width;
-  j.height = atlases.height;
+  j.width = atlases_.width;
+  j.height = atlases_.height;
   j.channels = 3;
   j.precision = kPrecision;
-  j.scale = atlases.scale;
-  report.stages.push_back({"view atlases", seconds_since(t0)});
+  j.scale = atlases_.scale;
+  return parts;
+}
 
+Result<std::vector<std::vector<uint8_t>>> Jpeg2000Method::encode_views(uint64_t cap) const {
+  std::vector<std::vector<uint8_t>> streams(atlases_.views.size());
+  Status st = wtex::parallel_for_status(
+      streams.size(),
+      [&](size_t b, size_t e) -> Status {
+        for (size_t g = b; g < e; ++g) {
+          baselines::J2kEncodeOptions jo;
+          jo.max_bytes = cap;
+          auto cs = baselines::encode_j2k(atlases_.views[g], jo);
+          if (!cs.ok()) return cs.error();
+          streams[g] = std::move(cs.value());
+        }
+        return ok_status();
+      },
+      options_.threads);
+  if (!st.ok()) return st.error();
+  return streams;
+}
+
+Result<BuiltContainer> Jpeg2000Method::search_rate(const StageContext& ctx, ContainerParts& parts) {
+  StageClock clock(ctx.report, "openjpeg rate search");
+  const double target = static_cast<double>(ctx.report.raw_bytes) / options_.budget.value;
+  const double tolerance = options_.search.size_tolerance;
+  container::Jpeg2000Params& j = *parts.contents.jpeg2000;
+  const size_t G = atlases_.views.size();
   // Bytes outside the codestreams: the file with one-byte placeholders.
-  t0 = std::chrono::steady_clock::now();
   j.codestreams.assign(G, std::vector<uint8_t>(1, 0));
   auto empty = build_baseline_file(parts);
   if (!empty.ok()) return empty.error();
-  const double fixed = static_cast<double>(empty->container_bytes) - static_cast<double>(G);
+  const double fixed = static_cast<double>(empty->container_bytes()) - static_cast<double>(G);
   if (fixed >= target)
-    return impossible_budget(o, target, "but the mesh-free sections around the codestreams alone take " +
-                                            std::to_string(static_cast<uint64_t>(fixed)) + " bytes");
+    return impossible_budget(options_, target, "but the mesh-free sections around the codestreams alone take " +
+                                                   std::to_string(static_cast<uint64_t>(fixed)) + " bytes");
   // Equal share per view, corrected by the measured total. OpenJPEG's cap
   // holds each codestream at or below its share; headers and the rate
   // allocation's granularity make it land a little below.
   double per_view = (target - fixed) / static_cast<double>(G);
-  std::optional<MeasuredFile> best;
+  std::optional<BuiltContainer> best;
   double best_miss = 1e300;
   for (int it = 0; it < 8; ++it) {
-    ++report.budget_iterations;
+    ++ctx.report.budget_iterations;
     const uint64_t cap = static_cast<uint64_t>(std::max(1.0, std::floor(per_view)));
-    std::vector<std::vector<uint8_t>> streams(G);
-    Status st = wtex::parallel_for_status(
-        G,
-        [&](size_t b, size_t e) -> Status {
-          for (size_t g = b; g < e; ++g) {
-            baselines::J2kEncodeOptions jo;
-            jo.max_bytes = cap;
-            auto cs = baselines::encode_j2k(atlases.views[g], jo);
-            if (!cs.ok()) return cs.error();
-            streams[g] = std::move(cs.value());
-          }
-          return ok_status();
-        },
-        o.threads);
-    if (!st.ok()) return st.error();
-    j.codestreams = std::move(streams);
+    auto streams = encode_views(cap);
+    if (!streams.ok()) return streams.error();
+    j.codestreams = std::move(streams.value());
     auto file = build_baseline_file(parts);
     if (!file.ok()) return file.error();
-    const double bytes = static_cast<double>(file->container_bytes);
+    const double bytes = static_cast<double>(file->container_bytes());
     const double miss = bytes / target - 1.0;  // target > 0: raw_bytes > 0, ratio > 0
-    if (std::getenv("WTEX_DEBUG_SIZE"))
-      std::fprintf(stderr, "jpeg2000 size search %d: cap %llu bytes/view, container %.0f, target %.0f (%+.2f%%)\n", it,
-                   static_cast<unsigned long long>(cap), bytes, target, 100.0 * miss);
-    if (progress) progress("jpeg2000 rate", static_cast<size_t>(it + 1), 8);
+    if (ctx.observer.trace) {
+      char line[160];
+      std::snprintf(line, sizeof line, "jpeg2000 size search %d: cap %llu bytes/view, container %.0f, target %.0f (%+.2f%%)",
+                    it, static_cast<unsigned long long>(cap), bytes, target, 100.0 * miss);
+      ctx.observer.trace(line);
+    }
+    ctx.observer.report_progress("jpeg2000 rate", static_cast<size_t>(it + 1), 8);
     if (std::fabs(miss) < best_miss) {
       best_miss = std::fabs(miss);
       best = std::move(file.value());
     }
-    if (best_miss <= o.size_tolerance / 2) break;
+    if (best_miss <= tolerance / 2) break;
     const double streams_bytes = bytes - fixed;
     if (!(streams_bytes > 0)) break;
-    // The share that would have hit the target, aimed slightly low because
-    // the cap is an upper bound.
-    const double next = per_view * (target - fixed) / streams_bytes;
     if (miss > 0 && cap <= 1) break;
-    per_view = next;
+    // The share that would have hit the target.
+    per_view = per_view * (target - fixed) / streams_bytes;
   }
-  report.stages.push_back({"openjpeg rate search", seconds_since(t0)});
-  if (!best || best_miss > o.size_tolerance)
-    return impossible_budget(o, target, "and OpenJPEG's codestreams do not land within " +
-                                            std::to_string(static_cast<int>(o.size_tolerance * 100)) +
-                                            "% of it (closest: " + std::to_string(best_miss * 100) + "% off)");
-  t0 = std::chrono::steady_clock::now();
-  auto psnr = score_baseline_file(in, best->file, o.threads);
+  if (!best || best_miss > tolerance)
+    return impossible_budget(options_, target, "and OpenJPEG's codestreams do not land within " +
+                                                   std::to_string(static_cast<int>(tolerance * 100)) +
+                                                   "% of it (closest: " + std::to_string(best_miss * 100) + "% off)");
+  return std::move(*best);
+}
+
+Result<BuiltContainer> Jpeg2000Method::select_residual(const StageContext& ctx, const FittedModel&,
+                                                       ContainerParts parts) {
+  auto best = search_rate(ctx, parts);
+  if (!best.ok()) return best.error();
+  StageClock clock(ctx.report, "decode+score");
+  auto psnr = score_baseline_file(ctx.session, best->file, options_.threads);
   if (!psnr.ok()) return psnr.error();
-  report.stages.push_back({"decode+score", seconds_since(t0)});
-  report.psnr_texel_db = psnr.value();
-  report.file_bytes = best->file.size();
-  report.container_bytes = best->container_bytes;
-  report.ratio = static_cast<double>(report.raw_bytes) / static_cast<double>(report.container_bytes);
-  t0 = std::chrono::steady_clock::now();
-  WTEX_TRY(write_file_atomic(output, best->file.data(), best->file.size()));
-  report.stages.push_back({"write", seconds_since(t0)});
-  return report;
+  ctx.report.psnr_texel_db = psnr.value();
+  return best;
 }
 
 }  // namespace wtex::encoder

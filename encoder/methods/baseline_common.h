@@ -1,22 +1,28 @@
-// What the two baseline encoders share: the sections every container holds
-// (metadata, mesh, atlas), the filled raw input of each face, and scoring a
-// finished file with the CPU decoder wtex-eval uses (so the encoder reports
-// exactly what wtex-eval measures).
+// What the two baseline methods (eigen-texture, jpeg2000) share: their
+// storage rule, the sections every container holds (metadata, mesh, atlas),
+// the filled raw input of each face, and scoring a finished file with the
+// CPU decoder wtex-eval uses (so the encoder reports exactly what wtex-eval
+// measures).
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "encoder/core/container_assembly.h"
-#include "encoder/core/encoder.h"
+#include "encoder/core/encode_options.h"
+#include "encoder/core/session_sampling.h"
 
 namespace wtex::encoder {
 
+// The baselines store their own quantized, entropy-coded data: paper storage
+// (the paper has no such baseline) is refused.
+Status check_baseline_storage(const EncodeOptions& options);
+
 // Metadata (method, sampling axes, camera, lights, sampler settings), mesh
-// and atlas: no albedo, lobe or coefficients.
+// and atlas: no albedo, lobe or coefficients. InvalidArgument when the
+// session has no valid sample.
 Status baseline_base_parts(const SampledSession& in, const EncodeOptions& options, ContainerParts& parts);
 
 // The filled input of one face: three [x][y][grid] blocks (residual_blocks.h
@@ -24,13 +30,8 @@ Status baseline_base_parts(const SampledSession& in, const EncodeOptions& option
 // sampling axes, unused half mirrored).
 void baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]);
 
-// Serializes `parts`, checks the bytes with the container reader, and
-// measures them. `file` receives the bytes.
-struct MeasuredFile {
-  std::vector<uint8_t> file;
-  uint64_t container_bytes = 0;  // without the mesh section
-};
-Result<MeasuredFile> build_baseline_file(const ContainerParts& parts);
+// Serializes `parts` and checks the bytes with the container reader.
+Result<BuiltContainer> build_baseline_file(const ContainerParts& parts);
 
 // Texel-space PSNR of a finished file over every valid sample (MAX = 255 on
 // 8-bit-scaled values), decoded by common/baselines exactly as wtex-eval does.

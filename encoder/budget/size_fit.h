@@ -5,14 +5,14 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <vector>
 
 #include "common/wavelet/sparse_selection.h"
+#include "encoder/budget/coefficient_coding.h"
 #include "encoder/core/coefficient_passes.h"
 #include "encoder/core/container_assembly.h"
-#include "encoder/core/encode_options.h"
+#include "encoder/core/encode_report.h"
 
 namespace wtex::encoder {
 
@@ -40,17 +40,22 @@ struct SizeSearchCalibration {
 // interpolated inside the boundary bin (no pass over the data).
 double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_t keep);
 
-// Iterates apply_pass (Quantization::Compact, step = step_for(threshold))
-// until container bytes are within options.size_tolerance of target_bytes.
+// Iterates apply_pass (Quantization::Compact, step = coding.step_for(threshold))
+// until container bytes are within `size_tolerance` of target_bytes.
 // `hist` only seeds the requests, so a histogram of a slightly different
 // residual (another albedo step) still converges. LimitExceeded when it does
 // not land in the tolerance. Adds the passes it ran to `iterations`.
 // `bytes_per_coefficient`, when given and > 0, seeds the first request and
 // receives the cost measured on the last try (for the next albedo step).
+// `trace` gets one line per build.
+struct SizeSearch {
+  double target_bytes = 0;
+  double size_tolerance = 0.03;
+  CoefficientCoding coding;
+  TraceFn trace;
+};
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
-                               double target_bytes, const EncodeOptions& options,
-                               const std::function<double(double)>& step_for, int& iterations,
-                               double* bytes_per_coefficient = nullptr,
+                               const SizeSearch& search, int& iterations, double* bytes_per_coefficient = nullptr,
                                SizeSearchCalibration* calibration = nullptr);
 
 // Rebuilds a fit made at kSearchZstdLevel at the file's zstd level. When the
@@ -58,12 +63,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
 // the calibration and searches again at the same albedo step, up to 3 times.
 // `file` receives the serialized container (the caller writes these bytes).
 Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist,
-                                        CompactFit fit, double target_bytes, const EncodeOptions& options,
-                                        const std::function<double(double)>& step_for, int& iterations,
+                                        CompactFit fit, const SizeSearch& search, int& iterations,
                                         SizeSearchCalibration& calibration, BuiltContainer& file);
-
-// Albedo steps the byte split tries, finest first: options.albedo_step alone
-// when it is set.
-std::vector<float> albedo_step_candidates(const EncodeOptions& options);
 
 }  // namespace wtex::encoder

@@ -1,0 +1,109 @@
+#include "encoder/budget/byte_split.h"
+
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace wtex::encoder {
+
+namespace {
+
+// The walk's state: the PSNR measured at each step tried (−inf when the step
+// cannot meet the size), the best fit so far and why the others failed.
+class StepWalk {
+ public:
+  StepWalk(const ByteSplitProblem& p, int& iterations)
+      : p_(p), iterations_(iterations), psnr_(p.albedo_steps.size()) {}
+
+  Status try_step(size_t i) {
+    if (psnr_[i]) return ok_status();
+    auto cand = p_.code_parameters(p_.albedo_steps[i]);
+    if (!cand.ok()) return cand.error();
+    if (static_cast<double>(cand->fixed_bytes_without_entries) >= p_.size.target_bytes) {
+      psnr_[i] = -std::numeric_limits<double>::infinity();
+      why_none_ = std::string(p_.has_albedo ? "the coded albedo" : "the fixed sections") + " alone takes " +
+                  std::to_string(cand->fixed_bytes_without_entries) + " bytes";
+      return ok_status();
+    }
+    // The residual is taken against this candidate's decoded albedo.
+    *p_.residual_albedo = cand->decoded_albedo;
+    // The histogram of the first albedo step only seeds the size search,
+    // which measures and corrects: no new pass per step.
+    auto f = fit_to_size(*p_.passes, *p_.histogram, std::move(cand.value()), p_.size, iterations_,
+                         &bytes_per_coefficient_, &calibration_);
+    if (!f.ok()) {
+      // A step that cannot meet the size is just not a candidate.
+      if (f.error().code() != ErrorCode::LimitExceeded) return f.error();
+      psnr_[i] = -std::numeric_limits<double>::infinity();
+      why_none_ = f.error().message();
+      return ok_status();
+    }
+    psnr_[i] = f->psnr_db;
+    if (!best_.applied || f->psnr_db > best_.psnr_db) best_ = std::move(f.value());
+    return ok_status();
+  }
+
+  // Steps from `at` towards the better neighbour while the PSNR improves;
+  // when going up improved, going down is not tried.
+  Status walk_from(size_t at) {
+    WTEX_TRY(try_step(at));
+    const size_t n = psnr_.size();
+    for (int dir : {+1, -1}) {
+      size_t i = at;
+      while (dir > 0 ? i + 1 < n : i > 0) {
+        const size_t next = dir > 0 ? i + 1 : i - 1;
+        WTEX_TRY(try_step(next));
+        if (!(*psnr_[next] > *psnr_[i])) break;
+        i = next;
+      }
+      if (dir > 0 && at + 1 < n && *psnr_[at + 1] > *psnr_[at]) break;
+    }
+    return ok_status();
+  }
+
+  bool found() const { return best_.applied.has_value(); }
+  CompactFit take_best() { return std::move(best_); }
+  const std::string& why_none() const { return why_none_; }
+  SizeSearchCalibration& calibration() { return calibration_; }
+
+ private:
+  const ByteSplitProblem& p_;
+  int& iterations_;
+  std::vector<std::optional<double>> psnr_;
+  CompactFit best_;
+  std::string why_none_;
+  double bytes_per_coefficient_ = 0;   // measured by one albedo step, seeds the next
+  SizeSearchCalibration calibration_;  // fast-level size search (size_fit.h)
+};
+
+}  // namespace
+
+Result<ByteSplit> solve_byte_split(const ByteSplitProblem& p, int& iterations) {
+  StepWalk walk(p, iterations);
+  WTEX_TRY(walk.walk_from(p.first_step));
+  if (!walk.found())
+    return make_error(ErrorCode::InvalidArgument,
+                      "impossible budget: ratio " + std::to_string(p.ratio) + ":1 allows " +
+                          std::to_string(static_cast<uint64_t>(p.size.target_bytes)) + " bytes, and no " +
+                          (p.has_albedo ? "albedo step" : "coefficient count") + " fits (" + walk.why_none() + ")");
+  CompactFit best = walk.take_best();
+  // The winner at the file's zstd level; its bytes are what gets written. A
+  // re-search there needs the winner's residual.
+  *p.residual_albedo = best.parts.decoded_albedo;
+  ByteSplit split;
+  auto done = finish_at_file_level(*p.passes, *p.histogram, std::move(best), p.size, iterations, walk.calibration(),
+                                   split.file);
+  if (!done.ok()) return done.error();
+  split.fit = std::move(done.value());
+  *p.residual_albedo = split.fit.parts.decoded_albedo;
+  return split;
+}
+
+std::vector<float> albedo_step_candidates(float fixed_step) {
+  if (fixed_step > 0) return {fixed_step};
+  std::vector<float> steps;
+  for (float s : {1.f, 2.f, 4.f, 8.f, 16.f, 32.f, 64.f, 128.f}) steps.push_back(s / 255.0f);
+  return steps;
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,113 @@
+#include "encoder/methods/residual_selection.h"
+
+#include <algorithm>
+#include <optional>
+
+#include "encoder/budget/byte_split.h"
+#include "encoder/budget/coefficient_count.h"
+#include "encoder/budget/psnr_search.h"
+
+namespace wtex::encoder {
+
+namespace {
+
+struct Selected {
+  ApplyResult applied;
+  std::optional<BuiltContainer> file;  // when the budget search built the final bytes
+};
+
+Result<Selected> solve_budget(const StageContext& ctx, const ResidualJob& job, const PassContext& passes,
+                              std::vector<glm::vec3>& residual_albedo, const wavelet::MagnitudeHistogram& hist,
+                              ContainerParts& parts) {
+  const EncodeOptions& o = *job.options;
+  EncodeReport& report = ctx.report;
+  const bool compact = o.storage == Storage::Compact;
+  CoefficientCoding coding;
+  coding.quantization = compact ? Quantization::Compact : Quantization::Int32;
+  coding.step_factor = o.search.compact_step_factor;
+  Selected out;
+  if (o.budget.kind == Budget::Kind::Psnr) {
+    const PsnrTarget target{o.budget.value, o.search.psnr_tolerance_db, report.valid_samples * 3};
+    auto ap = solve_psnr(passes, hist, target, coding, report.budget_iterations, ctx.observer.trace);
+    if (!ap.ok()) return ap.error();
+    out.applied = std::move(ap.value());
+  } else if (compact && o.budget.kind == Budget::Kind::Ratio) {
+    ByteSplitProblem p;
+    p.passes = &passes;
+    p.residual_albedo = &residual_albedo;
+    p.histogram = &hist;
+    p.ratio = o.budget.value;
+    p.size = {static_cast<double>(report.raw_bytes) / o.budget.value, o.search.size_tolerance, coding,
+              ctx.observer.trace};
+    p.albedo_steps = job.has_albedo ? albedo_step_candidates(o.search.albedo_step) : std::vector<float>{0.0f};
+    p.first_step = first_albedo_step(p.albedo_steps);
+    p.has_albedo = job.has_albedo;
+    p.code_parameters = job.code_parameters;
+    auto split = solve_byte_split(p, report.budget_iterations);
+    if (!split.ok()) return split.error();
+    parts = std::move(split->fit.parts);
+    out.applied = std::move(*split->fit.applied);
+    out.file = std::move(split->file);
+  } else {
+    uint64_t keep = 0;
+    if (o.budget.kind == Budget::Kind::Coefficients) {
+      keep = static_cast<uint64_t>(std::max(0.0, o.budget.value));
+    } else {
+      auto n = paper_coefficients_for_ratio(report.raw_bytes, o.budget.value, parts.fixed_bytes_without_entries,
+                                            job.fixed_sections);
+      if (!n.ok()) return n.error();
+      keep = n.value();
+    }
+    auto ap = solve_coefficient_count(passes, hist, keep, coding);
+    if (!ap.ok()) return ap.error();
+    out.applied = std::move(ap.value());
+    report.budget_iterations = 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, const ResidualJob& job,
+                                                    ContainerParts parts) {
+  const SampledSession& in = ctx.session;
+  EncodeReport& report = ctx.report;
+  // The residual is taken against the parameters as decoded; the byte split
+  // changes this albedo for each candidate.
+  std::vector<glm::vec3> albedo = parts.decoded_albedo;
+  ResidualContext rctx;
+  rctx.setup = &in.setup;
+  rctx.albedo = &albedo;
+  rctx.lobe = parts.decoded_lobe;
+  rctx.content = job.content;
+  PassContext passes;
+  passes.residual = &rctx;
+  passes.cache = &in.cache;
+  passes.transform = job.transform;
+  passes.threads = job.options->threads;
+  passes.progress = [&](size_t d, size_t t) { ctx.observer.report_progress("wavelet", d, t); };
+  std::optional<wavelet::MagnitudeHistogram> hist;
+  {
+    StageClock clock(report, "residual+dwt statistics");
+    auto h = histogram_pass(passes);
+    if (!h.ok()) return h.error();
+    hist = std::move(h.value());
+  }
+  report.coefficients_total = hist->total_count();
+  std::optional<Selected> selected;
+  {
+    StageClock clock(report, "select+quantize");
+    auto s = solve_budget(ctx, job, passes, albedo, *hist, parts);
+    if (!s.ok()) return s.error();
+    selected = std::move(s.value());
+  }
+  const ApplyResult& applied = selected->applied;
+  report.coefficients_kept = applied.stats.kept;
+  report.dropped_energy = applied.stats.dropped_energy;
+  report.psnr_texel_db = wavelet::psnr_db(applied.valid_squared_error, 1.0, applied.valid_values);
+  if (selected->file) return std::move(*selected->file);
+  WTEX_TRY(attach_coefficients(*job.transform, std::move(selected->applied.blocks), parts));
+  return build_container_bytes(parts);
+}
+
+}  // namespace wtex::encoder
