@@ -3,7 +3,6 @@
 # solvers), methods (one class per encoding method, make_method), pipeline
 # (the stage list: encode_session); then the programs wtex-encode, wtex-eval
 # and wtex-rd.
-add_subdirectory(simulate)
 foreach(part core budget methods pipeline encode eval rd)
   add_subdirectory(${part})
 endforeach()

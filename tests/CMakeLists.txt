@@ -24,6 +24,9 @@ endfunction()
 
 wtex_add_test(test_core SOURCES common/core/atomic_file_test.cpp common/core/parallel_test.cpp common/core/progress_bar_test.cpp common/core/guarded_main_test.cpp LIBS wtex_core)
 
+# Suites mirror the code: tests/<part>/<folder>, and tests/simulate for the
+# top-level simulate/.
+add_subdirectory(simulate)
 file(GLOB wtex_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/*)
 foreach(dir ${wtex_test_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

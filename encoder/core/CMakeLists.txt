@@ -32,4 +32,4 @@ add_library(wtex_encoder_core STATIC
 )
 target_link_libraries(wtex_encoder_core
   PUBLIC wtex_core wtex_mesh wtex_session wtex_brdf wtex_wavelet wtex_container wtex_decode wtex_baselines Eigen3::Eigen glm::glm
-  PRIVATE wtex_simulate)
+  PRIVATE wtex_raycast)

@@ -9,7 +9,7 @@
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
 #include "encoder/core/lit_maps.h"
-#include "encoder/simulate/raycaster.h"
+#include "common/raycast/raycaster.h"
 
 namespace wtex::encoder {
 
@@ -72,9 +72,9 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   auto atlas = make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
   if (!atlas.ok()) return atlas.error();
   s.geometry = compute_texel_geometry(s.mesh, atlas.value());
-  auto rc = sim::Raycaster::build(s.mesh);
+  auto rc = raycast::Raycaster::build(s.mesh);
   if (!rc.ok()) return rc.error();
-  s.raycaster = std::make_unique<sim::Raycaster>(std::move(rc.value()));
+  s.raycaster = std::make_unique<raycast::Raycaster>(std::move(rc.value()));
   s.setup.grid = &s.grid;
   s.setup.geometry = &s.geometry;
   s.setup.images = &s.images;
@@ -83,11 +83,11 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   // Offsetting rays by 1e-5 of the object keeps them off their own triangle
   // in fp32 without skipping real occluders.
   s.setup.ray_offset = std::max(1e-6f, 1e-5f * glm::length(bb.max - bb.min));
-  const sim::Raycaster* r = s.raycaster.get();
+  const raycast::Raycaster* r = s.raycaster.get();
   s.setup.occluded = [r](const glm::vec3& org, const glm::vec3& d, float tmax) { return r->occluded(org, d, 0.0f, tmax); };
   s.depth = render_depth_maps(s.session.camera->intrinsics, s.setup.view_poses,
                               [r](const glm::vec3& org, const glm::vec3& d) {
-                                const sim::RayHit h = r->intersect(org, d, 0.0f, std::numeric_limits<float>::infinity());
+                                const raycast::RayHit h = r->intersect(org, d, 0.0f, std::numeric_limits<float>::infinity());
                                 RayHitInfo info;
                                 if (h.hit) info = {h.t, h.triangle};
                                 else info.t = std::numeric_limits<float>::infinity();

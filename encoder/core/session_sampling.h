@@ -21,7 +21,7 @@
 #include "encoder/core/texel_geometry.h"
 #include "encoder/core/texel_sampler.h"
 
-namespace wtex::sim {
+namespace wtex::raycast {
 class Raycaster;
 }
 
@@ -41,7 +41,7 @@ struct SampledSession {
   std::vector<ImageF> images;
   CaptureGrid grid;
   TexelGeometry geometry;
-  std::unique_ptr<sim::Raycaster> raycaster;
+  std::unique_ptr<raycast::Raycaster> raycaster;
   std::vector<DepthMap> depth;
   std::unique_ptr<LitMaps> lit;  // with the shadow test: per-pixel shadow state
   SamplerSetup setup;

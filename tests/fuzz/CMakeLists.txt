@@ -33,8 +33,8 @@ wtex_add_fuzzer(fuzz_gltf SOURCES targets/fuzz_gltf.cpp LIBS wtex_mesh)
 # The scene parser alone, without the ray caster it ships with.
 wtex_add_fuzzer(fuzz_scene
   SOURCES targets/fuzz_scene.cpp
-          ${PROJECT_SOURCE_DIR}/encoder/simulate/scene_parse.cpp
-          ${PROJECT_SOURCE_DIR}/encoder/simulate/json_fields.cpp
+          ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp
+          ${PROJECT_SOURCE_DIR}/simulate/json_fields.cpp
   LIBS wtex_core glm::glm nlohmann_json::nlohmann_json)
 
 # Regenerates the seed-* files of tests/fuzz/corpus (not run by CI).

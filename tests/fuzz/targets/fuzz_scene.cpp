@@ -1,10 +1,10 @@
-// Fuzz target: the simulator's scene parser (encoder/simulate/scene_parse.h,
+// Fuzz target: the simulator's scene parser (simulate/scene_parse.h,
 // docs/scene.md), through parse_scene on a file so the size cap and JSON
 // parse errors are reached as well. Every refusal names the file.
 #include <cstddef>
 #include <cstdint>
 
-#include "encoder/simulate/scene_parse.h"
+#include "simulate/scene_parse.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
