@@ -13,7 +13,7 @@ add_library(wtex_encoder_core STATIC
   capture_grid.cpp
   texel_sampler.cpp
   depth_map.cpp
-  lit_maps.cpp
+  shadow_masks.cpp
   sample_cache.cpp
   session_sampling.cpp
   residual_fill.cpp

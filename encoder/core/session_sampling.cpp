@@ -8,7 +8,7 @@
 
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
-#include "encoder/core/lit_maps.h"
+#include "encoder/core/shadow_masks.h"
 #include "common/raycast/raycaster.h"
 
 namespace wtex::encoder {
@@ -96,9 +96,9 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
                               threads);
   s.setup.depth = &s.depth;
   if (o.shadow_test) {
-    s.lit = std::make_unique<LitMaps>(render_lit_maps(s.setup, s.grid, s.depth, threads));
-    s.setup.lit = s.lit.get();
-    s.stats.shadow_rays += s.lit->rays;
+    s.shadow_masks = std::make_unique<ShadowMasks>(render_shadow_masks(s.setup, s.grid, s.depth, threads));
+    s.setup.shadow_masks = s.shadow_masks.get();
+    s.stats.shadow_rays += s.shadow_masks->rays;
   }
   s.setup.depth_tolerance_px = o.depth_tolerance_px;
   s.setup.min_cos_view = o.min_cos_view;

@@ -43,7 +43,7 @@ struct SampledSession {
   TexelGeometry geometry;
   std::unique_ptr<raycast::Raycaster> raycaster;
   std::vector<DepthMap> depth;
-  std::unique_ptr<LitMaps> lit;  // with the shadow test: per-pixel shadow state
+  std::unique_ptr<ShadowMasks> shadow_masks;  // with the shadow test: per-pixel shadow state
   SamplerSetup setup;
   SampleCache cache;
   SamplingStats stats;

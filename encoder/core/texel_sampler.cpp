@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "encoder/core/lit_maps.h"
+#include "encoder/core/shadow_masks.h"
 
 namespace wtex::encoder {
 
@@ -75,7 +75,7 @@ bool footprint_sees_surface(const DepthMap& d, const std::vector<glm::vec3>& fac
 
 // True when the four pixels of the bilinear footprint at (u, v) are all lit
 // (footprint_sees_surface has already checked they are inside the image).
-bool footprint_lit(const LitMaps& lit, size_t g, double u, double v) {
+bool footprint_lit(const ShadowMasks& lit, size_t g, double u, double v) {
   const int x0 = static_cast<int>(std::floor(u - 0.5)), y0 = static_cast<int>(std::floor(v - 0.5));
   if (x0 < 0 || y0 < 0 || x0 + 1 >= lit.width || y0 + 1 >= lit.height) return false;
   const std::vector<uint8_t>& m = lit.lit[g];
@@ -158,13 +158,13 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
       }
       uint8_t flags = kSampleValid;
       bool shadow_free = true;
-      if (shadow_test && s.lit && s.depth) {
+      if (shadow_test && s.shadow_masks && s.depth) {
         // The texel's own terminator (below), then the pixels it was read from.
         for (const LightSample& l : s.lights[g]) {
           const glm::vec3 to_l = l.position - p;
           if (!(glm::dot(fn, to_l) > 0.0f) && glm::dot(n, to_l) > 0.0f) shadow_free = false;
         }
-        if (shadow_free) shadow_free = footprint_lit(*s.lit, g, u, vv);
+        if (shadow_free) shadow_free = footprint_lit(*s.shadow_masks, g, u, vv);
       } else if (shadow_test && s.occluded) {
         for (const LightSample& l : s.lights[g]) {
           const glm::vec3 to_l = l.position - p;

@@ -28,7 +28,7 @@ enum SampleFlags : uint8_t {
   kSampleShadowFree = 2,   // no light that is on is blocked (cast-shadow test)
 };
 
-struct LitMaps;  // lit_maps.h
+struct ShadowMasks;  // shadow_masks.h
 
 struct SamplerSetup {
   const CaptureGrid* grid = nullptr;
@@ -50,10 +50,10 @@ struct SamplerSetup {
   // reflection model explains it. They are filled from neighbouring views.
   float min_cos_view = 0.15f;
   float ray_offset = 1e-4f;                      // start rays this far off the surface
-  // Per-pixel shadow state per grid point (lit_maps.h). With it (and depth
+  // Per-pixel shadow state per grid point (shadow_masks.h). With it (and depth
   // maps) a sample is shadow-free when all four pixels of its bilinear
   // footprint are lit; without it one shadow ray per texel decides.
-  const LitMaps* lit = nullptr;
+  const ShadowMasks* shadow_masks = nullptr;
 };
 
 // Builds the per-view and per-grid-point parts of the setup from a session.

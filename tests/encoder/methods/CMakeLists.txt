@@ -5,3 +5,6 @@ wtex_add_test(test_encoder_methods
   SOURCES container_identity_test.cpp
   LIBS nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_dependencies(test_encoder_methods wtex-encode wtex-simulate)
+
+# validate() and make_method().
+wtex_add_test(test_encoder_validate SOURCES validate_test.cpp LIBS wtex_encoder_methods)

@@ -20,14 +20,14 @@ namespace wtex::encoder {
 // mesh and every light that is on reaches that surface point (the point is
 // rebuilt from the pixel's ray and depth); 0 where a light is blocked, lies
 // behind the pixel's triangle, or the pixel misses the mesh.
-struct LitMaps {
+struct ShadowMasks {
   int width = 0, height = 0;
   std::vector<std::vector<uint8_t>> lit;  // [grid point][y·width + x]
   uint64_t rays = 0;
 };
 
 // setup must have its views, lights, occlusion test and geometry filled.
-LitMaps render_lit_maps(const SamplerSetup& setup, const CaptureGrid& grid, const std::vector<DepthMap>& depth,
+ShadowMasks render_shadow_masks(const SamplerSetup& setup, const CaptureGrid& grid, const std::vector<DepthMap>& depth,
                         int threads);
 
 }  // namespace wtex::encoder

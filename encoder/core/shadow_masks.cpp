@@ -1,4 +1,4 @@
-#include "encoder/core/lit_maps.h"
+#include "encoder/core/shadow_masks.h"
 
 #include <atomic>
 #include <cmath>
@@ -20,9 +20,9 @@ namespace {
 constexpr float kFarOffsetFactor = 100.0f;
 }  // namespace
 
-LitMaps render_lit_maps(const SamplerSetup& s, const CaptureGrid& grid, const std::vector<DepthMap>& depth,
+ShadowMasks render_shadow_masks(const SamplerSetup& s, const CaptureGrid& grid, const std::vector<DepthMap>& depth,
                         int threads) {
-  LitMaps out;
+  ShadowMasks out;
   const Intrinsics& k = s.intrinsics;
   out.width = k.width;
   out.height = k.height;

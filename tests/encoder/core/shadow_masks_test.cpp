@@ -1,4 +1,4 @@
-// The per-pixel lit maps (encoder/core/lit_maps.h): a pixel is lit only when
+// The per-pixel lit maps (encoder/core/shadow_masks.h): a pixel is lit only when
 // the shadow rays from both start offsets reach the light, so a surface with
 // an occluder hovering just above it (interpenetrating geometry, where a
 // renderer's own ray offset decides) is left out of the fits.
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "encoder/core/lit_maps.h"
+#include "encoder/core/shadow_masks.h"
 #include "encoder/core/texel_geometry.h"
 
 namespace wtex::encoder {
@@ -53,20 +53,20 @@ struct PlaneScene {
   }
 
   size_t lit_pixels() const {
-    const LitMaps lit = render_lit_maps(setup, grid, depth, 1);
+    const ShadowMasks lit = render_shadow_masks(setup, grid, depth, 1);
     size_t n = 0;
     for (uint8_t v : lit.lit[0]) n += v;
     return n;
   }
 };
 
-TEST(LitMaps, AnOpenSkyLightsEveryPixel) {
+TEST(ShadowMasks, AnOpenSkyLightsEveryPixel) {
   PlaneScene s;
   s.setup.occluded = [](const glm::vec3&, const glm::vec3&, float) { return false; };
   EXPECT_EQ(s.lit_pixels(), 32u * 32u);
 }
 
-TEST(LitMaps, AnOccluderOnlyTheHigherRayMeetsStillShadows) {
+TEST(ShadowMasks, AnOccluderOnlyTheHigherRayMeetsStillShadows) {
   // Something hovers 1e-4 above the plane: a ray started 1e-5 above the
   // surface passes under it, one started 100 × 1e-5 above starts beyond it.
   // Neither start is the "true" one, so the pixel must not count as lit.
@@ -75,13 +75,13 @@ TEST(LitMaps, AnOccluderOnlyTheHigherRayMeetsStillShadows) {
   EXPECT_EQ(s.lit_pixels(), 0u);
 }
 
-TEST(LitMaps, AnOccluderOnlyTheLowerRayMeetsShadows) {
+TEST(ShadowMasks, AnOccluderOnlyTheLowerRayMeetsShadows) {
   PlaneScene s;
   s.setup.occluded = [](const glm::vec3& origin, const glm::vec3&, float) { return origin.z < 1e-4f; };
   EXPECT_EQ(s.lit_pixels(), 0u);
 }
 
-TEST(LitMaps, ALightBehindThePixelsTriangleShadows) {
+TEST(ShadowMasks, ALightBehindThePixelsTriangleShadows) {
   PlaneScene s;
   s.setup.occluded = [](const glm::vec3&, const glm::vec3&, float) { return false; };
   s.setup.lights = {{LightSample{glm::vec3(0, 0, -3), glm::vec3(1.0f), false}}};

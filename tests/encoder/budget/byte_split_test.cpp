@@ -1,0 +1,115 @@
+// solve_byte_split on a small simulated sphere: the file lands on raw / R,
+// the walk over albedo steps never ends below the step it started from, and
+// a budget below the coded albedo is an impossible budget.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "encoder/budget/byte_split.h"
+#include "encoder/core/model_fit.h"
+#include "tests/support/program_runner.h"
+#include "tests/support/sphere_scene.h"
+
+namespace wtex::encoder {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 96-pixel sphere on an 8-step turntable, sampled at m = 8, fitted once.
+struct Sphere {
+  std::unique_ptr<SampledSession> session;
+  FittedModel model;
+  BlockTransform transform;
+  EncodeOptions options;
+};
+
+const Sphere& sphere() {
+  static Sphere s = [] {
+    Sphere out;
+    const fs::path dir = wtex_test::process_scratch("wtex_byte_split_test");
+    wtex_test::SphereSceneSize size;
+    size.pixels = 96;
+    size.views = 8;
+    size.step_deg = 45;
+    std::ofstream(dir / "scene.json") << wtex_test::sphere_scene_json(size).dump();
+    std::string log;
+    const std::string cmd = wtex_test::program("wtex-simulate").string() + " " + (dir / "scene.json").string() +
+                            " -o " + (dir / "session").string() + " --quiet";
+    if (wtex_test::run_program(cmd, dir, &log) != 0) throw std::runtime_error("wtex-simulate: " + log);
+    out.options.sampling.patch_size = 8;
+    auto sampled = sample_session(dir / "session", out.options.sampling, 2);
+    if (!sampled.ok()) throw std::runtime_error(sampled.error().message());
+    out.session = std::move(sampled.value());
+    EncodeReport report;
+    out.model = fit_reflection_model(*out.session, out.options.fit, 2, report);
+    out.transform = make_block_transform(8, out.session->grid, out.options.transform).value();
+    return out;
+  }();
+  return s;
+}
+
+// The byte split of one encode, with everything it points into.
+struct Split {
+  ParameterCoder coder;
+  std::vector<glm::vec3> albedo;
+  ResidualContext residual;
+  PassContext passes;
+  wavelet::MagnitudeHistogram histogram;
+  ByteSplitProblem problem;
+
+  Split(const Sphere& s, double ratio, std::vector<float> steps)
+      : coder(*s.session, s.options, true, &s.transform) {
+    ContainerParts first = coder.code(s.model, 0.0f).value();
+    albedo = first.decoded_albedo;
+    residual.setup = &s.session->setup;
+    residual.albedo = &albedo;
+    residual.lobe = first.decoded_lobe;
+    passes.residual = &residual;
+    passes.cache = &s.session->cache;
+    passes.transform = &s.transform;
+    passes.threads = 2;
+    histogram = histogram_pass(passes).value();
+    problem.passes = &passes;
+    problem.residual_albedo = &albedo;
+    problem.histogram = &histogram;
+    problem.ratio = ratio;
+    problem.size.target_bytes = static_cast<double>(s.session->cache.valid_samples() * 3) / ratio;
+    problem.albedo_steps = std::move(steps);
+    problem.first_step = first_albedo_step(problem.albedo_steps);
+    problem.code_parameters = [this, &s](float step) { return coder.code(s.model, step); };
+  }
+};
+
+TEST(ByteSplit, TheFileLandsOnTheBudgetAndTheWalkOnlyImproves) {
+  const Sphere& s = sphere();
+  Split walk(s, 4.0, albedo_step_candidates(0.0f));
+  int iterations = 0;
+  auto split = solve_byte_split(walk.problem, iterations);
+  ASSERT_TRUE(split.ok()) << split.error().message();
+  const double target = walk.problem.size.target_bytes;
+  EXPECT_NEAR(static_cast<double>(split->file.container_bytes()), target, 0.03 * target);
+  EXPECT_GT(iterations, 1);
+  // The residual albedo is the winner's, as the decoder will see it.
+  EXPECT_EQ(walk.albedo, split->fit.parts.decoded_albedo);
+
+  // The start step alone: the walk ends at least as well.
+  const std::vector<float> all = albedo_step_candidates(0.0f);
+  Split start(s, 4.0, {all[first_albedo_step(all)]});
+  int start_iterations = 0;
+  auto alone = solve_byte_split(start.problem, start_iterations);
+  ASSERT_TRUE(alone.ok()) << alone.error().message();
+  EXPECT_GE(split->fit.psnr_db, alone->fit.psnr_db);
+}
+
+TEST(ByteSplit, ABudgetBelowTheCodedAlbedoIsAnImpossibleBudget) {
+  Split split(sphere(), 5000.0, albedo_step_candidates(0.0f));
+  int iterations = 0;
+  auto r = solve_byte_split(split.problem, iterations);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::InvalidArgument);
+  EXPECT_NE(r.error().detail().find("impossible budget"), std::string::npos) << r.error().detail();
+  EXPECT_NE(r.error().detail().find("the coded albedo alone takes"), std::string::npos) << r.error().detail();
+}
+
+}  // namespace
+}  // namespace wtex::encoder
