@@ -47,9 +47,16 @@ const std::vector<double>& SampleSynthesis::row_for(uint32_t grid_index) {
   std::vector<double> row(sample_count_, 0.0);
   row[padded_sample] = 1.0;
   // Forward transform of the impulse = row g of the orthonormal inverse;
-  // the padded lengths are divisible by 2^levels (reader-checked). With no
-  // sampling axes the row is the single 1.
-  if (!padded_samples_.empty()) (void)wavelet::forward_fast(row.data(), padded_samples_, sample_levels_, wavelet_, 1);
+  // the padded lengths are divisible by 2^levels (reader-checked). The
+  // separable decomposition transforms each sampling axis on its own
+  // (transform_spec.h), so the row is their product: one pass per axis.
+  // With no sampling axes the row is the single 1.
+  for (size_t a = 0; a < sample_levels_.size(); ++a) {
+    if (sample_levels_[a] == 0) continue;
+    std::vector<int> one(sample_levels_.size(), 0);
+    one[a] = sample_levels_[a];
+    (void)wavelet::forward_fast(row.data(), padded_samples_, one, wavelet_, 1);
+  }
   return cache_.emplace(grid_index, std::move(row)).first->second;
 }
 

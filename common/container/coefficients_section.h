@@ -39,7 +39,7 @@ const char* entry_encoding_name(EntryEncoding encoding);
 // written before the field existed read as Mallat.
 enum class BlockDecomposition : uint32_t {
   Mallat = 0,     // non-standard n-D over (x, y, sampling axes…)
-  Separable = 1,  // 2-D Mallat over (x, y) ⊗ Mallat over the sampling axes
+  Separable = 1,  // 2-D Mallat over (x, y) ⊗ a 1-D transform along each sampling axis
 };
 const char* block_decomposition_name(BlockDecomposition d);  // "mallat" | "separable"
 

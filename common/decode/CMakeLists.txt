@@ -6,5 +6,6 @@ add_library(wtex_decode STATIC
   block_decoder.cpp
   decoded_parameters.cpp
   view_interpolation.cpp
+  point_decoder.cpp
 )
 target_link_libraries(wtex_decode PUBLIC wtex_container wtex_wavelet wtex_core)

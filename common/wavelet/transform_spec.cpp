@@ -34,12 +34,17 @@ const char* decomposition_name(Decomposition d) { return d == Decomposition::Mal
 std::vector<std::vector<int>> decomposition_passes(std::span<const int> levels, Decomposition d) {
   std::vector<int> all(levels.begin(), levels.end());
   if (d == Decomposition::Mallat) return {all};
-  std::vector<int> patch(all.size(), 0), rest(all.size(), 0);
-  for (size_t a = 0; a < all.size(); ++a) (a < 2 ? patch : rest)[a] = all[a];
+  // One pass over the patch axes 0-1 together, then one per sampling axis.
   std::vector<std::vector<int>> passes;
-  auto any = [](const std::vector<int>& v) { return std::any_of(v.begin(), v.end(), [](int l) { return l > 0; }); };
-  if (any(patch)) passes.push_back(std::move(patch));
-  if (any(rest)) passes.push_back(std::move(rest));
+  std::vector<int> patch(all.size(), 0);
+  for (size_t a = 0; a < all.size() && a < 2; ++a) patch[a] = all[a];
+  if (std::any_of(patch.begin(), patch.end(), [](int l) { return l > 0; })) passes.push_back(std::move(patch));
+  for (size_t a = 2; a < all.size(); ++a) {
+    if (all[a] <= 0) continue;
+    std::vector<int> one(all.size(), 0);
+    one[a] = all[a];
+    passes.push_back(std::move(one));
+  }
   return passes;
 }
 

@@ -27,10 +27,12 @@ enum class Decomposition {
   // Non-standard n-D (pywt wavedecn): at each level every axis that still has
   // levels is split, and only the all-low corner goes on to the next level.
   Mallat,
-  // Tensor product of two independent Mallat transforms: one over axes 0 and
-  // 1 (a block's x and y), one over all the other axes (the sampling axes).
-  // Its synthesis factors into "contract the sampling axes, then a 2-D
-  // inverse of the patch", which the runtime decode relies on.
+  // Tensor product of independent transforms: a 2-D Mallat over axes 0 and 1
+  // (a block's x and y), and a 1-D multilevel transform along each other
+  // axis (the sampling axes). Its synthesis factors into "contract each
+  // sampling axis with its 1-D synthesis row, then a 2-D inverse of the
+  // patch": a point of the sampling grid decodes in O(entries)
+  // (common/decode/point_decoder.h), which the runtime decode relies on.
   Separable,
 };
 Result<Decomposition> parse_decomposition(std::string_view name);  // "mallat" | "separable"
@@ -46,8 +48,8 @@ struct TransformSpec {
 
 // The in-place passes a decomposition runs, as per-axis level lists for the
 // n-D Mallat kernels: Mallat = {levels}; Separable = {levels of axes 0-1
-// only, levels of axes 2.. only} (either left out when it has no levels).
-// The two separable passes act on disjoint axes, so they commute: forward
+// only, then the levels of each axis 2.. alone} (passes without levels left
+// out). The separable passes act on disjoint axes, so they commute: forward
 // and inverse may run them in any order.
 std::vector<std::vector<int>> decomposition_passes(std::span<const int> levels, Decomposition d);
 

@@ -1,5 +1,5 @@
-// The separable decomposition (2-D Mallat over axes 0-1 ⊗ Mallat over the
-// rest) against an explicit two-pass construction, reference vs fast,
+// The separable decomposition (2-D Mallat over axes 0-1 ⊗ a 1-D transform
+// along each other axis) against an explicit per-axis construction, reference vs fast,
 // orthonormality, and that it really differs from the non-standard Mallat
 // form when the levels are mixed.
 #include <gtest/gtest.h>
@@ -30,31 +30,38 @@ TEST(Decomposition, ParsesNames) {
   EXPECT_STREQ(decomposition_name(Decomposition::Separable), "separable");
 }
 
-TEST(Decomposition, PassesSplitPatchAxesFromTheRest) {
-  const std::vector<int> levels{3, 3, 2, 1};
+TEST(Decomposition, PassesSplitPatchAxesFromEachSamplingAxis) {
+  const std::vector<int> levels{3, 3, 2, 1, 0};
   auto m = decomposition_passes(levels, Decomposition::Mallat);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0], levels);
   auto s = decomposition_passes(levels, Decomposition::Separable);
-  ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0], (std::vector<int>{3, 3, 0, 0}));
-  EXPECT_EQ(s[1], (std::vector<int>{0, 0, 2, 1}));
+  ASSERT_EQ(s.size(), 3u);  // an axis without levels has no pass
+  EXPECT_EQ(s[0], (std::vector<int>{3, 3, 0, 0, 0}));
+  EXPECT_EQ(s[1], (std::vector<int>{0, 0, 2, 0, 0}));
+  EXPECT_EQ(s[2], (std::vector<int>{0, 0, 0, 1, 0}));
   // Rank 2 (no sampling axes): a single pass.
   EXPECT_EQ(decomposition_passes(std::vector<int>{2, 2}, Decomposition::Separable).size(), 1u);
 }
 
-TEST(Decomposition, SeparableEqualsTwoExplicitPasses) {
+TEST(Decomposition, SeparableEqualsExplicitPerAxisPasses) {
   const TransformSpec spec = block_spec(Decomposition::Separable);
   auto x = test::random_tensor<double>(spec.shape, 11);
   auto c = forward(x, spec, Wavelet::Db2, Implementation::Fast, 1);
   ASSERT_TRUE(c.ok()) << c.error().message();
-  // By hand: pad, then the patch transform, then the sampling transform.
+  // By hand: pad and transform axis 3, then axis 2 alone, then the patch.
   TransformSpec plain = block_spec(Decomposition::Mallat);
-  plain.levels = {0, 0, 2, 1};
-  auto step2 = forward(x, plain, Wavelet::Db2, Implementation::Reference, 1).value();  // pads axis 3 to 6
-  const std::vector<int> patch{3, 3, 0, 0};
-  ASSERT_TRUE(forward_reference(step2.data(), step2.shape(), patch, Wavelet::Db2).ok());
-  EXPECT_LT(test::max_abs_diff(c.value(), step2), 1e-12);
+  plain.levels = {0, 0, 0, 1};
+  auto by_hand = forward(x, plain, Wavelet::Db2, Implementation::Reference, 1).value();  // pads axis 3 to 6
+  for (const std::vector<int>& levels : {std::vector<int>{0, 0, 2, 0}, std::vector<int>{3, 3, 0, 0}})
+    ASSERT_TRUE(forward_reference(by_hand.data(), by_hand.shape(), levels, Wavelet::Db2).ok());
+  EXPECT_LT(test::max_abs_diff(c.value(), by_hand), 1e-12);
+  // Not the non-standard transform over the two sampling axes together.
+  TransformSpec sampling_mallat = block_spec(Decomposition::Mallat);
+  sampling_mallat.levels = {0, 0, 2, 1};
+  auto joint = forward(x, sampling_mallat, Wavelet::Db2, Implementation::Reference, 1).value();
+  ASSERT_TRUE(forward_reference(joint.data(), joint.shape(), std::vector<int>{3, 3, 0, 0}, Wavelet::Db2).ok());
+  EXPECT_GT(test::max_abs_diff(c.value(), joint), 1e-3);
 }
 
 TEST(Decomposition, SeparableReferenceAndFastAgreeAndRoundTrip) {
