@@ -43,7 +43,7 @@ Status validate(const AtlasLayout& a, const std::string& where, ErrorCode code) 
                  "patch of face " + std::to_string(f) + " at (" + std::to_string(a.origins[f].x) + ", " +
                      std::to_string(a.origins[f].y) + ") size " + std::to_string(a.patch_size) +
                      " lies outside the " + std::to_string(a.width) + "x" + std::to_string(a.height) + " atlas");
-    if ((a.face_flags[f] & ~kFaceUnobserved) != 0)
+    if ((a.face_flags[f] & ~kKnownFaceFlags) != 0)
       return bad(ErrorCode::Unsupported, where, "face " + std::to_string(f) + " has unknown flags " +
                                                     std::to_string(a.face_flags[f]));
   }

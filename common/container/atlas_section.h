@@ -24,7 +24,7 @@ struct AtlasLayout {
   uint32_t width = 0;       // atlas texels
   uint32_t height = 0;
   std::vector<PatchOrigin> origins;  // one per face
-  std::vector<uint32_t> face_flags;  // one per face: kFaceUnobserved, others 0
+  std::vector<uint32_t> face_flags;  // one per face: kFaceUnobserved, kFaceSquarePatch, others 0
   uint32_t face_count() const { return static_cast<uint32_t>(origins.size()); }
   bool operator==(const AtlasLayout&) const = default;
 };

@@ -117,6 +117,11 @@ inline constexpr uint16_t kAtlasPayloadMajor = 1;
 // Per-face flag: the encoder saw no valid sample of this face and filled its
 // patch from neighbours.
 inline constexpr uint32_t kFaceUnobserved = 1u;
+// Per-face flag: the face is a parallelogram (corners 0, 1, 2 and
+// 1 + 2 − 0) whose patch uses all m × m texels, none mirrored: the one face
+// of a texel-session container.
+inline constexpr uint32_t kFaceSquarePatch = 2u;
+inline constexpr uint32_t kKnownFaceFlags = kFaceUnobserved | kFaceSquarePatch;
 
 struct AtlasHeader {
   uint32_t header_bytes;

@@ -215,38 +215,101 @@ Result<AnyTensor> read_elements(std::ifstream& in, const NpyHeader& h, size_t co
 
 }  // namespace
 
-Result<AnyTensor> read_npy(const std::filesystem::path& path, const NpyLimits& limits) {
+namespace {
+
+// An opened file whose header is valid and whose size matches the shape.
+struct ValidatedNpy {
+  std::ifstream in;
+  NpyHeader header;
+  size_t count = 0;  // elements
+};
+
+Result<ValidatedNpy> open_validated(const std::filesystem::path& path, const NpyLimits& limits) {
   const std::string name = path.string();
   std::error_code ec;
   const uint64_t file_size = std::filesystem::file_size(path, ec);
   if (ec) return header_error(ErrorCode::Io, name, "cannot stat file: " + ec.message());
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return header_error(ErrorCode::Io, name, "cannot open file for reading");
+  ValidatedNpy v;
+  v.in.open(path, std::ios::binary);
+  if (!v.in) return header_error(ErrorCode::Io, name, "cannot open file for reading");
   // Read at most the preamble + the largest header allowed, then parse.
   std::string head(static_cast<size_t>(std::min<uint64_t>(file_size, 12 + limits.max_header_bytes)), '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  if (!in) return header_error(ErrorCode::Io, name, "read failed in the header");
+  v.in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (!v.in) return header_error(ErrorCode::Io, name, "read failed in the header");
   auto header = parse_npy_header(head, name, limits);
   if (!header) return header.error();
-  const size_t item = dtype_size(header->dtype);
+  v.header = header.value();
+  const size_t item = dtype_size(v.header.dtype);
   // item is 4 or 8 (dtype_size), never 0.
-  auto count = checked_element_count(header->shape, static_cast<size_t>(limits.max_data_bytes / item), name);
+  auto count = checked_element_count(v.header.shape, static_cast<size_t>(limits.max_data_bytes / item), name);
   if (!count) return count.error();
-  const uint64_t data_bytes = static_cast<uint64_t>(*count) * item;
-  const uint64_t have = file_size - header->data_offset;  // parse checked data_offset <= head.size() <= file_size
+  v.count = *count;
+  const uint64_t data_bytes = static_cast<uint64_t>(v.count) * item;
+  const uint64_t have = file_size - v.header.data_offset;  // parse checked data_offset <= head.size() <= file_size
   if (have < data_bytes) {
     return header_error(ErrorCode::Truncated, name,
-                        "shape " + shape_to_string(header->shape) + " needs " + std::to_string(data_bytes) +
+                        "shape " + shape_to_string(v.header.shape) + " needs " + std::to_string(data_bytes) +
                             " data bytes but the file holds " + std::to_string(have));
   }
   if (have > data_bytes) {
     return header_error(ErrorCode::InvalidData, name,
                         std::to_string(have - data_bytes) + " trailing bytes after the element data");
   }
+  v.in.clear();
+  v.in.seekg(static_cast<std::streamoff>(v.header.data_offset));
+  return v;
+}
+
+}  // namespace
+
+Result<AnyTensor> read_npy(const std::filesystem::path& path, const NpyLimits& limits) {
+  auto v = open_validated(path, limits);
+  if (!v) return v.error();
+  if (v->header.dtype == DType::Float32) return read_elements<float>(v->in, v->header, v->count, path.string());
+  return read_elements<double>(v->in, v->header, v->count, path.string());
+}
+
+struct NpySliceReader::File {
+  ValidatedNpy npy;
+};
+
+NpySliceReader::NpySliceReader() = default;
+NpySliceReader::~NpySliceReader() = default;
+NpySliceReader::NpySliceReader(NpySliceReader&&) noexcept = default;
+NpySliceReader& NpySliceReader::operator=(NpySliceReader&&) noexcept = default;
+
+Result<NpySliceReader> NpySliceReader::open(const std::filesystem::path& path, const NpyLimits& limits) {
+  auto v = open_validated(path, limits);
+  if (!v) return v.error();
+  if (v->header.dtype != DType::Float32)
+    return make_error(ErrorCode::Unsupported, path.string() + ": holds float64, slices are read as float32 only");
+  if (v->header.shape.empty())
+    return make_error(ErrorCode::InvalidArgument, path.string() + ": a rank-0 array has no slices");
+  NpySliceReader r;
+  r.name_ = path.string();
+  r.file_ = std::make_unique<File>(File{std::move(v.value())});
+  const Shape& shape = r.file_->npy.header.shape;
+  r.slices_ = shape[0];
+  r.slice_elements_ = 1;
+  for (size_t a = 1; a < shape.size(); ++a) r.slice_elements_ *= shape[a];  // bounded by checked_element_count
+  return r;
+}
+
+const NpyHeader& NpySliceReader::header() const { return file_->npy.header; }
+
+Status NpySliceReader::read(size_t first, size_t count, float* out) {
+  if (first > slices_ || count > slices_ - first)
+    return make_error(ErrorCode::OutOfBounds, name_ + ": slices " + std::to_string(first) + ".." +
+                                                  std::to_string(first + count) + " of " + std::to_string(slices_));
+  std::ifstream& in = file_->npy.in;
+  const uint64_t offset = file_->npy.header.data_offset + static_cast<uint64_t>(first) * slice_elements_ * 4;
   in.clear();
-  in.seekg(static_cast<std::streamoff>(header->data_offset));
-  if (header->dtype == DType::Float32) return read_elements<float>(in, *header, *count, name);
-  return read_elements<double>(in, *header, *count, name);
+  in.seekg(static_cast<std::streamoff>(offset));
+  in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count * slice_elements_ * 4));
+  if (!in) return make_error(ErrorCode::Io, name_ + ": read failed at slice " + std::to_string(first));
+  if constexpr (std::endian::native != std::endian::little)
+    static_assert(std::endian::native == std::endian::little, "the .npy data is little-endian");
+  return ok_status();
 }
 
 template <typename T>

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,33 @@ Result<NpyHeader> parse_npy_header(std::string_view bytes, const std::string& na
 // Reads a whole file. The data size implied by the header must match the
 // file size exactly; it is checked before anything is allocated.
 Result<AnyTensor> read_npy(const std::filesystem::path& path, const NpyLimits& limits = {});
+
+// A validated float32 .npy file opened for reading slices along its first
+// axis, without loading it whole (texel-session tensors of gigabytes). The
+// header and the file size are checked once, at open.
+class NpySliceReader {
+ public:
+  // Unsupported for float64 files; InvalidArgument for rank 0.
+  static Result<NpySliceReader> open(const std::filesystem::path& path, const NpyLimits& limits = {});
+
+  NpySliceReader();
+  ~NpySliceReader();
+  NpySliceReader(NpySliceReader&&) noexcept;
+  NpySliceReader& operator=(NpySliceReader&&) noexcept;
+
+  const NpyHeader& header() const;
+  size_t slices() const { return slices_; }
+  size_t slice_elements() const { return slice_elements_; }  // product of shape[1..]
+  // Reads slices [first, first + count) into `out` (count × slice_elements()
+  // floats). OutOfBounds past the last slice; Io naming the file on a failed read.
+  Status read(size_t first, size_t count, float* out);
+
+ private:
+  struct File;
+  std::unique_ptr<File> file_;
+  std::string name_;
+  size_t slices_ = 0, slice_elements_ = 0;
+};
 
 // Reads a file that must hold element type T (an Unsupported error names the
 // dtype found otherwise).

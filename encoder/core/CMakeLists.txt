@@ -16,6 +16,8 @@ add_library(wtex_encoder_core STATIC
   shadow_masks.cpp
   sample_cache.cpp
   session_sampling.cpp
+  texel_stream.cpp
+  texel_session.cpp
   residual_fill.cpp
   residual_blocks.cpp
   block_transform.cpp

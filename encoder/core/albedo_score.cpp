@@ -53,7 +53,7 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
   std::vector<glm::vec3> true_albedo(per);
   ObservationGeometry geo;
   for (size_t f = 0; f < s.geometry.atlas.faces; ++f) {
-    if (s.cache.faces[f].empty()) continue;
+    if (!s.samples().face_observed(f)) continue;
     std::fill(st.begin(), st.end(), TexelStats{});
     const glm::vec2 t0 = s.mesh.texcoords[s.mesh.indices[3 * f]], t1 = s.mesh.texcoords[s.mesh.indices[3 * f + 1]],
                     t2 = s.mesh.texcoords[s.mesh.indices[3 * f + 2]];
@@ -64,19 +64,19 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
       const auto rgb = sample_rgb_bilinear_repeat(truth.value(), uv.x, uv.y);
       true_albedo[t] = glm::vec3(rgb[0], rgb[1], rgb[2]);
     }
-    for (const CachedSample& c : s.cache.faces[f]) {
+    WTEX_TRY(s.samples().visit(f, [&](const CachedSample& c) {
       TexelStats& ts = st[c.texel];
       ++ts.seen;
       if (!c.shadow_free) {
         ++ts.shadowed;
-        continue;
+        return;
       }
       const size_t gi = f * per + c.texel;
       const GridPoint& gp = s.grid.points[c.grid];
       const glm::vec3 p = s.geometry.position[gi], n = s.geometry.normal[gi];
       observation_geometry(p, n, s.setup.view_centres[gp.view], s.setup.lights[c.grid], nullptr, SpecularModel::None,
                            1.5f, geo);
-      if (!(geo.max_cos_incidence > min_cos_incidence)) continue;
+      if (!(geo.max_cos_incidence > min_cos_incidence)) return;
       ++ts.lit;
       // The sampler only keeps samples seen from the front, so |c − p| > 0.
       const float nv = glm::dot(n, glm::normalize(s.setup.view_centres[gp.view] - p));
@@ -90,7 +90,7 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
         ts.sample_err += e * e;
         ++ts.sample_values;
       }
-    }
+    }));
     for (size_t t = 0; t < per; ++t) {
       const TexelStats& ts = st[t];
       if (ts.seen == 0) continue;

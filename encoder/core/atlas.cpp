@@ -27,4 +27,12 @@ Result<AtlasLayout> make_atlas_layout(size_t faces, int patch_size) {
   return a;
 }
 
+bool AtlasLayout::texel_used(int x, int y) const { return square_patches || texel_in_triangle(x, y, patch_size); }
+
+glm::ivec2 AtlasLayout::source_texel(int x, int y) const {
+  return square_patches ? glm::ivec2(x, y) : mirror_texel(x, y, patch_size);
+}
+
+size_t AtlasLayout::used_texels() const { return square_patches ? texels_per_patch() : used_texels_per_patch(patch_size); }
+
 }  // namespace wtex::encoder

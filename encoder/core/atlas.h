@@ -1,10 +1,11 @@
-// Texel atlas: every triangle owns an m×m patch. The triangle covers the
+// Texel atlas: every face owns an m×m patch. A triangle covers the
 // patch's upper-left half (texels with x + y <= m − 1, paper §3.1 / Fig. 4):
 // texel (x, y) sits at barycentric offsets s = (x + ½)/m along v0→v1 and
 // t = (y + ½)/m along v0→v2, so P = v0 + s (v1 − v0) + t (v2 − v0). The
 // lower-right half carries no measurement; it is filled by mirroring the
 // used half across the anti-diagonal (see mirror_texel) so that it adds no
-// edges for the wavelet to pay for.
+// edges for the wavelet to pay for. A texel session's one face is a square
+// patch instead (square_patches): every texel carries data, none is mirrored.
 #pragma once
 
 #include <cstddef>
@@ -21,12 +22,18 @@ struct AtlasLayout {
   size_t faces = 0;
   int columns = 0;  // patches per atlas row
   int rows = 0;
+  bool square_patches = false;  // texel sessions: the whole m×m patch is used
 
   int width() const { return columns * patch_size; }
   int height() const { return rows * patch_size; }
   // Top-left atlas texel of a face's patch (row-major packing).
   glm::ivec2 patch_origin(size_t face) const;
   size_t texels_per_patch() const { return static_cast<size_t>(patch_size) * patch_size; }
+  // Whether texel (x, y) of a patch carries data (else it mirrors one that does).
+  bool texel_used(int x, int y) const;
+  // The used texel that (x, y) takes its value from (itself when used).
+  glm::ivec2 source_texel(int x, int y) const;
+  size_t used_texels() const;
 };
 
 // A near-square grid of patches. InvalidArgument for m < 2 or no faces.

@@ -58,13 +58,13 @@ Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, cons
   return t;
 }
 
-Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block) {
+Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block, int threads) {
   Tensor<float> x(t.spec.shape, block);
-  return wavelet::forward(x, t.spec, t.wavelet, wavelet::Implementation::Fast, 1);
+  return wavelet::forward(x, t.spec, t.wavelet, wavelet::Implementation::Fast, threads);
 }
 
-Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients) {
-  return wavelet::inverse(coefficients, t.spec, t.wavelet, wavelet::Implementation::Fast, 1);
+Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients, int threads) {
+  return wavelet::inverse(coefficients, t.spec, t.wavelet, wavelet::Implementation::Fast, threads);
 }
 
 }  // namespace wtex::encoder

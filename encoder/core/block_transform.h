@@ -30,9 +30,10 @@ struct BlockTransform {
 Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const TransformOptions& options);
 
 // Forward transform of one block (values in [x][y][g] order, original
-// shape). One thread: callers run many blocks in parallel.
-Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block);
+// shape). One thread by default: callers run many blocks in parallel; a
+// texel session's one large block takes them all.
+Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block, int threads = 1);
 // Inverse of a coefficient tensor back to the original shape.
-Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients);
+Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients, int threads = 1);
 
 }  // namespace wtex::encoder

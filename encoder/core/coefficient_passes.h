@@ -18,7 +18,7 @@ namespace wtex::encoder {
 
 struct PassContext {
   const ResidualContext* residual = nullptr;
-  const SampleCache* cache = nullptr;
+  const SampleStore* samples = nullptr;
   const BlockTransform* transform = nullptr;
   int threads = 0;
   std::function<void(size_t done, size_t total)> progress;  // called from the calling thread only

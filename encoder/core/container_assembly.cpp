@@ -52,7 +52,7 @@ std::vector<float> albedo_atlas_rgb(const TexelGeometry& geometry, const std::ve
     const glm::ivec2 org = atlas.patch_origin(f);
     for (int y = 0; y < m; ++y)
       for (int x = 0; x < m; ++x) {
-        const glm::ivec2 src = mirror_texel(x, y, m);
+        const glm::ivec2 src = atlas.source_texel(x, y);
         const glm::vec3& k = albedo[geometry.index(f, src.x, src.y)];
         const size_t ai = (static_cast<size_t>(org.y + y) * w + static_cast<size_t>(org.x + x)) * 3;
         for (int ch = 0; ch < 3; ++ch) rgb[ai + ch] = k[ch];
@@ -131,12 +131,16 @@ nlohmann::json session_extra(const Session& session, const CaptureGrid& grid) {
     camera = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"width", k.width}, {"height", k.height},
               {"poses", poses}};
   }
+  // A texel session's grid point g is view g under its one light: nothing
+  // to list (262,144 entries for the paper's 4-D grid would cost more than
+  // its coefficients).
+  if (session.kind == SessionKind::Texel) return {{"lights", lights}, {"session_kind", "texel"}};
   nlohmann::json points = nlohmann::json::array();
   for (const GridPoint& g : grid.points) points.push_back({{"view", g.view}, {"lights", g.lights}});
   return {{"lights", lights}, {"camera", camera}, {"grid_points", points}};
 }
 
-container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleCache& cache) {
+container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleStore& samples) {
   container::AtlasLayout a;
   a.patch_size = static_cast<uint32_t>(atlas.patch_size);
   a.width = static_cast<uint32_t>(atlas.width());
@@ -144,7 +148,9 @@ container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleCache
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 p = atlas.patch_origin(f);
     a.origins.push_back({static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y)});
-    a.face_flags.push_back(cache.faces[f].empty() ? container::kFaceUnobserved : 0u);
+    uint32_t flags = samples.face_observed(f) ? 0u : container::kFaceUnobserved;
+    if (atlas.square_patches) flags |= container::kFaceSquarePatch;
+    a.face_flags.push_back(flags);
   }
   return a;
 }
@@ -163,7 +169,7 @@ void code_albedo_paper(const TexelGeometry& geometry, const std::vector<glm::vec
     const glm::ivec2 org = atlas.patch_origin(f);
     for (int y = 0; y < m; ++y)
       for (int x = 0; x < m; ++x) {
-        const glm::ivec2 src = mirror_texel(x, y, m);
+        const glm::ivec2 src = atlas.source_texel(x, y);
         const size_t gi = geometry.index(f, src.x, src.y);
         const size_t ai = (static_cast<size_t>(org.y + y) * d.width + static_cast<size_t>(org.x + x)) * 3;
         for (int ch = 0; ch < 3; ++ch) {
@@ -225,7 +231,7 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session_.session.dir.string()}};
   c.metadata.extra = session_extra(session_.session, session_.grid);
   c.mesh = mesh_data(session_.mesh, session_.geometry.atlas);
-  c.atlas = atlas_section(session_.geometry.atlas, session_.cache);
+  c.atlas = atlas_section(session_.geometry.atlas, session_.samples());
 
   parts.decoded_albedo = model.albedo;
   parts.decoded_lobe = model.lobe;

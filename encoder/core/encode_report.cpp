@@ -41,6 +41,7 @@ nlohmann::json EncodeReport::to_json() const {
   j["saturated_samples"] = saturated_samples;
   j["depth_rays"] = depth_rays;
   j["depth_edge_samples"] = depth_edge_samples;
+  j["masked_samples"] = masked_samples;
   j["budget_iterations"] = budget_iterations;
   return j;
 }

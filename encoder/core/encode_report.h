@@ -35,6 +35,7 @@ struct EncodeReport {
   size_t albedo_texels_filled = 0;
   uint64_t shadow_rays = 0, saturated_samples = 0;
   uint64_t depth_rays = 0, depth_edge_samples = 0;
+  uint64_t masked_samples = 0;  // texel sessions: non-finite samples, not measured
   int budget_iterations = 0;
   nlohmann::json to_json() const;
 };

@@ -213,8 +213,8 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
             residual[ch] = std::move(r.value().storage());
           }
           for (auto& block : residual) to_session_grid(block);
-          for (const CachedSample& cs : s.cache.faces[f]) {
-            if (!scored_point(cs.grid)) continue;
+          WTEX_TRY(s.samples().visit(f, [&](const CachedSample& cs) {
+            if (!scored_point(cs.grid)) return;
             const glm::vec3 pred_model = model_at(rctx, f, cs, geo);
             const uint32_t x = cs.texel % static_cast<uint32_t>(m), y = cs.texel / static_cast<uint32_t>(m);
             const size_t o = (static_cast<size_t>(x) * m + y) * G + cs.grid;
@@ -224,7 +224,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
               const double d = static_cast<double>(pred) - truth[ch];
               err[f][cs.grid] += d * d;
             }
-          }
+          }));
         }
         return ok_status();
       },
@@ -233,7 +233,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
 
   EvaluationReport r;
   r.method = v.metadata.method;
-  r.valid_samples = s.cache.valid_samples();
+  r.valid_samples = s.samples().valid_samples();
   r.raw_bytes = r.valid_samples * 3;
   r.file_bytes = c->bytes().size();
   uint64_t mesh_bytes = 0;
@@ -246,8 +246,8 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   r.bytes = r.file_bytes - mesh_bytes;
   r.ratio = r.bytes > 0 ? static_cast<double>(r.raw_bytes) / static_cast<double>(r.bytes) : 0.0;
   std::vector<uint64_t> per_grid(G, 0);
-  for (const auto& face : s.cache.faces)
-    for (const CachedSample& cs : face) per_grid[cs.grid] += 3;
+  for (size_t f = 0; f < s.samples().face_count(); ++f)
+    WTEX_TRY(s.samples().visit(f, [&](const CachedSample& cs) { per_grid[cs.grid] += 3; }));
   r.holdout_every = options.holdout.every;
   uint64_t scored_values = r.raw_bytes;
   if (options.holdout.enabled()) {

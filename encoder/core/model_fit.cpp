@@ -50,35 +50,37 @@ SpecularProblem concatenate(std::vector<SpecularProblem>& per_face) {
 
 // Accumulates the Lambert normal equations of every texel and a
 // deterministic subsample of lobe observations, from shadow-free samples.
-FitData gather_fit_data(const SampledSession& s, const FitOptions& o, int threads) {
+Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, int threads) {
   FitData fit;
   const size_t faces = s.geometry.atlas.faces;
   const size_t per = s.geometry.atlas.texels_per_patch();
   fit.lambert.assign(faces * per, {});
-  const double valid = static_cast<double>(std::max<size_t>(1, s.cache.valid_samples()));
+  const SampleStore& samples = s.samples();
+  const double valid = static_cast<double>(std::max<uint64_t>(1, samples.valid_samples()));
   const double keep_fraction = std::min(1.0, static_cast<double>(o.specular_samples) / valid);
   const uint32_t keep_below = static_cast<uint32_t>(keep_fraction * 4294967295.0);
   std::vector<SpecularProblem> per_face(faces);
   const bool want_specular = o.specular != SpecularModel::None;
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         ObservationGeometry geo;
         for (size_t f = b; f < e; ++f)
-          for (const CachedSample& c : s.cache.faces[f]) {
-            if (!c.shadow_free) continue;
+          WTEX_TRY(samples.visit(f, [&](const CachedSample& c) {
+            if (!c.shadow_free) return;
             const size_t gi = f * per + c.texel;
             const GridPoint& gp = s.grid.points[c.grid];
             observation_geometry(s.geometry.position[gi], s.geometry.normal[gi], s.setup.view_centres[gp.view],
                                  s.setup.lights[c.grid], nullptr, o.specular, o.fresnel_ior, geo);
             if (geo.max_cos_incidence > o.min_cos_incidence) fit.lambert[gi].add(c.diffuse, geo.diffuse_shading);
-            if (!want_specular || geo.specular_terms.empty()) continue;
+            if (!want_specular || geo.specular_terms.empty()) return;
             if (mix_hash((static_cast<uint64_t>(f) << 32) ^ (static_cast<uint64_t>(c.texel) << 20) ^ c.grid) > keep_below)
-              continue;
+              return;
             add_specular_sample(c, geo, per_face[f]);
-          }
+          }));
+        return ok_status();
       },
-      threads);
+      threads));
   fit.specular = concatenate(per_face);
   return fit;
 }
@@ -92,11 +94,14 @@ FittedModel empty_model(const SampledSession& session) {
   return m;
 }
 
-FittedModel fit_reflection_model(const SampledSession& in, const FitOptions& o, int threads, EncodeReport& report) {
+Result<FittedModel> fit_reflection_model(const SampledSession& in, const FitOptions& o, int threads,
+                                         EncodeReport& report) {
   FittedModel model;
   model.lobe.model = o.specular;
   model.lobe.eta = o.fresnel_ior;
-  const FitData fit = gather_fit_data(in, o, threads);
+  auto gathered = gather_fit_data(in, o, threads);
+  if (!gathered.ok()) return gathered.error();
+  const FitData& fit = gathered.value();
   std::vector<LambertTexel> texels(in.geometry.position.size());
   std::vector<bool> usable(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) {

@@ -26,7 +26,8 @@ FittedModel empty_model(const SampledSession& session);
 
 // Fits the albedo of every texel (unmeasured texels filled from their patch)
 // and the global lobe; reports the lobe fit and the filled texel count.
-FittedModel fit_reflection_model(const SampledSession& session, const FitOptions& options, int threads,
-                                 EncodeReport& report);
+// Io when a streamed store cannot be read.
+Result<FittedModel> fit_reflection_model(const SampledSession& session, const FitOptions& options, int threads,
+                                         EncodeReport& report);
 
 }  // namespace wtex::encoder

@@ -15,14 +15,11 @@ glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& 
   return evaluate_reflection((*ctx.albedo)[gi], ctx.lobe, g);
 }
 
-void build_face_blocks(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
-                       std::vector<float> (&out)[3], std::vector<uint8_t>& present) {
+void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
+                     const ChannelBlocks& blocks, std::vector<uint8_t>& present) {
   const SamplerSetup& su = *ctx.setup;
   const int m = su.geometry->atlas.patch_size;
   const size_t G = su.grid->size();
-  const size_t n = static_cast<size_t>(m) * m * G;
-  for (auto& b : out) b.assign(n, 0.0f);
-  present.assign(n, 0);
   ObservationGeometry geo;
   for (const CachedSample& s : samples) {
     const int x = static_cast<int>(s.texel % static_cast<uint32_t>(m));
@@ -30,21 +27,46 @@ void build_face_blocks(const ResidualContext& ctx, size_t face, const std::vecto
     const size_t o = (static_cast<size_t>(x) * m + y) * G + s.grid;
     glm::vec3 v = s.total();
     if (ctx.content == BlockContent::Residual) v -= model_at(ctx, face, s, geo);
-    for (int c = 0; c < 3; ++c) out[c][o] = v[c];
+    for (int c = 0; c < 3; ++c)
+      if (blocks[c]) (*blocks[c])[o] = v[c];
     present[o] = 1;
   }
+}
+
+Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples, size_t face,
+                         std::vector<float> (&out)[3], std::vector<uint8_t>& present, std::array<bool, 3> which) {
+  const SamplerSetup& su = *ctx.setup;
+  const AtlasLayout& atlas = su.geometry->atlas;
+  const int m = atlas.patch_size;
+  const size_t G = su.grid->size();
+  const size_t n = static_cast<size_t>(m) * m * G;
+  ChannelBlocks blocks{};
+  for (int c = 0; c < 3; ++c) {
+    if (!which[c]) {
+      out[c].clear();
+      continue;
+    }
+    out[c].assign(n, 0.0f);
+    blocks[c] = &out[c];
+  }
+  present.assign(n, 0);
+  WTEX_TRY(samples.scatter(ctx, face, blocks, present));
   std::vector<uint8_t> mask(G);
   for (int x = 0; x < m; ++x)
     for (int y = 0; y < m; ++y) {
-      if (!texel_in_triangle(x, y, m)) continue;
+      if (!atlas.texel_used(x, y)) continue;
       const size_t base = (static_cast<size_t>(x) * m + y) * G;
       for (int c = 0; c < 3; ++c) {
+        if (!blocks[c]) continue;
         std::copy(present.begin() + static_cast<std::ptrdiff_t>(base),
                   present.begin() + static_cast<std::ptrdiff_t>(base + G), mask.begin());
         fill_sampling_gaps(out[c].data() + base, mask, su.grid->axis_sizes, su.grid->periodic);
       }
     }
-  for (int c = 0; c < 3; ++c) mirror_unused_half(out[c].data(), m, G);
+  if (!atlas.square_patches)
+    for (int c = 0; c < 3; ++c)
+      if (blocks[c]) mirror_unused_half(out[c].data(), m, G);
+  return ok_status();
 }
 
 }  // namespace wtex::encoder

@@ -3,12 +3,13 @@
 // session's axes): the tensor the wavelet transforms (paper Fig. 18).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "encoder/core/reflection_model.h"
-#include "encoder/core/sample_cache.h"
+#include "encoder/core/sample_store.h"
 #include "encoder/core/texel_sampler.h"
 
 namespace wtex::encoder {
@@ -25,10 +26,18 @@ struct ResidualContext {
   BlockContent content = BlockContent::Residual;
 };
 
-// Writes 3 blocks of m·m·grid floats into out[0..2] (each resized) and the
-// per-block presence mask (1 = measured sample) into `present` ([x][y][g]).
-void build_face_blocks(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
-                       std::vector<float> (&out)[3], std::vector<uint8_t>& present);
+// Writes the 3 blocks of m·m·grid floats of `face` into out[0..2] (each
+// resized; only the channels in `which` when given) and the per-block
+// presence mask (1 = measured sample) into `present` ([x][y][g]), then fills
+// the samples without data (residual_fill.h).
+Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples, size_t face,
+                         std::vector<float> (&out)[3], std::vector<uint8_t>& present,
+                         std::array<bool, 3> which = {true, true, true});
+
+// The part of SampleStore::scatter every in-memory store shares: the
+// samples' values (or residuals) at [x][y][grid].
+void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
+                     const ChannelBlocks& blocks, std::vector<uint8_t>& present);
 
 // The model prediction I_reflect at one cached sample (for evaluation).
 glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& scratch);

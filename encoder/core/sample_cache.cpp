@@ -1,11 +1,24 @@
 #include "encoder/core/sample_cache.h"
 
+#include "encoder/core/residual_blocks.h"
+
 namespace wtex::encoder {
 
-size_t SampleCache::valid_samples() const {
-  size_t n = 0;
+uint64_t SampleCache::valid_samples() const {
+  uint64_t n = 0;
   for (const auto& f : faces) n += f.size();
   return n;
+}
+
+Status SampleCache::visit(size_t face, const SampleVisitor& visit) const {
+  for (const CachedSample& s : faces[face]) visit(s);
+  return ok_status();
+}
+
+Status SampleCache::scatter(const ResidualContext& ctx, size_t face, const ChannelBlocks& blocks,
+                            std::vector<uint8_t>& present) const {
+  scatter_samples(ctx, face, faces[face], blocks, present);
+  return ok_status();
 }
 
 void cache_face_samples(const FaceSamples& s, std::vector<CachedSample>& slot) {

@@ -9,6 +9,7 @@
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
 #include "encoder/core/shadow_masks.h"
+#include "encoder/core/texel_session.h"
 #include "common/raycast/raycaster.h"
 
 namespace wtex::encoder {
@@ -57,8 +58,12 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
     if (!kept.ok()) return kept.error();
     s.session = std::move(kept.value());
   }
-  if (s.session.kind != SessionKind::Image)
-    return make_error(ErrorCode::Unsupported, json_path + ": texel-space sessions are not supported by the encoder yet");
+  if (s.session.kind == SessionKind::Texel) {
+    WTEX_TRY(prepare_texel_session(s, o, threads));
+    s.stats.load_seconds = seconds_since(t0);
+    if (progress) progress("sample+separate", 1, 1);
+    return out;
+  }
   auto mesh = load_session_mesh(s.session);
   if (!mesh.ok()) return mesh.error();
   s.mesh = std::move(mesh.value());

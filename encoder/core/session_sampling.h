@@ -31,6 +31,7 @@ struct SamplingStats {
   double load_seconds = 0, depth_seconds = 0, sample_seconds = 0;
   uint64_t depth_rays = 0, shadow_rays = 0;
   uint64_t saturated_samples = 0, depth_edge_samples = 0;
+  uint64_t masked_samples = 0;  // texel sessions: samples with a non-finite value
 };
 
 // Everything the later stages need. Not movable: the sampler setup points
@@ -45,7 +46,13 @@ struct SampledSession {
   std::vector<DepthMap> depth;
   std::unique_ptr<ShadowMasks> shadow_masks;  // with the shadow test: per-pixel shadow state
   SamplerSetup setup;
-  SampleCache cache;
+  SampleCache cache;                          // image sessions: every valid sample in memory
+  std::unique_ptr<SampleStore> texel_stream;  // texel sessions: the tensor file, streamed
+  // Where the stages read the samples from.
+  const SampleStore& samples() const {
+    if (texel_stream) return *texel_stream;
+    return cache;
+  }
   SamplingStats stats;
 
   SampledSession();

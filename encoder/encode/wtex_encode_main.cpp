@@ -19,6 +19,9 @@ void print_report(const wtex::encoder::EncodeReport& r) {
   std::printf("method            %s (storage %s)\n", r.method.c_str(), r.storage.c_str());
   std::printf("faces             %zu, grid points %zu, valid texel samples %llu\n", r.faces, r.grid_points,
               static_cast<unsigned long long>(r.valid_samples));
+  if (r.masked_samples > 0)
+    std::printf("masked samples    %llu (not finite in the texel tensor: filled, not scored)\n",
+                static_cast<unsigned long long>(r.masked_samples));
   if (r.specular.samples > 0)
     std::printf("specular lobe     K_s = (%.4f, %.4f, %.4f), sigma = %.4f rad, %d LM iterations, rms %.5f -> %.5f%s%s\n",
                 r.specular.ks.r, r.specular.ks.g, r.specular.ks.b, r.specular.sigma, r.specular.iterations,

@@ -20,7 +20,7 @@ Status check_baseline_storage(const EncodeOptions& o) {
 }
 
 Status baseline_base_parts(const SampledSession& in, const EncodeOptions& o, ContainerParts& parts) {
-  if (in.cache.valid_samples() == 0)
+  if (in.samples().valid_samples() == 0)
     return make_error(ErrorCode::InvalidArgument, in.session.dir.string() + ": the session has no valid texel sample");
   auto coded = ParameterCoder(in, o, false, nullptr).code(empty_model(in), 0.0f);
   if (!coded.ok()) return coded.error();
@@ -36,14 +36,14 @@ Status baseline_base_parts(const SampledSession& in, const EncodeOptions& o, Con
   return ok_status();
 }
 
-void baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]) {
+Status baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]) {
   static const std::vector<glm::vec3> unused;  // Input blocks never read the albedo
   ResidualContext ctx;
   ctx.setup = &in.setup;
   ctx.albedo = &unused;
   ctx.content = BlockContent::Input;
   std::vector<uint8_t> present;
-  build_face_blocks(ctx, face, in.cache.faces[face], blocks, present);
+  return build_face_blocks(ctx, in.samples(), face, blocks, present);
 }
 
 Result<BuiltContainer> build_baseline_file(const ContainerParts& parts) {
@@ -61,7 +61,8 @@ Result<double> score_baseline_file(const SampledSession& in, const std::vector<u
   auto decoder = baselines::make_baseline_decoder(view.value(), "baseline container", threads);
   if (!decoder.ok()) return decoder.error();
   if (!decoder.value()) return make_error(ErrorCode::InvalidData, "baseline container has no baseline section");
-  const size_t faces = in.cache.faces.size();
+  const SampleStore& samples = in.samples();
+  const size_t faces = samples.face_count();
   const size_t G = in.grid.size();
   const uint32_t m = static_cast<uint32_t>(in.geometry.atlas.patch_size);
   std::vector<double> err(faces, 0.0);
@@ -70,9 +71,9 @@ Result<double> score_baseline_file(const SampledSession& in, const std::vector<u
       [&](size_t b, size_t e) -> Status {
         std::array<std::vector<float>, 3> blocks;
         for (size_t f = b; f < e; ++f) {
-          if (in.cache.faces[f].empty()) continue;
+          if (!samples.face_observed(f)) continue;
           WTEX_TRY(decoder.value()->decode_face(f, blocks));
-          for (const CachedSample& s : in.cache.faces[f]) {
+          WTEX_TRY(samples.visit(f, [&](const CachedSample& s) {
             const uint32_t x = s.texel % m, y = s.texel / m;
             const size_t o = (static_cast<size_t>(x) * m + y) * G + s.grid;
             const glm::vec3 t = s.total();
@@ -80,7 +81,7 @@ Result<double> score_baseline_file(const SampledSession& in, const std::vector<u
               const double d = static_cast<double>(blocks[c][o]) - t[c];
               err[f] += d * d;
             }
-          }
+          }));
         }
         return ok_status();
       },
@@ -88,7 +89,7 @@ Result<double> score_baseline_file(const SampledSession& in, const std::vector<u
   if (!st.ok()) return st.error();
   double total = 0;
   for (double e : err) total += e;
-  return wavelet::psnr_db(total, 1.0, in.cache.valid_samples() * 3);
+  return wavelet::psnr_db(total, 1.0, samples.valid_samples() * 3);
 }
 
 Error impossible_budget(const EncodeOptions& o, double target_bytes, const std::string& why) {

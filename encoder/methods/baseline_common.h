@@ -28,7 +28,7 @@ Status baseline_base_parts(const SampledSession& in, const EncodeOptions& option
 // The filled input of one face: three [x][y][grid] blocks (residual_blocks.h
 // with BlockContent::Input: invisible samples interpolated along the
 // sampling axes, unused half mirrored).
-void baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]);
+Status baseline_face_input(const SampledSession& in, size_t face, std::vector<float> (&blocks)[3]);
 
 // Serializes `parts` and checks the bytes with the container reader.
 Result<BuiltContainer> build_baseline_file(const ContainerParts& parts);

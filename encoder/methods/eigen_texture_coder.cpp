@@ -43,9 +43,9 @@ Shape make_shape(const SampledSession& in) {
 }
 
 // The face's filled input as a G × V matrix, column j = t·3 + c.
-Eigen::MatrixXd face_matrix(const SampledSession& in, const Shape& sh, size_t f) {
+Result<Eigen::MatrixXd> face_matrix(const SampledSession& in, const Shape& sh, size_t f) {
   std::vector<float> blocks[3];
-  baseline_face_input(in, f, blocks);
+  WTEX_TRY(baseline_face_input(in, f, blocks));
   const size_t G = sh.views;
   Eigen::MatrixXd x(G, sh.values());
   for (size_t t = 0; t < sh.order.size(); ++t) {
@@ -171,17 +171,20 @@ struct EigenTextureCoder::Prepared {
 EigenTextureCoder::EigenTextureCoder(const SampledSession& in, ContainerParts base, int threads, TraceFn trace)
     : in_(in), base_(std::move(base)), threads_(threads), trace_(std::move(trace)) {}
 
-void EigenTextureCoder::compute_means() {
+Status EigenTextureCoder::compute_means() {
   const Shape shape = make_shape(in_);
   const size_t faces = in_.geometry.atlas.faces, V = shape.values();
   means_.assign(faces * V, 0.0f);
-  wtex::parallel_for(
+  return wtex::parallel_for_status(
       faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         for (size_t f = b; f < e; ++f) {
-          const Eigen::VectorXd mu = face_matrix(in_, shape, f).colwise().mean();
+          auto x = face_matrix(in_, shape, f);
+          if (!x.ok()) return x.error();
+          const Eigen::VectorXd mu = x->colwise().mean();
           for (size_t j = 0; j < V; ++j) means_[f * V + j] = static_cast<float>(mu(static_cast<Eigen::Index>(j)));
         }
+        return ok_status();
       },
       threads_);
 }
@@ -208,17 +211,19 @@ Result<EigenTextureCoder::Prepared> EigenTextureCoder::prepare_step(double step,
   // gain and estimated cost.
   std::vector<std::vector<Candidate>> cands(faces);
   p.stored.resize(faces);
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       faces,
-      [&](size_t b, size_t en) {
+      [&](size_t b, size_t en) -> Status {
         for (size_t f = b; f < en; ++f) {
-          Eigen::MatrixXd x = face_matrix(in_, shape, f);
-          for (Eigen::Index j = 0; j < x.cols(); ++j)
-            x.col(j).array() -= static_cast<double>(mean_hat[f * V + static_cast<size_t>(j)]);
-          face_pca(x, step, G, &p.stored[f], &cands[f]);
+          auto x = face_matrix(in_, shape, f);
+          if (!x.ok()) return x.error();
+          for (Eigen::Index j = 0; j < x->cols(); ++j)
+            x->col(j).array() -= static_cast<double>(mean_hat[f * V + static_cast<size_t>(j)]);
+          face_pca(x.value(), step, G, &p.stored[f], &cands[f]);
         }
+        return ok_status();
       },
-      threads_);
+      threads_));
   p.ranked = rank_candidates(cands);
   return p;
 }

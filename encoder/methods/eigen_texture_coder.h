@@ -39,7 +39,7 @@ class EigenTextureCoder {
   EigenTextureCoder(const SampledSession& session, ContainerParts base, int threads, TraceFn trace);
 
   // The mean of every face over the views, before any coding.
-  void compute_means();
+  Status compute_means();
 
   // --coefficients N: the N first-ranked eigen-vectors at step Δ.
   Result<StepResult> run_count(double step, uint64_t count, int& iterations);

@@ -120,7 +120,7 @@ Result<ContainerParts> EigenTextureMethod::code_parameters(const StageContext& c
   ContainerParts base;
   WTEX_TRY(baseline_base_parts(ctx.session, options_, base));
   coder_.emplace(ctx.session, base, options_.threads, ctx.observer.trace);
-  coder_->compute_means();
+  WTEX_TRY(coder_->compute_means());
   return base;
 }
 

@@ -17,7 +17,7 @@ constexpr uint32_t kPrecision = 12;  // bits per sample: 16× finer than the 8-b
 
 // Atlas slots without a face (the last row) copy the patch above them so
 // they add no edge.
-ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
+Result<ViewAtlases> build_view_atlases(const SampledSession& in, int threads) {
   const AtlasLayout& atlas = in.geometry.atlas;
   const size_t G = in.grid.size(), m = static_cast<size_t>(atlas.patch_size);
   ViewAtlases a;
@@ -27,17 +27,18 @@ ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
   // Two passes over the faces (rebuilding a face's blocks is cheap): the
   // range first, then the samples, so no float copy of all views is held.
   std::vector<float> face_max(atlas.faces, 0.0f);
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       atlas.faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         std::vector<float> blocks[3];
         for (size_t f = b; f < e; ++f) {
-          baseline_face_input(in, f, blocks);
+          WTEX_TRY(baseline_face_input(in, f, blocks));
           for (const auto& blk : blocks)
             for (float v : blk) face_max[f] = std::max(face_max[f], v);
         }
+        return ok_status();
       },
-      threads);
+      threads));
   float top = 0;
   for (float v : face_max) top = std::max(top, v);
   // The scale keeps linear 1.0 (the 8-bit input's full scale) on the grid;
@@ -52,12 +53,12 @@ ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
     img.precision = kPrecision;
     img.samples.assign(3 * plane, 0);
   }
-  wtex::parallel_for(
+  WTEX_TRY(wtex::parallel_for_status(
       atlas.faces,
-      [&](size_t b, size_t e) {
+      [&](size_t b, size_t e) -> Status {
         std::vector<float> blocks[3];
         for (size_t f = b; f < e; ++f) {
-          baseline_face_input(in, f, blocks);
+          WTEX_TRY(baseline_face_input(in, f, blocks));
           const glm::ivec2 o = atlas.patch_origin(f);
           for (int c = 0; c < 3; ++c)
             for (size_t x = 0; x < m; ++x)
@@ -67,8 +68,9 @@ ViewAtlases build_view_atlases(const SampledSession& in, int threads) {
                   a.views[g].samples[c * plane + (o.y + y) * a.width + o.x + x] = static_cast<uint16_t>(std::lround(v));
                 }
         }
+        return ok_status();
       },
-      threads);
+      threads));
   // Atlas slots without a face copy the patch above them.
   const size_t slots = static_cast<size_t>(atlas.columns) * atlas.rows;
   for (baselines::J2kImage& img : a.views)
@@ -102,8 +104,15 @@ Result<FittedModel> Jpeg2000Method::fit(const StageContext& ctx) { return empty_
 Result<ContainerParts> Jpeg2000Method::code_parameters(const StageContext& ctx, const FittedModel&) {
   StageClock clock(ctx.report, "view atlases");
   ContainerParts parts;
+  if (ctx.session.session.kind == SessionKind::Texel)
+    return make_error(ErrorCode::Unsupported, ctx.session.session.dir.string() +
+                                                  ": jpeg2000 codes one image atlas per view of an object; a texel "
+                                                  "session has no atlas of faces to code (use image-based or "
+                                                  "eigen-texture as its baselines)");
   WTEX_TRY(baseline_base_parts(ctx.session, options_, parts));
-  atlases_ = build_view_atlases(ctx.session, options_.threads);
+  auto atlases = build_view_atlases(ctx.session, options_.threads);
+  if (!atlases.ok()) return atlases.error();
+  atlases_ = std::move(atlases.value());
   parts.contents.jpeg2000 = container::Jpeg2000Params{};
   container::Jpeg2000Params& j = *parts.contents.jpeg2000;
   j.width = atlases_.width;

@@ -51,12 +51,13 @@ Result<BuiltContainer> ModelOnlyMethod::select_residual(const StageContext& ctx,
   double err = 0;
   uint64_t n = 0;
   ObservationGeometry geo;
-  for (size_t f = 0; f < ctx.session.cache.faces.size(); ++f)
-    for (const CachedSample& s : ctx.session.cache.faces[f]) {
+  const SampleStore& samples = ctx.session.samples();
+  for (size_t f = 0; f < samples.face_count(); ++f)
+    WTEX_TRY(samples.visit(f, [&](const CachedSample& s) {
       const glm::vec3 d = s.total() - model_at(rctx, f, s, geo);
       err += glm::dot(glm::dvec3(d), glm::dvec3(d));
       n += 3;
-    }
+    }));
   ctx.report.psnr_texel_db = wavelet::psnr_db(err, 1.0, n);
   return build_container_bytes(parts);
 }

@@ -82,7 +82,7 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   rctx.content = job.content;
   PassContext passes;
   passes.residual = &rctx;
-  passes.cache = &in.cache;
+  passes.samples = &in.samples();
   passes.transform = job.transform;
   passes.threads = job.options->threads;
   passes.progress = [&](size_t d, size_t t) { ctx.observer.report_progress("wavelet", d, t); };

@@ -19,12 +19,13 @@ EncodeReport sampling_report(const SampledSession& in, const EncodeOptions& o) {
   r.stages.push_back({"sample+separate", in.stats.sample_seconds});
   r.faces = in.geometry.atlas.faces;
   r.grid_points = in.grid.size();
-  r.valid_samples = in.cache.valid_samples();
+  r.valid_samples = in.samples().valid_samples();
   r.raw_bytes = r.valid_samples * 3;
   r.shadow_rays = in.stats.shadow_rays;
   r.saturated_samples = in.stats.saturated_samples;
   r.depth_rays = in.stats.depth_rays;
   r.depth_edge_samples = in.stats.depth_edge_samples;
+  r.masked_samples = in.stats.masked_samples;
   return r;
 }
 

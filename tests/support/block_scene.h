@@ -10,6 +10,7 @@
 #include "encoder/core/block_transform.h"
 #include "encoder/core/coefficient_passes.h"
 #include "encoder/core/residual_blocks.h"
+#include "encoder/core/sample_cache.h"
 
 namespace wtex::encoder {
 
@@ -56,7 +57,7 @@ struct BlockScene {
     residual.content = BlockContent::Input;
     transform = make_block_transform(m, grid, TransformOptions{}).value();
     ctx.residual = &residual;
-    ctx.cache = &cache;
+    ctx.samples = &cache;
     ctx.transform = &transform;
     ctx.threads = 1;
   }
@@ -64,7 +65,7 @@ struct BlockScene {
   // The block values apply_pass started from, and the decode of what it kept.
   void block_values(size_t face, std::vector<float> (&out)[3]) const {
     std::vector<uint8_t> present;
-    build_face_blocks(residual, face, cache.faces[face], out, present);
+    (void)build_face_blocks(residual, cache, face, out, present);
   }
   Tensor<float> decode(const container::CoefficientBlock& b) const {
     const container::IndexLayout layout = container::make_index_layout(transform.axes).value();

@@ -41,7 +41,7 @@ const Sphere& sphere() {
     if (!sampled.ok()) throw std::runtime_error(sampled.error().message());
     out.session = std::move(sampled.value());
     EncodeReport report;
-    out.model = fit_reflection_model(*out.session, out.options.fit, 2, report);
+    out.model = fit_reflection_model(*out.session, out.options.fit, 2, report).value();
     out.transform = make_block_transform(8, out.session->grid, out.options.transform).value();
     return out;
   }();
@@ -65,7 +65,7 @@ struct Split {
     residual.albedo = &albedo;
     residual.lobe = first.decoded_lobe;
     passes.residual = &residual;
-    passes.cache = &s.session->cache;
+    passes.samples = &s.session->samples();
     passes.transform = &s.transform;
     passes.threads = 2;
     histogram = histogram_pass(passes).value();
@@ -73,7 +73,7 @@ struct Split {
     problem.residual_albedo = &albedo;
     problem.histogram = &histogram;
     problem.ratio = ratio;
-    problem.size.target_bytes = static_cast<double>(s.session->cache.valid_samples() * 3) / ratio;
+    problem.size.target_bytes = static_cast<double>(s.session->samples().valid_samples() * 3) / ratio;
     problem.albedo_steps = std::move(steps);
     problem.first_step = first_albedo_step(problem.albedo_steps);
     problem.code_parameters = [this, &s](float step) { return coder.code(s.model, step); };

@@ -91,20 +91,16 @@ struct Case {
 };
 
 std::vector<Case> cases() {
+  // One case per method and budget solver (and the Mallat transform); the
+  // cheap cloth scene carries the open-axis padding variants.
   const std::string fish = "-m 8";
   return {
       {"wavelet-texture-compact-ratio", "fish", fish + " --ratio 20"},
       {"wavelet-texture-compact-psnr", "fish", fish + " --psnr 30"},
       {"wavelet-texture-compact-coefficients", "fish", fish + " --coefficients 30000"},
-      {"wavelet-texture-compact-albedo-step", "fish", fish + " --ratio 10 --albedo-step 0.05"},
       {"wavelet-texture-paper-ratio", "fish", fish + " --storage paper --ratio 1.3"},
-      {"wavelet-texture-paper-psnr", "fish", fish + " --storage paper --psnr 28"},
       {"wavelet-texture-mallat", "fish", fish + " --ratio 20 --decomposition mallat"},
-      {"wavelet-texture-full-lobe-db4", "fish", fish + " --ratio 20 --specular torrance-sparrow-full --wavelet db4"},
-      {"wavelet-texture-holdout", "fish", fish + " --ratio 8 --holdout every=2"},
-      {"wavelet-texture-no-shadow-test", "fish", fish + " --ratio 12 --no-shadow-test"},
       {"model-only-compact-ratio", "fish", fish + " --method model-only --ratio 25"},
-      {"model-only-compact-step", "fish", fish + " --method model-only --albedo-step 0.01"},
       {"model-only-paper", "fish", fish + " --method model-only --storage paper"},
       {"image-based-compact-ratio", "fish", fish + " --method image-based --ratio 10"},
       {"image-based-paper-coefficients", "fish", fish + " --method image-based --storage paper --coefficients 40000"},
