@@ -7,10 +7,10 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "common/brdf/lambert.h"
-#include "common/brdf/torrance_sparrow.h"
 #include "common/decode/block_decoder.h"
 #include "common/decode/decoded_parameters.h"
+#include "common/decode/patch_lookup.h"
+#include "common/decode/point_light_shading.h"
 
 namespace wtex::runtime {
 
@@ -48,45 +48,38 @@ Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerV
   return atlas;
 }
 
-Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const ViewSetup& view, RenderMode mode,
-                                       double budget) {
-  const container::MeshData& mesh = c.mesh;
-  if (mesh.normals.empty() || mesh.corner_uvs.empty())
-    return make_error(ErrorCode::InvalidData, "the mesh has no normals or no atlas UVs");
-  decode::AlbedoAtlas albedo;
-  if (c.diffuse) {
-    auto a = decode::decode_albedo(*c.diffuse);
-    if (!a) return a.error();
-    albedo = std::move(a.value());
+namespace {
+
+glm::dvec3 vertex(const container::MeshData& mesh, uint32_t i) {
+  return glm::dvec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
+}
+
+// Faces binned by their projected bounding box into 16x16-pixel tiles, so
+// each ray tests only the faces that can cover its pixel. A face with a
+// corner at or behind the near plane has no finite box: it goes in every tile.
+class FaceBins {
+ public:
+  static constexpr uint32_t kTile = 16;
+  FaceBins(const container::MeshData& mesh, const ViewSetup& view);
+  const std::vector<uint32_t>& at(uint32_t px, uint32_t py) const {
+    return bins_[size_t(py / kTile) * tiles_x_ + px / kTile];
   }
-  decode::Lobe lobe;
-  if (c.specular) lobe = decode::decode_lobe(*c.specular);
-  std::vector<float> residual;
-  const bool need_residual = mode == RenderMode::Full || mode == RenderMode::Residual;
-  if (need_residual) {
-    auto r = decode_residual_atlas_cpu(c, view.weights, budget);
-    if (!r) return r.error();
-    residual = std::move(r.value());
-  }
-  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
-  CpuRender out{ImageF(int(view.width), int(view.height), 3), ImageF(int(view.width), int(view.height), 1)};
-  const auto& P = view.pose;
-  const glm::dvec3 eye(view.camera_position[0], view.camera_position[1], view.camera_position[2]);
-  auto vtx = [&](uint32_t i) {
-    return glm::dvec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
-  };
-  // Faces binned by their projected bounding box into 16x16-pixel tiles, so
-  // each ray tests only the faces that can cover its pixel. A face with a
-  // corner at or behind the near plane has no finite box: it goes in every tile.
-  constexpr uint32_t kTile = 16;
-  const uint32_t tiles_x = (view.width + kTile - 1) / kTile, tiles_y = (view.height + kTile - 1) / kTile;
-  std::vector<std::vector<uint32_t>> bins(size_t(tiles_x) * tiles_y);
+
+ private:
+  uint32_t tiles_x_ = 0;
+  std::vector<std::vector<uint32_t>> bins_;
+};
+
+FaceBins::FaceBins(const container::MeshData& mesh, const ViewSetup& view) {
+  tiles_x_ = (view.width + kTile - 1) / kTile;
+  const uint32_t tiles_y = (view.height + kTile - 1) / kTile;
+  bins_.resize(size_t(tiles_x_) * tiles_y);
   for (uint32_t f = 0; f < mesh.face_count(); ++f) {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     bool everywhere = false;
     for (int k = 0; k < 3; ++k) {
       const uint32_t i = mesh.indices[3 * f + k];
-      const auto q = to_camera(P, {mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]});
+      const auto q = to_camera(view.pose, {mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]});
       if (!(q[2] > view.near_plane)) {
         everywhere = true;
         break;
@@ -100,98 +93,138 @@ Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const 
     if (!everywhere && (x1 < 0 || y1 < 0 || x0 > view.width || y0 > view.height)) continue;
     const uint32_t tx0 = everywhere ? 0 : uint32_t(std::max(0.0, std::floor(x0 / kTile)));
     const uint32_t ty0 = everywhere ? 0 : uint32_t(std::max(0.0, std::floor(y0 / kTile)));
-    const uint32_t tx1 = everywhere ? tiles_x - 1 : std::min(tiles_x - 1, uint32_t(std::max(0.0, std::floor(x1 / kTile))));
+    const uint32_t tx1 = everywhere ? tiles_x_ - 1 : std::min(tiles_x_ - 1, uint32_t(std::max(0.0, std::floor(x1 / kTile))));
     const uint32_t ty1 = everywhere ? tiles_y - 1 : std::min(tiles_y - 1, uint32_t(std::max(0.0, std::floor(y1 / kTile))));
     for (uint32_t ty = ty0; ty <= ty1; ++ty)
-      for (uint32_t tx = tx0; tx <= tx1; ++tx) bins[size_t(ty) * tiles_x + tx].push_back(f);
+      for (uint32_t tx = tx0; tx <= tx1; ++tx) bins_[size_t(ty) * tiles_x_ + tx].push_back(f);
   }
+}
+
+// The nearest face a ray from `eye` along `dir` hits beyond the near plane,
+// with the hit's barycentrics (s, t) of corners 1 and 2.
+struct RayHit {
+  uint32_t face = UINT32_MAX;  // none
+  double s = 0, t = 0;
+};
+
+RayHit nearest_hit(const container::MeshData& mesh, const std::vector<uint32_t>& faces, const glm::dvec3& eye,
+                   const glm::dvec3& dir, double near_plane) {
+  RayHit hit;
+  double best = std::numeric_limits<double>::infinity();
+  for (uint32_t f : faces) {
+    const glm::dvec3 a = vertex(mesh, mesh.indices[3 * f]), b = vertex(mesh, mesh.indices[3 * f + 1]),
+                     cc = vertex(mesh, mesh.indices[3 * f + 2]);
+    const glm::dvec3 e1 = b - a, e2 = cc - a, pv = glm::cross(dir, e2);
+    const double det = glm::dot(e1, pv);
+    if (std::abs(det) < 1e-18) continue;  // ray parallel to the face
+    const double inv = 1.0 / det;         // det != 0 checked above
+    const glm::dvec3 tv = eye - a;
+    const double s = glm::dot(tv, pv) * inv;
+    if (s < 0 || s > 1) continue;
+    const glm::dvec3 qv = glm::cross(tv, e1);
+    const double t = glm::dot(dir, qv) * inv;
+    if (t < 0 || s + t > 1) continue;
+    const double dist = glm::dot(e2, qv) * inv;
+    if (dist > near_plane && dist < best) {
+      best = dist;
+      hit = {f, s, t};
+    }
+  }
+  return hit;
+}
+
+// What the shading of every pixel reads, decoded once per render.
+struct ShadingData {
+  decode::AlbedoAtlas albedo;  // empty without a diffuse section
+  decode::Lobe lobe;
+  std::vector<float> residual;  // channel-major atlas layers; empty when the mode needs none
+  std::vector<decode::ShadingLight> lights;
+};
+
+Result<ShadingData> shading_data(const container::ContainerView& c, const ViewSetup& view, bool need_residual,
+                                 double budget) {
+  ShadingData d;
+  if (c.diffuse) {
+    auto a = decode::decode_albedo(*c.diffuse);
+    if (!a) return a.error();
+    d.albedo = std::move(a.value());
+  }
+  if (c.specular) d.lobe = decode::decode_lobe(*c.specular);
+  if (need_residual) {
+    auto r = decode_residual_atlas_cpu(c, view.weights, budget);
+    if (!r) return r.error();
+    d.residual = std::move(r.value());
+  }
+  for (const FrameLight& l : view.lights)
+    d.lights.push_back({glm::vec3(l.position[0], l.position[1], l.position[2]),
+                        glm::vec3(float(l.intensity[0]), float(l.intensity[1]), float(l.intensity[2]))});
+  return d;
+}
+
+// The colour the fragment shader computes for a ray that hit `hit`.
+glm::vec3 shade_hit(const container::ContainerView& c, const ShadingData& d, const RayHit& hit, const glm::dvec3& eye,
+                    RenderMode mode) {
+  const container::MeshData& mesh = c.mesh;
+  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  const uint32_t i0 = mesh.indices[3 * hit.face], i1 = mesh.indices[3 * hit.face + 1], i2 = mesh.indices[3 * hit.face + 2];
+  const double hs = hit.s, ht = hit.t, w0 = 1 - hs - ht;
+  const glm::vec3 pos(w0 * vertex(mesh, i0) + hs * vertex(mesh, i1) + ht * vertex(mesh, i2));
+  auto nrm = [&](uint32_t i) { return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]); };
+  const glm::dvec3 nd = w0 * nrm(i0) + hs * nrm(i1) + ht * nrm(i2);
+  const double nl = glm::length(nd);
+  const glm::vec3 n = nl > 1e-20 ? glm::vec3(nd / nl) : glm::vec3(0.0f);  // zero normal: no reflection
+  const float* uv = &mesh.corner_uvs[6 * hit.face];
+  const double u = w0 * uv[0] + hs * uv[2] + ht * uv[4], v = w0 * uv[1] + hs * uv[3] + ht * uv[5];
+  // Bilinear inside the face's patch, as wtex-eval and shade.frag
+  // (common/decode/patch_lookup.h); patch coordinates = barycentrics × m.
+  const container::PatchOrigin o = c.atlas.origins[hit.face];
+  const decode::PatchFootprint foot = decode::patch_footprint(int(m), float(u * W - o.x), float(v * H - o.y));
+  auto lookup = [&](auto&& texel) {
+    return decode::patch_bilinear(foot, [&](int x, int y) { return texel(o.x + uint32_t(x), o.y + uint32_t(y)); });
+  };
+  glm::vec3 kd(0.0f);
+  if (!d.albedo.rgb.empty())
+    for (int ch = 0; ch < 3; ++ch) kd[ch] = lookup([&](uint32_t x, uint32_t y) { return d.albedo.at(x, y, uint32_t(ch)); });
+  const glm::dvec3 vd = eye - glm::dvec3(pos);
+  const double vl = glm::length(vd);
+  const glm::vec3 V = vl > 1e-10 ? glm::vec3(vd / vl) : glm::vec3(0.0f);  // camera at the point: no direction
+  const decode::PointReflection refl = decode::reflect_point_lights(pos, n, V, kd, d.lobe, d.lights);
+  glm::vec3 r(0.0f);
+  if (!d.residual.empty())
+    for (int ch = 0; ch < 3; ++ch)
+      r[ch] = lookup([&](uint32_t x, uint32_t y) { return d.residual[(size_t(ch) * H + y) * W + x]; });
+  switch (mode) {
+    case RenderMode::Model: return refl.diffuse + refl.specular;
+    case RenderMode::Residual: return glm::vec3(0.5f) + r;
+    case RenderMode::Diffuse: return refl.diffuse;
+    case RenderMode::Specular: return refl.specular;
+    default: return refl.diffuse + refl.specular + r;
+  }
+}
+
+}  // namespace
+
+Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const ViewSetup& view, RenderMode mode,
+                                       double budget) {
+  const container::MeshData& mesh = c.mesh;
+  if (mesh.normals.empty() || mesh.corner_uvs.empty())
+    return make_error(ErrorCode::InvalidData, "the mesh has no normals or no atlas UVs");
+  auto data = shading_data(c, view, mode == RenderMode::Full || mode == RenderMode::Residual, budget);
+  if (!data) return data.error();
+  CpuRender out{ImageF(int(view.width), int(view.height), 3), ImageF(int(view.width), int(view.height), 1)};
+  const auto& P = view.pose;
+  const glm::dvec3 eye(view.camera_position[0], view.camera_position[1], view.camera_position[2]);
+  const FaceBins bins(mesh, view);
   for (uint32_t py = 0; py < view.height; ++py)
     for (uint32_t px = 0; px < view.width; ++px) {
       // Ray through the pixel centre (OpenCV: u = fx x/z + cx), in object space.
       const glm::dvec3 dc((px + 0.5 - view.cx) / view.fx, (py + 0.5 - view.cy) / view.fy, 1.0);  // fx, fy > 0
       const glm::dvec3 dir(P[0] * dc.x + P[4] * dc.y + P[8] * dc.z, P[1] * dc.x + P[5] * dc.y + P[9] * dc.z,
                            P[2] * dc.x + P[6] * dc.y + P[10] * dc.z);
-      double best = std::numeric_limits<double>::infinity();
-      uint32_t hit = UINT32_MAX;
-      double hs = 0, ht = 0;
-      for (uint32_t f : bins[size_t(py / kTile) * tiles_x + px / kTile]) {
-        const glm::dvec3 a = vtx(mesh.indices[3 * f]), b = vtx(mesh.indices[3 * f + 1]), cc = vtx(mesh.indices[3 * f + 2]);
-        const glm::dvec3 e1 = b - a, e2 = cc - a, pv = glm::cross(dir, e2);
-        const double det = glm::dot(e1, pv);
-        if (std::abs(det) < 1e-18) continue;  // ray parallel to the face
-        const double inv = 1.0 / det;         // det != 0 checked above
-        const glm::dvec3 tv = eye - a;
-        const double s = glm::dot(tv, pv) * inv;
-        if (s < 0 || s > 1) continue;
-        const glm::dvec3 qv = glm::cross(tv, e1);
-        const double t = glm::dot(dir, qv) * inv;
-        if (t < 0 || s + t > 1) continue;
-        const double dist = glm::dot(e2, qv) * inv;
-        if (dist > view.near_plane && dist < best) {
-          best = dist;
-          hit = f;
-          hs = s;
-          ht = t;
-        }
-      }
-      if (hit == UINT32_MAX) continue;
+      const RayHit hit = nearest_hit(mesh, bins.at(px, py), eye, dir, view.near_plane);
+      if (hit.face == UINT32_MAX) continue;
       out.coverage.at(int(px), int(py), 0) = 1.0f;
-      const uint32_t i0 = mesh.indices[3 * hit], i1 = mesh.indices[3 * hit + 1], i2 = mesh.indices[3 * hit + 2];
-      const double w0 = 1 - hs - ht;
-      glm::vec3 pos(w0 * vtx(i0) + hs * vtx(i1) + ht * vtx(i2));
-      auto nrm = [&](uint32_t i) { return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]); };
-      glm::dvec3 nd = w0 * nrm(i0) + hs * nrm(i1) + ht * nrm(i2);
-      const double nl = glm::length(nd);
-      const glm::vec3 n = nl > 1e-20 ? glm::vec3(nd / nl) : glm::vec3(0.0f);  // zero normal: no reflection
-      const float* uv = &mesh.corner_uvs[6 * hit];
-      const double u = w0 * uv[0] + hs * uv[2] + ht * uv[4], v = w0 * uv[1] + hs * uv[3] + ht * uv[5];
-      // Bilinear inside the face's patch, as wtex-eval and shade.frag: patch
-      // coordinates = barycentrics × m, texel centres at + 1/2, clamped to
-      // the patch; m >= 2 (atlas-checked), so x0 + 1 and y0 + 1 stay inside.
-      const container::PatchOrigin o = c.atlas.origins[hit];
-      const float fx = std::clamp(float(u * W - o.x) - 0.5f, 0.0f, float(m - 1));
-      const float fy = std::clamp(float(v * H - o.y) - 0.5f, 0.0f, float(m - 1));
-      const int x0 = std::min(int(fx), int(m) - 2), y0 = std::min(int(fy), int(m) - 2);
-      const float ax = fx - float(x0), ay = fy - float(y0);
-      const uint32_t tx = o.x + uint32_t(x0), ty = o.y + uint32_t(y0);
-      auto bilinear = [&](auto&& get) {
-        return (1 - ay) * ((1 - ax) * get(tx, ty) + ax * get(tx + 1, ty)) +
-               ay * ((1 - ax) * get(tx, ty + 1) + ax * get(tx + 1, ty + 1));
-      };
-      glm::vec3 kd(0.0f);
-      if (!albedo.rgb.empty())
-        for (int ch = 0; ch < 3; ++ch)
-          kd[ch] = bilinear([&](uint32_t x, uint32_t y) { return albedo.at(x, y, uint32_t(ch)); });
-      const glm::dvec3 vd = eye - glm::dvec3(pos);
-      const double vl = glm::length(vd);
-      const glm::vec3 V = vl > 1e-10 ? glm::vec3(vd / vl) : glm::vec3(0.0f);  // camera at the point: no direction
-      glm::vec3 diffuse(0.0f), specular(0.0f);
-      if (glm::dot(n, V) > 0.0f)
-        for (const FrameLight& l : view.lights) {
-          const glm::vec3 ld = glm::vec3(l.position[0], l.position[1], l.position[2]) - pos;
-          const float l2 = glm::dot(ld, ld);
-          const glm::vec3 L = l2 > 1e-20f ? ld / std::sqrt(l2) : glm::vec3(0.0f);  // light at the point: no direction
-          for (int ch = 0; ch < 3; ++ch) {
-            const float li = float(l.intensity[ch]);
-            diffuse[ch] += li * brdf::lambert(n, L, V, kd[ch]);
-            if (lobe.model == container::SpecularModel::SimplifiedTorranceSparrow)
-              specular[ch] += li * brdf::torrance_sparrow_simple(n, L, V, lobe.ks[ch], lobe.sigma);
-            else if (lobe.model == container::SpecularModel::TorranceSparrow)
-              specular[ch] += li * brdf::torrance_sparrow_full(n, L, V, lobe.ks[ch], lobe.sigma, lobe.fresnel_ior);
-          }
-        }
-      glm::vec3 r(0.0f);
-      if (need_residual)
-        for (int ch = 0; ch < 3; ++ch)
-          r[ch] = bilinear([&](uint32_t x, uint32_t y) { return residual[(size_t(ch) * H + y) * W + x]; });
-      glm::vec3 color;
-      switch (mode) {
-        case RenderMode::Model: color = diffuse + specular; break;
-        case RenderMode::Residual: color = glm::vec3(0.5f) + r; break;
-        case RenderMode::Diffuse: color = diffuse; break;
-        case RenderMode::Specular: color = specular; break;
-        default: color = diffuse + specular + r; break;
-      }
+      const glm::vec3 color = shade_hit(c, data.value(), hit, eye, mode);
       for (int ch = 0; ch < 3; ++ch) out.color.at(int(px), int(py), ch) = color[ch];
     }
   return out;

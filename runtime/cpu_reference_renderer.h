@@ -1,7 +1,9 @@
 // Image-space CPU reference render of a container for one view (Vulkan-free):
-// a ray per pixel centre, nearest hit over all faces, the same nearest-texel
-// lookup and reflection model as the fragment shader, with common/brdf and
-// the CPU residual decode (BlockDecoder, blended over the view's weights).
+// a ray per pixel centre, nearest hit over all faces, the same clamped
+// bilinear patch lookup (common/decode/patch_lookup.h) and reflection model
+// over the lights (common/decode/point_light_shading.h) as the fragment
+// shader, and the CPU residual decode (BlockDecoder, blended over the view's
+// weights).
 #pragma once
 
 #include "common/container/container_reader.h"

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "common/core/parallel.h"
+#include "common/decode/patch_lookup.h"
 #include "common/image/exr_io.h"
 
 namespace wtex::encoder {
@@ -29,19 +30,6 @@ bool barycentric(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, con
   s = (d22 * r1 - d12 * r2) / det;
   t = (d11 * r2 - d12 * r1) / det;
   return true;
-}
-
-// Bilinear lookup of a per-texel quantity of one face at continuous patch
-// coordinates (texel centres at integer + ½), clamped to the patch.
-template <typename Get>
-auto patch_bilinear(int m, float u, float v, const Get& get) {
-  const float fx = std::clamp(u - 0.5f, 0.0f, static_cast<float>(m - 1));
-  const float fy = std::clamp(v - 0.5f, 0.0f, static_cast<float>(m - 1));
-  // m >= 2 (make_atlas_layout), so x0 + 1 and y0 + 1 stay inside the patch.
-  const int x0 = std::min(static_cast<int>(fx), m - 2), y0 = std::min(static_cast<int>(fy), m - 2);
-  const int x1 = x0 + 1, y1 = y0 + 1;
-  const float ax = fx - static_cast<float>(x0), ay = fy - static_cast<float>(y0);
-  return (1 - ay) * ((1 - ax) * get(x0, y0) + ax * get(x1, y0)) + ay * ((1 - ax) * get(x0, y1) + ax * get(x1, y1));
 }
 
 }  // namespace
@@ -97,12 +85,12 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
             const glm::vec3 n = glm::normalize((1 - bs - bt) * s.mesh.normals[i0] + bs * s.mesh.normals[i1] + bt * s.mesh.normals[i2]);
             if (!std::isfinite(n.x)) continue;  // normals cancelling out: no shading direction
             const float u = bs * static_cast<float>(m), v = bt * static_cast<float>(m);
-            const glm::vec3 kd = patch_bilinear(m, u, v, [&](int x, int y) { return albedo[s.geometry.index(f, x, y)]; });
+            const glm::vec3 kd = decode::patch_bilinear(m, u, v, [&](int x, int y) { return albedo[s.geometry.index(f, x, y)]; });
             observation_geometry(p, n, s.setup.view_centres[gp.view], s.setup.lights[h.grid], nullptr, lobe.model, lobe.eta, geo);
             glm::vec3 pred = evaluate_reflection(kd, lobe, geo);
             for (int c = 0; c < 3; ++c)
               if (!res[c].empty())
-                pred[c] += patch_bilinear(m, u, v, [&](int x, int y) {
+                pred[c] += decode::patch_bilinear(m, u, v, [&](int x, int y) {
                   return res[c][(static_cast<size_t>(x) * m + y) * G + h.grid];
                 });
             // The input at this pixel, separated like the texel samples.
