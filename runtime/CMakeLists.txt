@@ -9,13 +9,16 @@ set(wtex_shader_dir ${PROJECT_SOURCE_DIR}/shaders)
 set(wtex_shader_out ${CMAKE_CURRENT_BINARY_DIR}/generated/wtex_shaders)
 file(MAKE_DIRECTORY ${wtex_shader_out})
 set(wtex_shader_headers)
+# What the shaders include: written once for C++ and GLSL.
+set(wtex_shader_headers_in ${wtex_shader_dir}/runtime_layout.h ${wtex_shader_dir}/decode_layout.h
+    ${wtex_shader_dir}/brdf_constants.h ${wtex_shader_dir}/brdf.glsl)
 foreach(src residual_decode.comp patch_decode.comp mesh.vert shade.frag brdf_probe.comp)
   string(REPLACE "." "_" var ${src})
   set(header ${wtex_shader_out}/${var}.h)
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${WTEX_GLSLANG} -V --target-env vulkan1.1 --vn ${var} -o ${header} ${wtex_shader_dir}/${src}
-    DEPENDS ${wtex_shader_dir}/${src} ${wtex_shader_dir}/runtime_layout.h ${wtex_shader_dir}/brdf.glsl
+    DEPENDS ${wtex_shader_dir}/${src} ${wtex_shader_headers_in}
     COMMENT "glslangValidator ${src}"
     VERBATIM)
   list(APPEND wtex_shader_headers ${header})
@@ -37,7 +40,7 @@ foreach(cfg "8;3;3;4" "16;3;3;4")
             ${gen} ${m} ${lx} ${ly} ${taps}
     COMMAND ${WTEX_GLSLANG} -V --target-env vulkan1.1 -I${wtex_shader_dir} --vn ${var} -o ${header} ${gen}
     DEPENDS ${wtex_shader_dir}/patch_decode.comp ${wtex_shader_dir}/gen/unroll_patch_decode.py
-            ${wtex_shader_dir}/runtime_layout.h
+            ${wtex_shader_headers_in}
     COMMENT "unrolled patch decode m=${m} levels ${lx},${ly} taps ${taps}"
     VERBATIM)
   list(APPEND wtex_shader_headers ${header})

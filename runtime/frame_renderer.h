@@ -15,9 +15,9 @@ namespace wtex::runtime {
 
 // The colour target's format (--frame-format). Half keeps 11 significant
 // bits (within 2^-10 relative: Vulkan lets the write round toward zero;
-// far below an 8-bit PNG step); Float keeps the shader's float32 result
-// for EXR output and made the fish draw 6-15 % slower on llvmpipe
-// (docs/performance.md).
+// far below an 8-bit PNG step) and halves the bytes every pixel writes;
+// Float keeps the shader's float32 result for EXR output (bench_runtime
+// times the two; docs/performance.md).
 enum class FrameFormat { Half, Float };
 // "half" / "float"; InvalidArgument names the option otherwise.
 Result<FrameFormat> parse_frame_format(const std::string& name);

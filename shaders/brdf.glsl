@@ -4,18 +4,10 @@
 #ifndef WTEX_BRDF_GLSL
 #define WTEX_BRDF_GLSL
 
-// conventions.h kDegenerateHalfLength: |L+V| below this means L ≈ −V.
-const float kDegenerateHalfLength = 1e-6;
-// conventions.h kMinGaussianSigma: keeps 2σ² a normal float (no 0/0 at α = 0).
-const float kMinGaussianSigma = 1e-4;
-// conventions.h kMinCosine: N·L or N·V at or below this is grazing (the terms
-// return 0); keeps a GPU that flushes denormals and the CPU on the same side.
-const float kMinCosine = 1e-30;
-
-// conventions.h kMinDirectionLength / kMinNormalLength: shorter vectors have
-// no direction (a light or camera at the point, a normal that cancelled).
-const float kMinDirectionLength = 1e-10;
-const float kMinNormalLength = 1e-20;
+// kDegenerateHalfLength, kMinGaussianSigma, kMinCosine, kMinDirectionLength
+// and kMinNormalLength: the constants of common/brdf, from the header both
+// languages include.
+#include "brdf_constants.h"
 // Largest finite float: rejects infinite inputs in normalize_or_zero.
 const float kFloatMax = 3.40282347e38;
 
@@ -23,9 +15,10 @@ const float kFloatMax = 3.40282347e38;
 // where acos(a·b) loses half its digits. GLSL leaves atan(0, 0) undefined, so
 // a zero vector returns 0 explicitly (as angles.cpp does).
 //
-// The atan2 is written out for accuracy: llvmpipe's built-in is off by up to
-// 3.3e-6 rad on the hard cases of tests/stability/brdf, this by 2.4e-7, and
-// it is the same on every device; it draws as fast (bench_draw_variants).
+// The atan2 is written out for accuracy: a driver's built-in atan may be
+// less accurate than the 1e-6 rad tests/stability/brdf allows (llvmpipe's
+// is, on its hard cases), while this polynomial is the same on every device
+// (bench_draw_variants times the two).
 // With s = |a×b| >= 0 the angle is atan(q) or π/2 − atan(q) for
 // q = min(s, |c|) / max(s, |c|) in [0, 1], reflected to π − angle when c < 0.
 // atan(q) = q P(q²), P of degree 7 fitted to atan(q)/q on Chebyshev nodes

@@ -11,10 +11,11 @@
 //   2. the 2-D inverse DWT of that patch (periodized, per-axis levels);
 //   3. scale by the block scale and write the patch into the residual atlas.
 #include "runtime_layout.h"
+#include "decode_layout.h"
 
-// One invocation per block, 32 per workgroup: few workgroups (llvmpipe pays
+// One invocation per block, WTEX_PATCH_DECODE_GROUP_SIZE per workgroup: few workgroups (llvmpipe pays
 // per workgroup), and the whole patch stays private to one invocation.
-layout(local_size_x = 32) in;
+layout(local_size_x = WTEX_PATCH_DECODE_GROUP_SIZE) in;
 layout(constant_id = 0) const uint PATCH = 16u;    // m
 layout(constant_id = 1) const uint LEVELS_X = 3u;  // levels of axis 0 (x)
 layout(constant_id = 2) const uint LEVELS_Y = 3u;  // levels of axis 1 (y)
@@ -22,7 +23,7 @@ layout(constant_id = 3) const uint TAPS = 4u;      // filter length F (db1 2, db
 // Entry values are int32 times the block scale (QuantizedInt32, and Compact
 // as the reader expands it) rather than float32 bits; fixed per container.
 layout(constant_id = 4) const bool QUANTIZED = true;
-// Entries regrouped by the CPU once per budget (ResidualDecoder::set_budget):
+// Entries regrouped by the CPU once per budget (SeparableDecoder::set_budget):
 // each block's budget prefix sorted by sample index, as (packed index, float
 // value bits), with per-block offsets per sample. A view then visits only
 // the samples its row does not zero (about a third of them for one
@@ -35,7 +36,7 @@ layout(constant_id = 5) const bool GROUPED = true;
 // as IEEE binary16 in the low 16 bits; half the bytes of (index, float).
 layout(constant_id = 6) const bool FP16 = false;
 // The residual atlas is the packed LINEAR RGBA32F image whose memory
-// binding 10 aliases (CPU devices, GpuContainer::residual_aliased): texels
+// WTEX_SEPARABLE_ATLAS_TEXELS aliases (CPU devices, GpuContainer::residual_aliased): texels
 // are written with buffer stores, which llvmpipe runs far faster than
 // imageStore, and each block writes its own channel of them (an imageStore
 // writes all four and would overwrite the face's other channels).
@@ -45,32 +46,32 @@ layout(push_constant) uniform Push { PatchDecodePush pc; };
 // BlockRecord of common/container/format.h as 8 uints: face, channel,
 // first_entry (lo, hi), entry_count, scale bits, reserved x2. GROUPED: the
 // records of the bound chunk's blocks only, the first being block_base.
-layout(std430, set = 0, binding = 0) readonly buffer Blocks { uint blocks[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_BLOCKS) readonly buffer Blocks { uint blocks[]; };
 // EntryRecord: (packed index, value bits).
-layout(std430, set = 0, binding = 1) readonly buffer Entries { uvec2 entries[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ENTRIES) readonly buffer Entries { uvec2 entries[]; };
 // Entries each block uses under the current budget (CPU computes it once per budget).
-layout(std430, set = 0, binding = 2) readonly buffer Limits { uint limits[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_LIMITS) readonly buffer Limits { uint limits[]; };
 // The view's synthesis row over the padded flat sample index; GROUPED: its
 // nonzero (sample, weight bits) pairs, pc.active_count of them.
-layout(std430, set = 0, binding = 3) readonly buffer Row { uint row_bits[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ROW) readonly buffer Row { uint row_bits[]; };
 // Patch origin (x, y) per face.
-layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ORIGINS) readonly buffer Origins { uint origins[]; };
 // The tiled atlas (not ATLAS_BUFFER): one layer per residual channel and
 // atlas slot (layer 3 × slot + channel), blocks of one face write different
 // channels.
-layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
+layout(set = 0, binding = WTEX_DECODE_ATLAS_IMAGE, r32f) uniform writeonly image2DArray residual;
 // The blocks to decode this view (all of them, or those not culled).
-layout(std430, set = 0, binding = 6) readonly buffer DecodeList { uint decode_list[]; };
+layout(std430, set = 0, binding = WTEX_SEPARABLE_DECODE_LIST) readonly buffer DecodeList { uint decode_list[]; };
 // GROUPED: block b's entries of sample s are grouped_entries[o[s] .. o[s+1])
-// with o = sample_offset[(b - block_base) * (S + 1) ...]: bindings 7-9 hold
+// with o = sample_offset[(b - block_base) * (S + 1) ...]: these three bindings hold
 // one chunk of blocks (runtime/entry_chunks.h), offsets relative to it.
-layout(std430, set = 0, binding = 7) readonly buffer SampleOffsets { uint sample_offset[]; };
-layout(std430, set = 0, binding = 8) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
+layout(std430, set = 0, binding = WTEX_SEPARABLE_SAMPLE_OFFSETS) readonly buffer SampleOffsets { uint sample_offset[]; };
+layout(std430, set = 0, binding = WTEX_SEPARABLE_GROUPED_ENTRIES) readonly buffer GroupedEntries { uvec2 grouped_entries[]; };
 // FP16: the same grouping, one packed uint per entry.
-layout(std430, set = 0, binding = 9) readonly buffer GroupedHalfEntries { uint grouped_half[]; };
+layout(std430, set = 0, binding = WTEX_SEPARABLE_GROUPED_HALF) readonly buffer GroupedHalfEntries { uint grouped_half[]; };
 // ATLAS_BUFFER: the texels of the atlas slot written (a dynamic window of
 // the aliasing buffer; PatchDecodePush addressing).
-layout(std430, set = 0, binding = 10) writeonly buffer AtlasTexels { float atlas_texels[]; };
+layout(std430, set = 0, binding = WTEX_SEPARABLE_ATLAS_TEXELS) writeonly buffer AtlasTexels { float atlas_texels[]; };
 
 const uint MM = PATCH * PATCH;
 const bool POW2 = (PATCH & (PATCH - 1u)) == 0u;
@@ -105,7 +106,7 @@ void main() {
       if (FP16) {
         for (uint k = sample_offset[base + si]; k < k1; ++k) {
           uint e = grouped_half[k];
-          uint pos = e >> 16u;
+          uint pos = fp16_entry_position(e);
           cs[(pos & x_mask) * PATCH + ((pos >> pc.x_bits) & y_mask)] += unpackHalf2x16(e).x * w;
         }
       } else {

@@ -8,15 +8,16 @@
 // weights of the sampling axes. O(entries * m*m) per block, no atomics, no
 // shared memory.
 #include "runtime_layout.h"
+#include "decode_layout.h"
 
 // One workgroup per (face, channel) block; its 64 invocations stride over
 // the m*m patch texels (m = 8: one each, m = 16: four). Every invocation
 // walks the same entry list (uniform loads) and reads an entry's table row
 // at consecutive addresses across the group, which vectorizes on llvmpipe's
 // SIMD lanes and coalesces on a GPU. No private arrays, no shared memory, no
-// atomics. (One invocation per block in 32-wide groups, with an m*m private
-// accumulator, measured 3-5x slower on llvmpipe: per-lane gathers from
-// unrelated table rows and a spilled array.)
+// atomics. (One invocation per block with an m*m private accumulator would
+// gather from unrelated table rows in every lane and spill the array to
+// scratch memory: llvmpipe ran that layout several times slower.)
 layout(local_size_x = 64) in;
 layout(constant_id = 0) const uint PATCH = 8u;  // m, the atlas patch size
 // Entry values are int32 times the block scale (QuantizedInt32, and Compact
@@ -26,22 +27,22 @@ layout(constant_id = 1) const bool QUANTIZED = true;
 layout(push_constant) uniform Push { DecodePush pc; };
 // BlockRecord of common/container/format.h as 8 uints: face, channel,
 // first_entry (lo, hi), entry_count, scale bits, reserved x2.
-layout(std430, set = 0, binding = 0) readonly buffer Blocks { uint blocks[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_BLOCKS) readonly buffer Blocks { uint blocks[]; };
 // EntryRecord: (packed index, value bits).
-layout(std430, set = 0, binding = 1) readonly buffer Entries { uvec2 entries[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ENTRIES) readonly buffer Entries { uvec2 entries[]; };
 // Entries each block uses under the current budget (CPU computes it once per budget).
-layout(std430, set = 0, binding = 2) readonly buffer Limits { uint limits[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Table { float table[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_LIMITS) readonly buffer Limits { uint limits[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ROW) readonly buffer Table { float table[]; };
 // Patch origin (x, y) per face.
-layout(std430, set = 0, binding = 4) readonly buffer Origins { uint origins[]; };
+layout(std430, set = 0, binding = WTEX_DECODE_ORIGINS) readonly buffer Origins { uint origins[]; };
 // The tiled atlas (not ATLAS_BUFFER): one layer per residual channel,
 // blocks of one face write different channels.
-layout(set = 0, binding = 5, r32f) uniform writeonly image2DArray residual;
-// The packed LINEAR RGBA32F atlas whose slot 0 binding 6 aliases (CPU
+layout(set = 0, binding = WTEX_DECODE_ATLAS_IMAGE, r32f) uniform writeonly image2DArray residual;
+// The packed LINEAR RGBA32F atlas whose slot 0 WTEX_MALLAT_ATLAS_TEXELS aliases (CPU
 // devices, GpuContainer::residual_aliased): each block writes its own
 // channel with buffer stores (an imageStore writes all four channels).
 layout(constant_id = 2) const bool ATLAS_BUFFER = false;
-layout(std430, set = 0, binding = 6) writeonly buffer AtlasTexels { float atlas_texels[]; };
+layout(std430, set = 0, binding = WTEX_MALLAT_ATLAS_TEXELS) writeonly buffer AtlasTexels { float atlas_texels[]; };
 
 const uint MM = PATCH * PATCH;
 

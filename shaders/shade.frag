@@ -20,18 +20,17 @@ layout(constant_id = 2) const bool HW_FILTER = true;
 // nothing (runtime/viewer.h).
 layout(constant_id = 3) const uint RESIDUAL_SLOTS = 1u;
 // Lights that are on (frame.light_count), as a constant so the loop unrolls
-// and each light's uniforms are loaded at a fixed offset: with a runtime
-// bound llvmpipe indexes the light arrays per lane, and the fish draw at
-// 1280x720 took 16-21 % longer (bench_draw_variants; docs/performance.md,
-// "Draw costs, in one process"). FrameRenderer builds the pipelines of a
-// count on first use.
+// and each light's uniforms are loaded at a fixed offset: with a bound read
+// from the uniform buffer llvmpipe indexes the light arrays per lane, which
+// costs draw time (bench_draw_variants measures it; docs/performance.md).
+// FrameRenderer builds the pipelines of a count on first use.
 layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
 // The residual atlas layout (runtime/gpu_container.h): packed, slot k is
 // layer k with the channels in RGB, one fetch per slot; otherwise (the
 // tiled atlas) channel c of slot k is layer 3k + c, a fetch per channel.
-// On llvmpipe a fetch costs about in proportion to its channels: one slot
-// draws as fast either way, two slots 4-6 % faster packed (fish, 1280x720;
-// docs/performance.md, "One fetch per residual slot").
+// Packed saves fetches where a fetch costs more than its channels (a CPU
+// device: each fetch runs the sampler's addressing and filtering once);
+// docs/performance.md, "One fetch per residual slot", has the figures.
 layout(constant_id = 5) const bool PACKED_RESIDUAL = false;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };

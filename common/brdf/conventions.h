@@ -21,37 +21,14 @@
 // undefined). docs/stability.md lists the cases and their tests.
 #pragma once
 
+// kDegenerateHalfLength, kMinGaussianSigma, kMinDirectionLength,
+// kMinNormalLength and kMinCosine: written once for C++ and the shaders.
+#include "shaders/brdf_constants.h"
+
 namespace wtex::brdf {
-
-// |L + V| below this means L and V are (nearly) opposite and H = (L+V)/|L+V|
-// is dominated by rounding: the terms that need H return 0 there.
-inline constexpr float kDegenerateHalfLength = 1e-6f;
-
-// Roughness floor (radians) for the Gaussian lobe exp(-α²/2σ²): with σ = 0 and
-// α = 0 the exponent would be 0/0. 1e-4 rad keeps 2σ² = 2e-8, a normal fp32
-// number, and is already narrower than any camera pixel's footprint.
-inline constexpr float kMinGaussianSigma = 1e-4f;
 
 // Ward roughness floor: 1/(4π αx αy) stays below ~8e4 (finite in fp32 and in
 // the fp16 range used for storage) and (H·X/αx)² never forms 0·∞ at H = N.
 inline constexpr float kMinWardAlpha = 1e-3f;
-
-// Shading inputs (angles.h normalize_or_zero / direction_or_zero): a vector
-// shorter than this has no direction and becomes the zero vector, so every
-// term then returns 0 (its N·L or N·V is 0). Directions between points (a
-// light or the camera at the surface point) use 1e-10 object units; an
-// interpolated normal that cancelled on a crease uses 1e-20. Both are far
-// above the fp32 subnormal range (~1.2e-38), where a GPU that flushes
-// denormals to zero and the CPU would disagree.
-inline constexpr float kMinDirectionLength = 1e-10f;
-inline constexpr float kMinNormalLength = 1e-20f;
-
-// Cosines (N·L, N·V) at or below this count as grazing: the terms return 0.
-// Subnormal cosines lose precision (eq. 9 came out 9% low at N·V = 1e-44),
-// overflow Oren–Nayar's tan β = sin/cos (NaN), and a GPU that flushes
-// denormals would return 0 where the CPU keeps eq. 9's O(1) F·G/cos θ_r.
-// 1e-30 is 23 orders below what rounding of unit vectors resolves (~6e-8),
-// so nothing measurable is lost.
-inline constexpr float kMinCosine = 1e-30f;
 
 }  // namespace wtex::brdf

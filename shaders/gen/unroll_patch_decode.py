@@ -3,7 +3,8 @@
 copy and atlas writes are unrolled for one (m, levels x, levels y, taps)
 configuration, so every patch index is a compile-time constant and the
 patch lives in registers (llvmpipe keeps indirectly indexed private arrays
-in per-lane scratch memory, which made the loop version ~10x slower).
+in per-lane scratch memory, and every access of the loop version goes
+through it).
 
 The unrolled code is the same periodized synthesis step as the generic
 loop in patch_decode.comp:

@@ -9,7 +9,7 @@ add_custom_command(
   OUTPUT ${stability_probe_header}
   COMMAND ${WTEX_GLSLANG} -V --target-env vulkan1.1 --vn brdf_stability_probe_comp -o ${stability_probe_header}
           ${stability_probe_src}
-  DEPENDS ${stability_probe_src} ${PROJECT_SOURCE_DIR}/shaders/brdf.glsl
+  DEPENDS ${stability_probe_src} ${PROJECT_SOURCE_DIR}/shaders/brdf.glsl ${PROJECT_SOURCE_DIR}/shaders/brdf_constants.h
   COMMENT "glslangValidator brdf_stability_probe.comp"
   VERBATIM)
 add_custom_target(stability_probe_shader DEPENDS ${stability_probe_header})
