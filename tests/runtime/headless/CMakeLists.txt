@@ -3,7 +3,7 @@
 # names a driver) and run with validation on.
 wtex_add_test(test_view_interpolation
   SOURCES view_interpolation_test.cpp synthesis_table_test.cpp sample_synthesis_test.cpp entry_chunks_test.cpp
-          screen_rect_test.cpp
+          screen_rect_test.cpp atlas_slots_test.cpp
   LIBS wtex_runtime_cpu)
 
 wtex_add_test(test_runtime_vulkan
