@@ -57,6 +57,7 @@ add_library(wtex_runtime_cpu STATIC
   entry_chunks.cpp
   screen_rect.cpp
   atlas_slots.cpp
+  grouped_entries.cpp
   cpu_reference_renderer.cpp
 )
 target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_brdf wtex_image wtex_wavelet wtex_core
