@@ -68,9 +68,14 @@ add_library(wtex_runtime STATIC
   vk_resources.cpp
   pipeline_util.cpp
   gpu_container.cpp
+  decode_resources.cpp
   residual_decoder.cpp
+  separable_decoder.cpp
+  mallat_decoder.cpp
   frame_renderer.cpp
+  frame_loop.cpp
   headless_presenter.cpp
+  headless_frames.cpp
   viewer.cpp
 )
 add_dependencies(wtex_runtime wtex_shaders)

@@ -3,7 +3,7 @@
 // bytes (128 MiB on lavapipe), and a large container's entries exceed it.
 // A chunk is a run of consecutive blocks whose grouped entries and
 // per-sample offsets each fit one binding; the decode dispatches once per
-// chunk with that chunk's buffers bound (runtime/residual_decoder.h).
+// chunk with that chunk's buffers bound (runtime/separable_decoder.h).
 // Vulkan-free, so the planning is unit-tested on its own.
 #pragma once
 

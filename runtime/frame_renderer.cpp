@@ -4,6 +4,7 @@
 
 #include "common/container/float16.h"
 #include "runtime/pipeline_util.h"
+#include "runtime/vk_object.h"
 #include "wtex_shaders/mesh_vert.h"
 #include "wtex_shaders/shade_frag.h"
 
@@ -48,15 +49,26 @@ Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx,
 Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   width_ = width;
   height_ = height;
-  auto c = create_image(ctx_, width, height, 1, color_format_,
-                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+  auto c = create_image(ctx_,
+                        {width, height, 1, color_format_,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+                        "frame colour target");
   if (!c) return c.error();
   color_ = std::move(c.value());
-  auto d = create_image(ctx_, width, height, 1, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT);
+  auto d = create_image(ctx_,
+                        {width, height, 1, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                         VK_IMAGE_ASPECT_DEPTH_BIT},
+                        "frame depth target");
   if (!d) return d.error();
   depth_ = std::move(d.value());
+  WTEX_TRY(create_render_pass());
+  WTEX_TRY(create_framebuffer());
+  last_drawn_ = full_rect(width, height);
+  area_ = drawn_ = last_drawn_;
+  return ok_status();
+}
 
+Status FrameRenderer::create_render_pass() {
   VkAttachmentDescription att[2]{};
   att[0].format = color_format_;
   att[0].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -107,18 +119,22 @@ Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   VkDevice dev = ctx_.device();
   VkRenderPass pass;
   WTEX_VK(vkCreateRenderPass(dev, &rp, nullptr, &pass), "vkCreateRenderPass");
-  pass_ = VkOwner<VkRenderPass>(pass, [dev](VkRenderPass h) { vkDestroyRenderPass(dev, h, nullptr); });
+  pass_ = own(ctx_, pass, "draw render pass");
+  return ok_status();
+}
+
+Status FrameRenderer::create_framebuffer() {
   VkImageView views[2] = {color_.view, depth_.view};
   VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fb.renderPass = pass;
+  fb.renderPass = pass_;
   fb.attachmentCount = 2;
   fb.pAttachments = views;
-  fb.width = width;
-  fb.height = height;
+  fb.width = width_;
+  fb.height = height_;
   fb.layers = 1;
   VkFramebuffer f;
-  WTEX_VK(vkCreateFramebuffer(dev, &fb, nullptr, &f), "vkCreateFramebuffer");
-  framebuffer_ = VkOwner<VkFramebuffer>(f, [dev](VkFramebuffer h) { vkDestroyFramebuffer(dev, h, nullptr); });
+  WTEX_VK(vkCreateFramebuffer(ctx_.device(), &fb, nullptr, &f), "vkCreateFramebuffer");
+  framebuffer_ = own(ctx_, f, "draw framebuffer");
   // The layouts the pass starts from; the first frame clears the whole
   // target (last_drawn_), so the undefined contents never show.
   WTEX_TRY(ctx_.submit_and_wait([&](VkCommandBuffer cb) {
@@ -129,21 +145,19 @@ Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
                   VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
                   VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
   }));
-  last_drawn_ = full_rect(width, height);
-  area_ = drawn_ = last_drawn_;
   return ok_status();
 }
 
 Status FrameRenderer::create_descriptors() {
   auto ub = create_buffer(ctx_, sizeof(gpu::FrameUniforms),
                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "frame uniforms");
   if (!ub) return ub.error();
   uniforms_ = std::move(ub.value());
-  auto sl = create_set_layout(ctx_, kBindings);
+  auto sl = create_set_layout(ctx_, kBindings, "draw set layout");
   if (!sl) return sl.error();
   set_layout_ = std::move(sl.value());
-  auto set = allocate_set(ctx_, set_layout_, kBindings);
+  auto set = allocate_set(ctx_, set_layout_, kBindings, "draw descriptors");
   if (!set) return set.error();
   pool_ = std::move(set->pool);
   set_ = set->set;
@@ -171,12 +185,12 @@ Status FrameRenderer::create_pipeline() {
   li.pSetLayouts = &setl;
   VkPipelineLayout pl;
   WTEX_VK(vkCreatePipelineLayout(dev, &li, nullptr, &pl), "vkCreatePipelineLayout");
-  layout_ = VkOwner<VkPipelineLayout>(pl, [dev](VkPipelineLayout h) { vkDestroyPipelineLayout(dev, h, nullptr); });
-  auto vs = create_shader(ctx_, mesh_vert);
+  layout_ = own(ctx_, pl, "draw pipeline layout");
+  auto vs = create_shader(ctx_, mesh_vert, "mesh.vert");
   if (!vs) return vs.error();
   vertex_shader_ = std::move(vs.value());
-  auto fs = options_.fragment_spirv.empty() ? create_shader(ctx_, shade_frag)
-                                            : create_shader(ctx_, options_.fragment_spirv);
+  auto fs = options_.fragment_spirv.empty() ? create_shader(ctx_, shade_frag, "shade.frag")
+                                            : create_shader(ctx_, options_.fragment_spirv, "shade.frag (benchmark variant)");
   if (!fs) return fs.error();
   fragment_shader_ = std::move(fs.value());
   // The common case (one light) now, so that a device that cannot build the
@@ -185,6 +199,8 @@ Status FrameRenderer::create_pipeline() {
   return ok_status();
 }
 
+// Long because a graphics pipeline is one create-info of many fixed-function
+// states; filled in one place, the whole pipeline reads top to bottom.
 Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   if (slots < 1 || slots > kResidualSlots || lights > WTEX_MAX_LIGHTS)
     return make_error(ErrorCode::InvalidArgument, "draw pipeline for " + std::to_string(slots) + " residual slots and " +
@@ -273,7 +289,8 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   ci.renderPass = pass_;
   VkPipeline p;
   WTEX_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
-  pipeline = VkOwner<VkPipeline>(p, [dev](VkPipeline h) { vkDestroyPipeline(dev, h, nullptr); });
+  pipeline = own(ctx_, p, "draw pipeline (" + std::to_string(slots) + " residual slots, " + std::to_string(lights) +
+                              " lights)");
   return ok_status();
 }
 
@@ -296,7 +313,7 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   area_ = unite(last_drawn_, drawn_);
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));
-  return update_buffer(ctx_, uniforms_, bytes);
+  return update_buffer(ctx_, uniforms_, bytes, "frame uniforms");
 }
 
 void FrameRenderer::record(VkCommandBuffer cb) {

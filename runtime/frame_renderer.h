@@ -57,6 +57,8 @@ class FrameRenderer {
  private:
   FrameRenderer(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
   Status create_targets(uint32_t width, uint32_t height);
+  Status create_render_pass();
+  Status create_framebuffer();  // over the targets, with their first layouts
   Status create_pipeline();
   Status create_descriptors();
   // Builds the pipeline for `slots` residual slots and `lights` lights

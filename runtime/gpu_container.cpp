@@ -4,21 +4,21 @@
 #include <utility>
 
 #include "runtime/patch_culling.h"
+#include "runtime/vk_object.h"
 
 namespace wtex::runtime {
 
 namespace {
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-Result<VkOwner<VkSampler>> make_sampler(const Context& ctx, VkFilter filter) {
+Result<VkOwner<VkSampler>> make_sampler(const Context& ctx, VkFilter filter, const std::string& name) {
   VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   ci.magFilter = ci.minFilter = filter;
   ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   ci.addressModeU = ci.addressModeV = ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   VkSampler s;
   WTEX_VK(vkCreateSampler(ctx.device(), &ci, nullptr, &s), "vkCreateSampler");
-  VkDevice d = ctx.device();
-  return VkOwner<VkSampler>(s, [d](VkSampler h) { vkDestroySampler(d, h, nullptr); });
+  return own(ctx, s, name);
 }
 
 bool filters_linearly(const Context& ctx, VkFormat format) {
@@ -81,7 +81,7 @@ Status alias_residual_texels(const Context& ctx, GpuContainer& g, uint64_t bindi
   // The decode picks the slot with a 32-bit dynamic offset.
   if (layer_pitch * (kResidualSlots - 1) > UINT32_MAX)
     return make_error(ErrorCode::Unsupported, "the residual atlas's layer pitch exceeds a dynamic offset");
-  auto b = alias_image_memory(ctx, g.residual, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  auto b = alias_image_memory(ctx, g.residual, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "residual atlas texels");
   if (!b) return b.error();
   if (l[kResidualSlots - 1].offset + window > b->size)
     return make_error(ErrorCode::Unsupported, "the residual atlas's last slot lies outside its memory");
@@ -95,33 +95,34 @@ Status alias_residual_texels(const Context& ctx, GpuContainer& g, uint64_t bindi
 }
 }  // namespace
 
-Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
-                                      const UploadOptions& options) {
-  GpuContainer g;
-  const container::MeshData& mesh = c.mesh;
-  // Test limits below the device's, where given.
-  const auto binding_limit = [&](uint64_t bytes) {
-    return bytes > 0 ? std::min(bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
-  };
-  const uint64_t limit = binding_limit(options.coefficient_binding_bytes);
-  // The baselines store no reflection model and no wavelet blocks: they are
-  // for wtex-eval's comparisons, not for viewing.
+namespace {
+// The baselines store no reflection model and no wavelet blocks: they are
+// for wtex-eval's comparisons, not for viewing.
+Status check_drawable(const container::ContainerView& c, const std::string& name) {
   if (c.eigen_texture || c.jpeg2000)
     return make_error(ErrorCode::Unsupported, name + ": " + c.metadata.method +
                                                   " is a baseline for wtex-eval; wtex-view renders wavelet-texture, "
                                                   "model-only and image-based containers");
-  if (mesh.normals.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no normals");
-  if (mesh.corner_uvs.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no atlas UVs");
-  if (c.atlas.face_count() != mesh.face_count())
+  if (c.mesh.normals.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no normals");
+  if (c.mesh.corner_uvs.empty()) return make_error(ErrorCode::Unsupported, name + ": the mesh has no atlas UVs");
+  if (c.atlas.face_count() != c.mesh.face_count())
     return make_error(ErrorCode::InvalidData, name + ": atlas and mesh face counts differ");
+  return ok_status();
+}
+
+// One storage buffer of the container, its errors naming the container.
+Status upload_storage(const Context& ctx, Buffer& dst, std::span<const uint8_t> bytes, const std::string& name,
+                      const char* what) {
+  auto b = upload_buffer(ctx, bytes, kStorage, what);
+  if (!b) return make_error(b.error().code(), name + ": " + what + ": " + b.error().detail());
+  dst = std::move(b.value());
+  return ok_status();
+}
+
+Status upload_mesh(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {
+  const container::MeshData& mesh = c.mesh;
   g.face_count = mesh.face_count();
-  auto up = [&](Buffer& dst, std::span<const uint8_t> bytes, const char* what) -> Status {
-    auto b = upload_buffer(ctx, bytes, kStorage);
-    if (!b) return make_error(b.error().code(), name + ": " + what + ": " + b.error().detail());
-    dst = std::move(b.value());
-    return ok_status();
-  };
-  WTEX_TRY(up(g.positions, as_bytes(mesh.positions), "positions"));
+  WTEX_TRY(upload_storage(ctx, g.positions, as_bytes(mesh.positions), name, "positions"));
   // The reader checks that positions are finite.
   if (mesh.positions.size() >= 3) g.bounds_lo = g.bounds_hi = {mesh.positions[0], mesh.positions[1], mesh.positions[2]};
   for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
@@ -129,7 +130,7 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
       g.bounds_lo[k] = std::min(g.bounds_lo[k], mesh.positions[i + k]);
       g.bounds_hi[k] = std::max(g.bounds_hi[k], mesh.positions[i + k]);
     }
-  WTEX_TRY(up(g.normals, as_bytes(mesh.normals), "normals"));
+  WTEX_TRY(upload_storage(ctx, g.normals, as_bytes(mesh.normals), name, "normals"));
   // Every face wound outward (to the side of its vertex normals), so the
   // draw can cull back faces exactly where the decode skips patches
   // (patch_culling.h). Corners 1 and 2 swap together with their atlas UVs,
@@ -143,15 +144,17 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     std::swap(corner_uvs[6 * f + 2], corner_uvs[6 * f + 4]);
     std::swap(corner_uvs[6 * f + 3], corner_uvs[6 * f + 5]);
   }
-  WTEX_TRY(up(g.indices, as_bytes(indices), "indices"));
-  WTEX_TRY(up(g.corner_uvs, as_bytes(corner_uvs), "corner UVs"));
+  WTEX_TRY(upload_storage(ctx, g.indices, as_bytes(indices), name, "indices"));
+  WTEX_TRY(upload_storage(ctx, g.corner_uvs, as_bytes(corner_uvs), name, "corner UVs"));
   std::vector<uint32_t> origins;
   for (const container::PatchOrigin& o : c.atlas.origins) {
     origins.push_back(o.x);
     origins.push_back(o.y);
   }
-  WTEX_TRY(up(g.origins, as_bytes(origins), "patch origins"));
+  return upload_storage(ctx, g.origins, as_bytes(origins), name, "patch origins");
+}
 
+Status upload_albedo(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {
   const uint32_t W = c.atlas.width, H = c.atlas.height;
   std::vector<float> rgba(size_t(W) * H * 4, 0.0f);
   if (c.diffuse) {
@@ -161,35 +164,43 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     for (size_t i = 0; i < size_t(W) * H; ++i)
       for (int k = 0; k < 3; ++k) rgba[4 * i + k] = a->rgb[3 * i + k];
   }
-  auto albedo = create_image(ctx, W, H, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
-                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+  const ImageSpec spec{W, H, 1, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  auto albedo = create_image(ctx, spec, "albedo atlas");
   if (!albedo) return albedo.error();
   g.albedo = std::move(albedo.value());
-  WTEX_TRY(upload_image(ctx, g.albedo, as_bytes(rgba)));
+  return upload_image(ctx, g.albedo, as_bytes(rgba));
+}
 
-  if (c.specular) g.lobe = decode::decode_lobe(*c.specular);
+// The raw block table and entries, where the decode reads them and they
+// fit one binding each (`limit` bytes); placeholders otherwise.
+Status upload_coefficients(const Context& ctx, const container::CoefficientsView& cv, const std::string& name,
+                           const UploadOptions& options, uint64_t limit, GpuContainer& g) {
+  if (cv.channels() > 3)
+    return make_error(ErrorCode::Unsupported, name + ": residual with " + std::to_string(cv.channels()) + " channels");
+  // The shader indexes entries with 32-bit uints (two per entry).
+  if (cv.entry_count() >= (1ull << 31))
+    return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
+  g.block_count = static_cast<uint32_t>(cv.block_count());
+  g.has_residual = g.block_count > 0;
+  g.raw_coefficients = options.raw_coefficients;
+  g.block_table_bound = g.raw_coefficients && cv.block_table_bytes().size() <= limit;
+  WTEX_TRY(upload_storage(ctx, g.blocks, g.block_table_bound ? cv.block_table_bytes() : std::span<const uint8_t>{},
+                          name, "coefficient block table"));
+  g.raw_entries_bound = g.raw_coefficients && cv.entry_bytes().size() <= limit;
+  return upload_storage(ctx, g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, name,
+                        "coefficient entries");
+}
 
-  if (c.coefficients) {
-    const container::CoefficientsView& cv = *c.coefficients;
-    if (cv.channels() > 3)
-      return make_error(ErrorCode::Unsupported, name + ": residual with " + std::to_string(cv.channels()) + " channels");
-    // The shader indexes entries with 32-bit uints (two per entry).
-    if (cv.entry_count() >= (1ull << 31))
-      return make_error(ErrorCode::LimitExceeded, name + ": more than 2^31 coefficient entries");
-    g.block_count = static_cast<uint32_t>(cv.block_count());
-    g.has_residual = g.block_count > 0;
-    g.raw_coefficients = options.raw_coefficients;
-    g.block_table_bound = g.raw_coefficients && cv.block_table_bytes().size() <= limit;
-    WTEX_TRY(up(g.blocks, g.block_table_bound ? cv.block_table_bytes() : std::span<const uint8_t>{},
-                "coefficient block table"));
-    g.raw_entries_bound = g.raw_coefficients && cv.entry_bytes().size() <= limit;
-    WTEX_TRY(up(g.entries, g.raw_entries_bound ? cv.entry_bytes() : std::span<const uint8_t>{}, "coefficient entries"));
-  }
-  const uint64_t atlas_limit = binding_limit(options.atlas_binding_bytes);
+// The residual atlas in the layout the device suits (GpuContainer::residual),
+// cleared to zero and left in GENERAL layout.
+Status create_residual_atlas(const Context& ctx, const container::ContainerView& c, const std::string& name,
+                             const UploadOptions& options, uint64_t atlas_limit, GpuContainer& g) {
+  const uint32_t W = c.atlas.width, H = c.atlas.height;
   const bool linear = options.alias_residual && can_alias_residual(ctx, W, H, atlas_limit);
-  auto residual = create_image(ctx, W, H, linear ? kResidualSlots : 3 * kResidualSlots,
-                               linear ? kPackedFormat : kTiledFormat, kResidualUsage,
-                               VK_IMAGE_ASPECT_COLOR_BIT, linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL);
+  const ImageSpec spec{W, H, linear ? kResidualSlots : 3 * kResidualSlots, linear ? kPackedFormat : kTiledFormat,
+                       kResidualUsage, VK_IMAGE_ASPECT_COLOR_BIT,
+                       linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL};
+  auto residual = create_image(ctx, spec, linear ? "residual atlas (packed)" : "residual atlas (tiled)");
   if (!residual) return residual.error();
   g.residual = std::move(residual.value());
   if (linear) {
@@ -198,7 +209,7 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     auto st = alias_residual_texels(ctx, g, atlas_limit);
     if (!st) return make_error(st.error().code(), name + ": " + st.error().detail());
   }
-  WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
+  return ctx.submit_and_wait([&](VkCommandBuffer cb) {
     image_barrier(cb, g.residual.image, g.residual.layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
     VkClearColorValue zero{};
@@ -207,14 +218,36 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
     image_barrier(cb, g.residual.image, g.residual.layers, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT);
-  }));
-  auto s = make_sampler(ctx, VK_FILTER_NEAREST);
+  });
+}
+
+Status create_samplers(const Context& ctx, GpuContainer& g) {
+  auto s = make_sampler(ctx, VK_FILTER_NEAREST, "nearest sampler");
   if (!s) return s.error();
   g.nearest = std::move(s.value());
-  auto l = make_sampler(ctx, VK_FILTER_LINEAR);
+  auto l = make_sampler(ctx, VK_FILTER_LINEAR, "bilinear patch sampler");
   if (!l) return l.error();
   g.linear = std::move(l.value());
   g.linear_filter = filters_linearly(ctx, VK_FORMAT_R32G32B32A32_SFLOAT) && filters_linearly(ctx, g.residual.format);
+  return ok_status();
+}
+}  // namespace
+
+Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
+                                      const UploadOptions& options) {
+  // Test limits below the device's, where given.
+  const auto binding_limit = [&](uint64_t bytes) {
+    return bytes > 0 ? std::min(bytes, ctx.max_binding_bytes()) : ctx.max_binding_bytes();
+  };
+  WTEX_TRY(check_drawable(c, name));
+  GpuContainer g;
+  WTEX_TRY(upload_mesh(ctx, c, name, g));
+  WTEX_TRY(upload_albedo(ctx, c, name, g));
+  if (c.specular) g.lobe = decode::decode_lobe(*c.specular);
+  if (c.coefficients)
+    WTEX_TRY(upload_coefficients(ctx, *c.coefficients, name, options, binding_limit(options.coefficient_binding_bytes), g));
+  WTEX_TRY(create_residual_atlas(ctx, c, name, options, binding_limit(options.atlas_binding_bytes), g));
+  WTEX_TRY(create_samplers(ctx, g));
   return g;
 }
 

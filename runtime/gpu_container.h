@@ -8,14 +8,11 @@
 
 #include "common/container/container_reader.h"
 #include "common/decode/decoded_parameters.h"
+#include "runtime/atlas_slots.h"  // kResidualSlots: each slot holds a decoded residual the draw sums
 #include "runtime/vk_resources.h"
 
 namespace wtex::runtime {
 
-// Slots of the residual atlas: each holds a decoded residual (one grid
-// sample, or a view's blend); the draw sums them with
-// per-frame weights (runtime/viewer.h, "atlas slots").
-inline constexpr uint32_t kResidualSlots = 2;
 
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;

@@ -7,6 +7,7 @@
 
 #include "common/core/atomic_file.h"
 #include "common/image/image_io.h"
+#include "runtime/viewer.h"
 
 namespace wtex::runtime {
 
@@ -70,7 +71,21 @@ std::filesystem::path HeadlessPresenter::staging_path_of(uint32_t index) const {
   return p;
 }
 
-Status HeadlessPresenter::present(const ImageF& frame, uint32_t index) {
+Result<bool> HeadlessPresenter::present(const Frame& frame) {
+  if (frame.image) {
+    WTEX_TRY(stage(*frame.image, frame.index));
+    return true;
+  }
+  if (!frame.viewer) return make_error(ErrorCode::InvalidArgument, "a frame with neither a render nor an image");
+  auto img = frame.viewer->read_frame();
+  if (!img)
+    return make_error(img.error().code(), "reading back frame " + std::to_string(frame.index + 1) + " of " +
+                                              std::to_string(frames_) + ": " + img.error().detail());
+  WTEX_TRY(stage(img.value(), frame.index));
+  return true;
+}
+
+Status HeadlessPresenter::stage(const ImageF& frame, uint32_t index) {
   const std::filesystem::path p = staging_path_of(index);
   // A killed run (SIGKILL: no destructor) leaves its staged frame; remove
   // those of processes that are gone before staging this one.

@@ -1,6 +1,7 @@
 // Headless presenter: writes each frame to a file, PNG as 8-bit sRGB or EXR
-// as linear float32 by the extension. With several frames, frame i of
-// "out.png" goes to "out_0000.png", ...
+// as linear float32 by the extension, reading the viewer's frame back from
+// the GPU. With several frames, frame i of "out.png" goes to
+// "out_0000.png", ...
 // Frames are staged: each is written (atomically) to a hidden
 // ".<name>.pending-<pid><ext>" beside its target and only commit() renames
 // them all into place, so a run that fails at frame k (a GPU fault, a full
@@ -18,6 +19,7 @@ namespace wtex::runtime {
 class HeadlessPresenter : public Presenter {
  public:
   // InvalidArgument for an extension other than .png / .exr.
+  // NotFound when the output folder does not exist.
   static Result<HeadlessPresenter> make(const std::filesystem::path& out, uint32_t frame_count);
   HeadlessPresenter() = default;
   HeadlessPresenter(HeadlessPresenter&& o) noexcept;
@@ -26,7 +28,12 @@ class HeadlessPresenter : public Presenter {
   HeadlessPresenter& operator=(const HeadlessPresenter&) = delete;
   ~HeadlessPresenter() override;
 
-  Status present(const ImageF& frame, uint32_t index) override;
+  Result<bool> begin_frame() override { return true; }
+  // Stages the frame; a read-back error names the frame ("reading back
+  // frame 2 of 3: ...").
+  Result<bool> present(const Frame& frame) override;
+  // Stages a CPU frame (linear RGB) as frame `index`.
+  Status stage(const ImageF& frame, uint32_t index);
   // Moves every staged frame to its output path.
   Status commit();
   std::filesystem::path path_of(uint32_t index) const;

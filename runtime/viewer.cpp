@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "common/decode/block_decoder.h"
+#include "runtime/vk_object.h"
 
 namespace wtex::runtime {
 
@@ -43,59 +44,60 @@ gpu::FrameUniforms frame_uniforms(const ViewSetup& v, const container::Container
   return u;
 }
 
-Result<std::unique_ptr<Viewer>> Viewer::open(const std::filesystem::path& path, const ViewerOptions& options) {
-  std::unique_ptr<Viewer> v(new Viewer());
-  v->options_ = options;
+Result<std::unique_ptr<Viewer>> Viewer::open(const Context& ctx, const std::filesystem::path& path,
+                                             const ViewerOptions& options, const ViewerBenchOptions& bench) {
+  std::unique_ptr<Viewer> v(new Viewer(ctx, options, bench));
   auto c = container::read_container(path);
   if (!c) return c.error();
   v->container_ = std::move(c.value());
-  auto ctx = Context::create(options.context);
-  if (!ctx) return ctx.error();
-  v->ctx_ = std::move(ctx.value());
-  UploadOptions up;
-  up.alias_residual = options.alias_residual_atlas;
-  up.coefficient_binding_bytes = options.coefficient_binding_bytes;
-  up.atlas_binding_bytes = options.atlas_binding_bytes;
-  const auto& coefficients = v->container_.view().coefficients;
-  up.raw_coefficients =
-      coefficients && ResidualDecoder::reads_raw_coefficients(*coefficients, options.group_entries_by_sample);
-  auto g = upload_container(*v->ctx_, v->container_.view(), path.string(), up);
-  if (!g) return g.error();
-  v->gpu_.emplace(std::move(g.value()));
-  if (options.shader_bilinear) v->gpu_->linear_filter = false;  // FrameRenderer reads it when created
-  if (v->gpu_->has_residual) {
-    auto d = ResidualDecoder::create(*v->ctx_, *v->gpu_, v->container_.view(), options.group_entries_by_sample,
-                                     options.precision, options.coefficient_binding_bytes);
-    if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
-    v->decoder_ = std::move(d.value());
-    WTEX_TRY(v->decoder_->set_budget(options.budget));
-    if (options.cull_back_faces && v->decoder_->separable()) v->culling_.emplace(v->container_.view());
-  }
-  if (v->ctx_->timestamp_period_ns() > 0) {
+  WTEX_TRY(v->upload(path));
+  if (ctx.timestamp_period_ns() > 0) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
     qi.queryCount = 2;
-    WTEX_VK(vkCreateQueryPool(v->ctx_->device(), &qi, nullptr, &v->queries_), "vkCreateQueryPool");
+    VkQueryPool pool;
+    WTEX_VK(vkCreateQueryPool(ctx.device(), &qi, nullptr, &pool), "vkCreateQueryPool");
+    v->queries_ = own(ctx, pool, "frame timestamps");
   }
   return v;
 }
 
+Status Viewer::upload(const std::filesystem::path& path) {
+  UploadOptions up;
+  up.alias_residual = bench_.alias_residual_atlas;
+  up.coefficient_binding_bytes = bench_.coefficient_binding_bytes;
+  up.atlas_binding_bytes = bench_.atlas_binding_bytes;
+  const auto& coefficients = container_.view().coefficients;
+  up.raw_coefficients =
+      coefficients && ResidualDecoder::reads_raw_coefficients(*coefficients, bench_.group_entries_by_sample);
+  auto g = upload_container(ctx_, container_.view(), path.string(), up);
+  if (!g) return g.error();
+  gpu_.emplace(std::move(g.value()));
+  if (bench_.shader_bilinear) gpu_->linear_filter = false;  // FrameRenderer reads it when created
+  if (!gpu_->has_residual) return ok_status();
+  DecoderOptions d_options;
+  d_options.group_by_sample = bench_.group_entries_by_sample;
+  d_options.precision = options_.precision;
+  d_options.binding_bytes = bench_.coefficient_binding_bytes;
+  auto d = ResidualDecoder::create(ctx_, *gpu_, container_.view(), d_options);
+  if (!d) return make_error(d.error().code(), path.string() + ": " + d.error().detail());
+  decoder_ = std::move(d.value());
+  WTEX_TRY(decoder_->set_budget(options_.budget));
+  const bool subsets = decoder_->decodes_block_subsets();
+  if (options_.cull_back_faces && subsets) culling_.emplace(container_.view());
+  // One grid sample per slot needs a decode that writes every slot.
+  slots_ = AtlasSlots(gpu_->block_count, bench_.sample_slots && decoder_->slot_count() >= kResidualSlots);
+  return ok_status();
+}
+
 Viewer::~Viewer() {
+  // The objects that use the container's buffers go first.
   renderer_.reset();
   decoder_.reset();
   gpu_.reset();
-  if (queries_ && ctx_) vkDestroyQueryPool(ctx_->device(), queries_, nullptr);
 }
 
-std::string Viewer::decode_path() const {
-  if (!decoder_) return "none";
-  if (!decoder_->separable()) return "mallat (n-D table)";
-  return std::string("separable (") + (decoder_->unrolled() ? "unrolled" : "loop") + ", " +
-         (decoder_->grouped() ? "grouped" : "raw entries") +
-         (decoder_->precision() == DecodePrecision::Fp16 ? ", fp16" : "") +
-         (decoder_->entry_chunk_count() > 1 ? ", " + std::to_string(decoder_->entry_chunk_count()) + " bindings" : "") +
-         ")";
-}
+std::string Viewer::decode_path() const { return decoder_ ? decoder_->describe() : "none"; }
 
 std::string Viewer::atlas_writes() const {
   if (!decoder_) return "none";
@@ -108,148 +110,91 @@ std::string Viewer::draw_lookup() const {
 
 Status Viewer::set_budget(double fraction) {
   options_.budget = fraction;
-  forget_slots();
+  slots_.forget_all();
   if (decoder_) return decoder_->set_budget(fraction);
   return ok_status();
 }
 
-void Viewer::forget_slots() {
-  for (AtlasSlot& s : slots_) s = AtlasSlot{};
-}
-
 Result<double> Viewer::submit_timed(const std::function<void(VkCommandBuffer)>& work) {
-  WTEX_TRY(ctx_->submit_and_wait([&](VkCommandBuffer cb) {
-    if (queries_) {
-      vkCmdResetQueryPool(cb, queries_, 0, 2);
-      vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+  const VkQueryPool queries = queries_;
+  WTEX_TRY(ctx_.submit_and_wait([&](VkCommandBuffer cb) {
+    if (queries) {
+      vkCmdResetQueryPool(cb, queries, 0, 2);
+      vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
     }
     work(cb);
-    if (queries_) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+    if (queries) vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
   }));
-  if (!queries_) return 0.0;
+  if (!queries) return 0.0;
   uint64_t t[2] = {};
-  WTEX_VK(vkGetQueryPoolResults(ctx_->device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
+  WTEX_VK(vkGetQueryPoolResults(ctx_.device(), queries, 0, 2, sizeof(t), t, sizeof(uint64_t),
                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
           "vkGetQueryPoolResults");
-  return double(t[1] - t[0]) * ctx_->timestamp_period_ns() * 1e-6;
+  return double(t[1] - t[0]) * ctx_.timestamp_period_ns() * 1e-6;
 }
 
 Result<double> Viewer::submit_decode_timed() {
   return submit_timed([&](VkCommandBuffer cb) { decoder_->record(cb); });
 }
 
-Status Viewer::decode_into(AtlasSlot& slot, uint32_t index, const std::vector<decode::GridWeight>& weights,
-                           const std::vector<uint32_t>& visible, FrameTimings& t) {
-  const uint32_t blocks = gpu_->block_count;
-  if (slot.decoded.size() != blocks) slot.decoded.assign(blocks, 0);
-  std::vector<uint32_t> missing;
-  for (uint32_t b : visible)
-    if (!slot.decoded[b]) missing.push_back(b);
-  if (missing.empty()) return ok_status();
-  WTEX_TRY(decoder_->set_slot(index));
-  // The Mallat path decodes every block (and clears slot 0 first).
-  if (decoder_->separable()) WTEX_TRY(decoder_->set_decode_list(missing));
-  WTEX_TRY(decoder_->set_view(weights));
+std::vector<uint32_t> Viewer::visible_blocks(const ViewSetup& view) const {
+  if (culling_) return culling_->visible_blocks(view.camera_position);
+  std::vector<uint32_t> all(gpu_->block_count);
+  std::iota(all.begin(), all.end(), 0u);
+  return all;
+}
+
+Status Viewer::run_decode(const SlotDecode& d, FrameTimings& t) {
+  auto blocks = decoder_->prepare(d.slot, d.weights, d.blocks);
+  if (!blocks) {
+    slots_.failed(d.slot);
+    return blocks.error();
+  }
   t.table_ms += decoder_->last_table_ms();
   auto ms = submit_decode_timed();
   if (!ms) {
-    slot = AtlasSlot{};  // part of it may have been written
+    slots_.failed(d.slot);  // part of it may have been written
     return ms.error();
   }
+  slots_.decoded(d);
   t.decode_ms += ms.value();
-  for (uint32_t b : missing) slot.decoded[b] = 1;
   t.decoded = true;
   ++t.decodes;
-  t.decoded_blocks += decoder_->separable() ? missing.size() : blocks;
+  t.decoded_blocks += blocks.value();
+  return ok_status();
+}
+
+Status Viewer::ensure_renderer(uint32_t width, uint32_t height) {
+  if (renderer_ && width == width_ && height == height_) return ok_status();
+  renderer_.reset();
+  FrameRendererOptions fo;
+  fo.cull_back_faces = options_.cull_back_faces;
+  fo.format = options_.frame_format;
+  fo.clear_object_rect = bench_.clear_object_rect;
+  fo.fragment_spirv = bench_.fragment_spirv;
+  auto r = FrameRenderer::create(ctx_, *gpu_, width, height, fo);
+  if (!r) return r.error();
+  renderer_ = std::move(r.value());
+  width_ = width;
+  height_ = height;
   return ok_status();
 }
 
 Result<FrameTimings> Viewer::render(const ViewSetup& view) {
-  if (!renderer_ || view.width != width_ || view.height != height_) {
-    renderer_.reset();
-    FrameRendererOptions fo;
-    fo.cull_back_faces = options_.cull_back_faces;
-    fo.format = options_.frame_format;
-    fo.clear_object_rect = options_.clear_object_rect;
-    fo.fragment_spirv = options_.fragment_spirv;
-    auto r = FrameRenderer::create(*ctx_, *gpu_, view.width, view.height, fo);
-    if (!r) return r.error();
-    renderer_ = std::move(r.value());
-    width_ = view.width;
-    height_ = view.height;
-  }
+  WTEX_TRY(ensure_renderer(view.width, view.height));
   FrameTimings t;
-  float weights[kResidualSlots] = {};
+  std::array<float, kResidualSlots> weights{};
   const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
   if (decoder_ && need_residual) {
-    std::vector<uint32_t> visible;
-    if (culling_) {
-      visible = culling_->visible_blocks(view.camera_position);
-    } else {
-      visible.resize(gpu_->block_count);
-      std::iota(visible.begin(), visible.end(), 0u);
-    }
-    std::vector<decode::GridWeight> used;  // a weight of 0 needs no slot
-    for (const decode::GridWeight& w : view.weights)
-      if (w.weight != 0.0f) used.push_back(w);
-    // Per-sample slots, except for a view that lands where no slot holds
-    // either of its samples (a jump): its blend in one decode, as fast as a
-    // view can be shown there. If the view then moves between the same two
-    // samples, they are decoded apart and the slots take over.
-    const AtlasSlot& s0 = slots_[0];
-    const bool same_blend = s0.holds == AtlasSlot::Holds::Blend && s0.blend.size() == view.weights.size() &&
-                            std::equal(view.weights.begin(), view.weights.end(), s0.blend.begin(),
-                                       [](auto& a, auto& b) { return a.flat_index == b.flat_index && a.weight == b.weight; });
-    bool held = false, blend_of_these = s0.holds == AtlasSlot::Holds::Blend;
-    for (const decode::GridWeight& w : used) {
-      for (const AtlasSlot& s : slots_) held |= s.holds == AtlasSlot::Holds::Sample && s.sample == w.flat_index;
-      blend_of_these &= std::any_of(s0.blend.begin(), s0.blend.end(),
-                                    [&](const decode::GridWeight& b) { return b.flat_index == w.flat_index; });
-    }
-    const bool jump = used.size() > 1 && !held && !blend_of_these;
-    if (options_.sample_slots && decoder_->separable() && !used.empty() && used.size() <= kResidualSlots &&
-        !same_blend && !jump) {
-      // One sample per slot: keep the slots that hold a sample the view
-      // uses, give the others to the samples no slot holds yet.
-      int slot_of[kResidualSlots] = {-1, -1};
-      bool taken[kResidualSlots] = {};
-      for (size_t i = 0; i < used.size(); ++i)
-        for (uint32_t k = 0; k < kResidualSlots; ++k)
-          if (!taken[k] && slots_[k].holds == AtlasSlot::Holds::Sample && slots_[k].sample == used[i].flat_index) {
-            slot_of[i] = int(k);
-            taken[k] = true;
-            break;
-          }
-      for (size_t i = 0; i < used.size(); ++i) {
-        if (slot_of[i] >= 0) continue;
-        for (uint32_t k = 0; k < kResidualSlots; ++k)
-          if (!taken[k]) {
-            slot_of[i] = int(k);
-            taken[k] = true;
-            slots_[k] = AtlasSlot{AtlasSlot::Holds::Sample, used[i].flat_index, {}, {}};
-            ++t.new_samples;
-            break;
-          }
-      }
-      for (size_t i = 0; i < used.size(); ++i) {
-        const uint32_t k = uint32_t(slot_of[i]);  // used.size() <= kResidualSlots: every sample got a slot
-        WTEX_TRY(decode_into(slots_[k], k, {{used[i].flat_index, 1.0f}}, visible, t));
-        weights[k] = used[i].weight;
-      }
-    } else {
-      // The view's blend in slot 0, decoded again when the weights change.
-      AtlasSlot& s = slots_[0];
-      if (!same_blend) {
-        s = AtlasSlot{AtlasSlot::Holds::Blend, 0, view.weights, {}};
-        ++t.new_samples;
-      }
-      WTEX_TRY(decode_into(s, 0, view.weights, visible, t));
-      weights[0] = 1.0f;
-    }
+    const SlotPlan plan = slots_.plan(view.weights, visible_blocks(view));
+    t.new_samples = plan.new_samples;
+    for (const SlotDecode& d : plan.decodes) WTEX_TRY(run_decode(d, t));
+    weights = plan.draw_weights;
   }
   gpu::FrameUniforms u = frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode);
+  static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
   u.residual_weights = {weights[0], weights[1], 0, 0};
-  std::copy(weights, weights + kResidualSlots, slot_weights_);
+  slot_weights_ = weights;
   WTEX_TRY(renderer_->set_uniforms(u));
   auto draw = submit_timed([&](VkCommandBuffer cb) { renderer_->record(cb); });
   if (!draw) return draw.error();
@@ -266,7 +211,7 @@ Result<ImageF> Viewer::read_frame(bool with_coverage) const {
 Result<std::vector<float>> Viewer::read_residual_atlas() const {
   const Image& atlas = gpu_->residual;
   const bool packed = gpu_->residual_aliased;
-  auto bytes = read_image(*ctx_, atlas, packed ? 16 : 4, VK_IMAGE_LAYOUT_GENERAL);
+  auto bytes = read_image(ctx_, atlas, packed ? 16 : 4, VK_IMAGE_LAYOUT_GENERAL);
   if (!bytes) return bytes.error();
   const size_t texels = size_t(atlas.width) * atlas.height;
   std::vector<float> layers(bytes->size() / 4);
@@ -291,12 +236,12 @@ Result<std::pair<double, double>> Viewer::decode_all_samples() {
   if (!block) return block.error();
   uint32_t grid_size = 1;  // original sampling-grid points
   for (size_t a = 2; a < block->spec().shape.size(); ++a) grid_size *= static_cast<uint32_t>(block->spec().shape[a]);
-  if (decoder_->separable()) WTEX_TRY(decoder_->set_decode_list(std::nullopt));  // every patch, no culling
-  forget_slots();  // slot 0 is overwritten sample after sample
-  WTEX_TRY(decoder_->set_slot(0));
+  slots_.forget_all();  // slot 0 is overwritten sample after sample
   double gpu_ms = 0, cpu_ms = 0;
   for (uint32_t g = 0; g < grid_size; ++g) {
-    WTEX_TRY(decoder_->set_view({{g, 1.0f}}));
+    // Every patch, no culling.
+    auto prepared = decoder_->prepare(0, {{g, 1.0f}}, std::nullopt);
+    if (!prepared) return prepared.error();
     cpu_ms += decoder_->last_table_ms();
     auto ms = submit_decode_timed();
     if (!ms) return ms.error();

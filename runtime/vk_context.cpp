@@ -62,6 +62,16 @@ VkDebugUtilsMessengerCreateInfoEXT messenger_info(MessageCounter* counter) {
   return ci;
 }
 
+bool instance_extension_available(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> extensions(n);
+  vkEnumerateInstanceExtensionProperties(nullptr, &n, extensions.data());
+  for (const auto& e : extensions)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
 bool layer_available(const char* name) {
   uint32_t n = 0;
   vkEnumerateInstanceLayerProperties(&n, nullptr);
@@ -110,6 +120,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   WTEX_TRY(c->create_instance(options));
   WTEX_TRY(c->pick_physical(options.device));
   WTEX_TRY(c->create_device(options.device_extensions));
+  c->name_own_objects();
   return c;
 }
 
@@ -125,11 +136,14 @@ Status Context::create_instance(const ContextOptions& o) {
       return make_error(ErrorCode::Unsupported, std::string("validation requested but ") + kValidationLayer +
                                                     " is not installed (apt-get install vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
-    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     // In pNext so that instance creation and destruction are checked too.
     ci.pNext = &dbg;
     validation_ = true;
   }
+  // Debug utils carry the messenger and the objects' debug names; the
+  // validation layer provides them, and so may the driver or loader.
+  const bool debug_utils = o.validation || instance_extension_available(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   for (const std::string& e : o.instance_extensions) extensions.push_back(e.c_str());
   ci.pApplicationInfo = &app;
   ci.enabledLayerCount = static_cast<uint32_t>(layers.size());
@@ -147,6 +161,9 @@ Status Context::create_instance(const ContextOptions& o) {
     if (!create) return make_error(ErrorCode::Unsupported, "vkCreateDebugUtilsMessengerEXT is missing");
     WTEX_VK(create(instance_, &dbg, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
   }
+  if (debug_utils)
+    set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   return ok_status();
 }
 
@@ -201,6 +218,26 @@ Status Context::create_device(const std::vector<std::string>& extensions) {
   return ok_status();
 }
 
+void Context::name_object(VkObjectType type, uint64_t handle, const std::string& name) const {
+  if (!set_object_name_ || handle == 0) return;
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = name.c_str();
+  // A name is a debugging aid: a failure to set one (out of host memory)
+  // must not fail the work, so the result is not checked.
+  (void)set_object_name_(device_, &info);
+}
+
+// The device-level objects only: the loader hands instance-level handles
+// (the instance, the physical device) to the driver without unwrapping
+// them, and lavapipe then crashes on the name.
+void Context::name_own_objects() const {
+  name_object(VK_OBJECT_TYPE_DEVICE, reinterpret_cast<uint64_t>(device_), "wtex device");
+  name_object(VK_OBJECT_TYPE_QUEUE, reinterpret_cast<uint64_t>(queue_), "graphics+compute queue");
+  name_object(VK_OBJECT_TYPE_COMMAND_POOL, reinterpret_cast<uint64_t>(pool_), "command pool");
+}
+
 Status Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const {
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = pool_;
@@ -208,6 +245,7 @@ Status Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& reco
   ai.commandBufferCount = 1;
   VkCommandBuffer cb;
   WTEX_VK(vkAllocateCommandBuffers(device_, &ai, &cb), "vkAllocateCommandBuffers");
+  name_object(VK_OBJECT_TYPE_COMMAND_BUFFER, reinterpret_cast<uint64_t>(cb), "one-time submission");
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   // Begin and end can fail for lack of memory; the command buffer is freed

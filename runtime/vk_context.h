@@ -69,11 +69,19 @@ class Context {
   // Records with `record`, submits, waits for the queue to finish.
   Status submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
 
+  // Gives a Vulkan object of this device (or of its instance) a name that
+  // validation messages quote (VK_EXT_debug_utils); does nothing where the
+  // instance has no debug utils. runtime/vk_object.h names every object
+  // the runtime creates through this.
+  void name_object(VkObjectType type, uint64_t handle, const std::string& name) const;
+  bool names_objects() const { return set_object_name_ != nullptr; }
+
  private:
   Context() = default;
   Status create_instance(const ContextOptions& o);
   Status pick_physical(const std::string& request);
   Status create_device(const std::vector<std::string>& extensions);
+  void name_own_objects() const;
 
   std::unique_ptr<MessageCounter> counter_ = std::make_unique<MessageCounter>();
   bool validation_ = false;
@@ -87,6 +95,7 @@ class Context {
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   double timestamp_ns_ = 0;
+  PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
 };
 
 }  // namespace wtex::runtime

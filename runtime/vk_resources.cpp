@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "runtime/vk_object.h"
+
 namespace wtex::runtime {
 
 namespace {
@@ -65,7 +67,7 @@ Status check_image_limits(const Context& ctx, uint32_t width, uint32_t height, u
 }
 
 Result<VkOwner<VkDeviceMemory>> allocate(const Context& ctx, const VkMemoryRequirements& req,
-                                         VkMemoryPropertyFlags props) {
+                                         VkMemoryPropertyFlags props, const std::string& name) {
   auto type = memory_type(ctx, req.memoryTypeBits, props);
   if (!type) return type.error();
   // Asking for more than the whole heap is invalid usage (validation says
@@ -81,13 +83,25 @@ Result<VkOwner<VkDeviceMemory>> allocate(const Context& ctx, const VkMemoryRequi
   ai.memoryTypeIndex = type.value();
   VkDeviceMemory mem;
   WTEX_VK(vkAllocateMemory(ctx.device(), &ai, nullptr, &mem), "vkAllocateMemory");
-  VkDevice d = ctx.device();
-  return VkOwner<VkDeviceMemory>(mem, [d](VkDeviceMemory m) { vkFreeMemory(d, m, nullptr); });
+  return own(ctx, mem, name + " memory");
 }
 
-Result<Buffer> staging_with(const Context& ctx, std::span<const uint8_t> data) {
+// The buffer object alone; the callers bind memory to it.
+Result<VkOwner<VkBuffer>> new_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage,
+                                     const std::string& name) {
+  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  ci.size = size;
+  ci.usage = usage;
+  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer b;
+  WTEX_VK(vkCreateBuffer(ctx.device(), &ci, nullptr, &b), "vkCreateBuffer");
+  return own(ctx, b, name);
+}
+
+Result<Buffer> staging_with(const Context& ctx, std::span<const uint8_t> data, const std::string& name) {
   auto s = create_buffer(ctx, std::max<uint64_t>(data.size(), 16), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                         "staging for " + name);
   if (!s) return s.error();
   void* p = nullptr;
   WTEX_VK(vkMapMemory(ctx.device(), s->memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
@@ -98,41 +112,38 @@ Result<Buffer> staging_with(const Context& ctx, std::span<const uint8_t> data) {
 }
 }  // namespace
 
-Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props) {
-  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  ci.size = size;
-  ci.usage = usage;
-  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkBuffer b;
-  WTEX_VK(vkCreateBuffer(ctx.device(), &ci, nullptr, &b), "vkCreateBuffer");
-  VkDevice d = ctx.device();
+Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props,
+                             const std::string& name) {
+  auto b = new_buffer(ctx, size, usage, name);
+  if (!b) return b.error();
   Buffer out;
-  out.buffer = VkOwner<VkBuffer>(b, [d](VkBuffer h) { vkDestroyBuffer(d, h, nullptr); });
+  out.buffer = std::move(b.value());
   out.size = size;
   VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(d, b, &req);
-  auto mem = allocate(ctx, req, props);
+  vkGetBufferMemoryRequirements(ctx.device(), out.buffer, &req);
+  auto mem = allocate(ctx, req, props, name);
   if (!mem) return mem.error();
   out.memory = std::move(mem.value());
-  WTEX_VK(vkBindBufferMemory(d, b, out.memory, 0), "vkBindBufferMemory");
+  WTEX_VK(vkBindBufferMemory(ctx.device(), out.buffer, out.memory, 0), "vkBindBufferMemory");
   return out;
 }
 
-Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage) {
+Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage,
+                             const std::string& name) {
   if (data.size() > ctx.max_binding_bytes())
     return make_error(ErrorCode::LimitExceeded, "a GPU buffer of " + std::to_string(data.size()) +
                                                     " bytes exceeds one storage binding's " +
                                                     std::to_string(ctx.max_binding_bytes()) +
                                                     " (maxStorageBufferRange)");
   auto dst = create_buffer(ctx, std::max<uint64_t>(data.size(), 16), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, name);
   if (!dst) return dst.error();
-  WTEX_TRY(update_buffer(ctx, dst.value(), data));
+  WTEX_TRY(update_buffer(ctx, dst.value(), data, name));
   return dst;
 }
 
-Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data) {
-  auto staging = staging_with(ctx, data);
+Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data, const std::string& name) {
+  auto staging = staging_with(ctx, data, name);
   if (!staging) return staging.error();
   const uint64_t n = std::min<uint64_t>(staging->size, dst.size);
   return ctx.submit_and_wait([&](VkCommandBuffer cb) {
@@ -146,65 +157,61 @@ Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint
   });
 }
 
-Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
-                           VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImageTiling tiling) {
-  WTEX_TRY(check_image_limits(ctx, width, height, layers, format, usage, tiling));
+Result<Image> create_image(const Context& ctx, const ImageSpec& spec, const std::string& name) {
+  WTEX_TRY(check_image_limits(ctx, spec.width, spec.height, spec.layers, spec.format, spec.usage, spec.tiling));
   VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ci.imageType = VK_IMAGE_TYPE_2D;
-  ci.format = format;
-  ci.extent = {width, height, 1};
+  ci.format = spec.format;
+  ci.extent = {spec.width, spec.height, 1};
   ci.mipLevels = 1;
-  ci.arrayLayers = layers;
+  ci.arrayLayers = spec.layers;
   ci.samples = VK_SAMPLE_COUNT_1_BIT;
-  ci.tiling = tiling;
-  ci.usage = usage;
+  ci.tiling = spec.tiling;
+  ci.usage = spec.usage;
   ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkImage img;
   WTEX_VK(vkCreateImage(ctx.device(), &ci, nullptr, &img), "vkCreateImage");
-  VkDevice d = ctx.device();
   Image out;
-  out.image = VkOwner<VkImage>(img, [d](VkImage h) { vkDestroyImage(d, h, nullptr); });
-  out.width = width;
-  out.height = height;
-  out.layers = layers;
-  out.format = format;
+  out.image = own(ctx, img, name);
+  out.width = spec.width;
+  out.height = spec.height;
+  out.layers = spec.layers;
+  out.format = spec.format;
   VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(d, img, &req);
-  auto mem = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  vkGetImageMemoryRequirements(ctx.device(), img, &req);
+  auto mem = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, name);
   if (!mem) return mem.error();
   out.memory = std::move(mem.value());
-  WTEX_VK(vkBindImageMemory(d, img, out.memory, 0), "vkBindImageMemory");
+  WTEX_VK(vkBindImageMemory(ctx.device(), img, out.memory, 0), "vkBindImageMemory");
   VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   vi.image = img;
-  vi.viewType = layers > 1 || (usage & VK_IMAGE_USAGE_STORAGE_BIT) ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
-  vi.format = format;
-  vi.subresourceRange = {aspect, 0, 1, 0, layers};
+  const bool array = spec.layers > 1 || (spec.usage & VK_IMAGE_USAGE_STORAGE_BIT);
+  vi.viewType = array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+  vi.format = spec.format;
+  vi.subresourceRange = {spec.aspect, 0, 1, 0, spec.layers};
   VkImageView view;
-  WTEX_VK(vkCreateImageView(d, &vi, nullptr, &view), "vkCreateImageView");
-  out.view = VkOwner<VkImageView>(view, [d](VkImageView h) { vkDestroyImageView(d, h, nullptr); });
+  WTEX_VK(vkCreateImageView(ctx.device(), &vi, nullptr, &view), "vkCreateImageView");
+  out.view = own(ctx, view, name + " view");
   return out;
 }
 
-Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage) {
+Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage,
+                                  const std::string& name) {
   VkDevice d = ctx.device();
   VkMemoryRequirements ireq;
   vkGetImageMemoryRequirements(d, image.image, &ireq);
   auto type = memory_type(ctx, ireq.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);  // as create_image chose
   if (!type) return type.error();
-  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  ci.size = ireq.size;
-  ci.usage = usage;
-  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkBuffer b;
-  WTEX_VK(vkCreateBuffer(d, &ci, nullptr, &b), "vkCreateBuffer");
+  auto b = new_buffer(ctx, ireq.size, usage, name);
+  if (!b) return b.error();
   Buffer out;
-  out.buffer = VkOwner<VkBuffer>(b, [d](VkBuffer h) { vkDestroyBuffer(d, h, nullptr); });
+  out.buffer = std::move(b.value());
   out.size = ireq.size;
   VkMemoryRequirements breq;
-  vkGetBufferMemoryRequirements(d, b, &breq);
+  vkGetBufferMemoryRequirements(d, out.buffer, &breq);
   if (!(breq.memoryTypeBits & (1u << type.value())) || breq.size > ireq.size)
     return make_error(ErrorCode::Unsupported, "a buffer cannot share the residual atlas's memory on this device");
-  WTEX_VK(vkBindBufferMemory(d, b, image.memory, 0), "vkBindBufferMemory");
+  WTEX_VK(vkBindBufferMemory(d, out.buffer, image.memory, 0), "vkBindBufferMemory");
   return out;
 }
 
@@ -231,7 +238,7 @@ void image_barrier(VkCommandBuffer cb, VkImage image, uint32_t layers, VkImageLa
 }
 
 Status upload_image(const Context& ctx, const Image& image, std::span<const uint8_t> texels) {
-  auto staging = staging_with(ctx, texels);
+  auto staging = staging_with(ctx, texels, "an image upload");
   if (!staging) return staging.error();
   return ctx.submit_and_wait([&](VkCommandBuffer cb) {
     image_barrier(cb, image.image, image.layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
@@ -250,7 +257,8 @@ Result<std::vector<uint8_t>> read_image(const Context& ctx, const Image& image, 
                                         VkImageLayout current_layout) {
   const uint64_t bytes = uint64_t(image.width) * image.height * image.layers * bytes_per_texel;
   auto host = create_buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                            "image read-back");
   if (!host) return host.error();
   WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
     image_barrier(cb, image.image, image.layers, current_layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -275,7 +283,8 @@ Result<std::vector<uint8_t>> read_image(const Context& ctx, const Image& image, 
 Result<std::vector<uint8_t>> read_buffer(const Context& ctx, const Buffer& src, uint64_t bytes) {
   bytes = std::min(bytes, src.size);
   auto host = create_buffer(ctx, std::max<uint64_t>(bytes, 16), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                            "buffer read-back");
   if (!host) return host.error();
   WTEX_TRY(ctx.submit_and_wait([&](VkCommandBuffer cb) {
     VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};

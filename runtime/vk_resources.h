@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "runtime/vk_context.h"
@@ -25,23 +26,34 @@ struct Image {
   VkFormat format = VK_FORMAT_UNDEFINED;
 };
 
-Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props);
+// `name` names the objects in validation messages (runtime/vk_object.h).
+Result<Buffer> create_buffer(const Context& ctx, uint64_t size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props,
+                             const std::string& name);
 // Device-local buffer filled through a staging buffer. LimitExceeded when the
 // data is above Context::max_binding_bytes (the caller splits). Empty data gets a
 // 16-byte zero buffer, so a binding always has something behind it.
-Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage);
-// Overwrites an upload_buffer's contents (same size or smaller) via staging.
-Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data);
+Result<Buffer> upload_buffer(const Context& ctx, std::span<const uint8_t> data, VkBufferUsageFlags usage,
+                             const std::string& name);
+// Overwrites an upload_buffer's contents (same size or smaller) via staging;
+// `name` names the staging buffer after what it fills.
+Status update_buffer(const Context& ctx, const Buffer& dst, std::span<const uint8_t> data, const std::string& name);
 
-// LINEAR tiling (checked against the device's limits for it) lets a buffer
-// alias the texels at the offsets vkGetImageSubresourceLayout gives.
-Result<Image> create_image(const Context& ctx, uint32_t width, uint32_t height, uint32_t layers, VkFormat format,
-                           VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                           VkImageTiling tiling = VK_IMAGE_TILING_OPTIMAL);
+// A 2-D image (array) with its memory and a view of all its layers.
+struct ImageSpec {
+  uint32_t width = 0, height = 0, layers = 1;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkImageUsageFlags usage = 0;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  // LINEAR tiling (checked against the device's limits for it) lets a
+  // buffer alias the texels at the offsets vkGetImageSubresourceLayout gives.
+  VkImageTiling tiling = VK_IMAGE_TILING_OPTIMAL;
+};
+Result<Image> create_image(const Context& ctx, const ImageSpec& spec, const std::string& name);
 // A buffer over a LINEAR image's memory (the image keeps owning it), for
 // writing its texels with buffer stores; Unsupported when the buffer cannot
 // share the image's memory type.
-Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage);
+Result<Buffer> alias_image_memory(const Context& ctx, const Image& image, VkBufferUsageFlags usage,
+                                  const std::string& name);
 // Uploads tightly packed texels to layer 0 and leaves the image in
 // SHADER_READ_ONLY_OPTIMAL.
 Status upload_image(const Context& ctx, const Image& image, std::span<const uint8_t> texels);

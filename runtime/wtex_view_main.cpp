@@ -15,6 +15,8 @@
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/median.h"
+#include "runtime/frame_loop.h"
+#include "runtime/headless_frames.h"
 #include "runtime/headless_presenter.h"
 #include "runtime/viewer.h"
 #include "runtime/window/viewer_script.h"
@@ -31,9 +33,10 @@ int fail(const std::string& message) {
 
 }  // namespace
 
-static int run_view(int argc, char** argv) {
-  using namespace wtex::runtime;
-  CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
+namespace {
+
+// Everything the command line says.
+struct ViewArgs {
   std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
   std::string script;
@@ -42,9 +45,14 @@ static int run_view(int argc, char** argv) {
   std::optional<double> azimuth, elevation, distance;
   double budget = 1.0;
   std::vector<uint32_t> lights;
-  app.add_option("container", input, "the .wtex file")->required();
-  app.add_flag("--headless", headless, "render to --out without a window");
-  app.add_option("--out", out, "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is appended");
+  wtex::runtime::DecodePrecision precision = wtex::runtime::DecodePrecision::Fp32;
+  wtex::runtime::FrameFormat frame_format = wtex::runtime::FrameFormat::Half;
+};
+
+void add_options(CLI::App& app, ViewArgs& a) {
+  app.add_option("container", a.input, "the .wtex file")->required();
+  app.add_flag("--headless", a.headless, "render to --out without a window");
+  app.add_option("--out", a.out, "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is appended");
   // 0 would read as "unset": leaving the option out is how to get the camera's size.
   const CLI::Validator pixels(
       [](std::string& v) -> std::string {
@@ -53,157 +61,163 @@ static int run_view(int argc, char** argv) {
                    : "";
       },
       "PIXELS");
-  app.add_option("--width", width, "image width (default: the captured camera's)")->check(pixels);
-  app.add_option("--height", height, "image height (default: the captured camera's)")->check(pixels);
-  app.add_option("--view-index", view_index, "render exactly the camera and lights of captured view N");
-  app.add_option("--azimuth", azimuth, "orbit camera azimuth in degrees about object +y (default: view 0's)");
-  app.add_option("--elevation", elevation, "orbit camera elevation in degrees (default: view 0's)");
-  app.add_option("--distance", distance, "orbit camera distance from the mesh centre (default: view 0's)");
-  app.add_option("--light", lights,
+  app.add_option("--width", a.width, "image width (default: the captured camera's)")->check(pixels);
+  app.add_option("--height", a.height, "image height (default: the captured camera's)")->check(pixels);
+  app.add_option("--view-index", a.view_index, "render exactly the camera and lights of captured view N");
+  app.add_option("--azimuth", a.azimuth, "orbit camera azimuth in degrees about object +y (default: view 0's)");
+  app.add_option("--elevation", a.elevation, "orbit camera elevation in degrees (default: view 0's)");
+  app.add_option("--distance", a.distance, "orbit camera distance from the mesh centre (default: view 0's)");
+  app.add_option("--light", a.lights,
                  "rig light index (metadata extra.lights) to switch on instead of the captured ones; repeatable")
       ->delimiter(',');
-  app.add_option("--mode", mode_name, "full | model | residual | diffuse | specular");
-  app.add_option("--budget", budget, "share of each block's largest coefficients to decode, in (0, 1]");
-  app.add_option("--precision", precision_name,
+  app.add_option("--mode", a.mode_name, "full | model | residual | diffuse | specular");
+  app.add_option("--budget", a.budget, "share of each block's largest coefficients to decode, in (0, 1]");
+  app.add_option("--precision", a.precision_name,
                  "GPU coefficient entries: fp32 (default) | fp16 (half the entry bytes; separable containers; "
                  "a coefficient beyond +-65504 is clamped there and counted as fp16_clamped)");
-  app.add_option("--frame-format", frame_format_name,
+  app.add_option("--frame-format", a.frame_format_name,
                  "colour target: half (default; RGBA16F, 11 significant bits, faster) | float (RGBA32F: the "
                  "shader's float32 result, for EXR output that keeps it)");
-  app.add_option("--frames", frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
-  app.add_option("--timings", timings, "write GPU timestamp medians as JSON");
-  app.add_option("--device", device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
-  app.add_flag("--validation", validation, "enable the Khronos validation layer (always on in debug builds)");
-  app.add_flag("--no-cull", no_cull,
+  app.add_option("--frames", a.frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
+  app.add_option("--timings", a.timings, "write GPU timestamp medians as JSON");
+  app.add_option("--device", a.device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
+  app.add_flag("--validation", a.validation, "enable the Khronos validation layer (always on in debug builds)");
+  app.add_flag("--no-cull", a.no_cull,
                "decode and draw back-facing patches too (by default faces whose outward side points away "
                "from the camera are skipped; exact for closed meshes)");
-  app.add_flag("--no-vsync", no_vsync, "window: present without waiting for vertical sync");
-  app.add_option("--script", script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
+  app.add_flag("--no-vsync", a.no_vsync, "window: present without waiting for vertical sync");
+  app.add_option("--script", a.script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
   app.footer(std::string("Without --headless a window opens (mouse: left-drag orbits, right/shift-drag pans, "
                          "ctrl-drag moves the light, wheel dollies, double-click re-centres; keys: F frames, "
                          "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay; "
                          "--mode also takes 'error'). --width/--height size the window.\n") +
              wtex::runtime::window::script_help());
-  CLI11_PARSE(app, argc, argv);
-  auto precision = parse_decode_precision(precision_name);
-  if (!precision) return fail(precision.error().message());
-  auto frame_format = parse_frame_format(frame_format_name);
-  if (!frame_format) return fail(frame_format.error().message());
+}
 
-#ifndef NDEBUG
-  validation = true;
-#endif
-  if (!headless) {
-    if (!out.empty()) return fail("--out needs --headless");
-    if (frames != 1) return fail("--frames needs --headless");
-    if (azimuth || elevation || distance || !lights.empty())
-      return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light need --headless");
-    auto wmode = wtex::runtime::window::parse_display_mode(mode_name);
-    if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
-    if (!(budget > 0 && budget <= 1)) return fail("--budget must be in (0, 1]");
-    wtex::runtime::window::WindowAppOptions w;
-    w.container = input;
-    w.context.validation = validation;
-    w.context.device = device;
-    w.mode = *wmode;
-    w.budget = budget;
-    w.width = width;
-    w.height = height;
-    w.view_index = view_index;
-    w.vsync = !no_vsync;
-    w.cull_back_faces = !no_cull;
-    w.precision = precision.value();
-    w.frame_format = frame_format.value();
-    if (!script.empty()) w.script = script;
-    w.timings = timings;
-    return wtex::runtime::window::run_window_app(w);
-  }
-  if (!script.empty() || no_vsync) return fail("--script and --no-vsync are for the window (without --headless)");
-  if (out.empty()) return fail("--out FRAME.png|FRAME.exr is required");
-  auto mode = parse_render_mode(mode_name);
-  if (!mode) return fail(mode.error().message());
-  if (!(budget > 0 && budget <= 1)) return fail("--budget must be in (0, 1]");
-  if (frames < 1) return fail("--frames must be at least 1");
-  if (width > uint32_t(wtex::kMaxImageDimension) || height > uint32_t(wtex::kMaxImageDimension))
-    return fail("--width/--height must be at most " + std::to_string(wtex::kMaxImageDimension));
+int run_window(const ViewArgs& a) {
+  if (!a.out.empty()) return fail("--out needs --headless");
+  if (a.frames != 1) return fail("--frames needs --headless");
+  if (a.azimuth || a.elevation || a.distance || !a.lights.empty())
+    return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light need --headless");
+  auto wmode = wtex::runtime::window::parse_display_mode(a.mode_name);
+  if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
+  if (!(a.budget > 0 && a.budget <= 1)) return fail("--budget must be in (0, 1]");
+  wtex::runtime::window::WindowAppOptions w;
+  w.container = a.input;
+  w.context.validation = a.validation;
+  w.context.device = a.device;
+  w.mode = *wmode;
+  w.budget = a.budget;
+  w.width = a.width;
+  w.height = a.height;
+  w.view_index = a.view_index;
+  w.vsync = !a.no_vsync;
+  w.cull_back_faces = !a.no_cull;
+  w.precision = a.precision;
+  w.frame_format = a.frame_format;
+  if (!a.script.empty()) w.script = a.script;
+  w.timings = a.timings;
+  return wtex::runtime::window::run_window_app(w);
+}
+
+// The headless options that must hold before anything is rendered.
+std::optional<std::string> headless_option_error(const ViewArgs& a) {
+  if (!a.script.empty() || a.no_vsync) return "--script and --no-vsync are for the window (without --headless)";
+  if (a.out.empty()) return "--out FRAME.png|FRAME.exr is required";
+  if (!(a.budget > 0 && a.budget <= 1)) return "--budget must be in (0, 1]";
+  if (a.frames < 1) return "--frames must be at least 1";
+  if (a.width > uint32_t(wtex::kMaxImageDimension) || a.height > uint32_t(wtex::kMaxImageDimension))
+    return "--width/--height must be at most " + std::to_string(wtex::kMaxImageDimension);
   // The image writers' cap, checked before anything is rendered.
-  if (uint64_t(width) * height > wtex::kMaxImagePixels)
-    return fail("--width x --height must be at most " + std::to_string(wtex::kMaxImagePixels) + " pixels");
-  if (view_index && frames > 1) return fail("--view-index renders one captured view; it cannot be combined with --frames");
-  if (view_index && (azimuth || elevation || distance))
-    return fail("--view-index cannot be combined with --azimuth/--elevation/--distance");
-  auto presenter = HeadlessPresenter::make(out, frames);
-  if (!presenter) return fail(presenter.error().message());
+  if (uint64_t(a.width) * a.height > wtex::kMaxImagePixels)
+    return "--width x --height must be at most " + std::to_string(wtex::kMaxImagePixels) + " pixels";
+  if (a.view_index && a.frames > 1)
+    return "--view-index renders one captured view; it cannot be combined with --frames";
+  if (a.view_index && (a.azimuth || a.elevation || a.distance))
+    return "--view-index cannot be combined with --azimuth/--elevation/--distance";
+  return std::nullopt;
+}
 
+wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::Viewer& v,
+                                    const wtex::runtime::HeadlessFigures& f) {
+  const nlohmann::json j = {{"device", v.context().device_name()},
+                            {"decode_ms_median", median(f.decode_ms)},
+                            {"draw_ms_median", median(f.draw_ms)},
+                            {"frame_ms_median", median(f.frame_ms)},
+                            {"table_ms_median", median(f.table_ms)},
+                            {"frames", a.frames},
+                            {"precision", a.precision_name},
+                            {"frame_format", a.frame_format_name},
+                            {"fp16_clamped", v.fp16_clamped()},
+                            {"validation", v.context().validation_enabled()},
+                            {"validation_messages", v.context().validation_faults()}};
+  return wtex::write_file_atomic(a.timings, j.dump(2) + "\n");
+}
+
+int run_headless(const ViewArgs& a) {
+  using namespace wtex::runtime;
+  if (auto e = headless_option_error(a)) return fail(*e);
+  auto mode = parse_render_mode(a.mode_name);
+  if (!mode) return fail(mode.error().message());
+  auto presenter = HeadlessPresenter::make(a.out, a.frames);
+  if (!presenter) return fail(presenter.error().message());
+  // The program owns the device; the viewer draws on it.
+  ContextOptions co;
+  co.validation = a.validation;
+  co.device = a.device;
+  auto ctx = Context::create(co);
+  if (!ctx) return fail(ctx.error().message());
   ViewerOptions options;
-  options.context.validation = validation;
-  options.context.device = device;
   options.mode = mode.value();
-  options.budget = budget;
-  options.cull_back_faces = !no_cull;
-  options.precision = precision.value();
-  options.frame_format = frame_format.value();
-  auto viewer = Viewer::open(input, options);
+  options.budget = a.budget;
+  options.cull_back_faces = !a.no_cull;
+  options.precision = a.precision;
+  options.frame_format = a.frame_format;
+  auto viewer = Viewer::open(*ctx.value(), a.input, options);
   if (!viewer) return fail(viewer.error().message());
   Viewer& v = *viewer.value();
   if (v.fp16_clamped() > 0)
     std::fprintf(stderr, "wtex-view: warning: %s: %llu coefficient(s) beyond the float16 range, clamped to +-65504\n",
-                 input.c_str(), static_cast<unsigned long long>(v.fp16_clamped()));
-
-  std::vector<double> decode_ms, draw_ms, frame_ms, table_ms;
-  for (uint32_t i = 0; i < frames; ++i) {
-    ViewRequest req;
-    req.view_index = view_index;
-    req.width = width;
-    req.height = height;
-    req.elevation_deg = elevation;
-    req.distance = distance;
-    req.azimuth_deg = azimuth;
-    if (!lights.empty()) req.lights = lights;
-    // Orbit: N azimuth steps of 360/N from --azimuth (default 0).
-    if (frames > 1) req.azimuth_deg = azimuth.value_or(0.0) + 360.0 * i / frames;
-    auto view = setup_view(v.container(), req);
-    if (!view) return fail(input + ": " + view.error().message());
-    // The frame number says how far the run got (a GPU fault names only its call).
-    const std::string frame_name = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames);
-    auto t = v.render(view.value());
-    if (!t) return fail(input + ": rendering " + frame_name + ": " + t.error().message());
-    // A decode of a new sample or blend: frames that only topped up blocks
-    // turning to face the camera count in frame_ms, not here.
-    if (t->new_samples > 0) {
-      decode_ms.push_back(t->decode_ms);
-      table_ms.push_back(t->table_ms);
-    }
-    draw_ms.push_back(t->draw_ms);
-    frame_ms.push_back(t->frame_ms);
-    auto img = v.read_frame();
-    if (!img) return fail(input + ": reading back " + frame_name + ": " + img.error().message());
-    auto st = presenter->present(img.value(), i);
-    if (!st) return fail(st.error().message());
-  }
-  const uint32_t faults = v.context().validation_faults();
-  if (!timings.empty()) {
-    nlohmann::json j = {{"device", v.context().device_name()},
-                        {"decode_ms_median", median(decode_ms)},
-                        {"draw_ms_median", median(draw_ms)},
-                        {"frame_ms_median", median(frame_ms)},
-                        {"table_ms_median", median(table_ms)},
-                        {"frames", frames},
-                        {"precision", precision_name},
-                        {"frame_format", frame_format_name},
-                        {"fp16_clamped", v.fp16_clamped()},
-                        {"validation", v.context().validation_enabled()},
-                        {"validation_messages", faults}};
-    auto st = wtex::write_file_atomic(timings, j.dump(2) + "\n");
-    if (!st) return fail(st.error().message());
-  }
+                 a.input.c_str(), static_cast<unsigned long long>(v.fp16_clamped()));
+  ViewRequest req;
+  req.view_index = a.view_index;
+  req.width = a.width;
+  req.height = a.height;
+  req.elevation_deg = a.elevation;
+  req.distance = a.distance;
+  req.azimuth_deg = a.azimuth;
+  if (!a.lights.empty()) req.lights = a.lights;
+  HeadlessFrames frames(v, req, a.frames, a.input);
+  if (auto st = run_frame_loop(frames, presenter.value()); !st) return fail(st.error().message());
+  if (!a.timings.empty())
+    if (auto st = write_headless_timings(a, v, frames.figures()); !st) return fail(st.error().message());
   // Only now do the frames reach their paths: a failure at any frame above
   // (a GPU fault, a full disk) returned with the staged ones still hidden,
   // and the presenter's destructor removed them.
   if (auto st = presenter->commit(); !st) return fail(st.error().message());
+  const uint32_t faults = v.context().validation_faults();
   if (faults > 0) return fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
   return 0;
 }
+
+int run_view(int argc, char** argv) {
+  CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
+  ViewArgs a;
+  add_options(app, a);
+  CLI11_PARSE(app, argc, argv);
+  auto precision = wtex::runtime::parse_decode_precision(a.precision_name);
+  if (!precision) return fail(precision.error().message());
+  a.precision = precision.value();
+  auto frame_format = wtex::runtime::parse_frame_format(a.frame_format_name);
+  if (!frame_format) return fail(frame_format.error().message());
+  a.frame_format = frame_format.value();
+#ifndef NDEBUG
+  a.validation = true;
+#endif
+  return a.headless ? run_headless(a) : run_window(a);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // A valid but large request can still exhaust host memory (the frame

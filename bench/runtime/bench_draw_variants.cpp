@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -40,7 +41,7 @@ struct Variant {
   FrameFormat format = FrameFormat::Half;
   bool clear_object_rect = true;
   // The packed RGBA32F residual atlas (one fetch per slot); false: the tiled
-  // R32F one a GPU gets (one fetch per channel), ViewerOptions::alias_residual_atlas.
+  // R32F one a GPU gets (one fetch per channel), ViewerBenchOptions::alias_residual_atlas.
   bool packed_atlas = true;
   // llvmpipe's rasterizer and compute threads for this viewer's device
   // (LP_NUM_THREADS, read when the device is created); null: the driver's
@@ -198,27 +199,40 @@ int main(int argc, char** argv) {
 
   const fs::path work_root = fs::temp_directory_path() / ("wtex_draw_variants_" + std::to_string(getpid()));
   const std::vector<Variant> vs = variants();
+  // One device per llvmpipe thread setting (read when the device is made);
+  // every variant with that setting draws on it.
+  std::map<std::string, std::unique_ptr<Context>> contexts;
   std::vector<std::unique_ptr<Viewer>> viewers;
   for (size_t k = 0; k < vs.size(); ++k) {
     ViewerOptions o;
-    o.context.device = device;
-    o.context.validation = validation;
     o.frame_format = vs[k].format;
-    o.clear_object_rect = vs[k].clear_object_rect;
-    o.alias_residual_atlas = vs[k].packed_atlas;
+    ViewerBenchOptions b;
+    b.clear_object_rect = vs[k].clear_object_rect;
+    b.alias_residual_atlas = vs[k].packed_atlas;
     if (!vs[k].edits.empty() || vs[k].recompile) {
       std::string error;
-      o.fragment_spirv = compile_variant(vs[k], shader_dir, work_root / std::to_string(k), glslang, &error);
-      if (o.fragment_spirv.empty()) {
+      b.fragment_spirv = compile_variant(vs[k], shader_dir, work_root / std::to_string(k), glslang, &error);
+      if (b.fragment_spirv.empty()) {
         std::fprintf(stderr, "bench_draw_variants: variant '%s': %s\n", vs[k].name, error.c_str());
         fs::remove_all(work_root);
         return 1;
       }
     }
-    auto r = [&] {
+    std::unique_ptr<Context>& ctx = contexts[vs[k].lp_threads ? vs[k].lp_threads : ""];
+    if (!ctx) {
       ScopedLpThreads threads(vs[k].lp_threads);
-      return Viewer::open(input, o);
-    }();
+      ContextOptions co;
+      co.device = device;
+      co.validation = validation;
+      auto c = Context::create(co);
+      if (!c) {
+        std::fprintf(stderr, "bench_draw_variants: %s\n", c.error().message().c_str());
+        fs::remove_all(work_root);
+        return 1;
+      }
+      ctx = std::move(c.value());
+    }
+    auto r = Viewer::open(*ctx, input, o, b);
     if (!r) {
       std::fprintf(stderr, "bench_draw_variants: %s\n", r.error().message().c_str());
       fs::remove_all(work_root);
@@ -275,7 +289,7 @@ int main(int argc, char** argv) {
   if (viewers[0]->context().device_name().find("llvmpipe") != std::string::npos)
     print_floor(vs, redraw_ms, decode_ms);
   uint32_t faults = 0;
-  for (const auto& v : viewers) faults += v->context().validation_faults();
+  for (const auto& [threads, ctx] : contexts) faults += ctx->validation_faults();
   if (faults > 0) {
     std::fprintf(stderr, "bench_draw_variants: %u Vulkan validation warning(s)/error(s)\n", faults);
     return 1;

@@ -51,18 +51,26 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   ViewerOptions o;
-  o.context.validation = validation;
-  o.context.device = device;
   o.budget = budget;
   o.cull_back_faces = !no_cull;
-  o.coefficient_binding_bytes = coefficient_binding_bytes;
+  ViewerBenchOptions bench;
+  bench.coefficient_binding_bytes = coefficient_binding_bytes;
   auto pr = parse_decode_precision(precision);
   if (!pr) {
     std::fprintf(stderr, "bench_runtime: %s\n", pr.error().message().c_str());
     return 1;
   }
   o.precision = pr.value();
-  auto vr = Viewer::open(input, o);
+  // One device for every viewer below, as in wtex-view.
+  ContextOptions co;
+  co.validation = validation;
+  co.device = device;
+  auto ctx = Context::create(co);
+  if (!ctx) {
+    std::fprintf(stderr, "bench_runtime: %s\n", ctx.error().message().c_str());
+    return 1;
+  }
+  auto vr = Viewer::open(*ctx.value(), input, o, bench);
   if (!vr) {
     std::fprintf(stderr, "bench_runtime: %s\n", vr.error().message().c_str());
     return 1;
@@ -95,9 +103,10 @@ int main(int argc, char** argv) {
                                   "the whole target cleared and rendered every frame (clear_object_rect off)"};
   for (int k = 0; k < 2; ++k) {
     ViewerOptions vo = o;
+    ViewerBenchOptions vb = bench;
     if (k == 0) vo.frame_format = FrameFormat::Float;
-    if (k == 1) vo.clear_object_rect = false;
-    auto r = Viewer::open(input, vo);
+    if (k == 1) vb.clear_object_rect = false;
+    auto r = Viewer::open(*ctx.value(), input, vo, vb);
     if (!r) {
       std::fprintf(stderr, "bench_runtime: %s\n", r.error().message().c_str());
       return 1;
@@ -173,11 +182,11 @@ int main(int argc, char** argv) {
   // same two captured views and reuse both decoded samples (Viewer::render,
   // atlas slots); a frame that crosses to the next pair decodes one sample.
   // The same orbit with a second viewer that decodes every view's blend
-  // (ViewerOptions::sample_slots off), alternating frame by frame.
+  // (ViewerBenchOptions::sample_slots off), alternating frame by frame.
   if (orbit_frames > 0) {
-    ViewerOptions blend_options = o;
+    ViewerBenchOptions blend_options = bench;
     blend_options.sample_slots = false;
-    auto br = Viewer::open(input, blend_options);
+    auto br = Viewer::open(*ctx.value(), input, o, blend_options);
     if (!br) {
       std::fprintf(stderr, "bench_runtime: %s\n", br.error().message().c_str());
       return 1;

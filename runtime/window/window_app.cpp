@@ -16,6 +16,7 @@
 #include "common/core/atomic_file.h"
 #include "common/core/median.h"
 #include "common/image/srgb.h"
+#include "runtime/frame_loop.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/glfw_window.h"
 #include "runtime/window/image_compare.h"
@@ -44,44 +45,63 @@ void linearize_style(ImGuiStyle& style) {
   }
 }
 
-// Everything that belongs to one opened container: dropped files replace it whole.
-struct Session {
+// Everything that belongs to one opened container: a dropped file replaces
+// it whole, while the window, the Vulkan context and the presenter stay.
+struct OpenedContainer {
   std::unique_ptr<Viewer> viewer;
-  std::unique_ptr<WindowPresenter> presenter;
   std::optional<CameraRig> rig;
   ContainerFacts facts;
   std::filesystem::path path;
 };
 
-class App {
+// The window is a FrameSource of the one frame loop (runtime/frame_loop.h):
+// per frame it takes the input and the script, plans the view to render,
+// draws the overlay and picks what the presenter shows.
+class App : public FrameSource {
  public:
   explicit App(const WindowAppOptions& o) : o_(o), mode_(o.mode), budget_(o.budget) {}
   int run();
 
+  Result<bool> keep_going() override;
+  void idle() override { glfwWaitEventsTimeout(0.05); }
+  Result<std::optional<FramePlan>> plan_frame() override;
+  Status rendered(const Result<FrameTimings>& timings, double wall_ms) override;
+  Result<Frame> compose_frame() override;
+  Status presented(const Result<bool>& shown, double wall_ms) override;
+
  private:
-  Result<Session> open_session(const std::filesystem::path& path);
-  void adopt(Session&& s);
-  void open_dropped(const std::filesystem::path& path);
+  Status start_window();  // the window, ImGui, the Vulkan context and the presenter, once
+  void end_window();
+  Result<OpenedContainer> open_container(const std::filesystem::path& path);
+  Status adopt(OpenedContainer&& opened);
+  Status open_dropped(const std::filesystem::path& path);
   void handle_input(const InputEvents& ev);
   void run_script();
   void set_mode(DisplayMode m);
   void set_budget(double b);
   void request_screenshot(const std::filesystem::path& path, bool overlay);
   Status update_probe();
-  Status render_view();
   void note(const std::string& text, bool error);
   PanelModel panel_model() const;
   void apply(const PanelActions& a);
   Status write_timings() const;
+  Error named(const Error& e) const;  // the error with the container's path in front
+  void end_imgui_frame();
 
   WindowAppOptions o_;
   std::unique_ptr<GlfwWindow> window_;
-  Session s_;
+  bool imgui_started_ = false, imgui_glfw_started_ = false, imgui_frame_open_ = false;
+  // The program's device and the presenter on it: made once, kept while
+  // containers are opened and replaced.
+  std::unique_ptr<Context> ctx_;
+  std::unique_ptr<WindowPresenter> presenter_;
+  OpenedContainer opened_;
   OrbitCamera cam_;
   DisplayMode mode_;
   double budget_;
   bool dirty_ = true;
   uint32_t width_ = 0, height_ = 0;
+  InputEvents events_;  // of this frame
   // Live figures.
   FrameTimings last_{};
   double decode_ms_ = 0, frame_wall_ms_ = 0;
@@ -100,31 +120,33 @@ class App {
   std::string message_;
   bool message_is_error_ = false;
   std::optional<ScreenshotRequest> shot_;
+  std::optional<ScreenshotRequest> shot_sent_;  // the one handed to this frame's present
   int screenshot_counter_ = 0;
+  ImageF blank_{1, 1, 3};  // shown while there is nothing else (error mode before its heat map)
   // Script.
   std::vector<ScriptAction> script_;
   size_t next_action_ = 0;
   std::optional<Clock::time_point> script_start_;
   std::optional<std::filesystem::path> pending_open_;
   bool quit_ = false;
-  bool fatal_ = false;  // the window could not go on after a dropped file
   // Exit figures.
   std::vector<double> wall_ms_, gpu_frame_ms_, decode_ms_all_, render_wall_ms_, present_wall_ms_;
-  uint32_t frames_ = 0, faults_before_ = 0;
+  uint32_t frames_ = 0;
   Clock::time_point last_frame_ = Clock::now();
 };
 
-Result<Session> App::open_session(const std::filesystem::path& path) {
-  Session s;
+Error App::named(const Error& e) const { return make_error(e.code(), opened_.path.string() + ": " + e.detail()); }
+
+Result<OpenedContainer> App::open_container(const std::filesystem::path& path) {
+  OpenedContainer s;
   s.path = path;
   ViewerOptions vo;
-  vo.context = o_.context;
   vo.mode = shader_mode(mode_);
   vo.budget = budget_;
   vo.cull_back_faces = o_.cull_back_faces;
   vo.precision = o_.precision;
   vo.frame_format = o_.frame_format;
-  auto v = Viewer::open(path, vo);
+  auto v = Viewer::open(*ctx_, path, vo);
   if (!v) return v.error();
   s.viewer = std::move(v.value());
   auto rig = CameraRig::make(s.viewer->container());
@@ -133,54 +155,38 @@ Result<Session> App::open_session(const std::filesystem::path& path) {
   std::error_code ec;
   const uint64_t bytes = std::filesystem::file_size(path, ec);
   s.facts = container_facts(s.viewer->container(), path.filename().string(), ec ? 0 : bytes);
-  PresenterOptions po;
-  po.vsync = o_.vsync;
-  auto p = WindowPresenter::create(s.viewer->context(), window_->handle(), po);
-  if (!p) return make_error(p.error().code(), path.string() + ": " + p.error().detail());
-  s.presenter = std::move(p.value());
   return s;
 }
 
-void App::adopt(Session&& s) {
+Status App::adopt(OpenedContainer&& opened) {
   refs_.clear();  // the references belong to the old container
-  if (s_.viewer) faults_before_ += s_.viewer->context().validation_faults();
-  s_.presenter.reset();  // before its Context goes
-  s_ = std::move(s);
-  cam_ = s_.rig->initial();
+  // The last window frame may still be blitting the old viewer's target.
+  WTEX_TRY(presenter_->wait_idle());
+  opened_ = std::move(opened);
+  cam_ = opened_.rig->initial();
   if (o_.view_index) {
-    if (auto st = s_.rig->jump_to_view(cam_, *o_.view_index); !st) note(st.error().message(), true);
+    if (auto st = opened_.rig->jump_to_view(cam_, *o_.view_index); !st) note(st.error().message(), true);
   }
   probe_ = Probe{};
   points_.clear();
   dirty_ = true;
-  window_->set_title("wtex-view — " + s_.path.filename().string());
+  window_->set_title("wtex-view — " + opened_.path.filename().string());
+  return ok_status();
 }
 
-void App::open_dropped(const std::filesystem::path& path) {
-  // The old container stays open until the new one has: a bad file costs
-  // nothing (a second Vulkan device exists briefly). The window side goes
-  // first: the ImGui Vulkan backend and the window surface exist once.
+Status App::open_dropped(const std::filesystem::path& path) {
+  // The old container stays open until the new one has, on the same device:
+  // a bad file costs nothing and the window goes on showing the old one.
   refs_.wait();
-  s_.presenter.reset();
-  auto s = open_session(path);
-  if (!s) {
-    // A presenter on the old device again, which keeps showing its object.
-    PresenterOptions po;
-    po.vsync = o_.vsync;
-    auto p = WindowPresenter::create(s_.viewer->context(), window_->handle(), po);
-    if (!p) {
-      std::fprintf(stderr, "wtex-view: %s\n", p.error().message().c_str());
-      quit_ = true;
-      fatal_ = true;
-      return;
-    }
-    s_.presenter = std::move(p.value());
-    note("cannot open " + path.string() + ":\n" + s.error().message(), true);
-    return;
+  auto opened = open_container(path);
+  if (!opened) {
+    note("cannot open " + path.string() + ":\n" + opened.error().message(), true);
+    return ok_status();
   }
   o_.view_index.reset();
-  adopt(std::move(s.value()));
+  WTEX_TRY(adopt(std::move(opened.value())));  // fails only with the device
   note("opened " + path.string(), false);
+  return ok_status();
 }
 
 void App::note(const std::string& text, bool error) {
@@ -191,14 +197,14 @@ void App::note(const std::string& text, bool error) {
 
 void App::set_mode(DisplayMode m) {
   mode_ = m;
-  s_.viewer->set_mode(shader_mode(m));
+  opened_.viewer->set_mode(shader_mode(m));
   dirty_ = true;
 }
 
 void App::set_budget(double b) {
   b = std::clamp(b, 0.001, 1.0);
   if (b == budget_) return;
-  if (auto st = s_.viewer->set_budget(b); !st) {
+  if (auto st = opened_.viewer->set_budget(b); !st) {
     note(st.error().message(), true);
     return;
   }
@@ -210,7 +216,7 @@ void App::request_screenshot(const std::filesystem::path& path, bool overlay) { 
 
 void App::handle_input(const InputEvents& ev) {
   ImGuiIO& io = ImGui::GetIO();
-  const CameraRig& rig = *s_.rig;
+  const CameraRig& rig = *opened_.rig;
   GLFWwindow* w = window_->handle();
   static double last_x = 0, last_y = 0;
   double x = 0, y = 0;
@@ -268,7 +274,7 @@ void App::run_script() {
   // screenshot always shows the finished picture.
   if (probe_waiting_ || refs_.busy()) return;
   const double t = ms_since(*script_start_) / 1000.0;
-  const CameraRig& rig = *s_.rig;
+  const CameraRig& rig = *opened_.rig;
   // One action per frame: every action is seen (and measured) on screen
   // before the next one runs.
   if (next_action_ < script_.size() && script_[next_action_].at_seconds <= t) {
@@ -301,7 +307,7 @@ Status App::update_probe() {
   if (!script_start_ && (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
                          glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS))
     return ok_status();
-  const CameraRig& rig = *s_.rig;
+  const CameraRig& rig = *opened_.rig;
   OrbitCamera pc = cam_;
   pc.light_yaw_deg = pc.light_pitch_deg = 0;  // the reference is lit as captured
   if (!pc.captured_view) {
@@ -313,7 +319,7 @@ Status App::update_probe() {
   if (probe_.key == key && probe_.budget == budget_ && (probe_.valid || !probe_.error.empty())) return ok_status();
   auto setup = rig.setup(pc, width_, height_);
   if (!setup) return setup.error();
-  const Result<CpuRender>* ref = refs_.get(s_.viewer->container(), key, setup.value());
+  const Result<CpuRender>* ref = refs_.get(opened_.viewer->container(), key, setup.value());
   if (!ref) {
     probe_waiting_ = true;
     return ok_status();
@@ -325,13 +331,13 @@ Status App::update_probe() {
     probe_.error = ref->error().message();
     return ok_status();
   }
-  s_.viewer->set_mode(RenderMode::Full);
-  auto t = s_.viewer->render(setup.value());
-  s_.viewer->set_mode(shader_mode(mode_));
+  opened_.viewer->set_mode(RenderMode::Full);
+  auto t = opened_.viewer->render(setup.value());
+  opened_.viewer->set_mode(shader_mode(mode_));
   dirty_ = true;  // the target now holds the probe
   if (!t) return t.error();
   if (t->new_samples > 0) decode_ms_ = t->decode_ms;
-  auto img = s_.viewer->read_frame();
+  auto img = opened_.viewer->read_frame();
   if (!img) return img.error();
   auto cmp = compare_images(img.value(), ref->value().color, ref->value().coverage);
   if (!cmp) {
@@ -347,36 +353,18 @@ Status App::update_probe() {
   return ok_status();
 }
 
-Status App::render_view() {
-  if (!dirty_ || mode_ == DisplayMode::Error) return ok_status();
-  auto setup = s_.rig->setup(cam_, width_, height_);
-  if (!setup) return setup.error();
-  const auto start = Clock::now();
-  auto t = s_.viewer->render(setup.value());
-  if (!t) return t.error();
-  render_wall_ms_.push_back(ms_since(start));
-  last_ = t.value();
-  if (t->new_samples > 0) {  // a new sample or blend, not a top-up of newly visible blocks
-    decode_ms_ = t->decode_ms;
-    decode_ms_all_.push_back(t->decode_ms);
-  }
-  gpu_frame_ms_.push_back(t->frame_ms);
-  dirty_ = false;
-  return ok_status();
-}
-
 PanelModel App::panel_model() const {
   PanelModel m;
-  m.facts = &s_.facts;
+  m.facts = &opened_.facts;
   m.mode = mode_;
   m.budget = budget_;
-  m.footprint = budget_footprint(s_.viewer->container(), budget_);
+  m.footprint = budget_footprint(opened_.viewer->container(), budget_);
   m.decode_ms = decode_ms_;
   m.gpu_frame_ms = last_.frame_ms;
   m.wall_frame_ms = frame_wall_ms_;
-  m.device = s_.viewer->context().device_name();
-  m.decode_path = s_.viewer->decode_path();
-  m.present_mode = s_.presenter->present_mode_name();
+  m.device = opened_.viewer->context().device_name();
+  m.decode_path = opened_.viewer->decode_path();
+  m.present_mode = presenter_->present_mode_name();
   m.width = width_;
   m.height = height_;
   if (probe_.valid) {
@@ -390,7 +378,7 @@ PanelModel App::panel_model() const {
   m.captured_view = cam_.captured_view ? int(*cam_.captured_view) : -1;
   m.message = message_;
   m.message_is_error = message_is_error_;
-  m.validation_faults = s_.viewer->context().validation_faults();
+  m.validation_faults = opened_.viewer->context().validation_faults();
   return m;
 }
 
@@ -399,17 +387,17 @@ void App::apply(const PanelActions& a) {
   if (a.budget) set_budget(*a.budget);
   if (a.dismiss_message) message_.clear();
   if (a.frame) {
-    s_.rig->frame(cam_, width_, height_);
+    opened_.rig->frame(cam_, width_, height_);
     dirty_ = true;
   }
 }
 
 Status App::write_timings() const {
   if (o_.timings.empty()) return ok_status();
-  const uint32_t faults = faults_before_ + (s_.viewer ? s_.viewer->context().validation_faults() : 0);
+  const Viewer* v = opened_.viewer.get();
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& [k, p] : points_) pts.push_back({{"budget", p.budget}, {"decode_ms", p.decode_ms}, {"psnr_db", p.psnr_db}});
-  nlohmann::json j = {{"device", s_.viewer ? s_.viewer->context().device_name() : ""},
+  nlohmann::json j = {{"device", ctx_ ? ctx_->device_name() : ""},
                       {"frames", frames_},
                       {"wall_frame_ms_median", median(wall_ms_)},
                       {"gpu_frame_ms_median", median(gpu_frame_ms_)},
@@ -417,14 +405,160 @@ Status App::write_timings() const {
                       {"render_wall_ms_median", median(render_wall_ms_)},
                       {"present_wall_ms_median", median(present_wall_ms_)},
                       {"renders", render_wall_ms_.size()},
-                      {"present_mode", s_.presenter ? s_.presenter->present_mode_name() : ""},
-                      {"swapchain_recreations", s_.presenter ? s_.presenter->swapchain_recreations() : 0},
+                      {"present_mode", presenter_ ? presenter_->present_mode_name() : ""},
+                      {"swapchain_recreations", presenter_ ? presenter_->swapchain_recreations() : 0},
                       {"budget_points", pts},
-                      {"decode_path", s_.viewer ? s_.viewer->decode_path() : ""},
-                      {"fp16_clamped", s_.viewer ? s_.viewer->fp16_clamped() : 0},
-                      {"validation", s_.viewer && s_.viewer->context().validation_enabled()},
-                      {"validation_messages", faults}};
+                      {"decode_path", v ? v->decode_path() : ""},
+                      {"fp16_clamped", v ? v->fp16_clamped() : 0},
+                      {"validation", ctx_ && ctx_->validation_enabled()},
+                      {"validation_messages", ctx_ ? ctx_->validation_faults() : 0}};
   return write_file_atomic(o_.timings, j.dump(2) + "\n");
+}
+
+Result<bool> App::keep_going() {
+  if (window_->should_close() || quit_) return false;
+  glfwPollEvents();
+  events_ = window_->take_events();
+  if (!events_.dropped.empty()) pending_open_ = events_.dropped.back();
+  if (pending_open_) {
+    const std::filesystem::path path = *pending_open_;
+    pending_open_.reset();
+    WTEX_TRY(open_dropped(path));
+  }
+  return !quit_;
+}
+
+void App::end_imgui_frame() {
+  if (imgui_frame_open_) ImGui::EndFrame();
+  imgui_frame_open_ = false;
+}
+
+Result<std::optional<FramePlan>> App::plan_frame() {
+  if (presenter_->width() != width_ || presenter_->height() != height_) {
+    width_ = presenter_->width();
+    height_ = presenter_->height();
+    dirty_ = true;
+  }
+  ImGui_ImplVulkan_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  imgui_frame_open_ = true;
+  handle_input(events_);
+  run_script();
+  if (quit_ && !shot_) {
+    end_imgui_frame();
+    return std::optional<FramePlan>{};
+  }
+  if (auto st = update_probe(); !st) return named(st.error());
+  FramePlan plan;
+  if (dirty_ && mode_ != DisplayMode::Error) {
+    auto setup = opened_.rig->setup(cam_, width_, height_);
+    if (!setup) return named(setup.error());
+    plan = FramePlan{opened_.viewer.get(), std::move(setup.value())};
+  }
+  return std::optional<FramePlan>(std::move(plan));
+}
+
+Status App::rendered(const Result<FrameTimings>& t, double wall_ms) {
+  if (!t) return named(t.error());
+  render_wall_ms_.push_back(wall_ms);
+  last_ = t.value();
+  if (t->new_samples > 0) {  // a new sample or blend, not a top-up of newly visible blocks
+    decode_ms_ = t->decode_ms;
+    decode_ms_all_.push_back(t->decode_ms);
+  }
+  gpu_frame_ms_.push_back(t->frame_ms);
+  dirty_ = false;
+  return ok_status();
+}
+
+Result<Frame> App::compose_frame() {
+  apply(draw_panel(panel_model()));
+  ImGui::Render();
+  imgui_frame_open_ = false;
+  // A heat map still being computed is not what a screenshot asked for: keep the request.
+  const bool hold_shot = mode_ == DisplayMode::Error && probe_waiting_;
+  shot_sent_ = hold_shot ? std::nullopt : shot_;
+  presenter_->set_screenshot(shot_sent_);
+  Frame f;
+  if (mode_ == DisplayMode::Error && probe_.valid) f.image = &probe_.heat;
+  else if (mode_ == DisplayMode::Error || !opened_.viewer->frame_target()) f.image = &blank_;
+  else f.viewer = opened_.viewer.get();
+  return f;
+}
+
+Status App::presented(const Result<bool>& shown, double wall_ms) {
+  if (!shown) {
+    if (!shot_sent_) return shown.error();
+    // A failed screenshot is reported; the window goes on.
+    note("screenshot " + shot_sent_->path.string() + ": " + shown.error().message(), true);
+    shot_.reset();
+    return ok_status();
+  }
+  if (shown.value()) {
+    if (shot_sent_) {
+      std::fprintf(stderr, "wtex-view: wrote %s\n", shot_sent_->path.string().c_str());
+      shot_.reset();
+    }
+    ++frames_;
+    present_wall_ms_.push_back(wall_ms);
+    const double wall = ms_since(last_frame_);
+    wall_ms_.push_back(wall);
+    frame_wall_ms_ = frames_ == 1 ? wall : 0.9 * frame_wall_ms_ + 0.1 * wall;
+  }
+  last_frame_ = Clock::now();
+  return ok_status();
+}
+
+Status App::start_window() {
+  // Window size: the capture's unless given, capped so it fits a screen.
+  int ww = int(o_.width), wh = int(o_.height);
+  {
+    auto c = container::read_container(o_.container);
+    if (!c) return c.error();
+    auto cam = decode::captured_camera(c->view().metadata.extra);
+    if (!cam) return make_error(cam.error().code(), o_.container.string() + ": " + cam.error().detail());
+    const double s = std::min({1.0, 1280.0 / cam->width, 960.0 / cam->height});  // sizes >= 1 (checked)
+    if (ww == 0) ww = std::max(1, int(cam->width * s));
+    if (wh == 0) wh = std::max(1, int(cam->height * s));
+  }
+  auto win = GlfwWindow::create("wtex-view", ww, wh);
+  if (!win) return make_error(win.error().code(), win.error().detail() + "; use --headless --out FRAME.png");
+  window_ = std::move(win.value());
+  WTEX_TRY(add_window_extensions(o_.context));
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  imgui_started_ = true;
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+  ImGui::StyleColorsDark();
+  const float scale = window_->content_scale();
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui::GetIO().FontGlobalScale = scale;
+  linearize_style(ImGui::GetStyle());
+  ImGui_ImplGlfw_InitForVulkan(window_->handle(), true);
+  imgui_glfw_started_ = true;
+  // The program's one device, and the presenter on it (surface, swapchain,
+  // ImGui's Vulkan backend), before any container is opened on it.
+  auto ctx = Context::create(o_.context);
+  if (!ctx) return ctx.error();
+  ctx_ = std::move(ctx.value());
+  PresenterOptions po;
+  po.vsync = o_.vsync;
+  auto p = WindowPresenter::create(*ctx_, window_->handle(), po);
+  if (!p) return p.error();
+  presenter_ = std::move(p.value());
+  return ok_status();
+}
+
+void App::end_window() {
+  refs_.wait();
+  end_imgui_frame();
+  presenter_.reset();           // waits for the device, shuts the ImGui Vulkan backend down
+  opened_ = OpenedContainer{};  // the viewer, whose target the last frame showed
+  if (imgui_glfw_started_) ImGui_ImplGlfw_Shutdown();
+  if (imgui_started_) ImGui::DestroyContext();
+  ctx_.reset();
+  window_.reset();
 }
 
 int App::run() {
@@ -439,120 +573,22 @@ int App::run() {
     if (!sc) return fail(sc.error().message());
     script_ = std::move(sc.value());
   }
-  // Window size: the capture's unless given, capped so it fits a screen.
-  int ww = int(o_.width), wh = int(o_.height);
-  {
-    auto c = container::read_container(o_.container);
-    if (!c) return fail(c.error().message());
-    auto cam = decode::captured_camera(c->view().metadata.extra);
-    if (!cam) return fail(o_.container.string() + ": " + cam.error().message());
-    const double s = std::min({1.0, 1280.0 / cam->width, 960.0 / cam->height});  // sizes >= 1 (checked)
-    if (ww == 0) ww = std::max(1, int(cam->width * s));
-    if (wh == 0) wh = std::max(1, int(cam->height * s));
-  }
-  auto win = GlfwWindow::create("wtex-view", ww, wh);
-  if (!win) return fail(win.error().message() + "; use --headless --out FRAME.png");
-  window_ = std::move(win.value());
-  if (auto st = add_window_extensions(o_.context); !st) return fail(st.error().message());
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
-  ImGui::StyleColorsDark();
-  const float scale = window_->content_scale();
-  ImGui::GetStyle().ScaleAllSizes(scale);
-  ImGui::GetIO().FontGlobalScale = scale;
-  linearize_style(ImGui::GetStyle());
-  ImGui_ImplGlfw_InitForVulkan(window_->handle(), true);
-  auto first = open_session(o_.container);
   int rc = 0;
-  if (!first) {
-    rc = fail(first.error().message());
-  } else {
-    adopt(std::move(first.value()));
-    while (!window_->should_close() && !quit_) {
-      glfwPollEvents();
-      InputEvents ev = window_->take_events();
-      if (!ev.dropped.empty()) pending_open_ = ev.dropped.back();
-      if (pending_open_) {
-        open_dropped(*pending_open_);
-        pending_open_.reset();
-      }
-      if (quit_) {
-        if (fatal_) rc = 1;
-        break;
-      }
-      auto ready = s_.presenter->prepare();
-      if (!ready) {
-        rc = fail(ready.error().message());
-        break;
-      }
-      if (!ready.value()) {  // minimized
-        glfwWaitEventsTimeout(0.05);
-        continue;
-      }
-      if (s_.presenter->width() != width_ || s_.presenter->height() != height_) {
-        width_ = s_.presenter->width();
-        height_ = s_.presenter->height();
-        dirty_ = true;
-      }
-      ImGui_ImplVulkan_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      handle_input(ev);
-      run_script();
-      if (quit_ && !shot_) {
-        ImGui::EndFrame();
-        break;
-      }
-      Status st = update_probe();
-      if (st) st = render_view();
-      if (!st) {
-        rc = fail(s_.path.string() + ": " + st.error().message());
-        ImGui::EndFrame();
-        break;
-      }
-      apply(draw_panel(panel_model()));
-      ImGui::Render();
-      // A heat map still being computed is not what a screenshot asked for: keep the request.
-      const bool hold_shot = mode_ == DisplayMode::Error && probe_waiting_;
-      const std::optional<ScreenshotRequest> shot = hold_shot ? std::nullopt : shot_;
-      Result<bool> shown = false;
-      const auto present_start = Clock::now();
-      if (mode_ == DisplayMode::Error && probe_.valid) shown = s_.presenter->present_cpu(probe_.heat, shot);
-      else if (mode_ == DisplayMode::Error || !s_.viewer->frame_target()) shown = s_.presenter->present_cpu(ImageF(1, 1, 3), shot);
-      else shown = s_.presenter->present_image(*s_.viewer->frame_target(), shot);
-      if (!shown) {
-        if (shot) {  // a failed screenshot is reported, the window goes on
-          note("screenshot " + shot_->path.string() + ": " + shown.error().message(), true);
-          shot_.reset();
-          continue;
-        }
-        rc = fail(shown.error().message());
-        break;
-      }
-      if (shown.value()) {
-        if (shot) {
-          std::fprintf(stderr, "wtex-view: wrote %s\n", shot_->path.string().c_str());
-          shot_.reset();
-        }
-        ++frames_;
-        present_wall_ms_.push_back(ms_since(present_start));
-        const double wall = ms_since(last_frame_);
-        wall_ms_.push_back(wall);
-        frame_wall_ms_ = frames_ == 1 ? wall : 0.9 * frame_wall_ms_ + 0.1 * wall;
-      }
-      last_frame_ = Clock::now();
-    }
-    refs_.wait();
-    if (auto st = write_timings(); !st && rc == 0) rc = fail(st.error().message());
-    const uint32_t faults = faults_before_ + s_.viewer->context().validation_faults();
-    if (faults > 0 && rc == 0) rc = fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
-    s_.presenter.reset();  // shuts the ImGui Vulkan backend down
+  Status st = start_window();
+  if (st) {
+    auto first = open_container(o_.container);
+    st = first ? adopt(std::move(first.value())) : Status(first.error());
   }
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  s_ = Session{};
-  window_.reset();
+  if (!st) {
+    rc = fail(st.error().message());
+  } else {
+    if (auto loop = run_frame_loop(*this, *presenter_); !loop) rc = fail(loop.error().message());
+    refs_.wait();
+    if (auto t = write_timings(); !t && rc == 0) rc = fail(t.error().message());
+    const uint32_t faults = ctx_->validation_faults();
+    if (faults > 0 && rc == 0) rc = fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
+  }
+  end_window();
   return rc;
 }
 

@@ -1,7 +1,9 @@
-// wtex-view without --headless: the interactive window. It opens the
-// container through the same runtime::Viewer as --headless (decode and
-// shading are shared), presents through WindowPresenter, and adds the
-// camera controls, the Dear ImGui overlay and --script playback.
+// wtex-view without --headless: the interactive window. It creates the
+// Vulkan context and the WindowPresenter once, opens each container (the
+// first, then every dropped or scripted one) as a runtime::Viewer on that
+// context, as --headless does (decode and shading are shared), and runs
+// the same frame loop (runtime/frame_loop.h) as the window's FrameSource,
+// adding the camera controls, the Dear ImGui overlay and --script playback.
 #pragma once
 
 #include <filesystem>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -9,6 +10,8 @@
 #include <imgui_impl_vulkan.h>
 
 #include "common/image/png_io.h"
+#include "runtime/viewer.h"
+#include "runtime/vk_object.h"
 
 namespace wtex::runtime::window {
 
@@ -56,55 +59,74 @@ Result<std::unique_ptr<WindowPresenter>> WindowPresenter::create(const Context& 
   WTEX_TRY(p->create_surface());
   WTEX_TRY(p->choose_format());
   WTEX_TRY(p->create_render_pass());
-  VkDevice dev = ctx.device();
-  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  WTEX_VK(vkCreateSemaphore(dev, &si, nullptr, &p->acquired_), "vkCreateSemaphore");
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  WTEX_VK(vkCreateFence(dev, &fi, nullptr, &p->in_flight_), "vkCreateFence");
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ai.commandPool = ctx.command_pool();
-  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ai.commandBufferCount = 1;
-  WTEX_VK(vkAllocateCommandBuffers(dev, &ai, &p->cb_), "vkAllocateCommandBuffers");
-  auto ok = p->prepare();
+  WTEX_TRY(p->create_sync());
+  auto ok = p->begin_frame();
   if (!ok) return ok.error();
   WTEX_TRY(p->init_imgui());
   return p;
 }
 
 WindowPresenter::~WindowPresenter() {
-  VkDevice dev = ctx_.device();
-  vkDeviceWaitIdle(dev);
+  vkDeviceWaitIdle(ctx_.device());
   // Shutdown only destroys; a destructor must not throw all the same.
   if (imgui_ready_) (void)imgui_backend("shutting down", [] { ImGui_ImplVulkan_Shutdown(); });
-  if (imgui_pool_) vkDestroyDescriptorPool(dev, imgui_pool_, nullptr);
+  // What uses the swapchain, the swapchain, then the surface under it.
+  imgui_pool_.reset();
   destroy_swapchain_views();
-  if (swapchain_) vkDestroySwapchainKHR(dev, swapchain_, nullptr);
-  if (pass_) vkDestroyRenderPass(dev, pass_, nullptr);
-  if (cb_) vkFreeCommandBuffers(dev, ctx_.command_pool(), 1, &cb_);
-  if (acquired_) vkDestroySemaphore(dev, acquired_, nullptr);
-  if (in_flight_) vkDestroyFence(dev, in_flight_, nullptr);
-  readback_ = Buffer{};
-  upload_.reset();
-  if (surface_) vkDestroySurfaceKHR(ctx_.instance(), surface_, nullptr);
+  swapchain_.reset();
+  surface_.reset();
 }
 
 Status WindowPresenter::create_surface() {
-  WTEX_VK(glfwCreateWindowSurface(ctx_.instance(), window_, nullptr, &surface_), "glfwCreateWindowSurface");
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  WTEX_VK(glfwCreateWindowSurface(ctx_.instance(), window_, nullptr, &surface), "glfwCreateWindowSurface");
+  VkInstance instance = ctx_.instance();
+  // Not named: an instance-level object, whose handle the loader may pass to
+  // the driver's name call unwrapped (lavapipe crashes on the instance's).
+  surface_ = VkOwner<VkSurfaceKHR>(surface, [instance](VkSurfaceKHR h) { vkDestroySurfaceKHR(instance, h, nullptr); });
   VkBool32 supported = VK_FALSE;
-  WTEX_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx_.physical(), ctx_.queue_family(), surface_, &supported),
+  WTEX_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx_.physical(), ctx_.queue_family(), surface, &supported),
           "vkGetPhysicalDeviceSurfaceSupportKHR");
   if (!supported)
     return make_error(ErrorCode::Unsupported, "device '" + ctx_.device_name() + "' cannot present to this window");
   return ok_status();
 }
 
+Status WindowPresenter::create_sync() {
+  VkDevice dev = ctx_.device();
+  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore acquired;
+  WTEX_VK(vkCreateSemaphore(dev, &si, nullptr, &acquired), "vkCreateSemaphore");
+  acquired_ = own(ctx_, acquired, "swapchain image acquired");
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VkFence fence;
+  WTEX_VK(vkCreateFence(dev, &fi, nullptr, &fence), "vkCreateFence");
+  in_flight_ = own(ctx_, fence, "window frame in flight");
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = ctx_.command_pool();
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cb;
+  WTEX_VK(vkAllocateCommandBuffers(dev, &ai, &cb), "vkAllocateCommandBuffers");
+  VkCommandPool pool = ctx_.command_pool();
+  cb_ = VkOwner<VkCommandBuffer>(cb, [dev, pool](VkCommandBuffer h) { vkFreeCommandBuffers(dev, pool, 1, &h); });
+  name_object(ctx_, VK_OBJECT_TYPE_COMMAND_BUFFER, cb, "window frame");
+  return ok_status();
+}
+
+Status WindowPresenter::wait_idle() const {
+  const VkFence fence = in_flight_;
+  WTEX_VK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  return ok_status();
+}
+
 Status WindowPresenter::choose_format() {
   uint32_t n = 0;
-  vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface_, &n, nullptr);
+  const VkSurfaceKHR surface = surface_;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface, &n, nullptr);
   std::vector<VkSurfaceFormatKHR> formats(n);
-  if (n) vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface_, &n, formats.data());
+  if (n) vkGetPhysicalDeviceSurfaceFormatsKHR(ctx_.physical(), surface, &n, formats.data());
   bool found = false;
   for (VkFormat want : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
     for (const auto& f : formats)
@@ -126,9 +148,9 @@ Status WindowPresenter::choose_format() {
       !(src16.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
     return make_error(ErrorCode::Unsupported, "device '" + ctx_.device_name() + "' cannot blit float frames to the swapchain");
   uint32_t pn = 0;
-  vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface_, &pn, nullptr);
+  vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface, &pn, nullptr);
   std::vector<VkPresentModeKHR> modes(pn);
-  if (pn) vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface_, &pn, modes.data());
+  if (pn) vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physical(), surface, &pn, modes.data());
   present_mode_ = VK_PRESENT_MODE_FIFO_KHR;  // always supported; vsync
   if (!options_.vsync) {
     auto has = [&](VkPresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
@@ -167,15 +189,13 @@ Status WindowPresenter::create_render_pass() {
   rp.pAttachments = &att;
   rp.subpassCount = 1;
   rp.pSubpasses = &sub;
-  WTEX_VK(vkCreateRenderPass(ctx_.device(), &rp, nullptr, &pass_), "vkCreateRenderPass (overlay)");
+  VkRenderPass pass;
+  WTEX_VK(vkCreateRenderPass(ctx_.device(), &rp, nullptr, &pass), "vkCreateRenderPass (overlay)");
+  pass_ = own(ctx_, pass, "overlay render pass");
   return ok_status();
 }
 
 void WindowPresenter::destroy_swapchain_views() {
-  VkDevice dev = ctx_.device();
-  for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(dev, f, nullptr);
-  for (VkImageView v : views_) vkDestroyImageView(dev, v, nullptr);
-  for (VkSemaphore s : rendered_) vkDestroySemaphore(dev, s, nullptr);
   framebuffers_.clear();
   views_.clear();
   rendered_.clear();
@@ -215,31 +235,46 @@ Status WindowPresenter::create_swapchain() {
                           : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
   ci.presentMode = present_mode_;
   ci.clipped = VK_TRUE;
-  VkSwapchainKHR old = swapchain_;
-  ci.oldSwapchain = old;
+  ci.oldSwapchain = swapchain_;
   VkSwapchainKHR sc = VK_NULL_HANDLE;
   const VkResult r = vkCreateSwapchainKHR(dev, &ci, nullptr, &sc);
+  // The old swapchain goes whether or not the new one came.
   destroy_swapchain_views();
-  if (old) vkDestroySwapchainKHR(dev, old, nullptr);
-  swapchain_ = VK_NULL_HANDLE;
+  swapchain_.reset();
   WTEX_VK(r, "vkCreateSwapchainKHR");
-  swapchain_ = sc;
+  swapchain_ = own(ctx_, sc, "swapchain");
   extent_w_ = w;
   extent_h_ = h;
   min_images_ = std::max<uint32_t>(caps.minImageCount, 2);
+  WTEX_TRY(create_swapchain_views(w, h));
+  auto rb = create_buffer(ctx_, uint64_t(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                          "screenshot read-back");
+  if (!rb) return rb.error();
+  readback_ = std::move(rb.value());
+  if (imgui_ready_) WTEX_TRY(imgui_backend("resizing", [&] { ImGui_ImplVulkan_SetMinImageCount(min_images_); }));
+  ++recreations_;
+  stale_ = false;
+  return ok_status();
+}
+
+Status WindowPresenter::create_swapchain_views(uint32_t w, uint32_t h) {
+  VkDevice dev = ctx_.device();
   uint32_t n = 0;
-  vkGetSwapchainImagesKHR(dev, sc, &n, nullptr);
+  vkGetSwapchainImagesKHR(dev, swapchain_, &n, nullptr);
   images_.resize(n);
-  WTEX_VK(vkGetSwapchainImagesKHR(dev, sc, &n, images_.data()), "vkGetSwapchainImagesKHR");
-  for (VkImage img : images_) {
+  WTEX_VK(vkGetSwapchainImagesKHR(dev, swapchain_, &n, images_.data()), "vkGetSwapchainImagesKHR");
+  for (uint32_t i = 0; i < n; ++i) {
+    const std::string name = "swapchain image " + std::to_string(i);
+    name_object(ctx_, VK_OBJECT_TYPE_IMAGE, images_[i], name);
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    vi.image = img;
+    vi.image = images_[i];
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format_.format;
     vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView v;
     WTEX_VK(vkCreateImageView(dev, &vi, nullptr, &v), "vkCreateImageView (swapchain)");
-    views_.push_back(v);
+    views_.push_back(own(ctx_, v, name + " view"));
     VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
     fb.renderPass = pass_;
     fb.attachmentCount = 1;
@@ -249,28 +284,22 @@ Status WindowPresenter::create_swapchain() {
     fb.layers = 1;
     VkFramebuffer f;
     WTEX_VK(vkCreateFramebuffer(dev, &fb, nullptr, &f), "vkCreateFramebuffer (swapchain)");
-    framebuffers_.push_back(f);
+    framebuffers_.push_back(own(ctx_, f, name + " overlay framebuffer"));
     VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore s;
     WTEX_VK(vkCreateSemaphore(dev, &si, nullptr, &s), "vkCreateSemaphore");
-    rendered_.push_back(s);
+    rendered_.push_back(own(ctx_, s, name + " rendered"));
   }
-  auto rb = create_buffer(ctx_, uint64_t(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  if (!rb) return rb.error();
-  readback_ = std::move(rb.value());
-  if (imgui_ready_) WTEX_TRY(imgui_backend("resizing", [&] { ImGui_ImplVulkan_SetMinImageCount(min_images_); }));
-  ++recreations_;
-  stale_ = false;
   return ok_status();
 }
 
-Result<bool> WindowPresenter::prepare() {
+Result<bool> WindowPresenter::begin_frame() {
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw <= 0 || fh <= 0) return false;  // minimized: no swapchain of zero size exists
-  if (swapchain_ && !stale_ && uint32_t(fw) == extent_w_ && uint32_t(fh) == extent_h_) return true;
-  WTEX_VK(vkWaitForFences(ctx_.device(), 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  if (swapchain_.get() != VK_NULL_HANDLE && !stale_ && uint32_t(fw) == extent_w_ && uint32_t(fh) == extent_h_)
+    return true;
+  WTEX_TRY(wait_idle());
   WTEX_VK(vkDeviceWaitIdle(ctx_.device()), "vkDeviceWaitIdle");
   WTEX_TRY(create_swapchain());
   return extent_w_ > 0 && extent_h_ > 0;
@@ -283,7 +312,9 @@ Status WindowPresenter::init_imgui() {
   pi.maxSets = 16;
   pi.poolSizeCount = 1;
   pi.pPoolSizes = &size;
-  WTEX_VK(vkCreateDescriptorPool(ctx_.device(), &pi, nullptr, &imgui_pool_), "vkCreateDescriptorPool (imgui)");
+  VkDescriptorPool pool;
+  WTEX_VK(vkCreateDescriptorPool(ctx_.device(), &pi, nullptr, &pool), "vkCreateDescriptorPool (imgui)");
+  imgui_pool_ = own(ctx_, pool, "overlay descriptor pool");
   ImGui_ImplVulkan_InitInfo info{};
   info.Instance = ctx_.instance();
   info.PhysicalDevice = ctx_.physical();
@@ -296,7 +327,7 @@ Status WindowPresenter::init_imgui() {
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = check_vk;
   bool started = false;
-  WTEX_TRY(imgui_backend("starting", [&] { started = ImGui_ImplVulkan_Init(&info, pass_); }));
+  WTEX_TRY(imgui_backend("starting", [&] { started = ImGui_ImplVulkan_Init(&info, pass_.get()); }));
   if (!started) return make_error(ErrorCode::Unsupported, "the ImGui Vulkan backend did not start");
   imgui_ready_ = true;
   Status font = ok_status();
@@ -308,20 +339,21 @@ Status WindowPresenter::init_imgui() {
   return ok_status();
 }
 
-Status WindowPresenter::present(const ImageF& frame, uint32_t) {
-  auto r = present_cpu(frame, std::nullopt);
-  if (!r) return r.error();
-  return ok_status();
+Result<bool> WindowPresenter::present(const Frame& frame) {
+  if (frame.image) return present_cpu(*frame.image);
+  const Image* target = frame.viewer ? frame.viewer->frame_target() : nullptr;
+  if (!target) return make_error(ErrorCode::InvalidArgument, "no frame was rendered to show");
+  return present_image(*target);
 }
 
-Result<bool> WindowPresenter::present_cpu(const ImageF& frame, const std::optional<ScreenshotRequest>& shot) {
+Result<bool> WindowPresenter::present_cpu(const ImageF& frame) {
   if (frame.channels < 3 || frame.width <= 0 || frame.height <= 0)
     return make_error(ErrorCode::InvalidArgument, "the window shows RGB frames");
   if (!upload_ || upload_->width != uint32_t(frame.width) || upload_->height != uint32_t(frame.height)) {
     upload_.reset();
-    auto img = create_image(ctx_, frame.width, frame.height, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
-                            VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                            VK_IMAGE_ASPECT_COLOR_BIT);
+    const ImageSpec spec{uint32_t(frame.width), uint32_t(frame.height), 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+                         VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+    auto img = create_image(ctx_, spec, "window CPU frame");
     if (!img) return img.error();
     upload_.emplace(std::move(img.value()));
   }
@@ -335,12 +367,14 @@ Result<bool> WindowPresenter::present_cpu(const ImageF& frame, const std::option
                   VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_PIPELINE_STAGE_TRANSFER_BIT);
   }));
-  return present_image(*upload_, shot);
+  return present_image(*upload_);
 }
 
-Result<bool> WindowPresenter::present_image(const Image& source, const std::optional<ScreenshotRequest>& shot) {
+Result<bool> WindowPresenter::present_image(const Image& source) {
+  // The screenshot belongs to this frame, whether or not it is shown.
+  const std::optional<ScreenshotRequest> shot = std::exchange(shot_, std::nullopt);
   VkDevice dev = ctx_.device();
-  WTEX_VK(vkWaitForFences(dev, 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  WTEX_TRY(wait_idle());
   uint32_t index = 0;
   VkResult r = vkAcquireNextImageKHR(dev, swapchain_, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
@@ -349,31 +383,28 @@ Result<bool> WindowPresenter::present_image(const Image& source, const std::opti
   }
   if (r == VK_SUBOPTIMAL_KHR) stale_ = true;  // the image is usable; recreate after this frame
   else WTEX_VK(r, "vkAcquireNextImageKHR");
-  WTEX_VK(vkResetFences(dev, 1, &in_flight_), "vkResetFences");
+  const VkFence fence = in_flight_;
+  WTEX_VK(vkResetFences(dev, 1, &fence), "vkResetFences");
   WTEX_TRY(record_and_submit(index, source, shot));
+  const VkSemaphore rendered = rendered_[index];
+  const VkSwapchainKHR swapchain = swapchain_;
   VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   pi.waitSemaphoreCount = 1;
-  pi.pWaitSemaphores = &rendered_[index];
+  pi.pWaitSemaphores = &rendered;
   pi.swapchainCount = 1;
-  pi.pSwapchains = &swapchain_;
+  pi.pSwapchains = &swapchain;
   pi.pImageIndices = &index;
   r = vkQueuePresentKHR(ctx_.queue(), &pi);
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) stale_ = true;
   else WTEX_VK(r, "vkQueuePresentKHR");
   if (shot) {
-    WTEX_VK(vkWaitForFences(dev, 1, &in_flight_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    WTEX_TRY(wait_idle());
     WTEX_TRY(write_screenshot(*shot));
   }
   return true;
 }
 
-Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, const std::optional<ScreenshotRequest>& shot) {
-  VkCommandBuffer cb = cb_;
-  WTEX_VK(vkResetCommandBuffer(cb, 0), "vkResetCommandBuffer");
-  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  WTEX_VK(vkBeginCommandBuffer(cb, &bi), "vkBeginCommandBuffer");
-  VkImage dst = images_[index];
+void WindowPresenter::record_blit(VkCommandBuffer cb, VkImage dst, const Image& src) const {
   // The source was finished by an earlier, waited-for submission; this
   // makes its colour / transfer writes visible to the blit, in the layout a
   // blit source wants (it goes back to GENERAL, where the Viewer keeps it).
@@ -405,30 +436,29 @@ Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, cons
                  &blit, VK_FILTER_NEAREST);
   image_barrier(cb, src.image, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
                 VK_ACCESS_TRANSFER_READ_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
-  auto copy_out = [&](VkImageLayout from, VkAccessFlags src_access, VkPipelineStageFlags src_stage) {
-    image_barrier(cb, dst, 1, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, src_access, VK_ACCESS_TRANSFER_READ_BIT,
-                  src_stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
-    VkBufferImageCopy c{};
-    c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    c.imageExtent = {extent_w_, extent_h_, 1};
-    vkCmdCopyImageToBuffer(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &c);
-    VkBufferMemoryBarrier hb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    hb.buffer = readback_.buffer;
-    hb.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
-                         nullptr);
-    return VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  };
-  VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  VkAccessFlags access = VK_ACCESS_TRANSFER_WRITE_BIT;
-  if (shot && !shot->overlay) {
-    layout = copy_out(layout, access, VK_PIPELINE_STAGE_TRANSFER_BIT);
-    access = VK_ACCESS_TRANSFER_READ_BIT;
-  }
-  image_barrier(cb, dst, 1, layout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, access,
+}
+
+void WindowPresenter::record_screenshot_copy(VkCommandBuffer cb, VkImage dst, ImageState& state) const {
+  image_barrier(cb, dst, 1, state.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, state.access,
+                VK_ACCESS_TRANSFER_READ_BIT, state.stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
+  VkBufferImageCopy c{};
+  c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  c.imageExtent = {extent_w_, extent_h_, 1};
+  vkCmdCopyImageToBuffer(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &c);
+  VkBufferMemoryBarrier hb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+  hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  hb.buffer = readback_.buffer;
+  hb.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
+                       nullptr);
+  state = {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
+}
+
+Status WindowPresenter::record_overlay(VkCommandBuffer cb, uint32_t index, ImageState& state) const {
+  VkImage dst = images_[index];
+  image_barrier(cb, dst, 1, state.layout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, state.access,
                 VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);
   VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -439,26 +469,37 @@ Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, cons
   if (ImDrawData* dd = ImGui::GetDrawData(); dd && dd->Valid)
     WTEX_TRY(imgui_backend("drawing the overlay", [&] { ImGui_ImplVulkan_RenderDrawData(dd, cb); }));
   vkCmdEndRenderPass(cb);
-  layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  access = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  VkPipelineStageFlags stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-  if (shot && shot->overlay) {
-    layout = copy_out(layout, access, stage);
-    access = VK_ACCESS_TRANSFER_READ_BIT;
-    stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  }
-  image_barrier(cb, dst, 1, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, access, 0, stage,
+  state = {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT};
+  return ok_status();
+}
+
+Status WindowPresenter::record_and_submit(uint32_t index, const Image& src, const std::optional<ScreenshotRequest>& shot) {
+  VkCommandBuffer cb = cb_;
+  WTEX_VK(vkResetCommandBuffer(cb, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  WTEX_VK(vkBeginCommandBuffer(cb, &bi), "vkBeginCommandBuffer");
+  VkImage dst = images_[index];
+  record_blit(cb, dst, src);
+  // A screenshot copies the swapchain image before the overlay or after it.
+  ImageState state{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT};
+  if (shot && !shot->overlay) record_screenshot_copy(cb, dst, state);
+  WTEX_TRY(record_overlay(cb, index, state));
+  if (shot && shot->overlay) record_screenshot_copy(cb, dst, state);
+  image_barrier(cb, dst, 1, state.layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, state.access, 0, state.stage,
                 VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
   WTEX_VK(vkEndCommandBuffer(cb), "vkEndCommandBuffer");
   const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  const VkSemaphore acquired = acquired_, rendered = rendered_[index];
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.waitSemaphoreCount = 1;
-  si.pWaitSemaphores = &acquired_;
+  si.pWaitSemaphores = &acquired;
   si.pWaitDstStageMask = &wait_stage;
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cb;
   si.signalSemaphoreCount = 1;
-  si.pSignalSemaphores = &rendered_[index];
+  si.pSignalSemaphores = &rendered;
   WTEX_VK(vkQueueSubmit(ctx_.queue(), 1, &si, in_flight_), "vkQueueSubmit (window frame)");
   return ok_status();
 }

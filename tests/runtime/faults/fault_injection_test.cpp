@@ -162,7 +162,8 @@ class ViewerFaults : public ::testing::Test {
     const fs::path report = report_path("lib_clean");
     fault_test::set_layer_env(std::nullopt, report);
     {
-      auto v = wtex::runtime::Viewer::open(container_, runtime_test::test_options());
+      auto ctx = runtime_test::test_context();
+      auto v = wtex::runtime::Viewer::open(*ctx, container_, runtime_test::test_options());
       EXPECT_TRUE(v.ok()) << v.error().message();
       if (!v.ok()) return -1;
       if (render) {
@@ -180,7 +181,8 @@ TEST_F(ViewerFaults, OpenReportsOutOfGpuMemory) {
   const fs::path report = report_path("lib_oom");
   fault_test::set_layer_env(Fault{"vkAllocateMemory", 3, kOom}, report);
   {
-    auto v = wtex::runtime::Viewer::open(container_, runtime_test::test_options());
+    auto ctx = runtime_test::test_context();
+    auto v = wtex::runtime::Viewer::open(*ctx, container_, runtime_test::test_options());
     ASSERT_FALSE(v.ok());
     EXPECT_NE(v.error().message().find("vkAllocateMemory failed"), std::string::npos) << v.error().message();
     EXPECT_NE(v.error().message().find(kOomWords), std::string::npos) << v.error().message();
@@ -197,7 +199,8 @@ TEST_F(ViewerFaults, DeviceLostInRenderStaysAnErrorAndTearsDownCleanly) {
   // The last wait of the first frame: its decode + draw submit.
   fault_test::set_layer_env(Fault{"vkQueueWaitIdle", frame_waits - 1, kLost}, report);
   {
-    auto v = wtex::runtime::Viewer::open(container_, runtime_test::test_options());
+    auto ctx = runtime_test::test_context();
+    auto v = wtex::runtime::Viewer::open(*ctx, container_, runtime_test::test_options());
     ASSERT_TRUE(v.ok()) << v.error().message();
     auto view = wtex::runtime::setup_view(v.value()->container(), {});
     ASSERT_TRUE(view.ok());
@@ -220,6 +223,45 @@ TEST_F(ViewerFaults, DeviceLostInRenderStaysAnErrorAndTearsDownCleanly) {
   EXPECT_TRUE(fault_test::report_has(report, "destroyed instance"));
 }
 
+// The program owns the device: containers opened one after another (and
+// side by side) on one Context draw on its VkDevice, and the layer, which
+// sees every device the loader creates, sees one.
+TEST(ContextReuse, ContainersOpenedOnOneContextShareItsDevice) {
+  const fs::path report = report_path("context_reuse");
+  fault_test::set_layer_env(std::nullopt, report);
+  {
+    auto ctx = runtime_test::test_context();
+    const VkDevice device = ctx->device();
+    auto first = wtex::runtime::Viewer::open(*ctx, runtime_test::sphere_container(), runtime_test::test_options());
+    ASSERT_TRUE(first.ok()) << first.error().message();
+    auto view = wtex::runtime::setup_view(first.value()->container(), wtex::runtime::ViewRequest{3u, {}, {}, {}, 48, 48});
+    ASSERT_TRUE(view.ok());
+    ASSERT_TRUE(first.value()->render(view.value()).ok());
+    // A second file while the first is still open (the window keeps the old
+    // one until the new one has opened), then the first closed.
+    const fs::path other = runtime_test::scratch() / "sphere_second_file.wtex";
+    fs::copy_file(runtime_test::sphere_container(), other, fs::copy_options::overwrite_existing);
+    auto second = wtex::runtime::Viewer::open(*ctx, other, runtime_test::test_options());
+    ASSERT_TRUE(second.ok()) << second.error().message();
+    first.value().reset();
+    EXPECT_EQ(&second.value()->context(), ctx.get());
+    EXPECT_EQ(second.value()->context().device(), device);
+    auto t = second.value()->render(view.value());
+    ASSERT_TRUE(t.ok()) << t.error().message();
+    EXPECT_TRUE(t->decoded);
+    EXPECT_EQ(ctx->validation_faults(), 0u);
+  }
+  std::ifstream in(report);
+  std::string line;
+  int devices = 0, instances = 0;
+  while (std::getline(in, line)) {
+    devices += line == "destroyed device";
+    instances += line == "destroyed instance";
+  }
+  EXPECT_EQ(devices, 1) << "each open would otherwise have created its own device";
+  EXPECT_EQ(instances, 1);
+}
+
 }  // namespace
 
 namespace {
@@ -228,15 +270,14 @@ namespace {
 // are refused with the limit named, before the call that would break a
 // Vulkan rule (the validation layer would flag it) or fail with a bare code.
 TEST(ResourceLimits, ImageAboveMaxResourceSizeAndBufferAboveTheHeapAreRefused) {
-  auto options = runtime_test::test_options();
-  auto ctx = wtex::runtime::Context::create(options.context);
+  auto ctx = wtex::runtime::Context::create(runtime_test::test_context_options());
   ASSERT_TRUE(ctx.ok()) << ctx.error().message();
   const wtex::runtime::Context& c = *ctx.value();
   // 16384² RGBA float = 4 GiB: within the extent limits, above lavapipe's
   // (and most GPUs') 2^32 - 1 byte maxResourceSize.
-  auto image = wtex::runtime::create_image(c, 16384, 16384, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                           VK_IMAGE_ASPECT_COLOR_BIT);
+  auto image = wtex::runtime::create_image(
+      c, {16384, 16384, 1, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+      "too large an image");
   ASSERT_FALSE(image.ok());
   EXPECT_EQ(image.error().code(), wtex::ErrorCode::LimitExceeded);
   EXPECT_NE(image.error().message().find("16384x16384x1 GPU image needs 4294967296 bytes"), std::string::npos)
@@ -246,7 +287,7 @@ TEST(ResourceLimits, ImageAboveMaxResourceSizeAndBufferAboveTheHeapAreRefused) {
   uint64_t largest = 0;
   for (uint32_t h = 0; h < mp.memoryHeapCount; ++h) largest = std::max<uint64_t>(largest, mp.memoryHeaps[h].size);
   auto buffer = wtex::runtime::create_buffer(c, largest + 4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "too large a buffer");
   ASSERT_FALSE(buffer.ok());
   EXPECT_EQ(buffer.error().code(), wtex::ErrorCode::LimitExceeded);
   EXPECT_NE(buffer.error().message().find("more than the GPU memory heap's"), std::string::npos)

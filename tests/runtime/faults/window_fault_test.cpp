@@ -5,6 +5,8 @@
 // down.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -91,6 +93,33 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
     EXPECT_TRUE(fault_test::report_has(report, "destroyed instance")) << log;
   }
   std::printf("[ window ] %d of the injected faults came from inside ImGui's Vulkan backend\n", in_imgui);
+}
+
+// The window owns one device: opening another file (here by the script's
+// open, as a drop does) puts the new container on the same Context and
+// shows it through the same presenter, so the layer, which sees every
+// device the loader creates, sees one, and the swapchain is made once.
+TEST(WindowFaults, OpeningAnotherFileKeepsTheDevice) {
+  const fs::path second = runtime_test::scratch() / "window_second_file.wtex";
+  fs::copy_file(runtime_test::sphere_container(), second, fs::copy_options::overwrite_existing);
+  const fs::path timings = runtime_test::scratch() / "window_second_file_timings.json";
+  const std::string script = "0.0 orbit 10 0\n0.1 open " + second.string() + "\n0.3 orbit 10 0\n0.5 quit\n";
+  const fs::path report = fresh_report("second_file");
+  std::string log;
+  ASSERT_EQ(window_test::run_xvfb(window_cmd(report, std::nullopt, script.c_str()) + " --timings " + timings.string(),
+                                  &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("opened " + second.string()), std::string::npos) << log;
+  std::ifstream in(report);
+  std::string line;
+  int devices = 0;
+  while (std::getline(in, line)) devices += line == "destroyed device";
+  EXPECT_EQ(devices, 1) << "opening a file must not create a second device";
+  std::ifstream t(timings);
+  std::string json((std::istreambuf_iterator<char>(t)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"swapchain_recreations\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"validation_messages\": 0"), std::string::npos) << json;
 }
 
 }  // namespace

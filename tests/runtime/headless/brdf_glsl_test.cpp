@@ -48,7 +48,7 @@ std::vector<Case> cases() {
 }
 
 TEST(BrdfGlsl, MatchesCommonBrdfOnLavapipe) {
-  auto ctx = Context::create(runtime_test::test_options().context);
+  auto ctx = Context::create(runtime_test::test_context_options());
   ASSERT_TRUE(ctx.ok()) << ctx.error().message();
   const Context& c = *ctx.value();
   const std::vector<Case> cs = cases();
@@ -57,41 +57,23 @@ TEST(BrdfGlsl, MatchesCommonBrdfOnLavapipe) {
     for (const glm::vec3& v : {k.n, k.l, k.v}) in.insert(in.end(), {v.x, v.y, v.z});
     in.insert(in.end(), {k.k, k.sigma, k.eta});
   }
-  auto inb = upload_buffer(c, as_bytes(in), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  auto inb = upload_buffer(c, as_bytes(in), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "probe inputs");
   ASSERT_TRUE(inb.ok());
   auto outb = create_buffer(c, cs.size() * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "probe outputs");
   ASSERT_TRUE(outb.ok());
   const BindingSpec bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  auto sl = create_set_layout(c, bindings);
-  ASSERT_TRUE(sl.ok());
-  auto set = allocate_set(c, sl.value(), bindings);
+  auto pipeline = create_compute_pipeline(c, bindings, brdf_probe_comp, {}, 4, "brdf probe");
+  ASSERT_TRUE(pipeline.ok()) << pipeline.error().message();
+  auto set = allocate_set(c, pipeline->set_layout, bindings, "brdf probe");
   ASSERT_TRUE(set.ok());
   write_buffer(c, set->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, inb->buffer);
   write_buffer(c, set->set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, outb->buffer);
-  VkPushConstantRange pr{VK_SHADER_STAGE_COMPUTE_BIT, 0, 4};
-  VkDescriptorSetLayout setl = sl.value();
-  VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  li.setLayoutCount = 1;
-  li.pSetLayouts = &setl;
-  li.pushConstantRangeCount = 1;
-  li.pPushConstantRanges = &pr;
-  VkPipelineLayout pl;
-  ASSERT_EQ(vkCreatePipelineLayout(c.device(), &li, nullptr, &pl), VK_SUCCESS);
-  auto sm = create_shader(c, brdf_probe_comp);
-  ASSERT_TRUE(sm.ok());
-  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  ci.stage.module = sm.value();
-  ci.stage.pName = "main";
-  ci.layout = pl;
-  VkPipeline p;
-  ASSERT_EQ(vkCreateComputePipelines(c.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &p), VK_SUCCESS);
   const uint32_t count = static_cast<uint32_t>(cs.size());
+  const VkPipelineLayout pl = pipeline->layout;
   ASSERT_TRUE(c.submit_and_wait([&](VkCommandBuffer cb) {
-                 vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p);
+                 vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->pipeline);
                  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pl, 0, 1, &set->set, 0, nullptr);
                  vkCmdPushConstants(cb, pl, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4, &count);
                  vkCmdDispatch(cb, (count + 63) / 64, 1, 1);
@@ -100,8 +82,6 @@ TEST(BrdfGlsl, MatchesCommonBrdfOnLavapipe) {
   ASSERT_TRUE(bytes.ok());
   std::vector<float> gpu(cs.size() * 4);
   std::memcpy(gpu.data(), bytes->data(), gpu.size() * 4);
-  vkDestroyPipeline(c.device(), p, nullptr);
-  vkDestroyPipelineLayout(c.device(), pl, nullptr);
 
   size_t nonzero = 0;
   for (size_t i = 0; i < cs.size(); ++i) {

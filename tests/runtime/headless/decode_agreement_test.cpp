@@ -74,7 +74,9 @@ uint64_t split_binding_bytes(const std::string& path) {
 class DecodeAgreement : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
+    ctx = runtime_test::test_context();
     ViewerOptions o = runtime_test::test_options();
+    ViewerBenchOptions b;
     o.cull_back_faces = false;  // the whole atlas is compared
     // "separable_raw": the same container through the ungrouped fallback;
     // "separable_split": its grouped entries split across storage bindings;
@@ -89,11 +91,11 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
     const bool mallat = GetParam() == "mallat" || GetParam() == "mallat_image";
     const std::string container =
         mallat ? "mallat" : GetParam() == "separable_raw" || split || image || window ? "separable" : GetParam();
-    o.alias_residual_atlas = !image;
-    o.group_entries_by_sample = GetParam() != "separable_raw";
-    if (split) o.coefficient_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
-    if (window) o.atlas_binding_bytes = one_slot_binding_bytes(runtime_test::sphere_container(container));
-    auto v = Viewer::open(runtime_test::sphere_container(container), o);
+    b.alias_residual_atlas = !image;
+    b.group_entries_by_sample = GetParam() != "separable_raw";
+    if (split) b.coefficient_binding_bytes = split_binding_bytes(runtime_test::sphere_container(container));
+    if (window) b.atlas_binding_bytes = one_slot_binding_bytes(runtime_test::sphere_container(container));
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(container), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewer = std::move(v.value());
     const bool separable =
@@ -112,6 +114,7 @@ class DecodeAgreement : public ::testing::TestWithParam<std::string> {
       EXPECT_EQ(viewer->context().validation_faults(), 0u);
     }
   }
+  std::unique_ptr<Context> ctx;  // before the viewer: it outlives it
   std::unique_ptr<Viewer> viewer;
 };
 
@@ -182,9 +185,11 @@ TEST_P(DecodeAgreement, SmallerBudgetIsACoarserDecode) {
 }
 
 TEST(DecodeCulling, FrontPatchesAgreeAndBackPatchesAreSkipped) {
+  auto ctx = runtime_test::test_context();
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   o.cull_back_faces = true;
-  auto vr = Viewer::open(runtime_test::sphere_container("separable"), o);
+  auto vr = Viewer::open(*ctx, runtime_test::sphere_container("separable"), o, b);
   ASSERT_TRUE(vr.ok()) << vr.error().message();
   Viewer& v = *vr.value();
   ViewSetup s = setup_view(v.container(), ViewRequest{4u, {}, {}, {}, 32, 32}).value();
@@ -225,15 +230,17 @@ TEST(DecodeCulling, FrontPatchesAgreeAndBackPatchesAreSkipped) {
 // Split entries with culling: each chunk's dispatch decodes only its own
 // visible blocks, and the atlas equals the unsplit decode's, fp32 and fp16.
 TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
+  auto ctx = runtime_test::test_context();
   const std::string path = runtime_test::sphere_container("separable");
   for (DecodePrecision precision : {DecodePrecision::Fp32, DecodePrecision::Fp16}) {
     ViewerOptions o = runtime_test::test_options();
+    ViewerBenchOptions b;
     o.cull_back_faces = true;
     o.precision = precision;
-    auto whole = Viewer::open(path, o);
+    auto whole = Viewer::open(*ctx, path, o, b);
     ASSERT_TRUE(whole.ok()) << whole.error().message();
-    o.coefficient_binding_bytes = split_binding_bytes(path) / (precision == DecodePrecision::Fp16 ? 2 : 1);
-    auto split = Viewer::open(path, o);
+    b.coefficient_binding_bytes = split_binding_bytes(path) / (precision == DecodePrecision::Fp16 ? 2 : 1);
+    auto split = Viewer::open(*ctx, path, o, b);
     ASSERT_TRUE(split.ok()) << split.error().message();
     EXPECT_NE(split.value()->decode_path().find(" bindings)"), std::string::npos) << split.value()->decode_path();
     for (uint32_t view : {4u, 22u}) {
@@ -260,20 +267,22 @@ TEST(DecodeSplit, CulledSplitDecodeEqualsTheUnsplitOne) {
 // the paths that read them (the ungrouped fallback, Mallat) refuse the
 // container with its name, while the grouped path splits its own copy.
 TEST(DecodeSplit, RawEntriesAboveOneBindingAreRefusedNotSplit) {
+  auto ctx = runtime_test::test_context();
   for (const std::string variant : {"separable", "mallat"}) {
     const std::string path = runtime_test::sphere_container(variant);
     ViewerOptions o = runtime_test::test_options();
-    o.coefficient_binding_bytes = split_binding_bytes(path);
-    o.group_entries_by_sample = false;
-    auto refused = Viewer::open(path, o);
+    ViewerBenchOptions b;
+    b.coefficient_binding_bytes = split_binding_bytes(path);
+    b.group_entries_by_sample = false;
+    auto refused = Viewer::open(*ctx, path, o, b);
     ASSERT_FALSE(refused.ok()) << variant;
     EXPECT_EQ(refused.error().code(), wtex::ErrorCode::LimitExceeded) << variant;
     const std::string message = refused.error().message();
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find("exceed one storage binding"), std::string::npos) << message;
     if (variant == "separable") {
-      o.group_entries_by_sample = true;
-      auto grouped = Viewer::open(path, o);
+      b.group_entries_by_sample = true;
+      auto grouped = Viewer::open(*ctx, path, o, b);
       ASSERT_TRUE(grouped.ok()) << grouped.error().message();
       EXPECT_NE(grouped.value()->decode_path().find(" bindings)"), std::string::npos);
     }
@@ -289,7 +298,7 @@ TEST(DecodeSplit, GroupedDecodeUploadsNoRawCoefficients) {
   auto c = wtex::container::read_container(path);
   ASSERT_TRUE(c.ok()) << c.error().message();
   const wtex::container::CoefficientsView& cv = *c->view().coefficients;
-  auto ctx = Context::create(runtime_test::test_options().context);
+  auto ctx = Context::create(runtime_test::test_context_options());
   ASSERT_TRUE(ctx.ok()) << ctx.error().message();
   UploadOptions up;
   auto whole = upload_container(*ctx.value(), c->view(), path, up);
@@ -303,22 +312,23 @@ TEST(DecodeSplit, GroupedDecodeUploadsNoRawCoefficients) {
   EXPECT_LE(lean->entries.size, 16u);
   EXPECT_LE(lean->blocks.size, 16u);
   EXPECT_FALSE(lean->raw_coefficients);
-  auto grouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), true, DecodePrecision::Fp32, 0);
+  auto grouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), DecoderOptions{true});
   EXPECT_TRUE(grouped.ok()) << grouped.error().message();
-  auto ungrouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), false, DecodePrecision::Fp32, 0);
+  auto ungrouped = ResidualDecoder::create(*ctx.value(), lean.value(), c->view(), DecoderOptions{false});
   ASSERT_FALSE(ungrouped.ok());
   EXPECT_NE(ungrouped.error().message().find("were not uploaded"), std::string::npos) << ungrouped.error().message();
   EXPECT_EQ(ctx.value()->validation_faults(), 0u);
   // The viewer uploads them only for a decode that reads them.
   ViewerOptions o = runtime_test::test_options();
-  auto v = Viewer::open(path, o);
+  ViewerBenchOptions b;
+  auto v = Viewer::open(*ctx.value(), path, o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   EXPECT_FALSE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
-  o.group_entries_by_sample = false;
-  v = Viewer::open(path, o);
+  b.group_entries_by_sample = false;
+  v = Viewer::open(*ctx.value(), path, o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   EXPECT_TRUE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
-  v = Viewer::open(runtime_test::sphere_container("mallat"), runtime_test::test_options());
+  v = Viewer::open(*ctx.value(), runtime_test::sphere_container("mallat"), runtime_test::test_options());
   ASSERT_TRUE(v.ok()) << v.error().message();
   EXPECT_TRUE(v.value()->raw_coefficients_uploaded()) << v.value()->decode_path();
 }
@@ -330,11 +340,13 @@ TEST(DecodeSplit, GroupedDecodeUploadsNoRawCoefficients) {
 // A packed atlas slot above the binding limit: the tiled atlas instead,
 // said by atlas_writes(), and the decode still agrees.
 TEST(DecodeSplit, PackedAtlasSlotAboveOneBindingGetsTheTiledAtlas) {
+  auto ctx = runtime_test::test_context();
   const std::string path = runtime_test::sphere_container("separable");
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   o.cull_back_faces = false;
-  o.atlas_binding_bytes = one_slot_binding_bytes(path) / 2;
-  auto v = Viewer::open(path, o);
+  b.atlas_binding_bytes = one_slot_binding_bytes(path) / 2;
+  auto v = Viewer::open(*ctx, path, o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   EXPECT_EQ(v.value()->atlas_writes(), "imageStore");
   expect_atlas_agrees(*v.value(), {{3u, 1.0f}}, 1.0);
@@ -342,6 +354,7 @@ TEST(DecodeSplit, PackedAtlasSlotAboveOneBindingGetsTheTiledAtlas) {
 }
 
 TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
+  auto ctx = runtime_test::test_context();
   const std::string path = runtime_test::sphere_container("separable_sparse");
   auto c = wtex::container::read_container(path);
   ASSERT_TRUE(c.ok()) << c.error().message();
@@ -351,10 +364,11 @@ TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
   const uint64_t binding = cv.block_table_bytes().size() / 2;
   ASSERT_GE(binding, largest * 8) << "the sphere's largest block must fit the test's binding";
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   o.cull_back_faces = false;  // the whole atlas is compared
-  o.coefficient_binding_bytes = binding;
+  b.coefficient_binding_bytes = binding;
   {
-    auto v = Viewer::open(path, o);
+    auto v = Viewer::open(*ctx, path, o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     EXPECT_NE(v.value()->decode_path().find(" bindings)"), std::string::npos) << v.value()->decode_path();
     for (double budget : {1.0, 0.3}) {
@@ -363,8 +377,8 @@ TEST(DecodeSplit, BlockTableAboveOneBindingIsSplitForTheGroupedDecode) {
     }
     EXPECT_EQ(v.value()->context().validation_faults(), 0u);
   }
-  o.group_entries_by_sample = false;
-  auto refused = Viewer::open(path, o);
+  b.group_entries_by_sample = false;
+  auto refused = Viewer::open(*ctx, path, o, b);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code(), wtex::ErrorCode::LimitExceeded);
   const std::string message = refused.error().message();

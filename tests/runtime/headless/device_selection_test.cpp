@@ -29,7 +29,7 @@ TEST(DeviceSelection, ByIndexOrName) {
 }
 
 TEST(DeviceSelection, LavapipeContextHasNoValidationFaults) {
-  auto ctx = wtex::runtime::Context::create(runtime_test::test_options().context);
+  auto ctx = wtex::runtime::Context::create(runtime_test::test_context_options());
   ASSERT_TRUE(ctx.ok()) << ctx.error().message();
   EXPECT_TRUE(ctx.value()->validation_enabled());
   EXPECT_NE(ctx.value()->device_name().find("llvmpipe"), std::string::npos);

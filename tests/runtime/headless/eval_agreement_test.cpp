@@ -50,9 +50,11 @@ const Fish& fish() {
 }
 
 TEST(EvalAgreement, ViewIndexMatchesWtexEvalImageSpaceRender) {
+  auto ctx = runtime_test::test_context();
   const Fish& f = fish();
   ViewerOptions o = runtime_test::test_options();
-  auto v = Viewer::open(f.container, o);
+  ViewerBenchOptions b;
+  auto v = Viewer::open(*ctx, f.container, o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   ASSERT_TRUE(v.value()->container().coefficients.has_value());
   EXPECT_EQ(v.value()->container().coefficients->decomposition(), wtex::container::BlockDecomposition::Separable);

@@ -83,11 +83,13 @@ AtlasError compare(const std::vector<float>& gpu, const std::vector<float>& cpu)
 class Fp16Decode : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
+    ctx = runtime_test::test_context();
     ViewerOptions o = runtime_test::test_options();
+    ViewerBenchOptions b;
     o.cull_back_faces = false;  // the whole atlas is compared
     o.precision = DecodePrecision::Fp16;
     const auto path = runtime_test::sphere_container(GetParam());
-    auto v = Viewer::open(path, o);
+    auto v = Viewer::open(*ctx, path, o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewer = std::move(v.value());
     ASSERT_EQ(viewer->decode_path(), GetParam() == "separable" ? "separable (unrolled, grouped, fp16)"
@@ -117,6 +119,7 @@ class Fp16Decode : public ::testing::TestWithParam<std::string> {
     EXPECT_TRUE(t.ok() && t->decoded);
     return viewer->read_residual_atlas().value();
   }
+  std::unique_ptr<Context> ctx;  // before the viewer: it outlives it
   std::unique_ptr<Viewer> viewer;
   std::filesystem::path half_path;
   wtex::container::Container half;
@@ -160,9 +163,11 @@ INSTANTIATE_TEST_SUITE_P(PatchShaders, Fp16Decode, ::testing::Values("separable"
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 TEST(Fp16DecodeOptions, MallatContainerIsRefusedNotDecodedInFp32) {
+  auto ctx = runtime_test::test_context();
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   o.precision = DecodePrecision::Fp16;
-  auto v = Viewer::open(runtime_test::sphere_container("mallat"), o);
+  auto v = Viewer::open(*ctx, runtime_test::sphere_container("mallat"), o, b);
   ASSERT_FALSE(v.ok());
   EXPECT_NE(v.error().message().find("fp16"), std::string::npos) << v.error().message();
   EXPECT_FALSE(parse_decode_precision("fp8").ok());

@@ -69,9 +69,11 @@ void expect_render_agrees(const std::string& name, Viewer& v, const ViewRequest&
 }
 
 TEST(RenderAgreement, ViewIndexMatchesCpuReferenceFull) {
+  auto ctx = runtime_test::test_context();
   for (uint32_t view : {0u, 5u, 21u}) {
     ViewerOptions o = runtime_test::test_options();
-    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ViewerBenchOptions b;
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     expect_render_agrees("view" + std::to_string(view), *v.value(), ViewRequest{view, {}, {}, {}, 0, 0},
                          RenderMode::Full);
@@ -80,10 +82,12 @@ TEST(RenderAgreement, ViewIndexMatchesCpuReferenceFull) {
 }
 
 TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
+  auto ctx = runtime_test::test_context();
   for (RenderMode mode : {RenderMode::Model, RenderMode::Diffuse, RenderMode::Specular, RenderMode::Residual}) {
     ViewerOptions o = runtime_test::test_options();
+    ViewerBenchOptions b;
     o.mode = mode;
-    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     expect_render_agrees("mode" + std::to_string(int(mode)), *v.value(), ViewRequest{7u, {}, {}, {}, 0, 0}, mode);
     // An interpolated orbit view at another size.
@@ -98,8 +102,10 @@ TEST(RenderAgreement, ModesAndOrbitMatchCpuReference) {
 // pipeline and must still agree with the CPU reference. The sphere has one
 // rig light; switching it on three times is three equal lights.
 TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
+  auto ctx = runtime_test::test_context();
   ViewerOptions o = runtime_test::test_options();
-  auto v = Viewer::open(runtime_test::sphere_container(), o);
+  ViewerBenchOptions b;
+  auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   double mean[2] = {0, 0};
   const std::vector<uint32_t> counts[] = {{0u}, {0u, 0u, 0u}, {0u}};
@@ -125,12 +131,14 @@ TEST(RenderAgreement, EachLightCountGetsItsOwnPipelineAndAgrees) {
 // round toward zero, and llvmpipe does), and both agree with the CPU
 // reference.
 TEST(RenderAgreement, HalfTargetIsTheFloatTargetRoundedToHalf) {
+  auto ctx = runtime_test::test_context();
   wtex::ImageF frames[2];
   const FrameFormat formats[2] = {FrameFormat::Half, FrameFormat::Float};
   for (int k = 0; k < 2; ++k) {
     ViewerOptions o = runtime_test::test_options();
+    ViewerBenchOptions b;
     o.frame_format = formats[k];
-    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     expect_render_agrees(std::string("target_") + frame_format_name(formats[k]), *v.value(),
                          ViewRequest{std::nullopt, 33.0, 15.0, 4.0, 96, 80}, RenderMode::Full);
@@ -154,11 +162,13 @@ TEST(RenderAgreement, HalfTargetIsTheFloatTargetRoundedToHalf) {
 // the sphere jumps across the frame, comes close enough that the camera is
 // inside its bounding box, and moves away again.
 TEST(RenderAgreement, ObjectRectClearEqualsWholeTargetClear) {
+  auto ctx = runtime_test::test_context();
   std::unique_ptr<Viewer> viewers[2];
   for (int k = 0; k < 2; ++k) {
     ViewerOptions o = runtime_test::test_options();
-    o.clear_object_rect = k == 0;
-    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ViewerBenchOptions b;
+    b.clear_object_rect = k == 0;
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     viewers[k] = std::move(v.value());
   }
@@ -198,21 +208,23 @@ TEST(RenderAgreement, ObjectRectClearEqualsWholeTargetClear) {
 // them per fragment and agrees with the CPU reference; the third frame
 // decodes only the few blocks that turned to face the camera.
 TEST(RenderAgreement, OrbitBetweenTwoSamplesBlendsTheirSlots) {
+  auto ctx = runtime_test::test_context();
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   // Float targets: the two viewers' frames are compared far below a
   // half-float step.
   o.frame_format = FrameFormat::Float;
-  auto v = Viewer::open(runtime_test::sphere_container(), o);
+  auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
   ASSERT_TRUE(v.ok()) << v.error().message();
   Viewer& viewer = *v.value();
   // The same views with each view's blend decoded into one slot: the same
   // rasterization, so the frames may differ only by the rounding of the
   // two sums (the CPU reference is 50 dB away, which a small residual drawn
   // wrong could stay within).
-  o.sample_slots = false;
-  auto b = Viewer::open(runtime_test::sphere_container(), o);
-  ASSERT_TRUE(b.ok()) << b.error().message();
-  Viewer& blended = *b.value();
+  b.sample_slots = false;
+  auto bv = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
+  ASSERT_TRUE(bv.ok()) << bv.error().message();
+  Viewer& blended = *bv.value();
   const uint32_t blocks = viewer.container().coefficients->block_count();
   uint64_t decoded[3] = {};
   const double azimuth[3] = {32.0, 37.0, 35.0};
@@ -251,11 +263,13 @@ TEST(RenderAgreement, OrbitBetweenTwoSamplesBlendsTheirSlots) {
 // with each other far beyond the 50 dB bar (lavapipe filters float32
 // textures with float weights).
 TEST(RenderAgreement, SamplerAndShaderBilinearLookupsAgree) {
+  auto ctx = runtime_test::test_context();
   std::vector<wtex::ImageF> frames;
   for (bool shader_bilinear : {false, true}) {
     ViewerOptions o = runtime_test::test_options();
-    o.shader_bilinear = shader_bilinear;
-    auto v = Viewer::open(runtime_test::sphere_container(), o);
+    ViewerBenchOptions b;
+    b.shader_bilinear = shader_bilinear;
+    auto v = Viewer::open(*ctx, runtime_test::sphere_container(), o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
     EXPECT_EQ(v.value()->draw_lookup().rfind(shader_bilinear ? "shader" : "sampler", 0), 0u) << v.value()->draw_lookup();
     const ViewRequest req{std::nullopt, 47.0, 10.0, 4.5, 120, 90};

@@ -101,9 +101,20 @@ wtex::container::CoefficientSet dequantized_coefficients(const wtex::container::
 
 wtex::runtime::ViewerOptions test_options() {
   select_lavapipe();
-  wtex::runtime::ViewerOptions o;
-  o.context.validation = true;
+  return {};
+}
+
+wtex::runtime::ContextOptions test_context_options() {
+  select_lavapipe();
+  wtex::runtime::ContextOptions o;
+  o.validation = true;
   return o;
+}
+
+std::unique_ptr<wtex::runtime::Context> test_context() {
+  auto ctx = wtex::runtime::Context::create(test_context_options());
+  if (!ctx) throw std::runtime_error("no Vulkan context for the test: " + ctx.error().message());
+  return std::move(ctx.value());
 }
 
 }  // namespace runtime_test

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "common/container/container_writer.h"
@@ -29,8 +30,13 @@ fs::path scratch();
 // Made once per process and variant with wtex-simulate + wtex-encode.
 fs::path sphere_container(const std::string& variant = "separable");
 
-// Validation on, lavapipe; the test fails on any validation fault at the end.
+// The viewer's defaults (lavapipe is selected as a side effect).
 wtex::runtime::ViewerOptions test_options();
+// Validation on, lavapipe; the tests fail on any validation fault.
+wtex::runtime::ContextOptions test_context_options();
+// A Context with test_context_options(), as a program creates it once and
+// opens its containers on it; throws (failing the test) when none can be made.
+std::unique_ptr<wtex::runtime::Context> test_context();
 
 // Writes a copy of `c` (mesh, atlas, reflection model, metadata) with
 // `coefficients` in place of its own; throws on failure.

@@ -31,55 +31,27 @@ Result<ProbeRun> run_probe_on_lavapipe(const std::vector<BrdfCase>& cases) {
     in.insert(in.end(), {k.k, k.sigma, k.eta, k.p.x, k.p.y, k.p.z, float(k.mode)});
   }
   const uint64_t out_bytes = cases.size() * kOutFloats * sizeof(float);
-  auto inb = upload_buffer(c, as_bytes(in), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  auto inb = upload_buffer(c, as_bytes(in), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "probe inputs");
   if (!inb.ok()) return inb.error();
   auto outb = create_buffer(c, out_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "probe outputs");
   if (!outb.ok()) return outb.error();
   const BindingSpec bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  auto sl = create_set_layout(c, bindings);
-  if (!sl.ok()) return sl.error();
-  auto set = allocate_set(c, sl.value(), bindings);
+  auto pipeline = create_compute_pipeline(c, bindings, brdf_stability_probe_comp, {}, 4, "brdf stability probe");
+  if (!pipeline.ok()) return pipeline.error();
+  auto set = allocate_set(c, pipeline->set_layout, bindings, "brdf stability probe");
   if (!set.ok()) return set.error();
   write_buffer(c, set->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, inb->buffer);
   write_buffer(c, set->set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, outb->buffer);
-
-  VkPushConstantRange pr{VK_SHADER_STAGE_COMPUTE_BIT, 0, 4};
-  VkDescriptorSetLayout setl = sl.value();
-  VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  li.setLayoutCount = 1;
-  li.pSetLayouts = &setl;
-  li.pushConstantRangeCount = 1;
-  li.pPushConstantRanges = &pr;
-  VkPipelineLayout pl = VK_NULL_HANDLE;
-  if (vkCreatePipelineLayout(c.device(), &li, nullptr, &pl) != VK_SUCCESS)
-    return make_error(ErrorCode::Unsupported, "vkCreatePipelineLayout failed");
-  auto sm = create_shader(c, brdf_stability_probe_comp);
-  if (!sm.ok()) {
-    vkDestroyPipelineLayout(c.device(), pl, nullptr);
-    return sm.error();
-  }
-  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  ci.stage.module = sm.value();
-  ci.stage.pName = "main";
-  ci.layout = pl;
-  VkPipeline p = VK_NULL_HANDLE;
-  if (vkCreateComputePipelines(c.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &p) != VK_SUCCESS) {
-    vkDestroyPipelineLayout(c.device(), pl, nullptr);
-    return make_error(ErrorCode::Unsupported, "vkCreateComputePipelines failed");
-  }
   const uint32_t count = static_cast<uint32_t>(cases.size());
+  const VkPipelineLayout pl = pipeline->layout;
   Status st = c.submit_and_wait([&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->pipeline);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pl, 0, 1, &set->set, 0, nullptr);
     vkCmdPushConstants(cb, pl, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4, &count);
     vkCmdDispatch(cb, (count + 63) / 64, 1, 1);  // local_size_x = 64 in the shader
   });
-  vkDestroyPipeline(c.device(), p, nullptr);
-  vkDestroyPipelineLayout(c.device(), pl, nullptr);
   if (!st.ok()) return st.error();
   auto bytes = read_buffer(c, outb.value(), out_bytes);
   if (!bytes.ok()) return bytes.error();

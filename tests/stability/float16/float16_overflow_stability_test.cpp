@@ -46,10 +46,12 @@ struct Decoded {
 };
 
 Decoded decode_gpu(const fs::path& path, DecodePrecision precision) {
+  auto ctx = runtime_test::test_context();
   ViewerOptions o = runtime_test::test_options();
+  ViewerBenchOptions b;
   o.cull_back_faces = false;
   o.precision = precision;
-  auto v = Viewer::open(path, o);
+  auto v = Viewer::open(*ctx, path, o, b);
   EXPECT_TRUE(v.ok()) << v.error().message();
   if (!v) return {};
   Decoded d;
