@@ -25,7 +25,7 @@ GroupedChunk group_chunk_entries(const container::CoefficientsView& view, const 
     for (uint32_t k = 0; k < limits[b]; ++k) ++count[(view.entry_index(info.first_entry + k) >> shift) + 1];
     uint32_t* o = &out.offsets[size_t(b - chunk.first_block) * (S + 1)];
     // count[s + 1] holds the entries of sample s: the prefix sum gives starts.
-    o[0] = static_cast<uint32_t>(out.entries.size() / per_entry);
+    o[0] = static_cast<uint32_t>(out.entries.size() / per_entry);  // per_entry is 1 or 2
     for (uint32_t si = 1; si <= S; ++si) o[si] = o[si - 1] + count[si];
     std::vector<uint32_t> next(o, o + S);
     out.entries.resize(out.entries.size() + size_t(limits[b]) * per_entry);

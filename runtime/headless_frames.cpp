@@ -12,7 +12,7 @@ std::string HeadlessFrames::frame_name() const {
 Result<std::optional<FramePlan>> HeadlessFrames::plan_frame() {
   ViewRequest req = request_;
   // Orbit: N azimuth steps of 360/N from the first azimuth (default 0).
-  if (frames_ > 1) req.azimuth_deg = request_.azimuth_deg.value_or(0.0) + 360.0 * next_ / frames_;
+  if (frames_ > 1) req.azimuth_deg = request_.azimuth_deg.value_or(0.0) + 360.0 * next_ / frames_;  // frames_ > 1
   auto view = setup_view(viewer_.container(), req);
   if (!view) return make_error(view.error().code(), name_ + ": " + view.error().detail());
   return std::optional<FramePlan>(FramePlan{&viewer_, std::move(view.value())});

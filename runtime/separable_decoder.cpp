@@ -285,7 +285,7 @@ Status SeparableDecoder::set_view(const std::vector<decode::GridWeight>& weights
   std::vector<uint32_t> active;
   for (uint32_t si = 0; si < row->size(); ++si)
     if (row.value()[si] != 0.0f) active.insert(active.end(), {si, std::bit_cast<uint32_t>(row.value()[si])});
-  push_.active_count = static_cast<uint32_t>(active.size() / 2);
+  push_.active_count = static_cast<uint32_t>(active.size() / 2);  // two uints per pair
   table_ms_ = ms_since(t0);
   if (active.empty()) return ok_status();
   return update_buffer(ctx_, row_buffer_, as_bytes(active), "synthesis row");
@@ -308,6 +308,7 @@ void SeparableDecoder::record(VkCommandBuffer cb) const {
   // (alias_residual_texels checked that the layer pitch is a storage-buffer
   // offset the device allows and fits 32 bits with the window).
   const uint32_t window = gpu_.residual_aliased ? uint32_t(slot_ * gpu_.residual_layer_bytes) : 0u;
+  // Workgroups for n blocks, rounded up (the group size is a nonzero constant).
   const auto groups = [](uint32_t n) { return (n + WTEX_PATCH_DECODE_GROUP_SIZE - 1) / WTEX_PATCH_DECODE_GROUP_SIZE; };
   if (grouped_) {
     // One dispatch per chunk of blocks, with that chunk's entries bound; the
