@@ -3,7 +3,6 @@
 find_package(glm REQUIRED)
 
 add_library(wtex_simulate STATIC
-  json_fields.cpp
   scene_parse.cpp
   primitives.cpp
   patterns.cpp
@@ -19,7 +18,7 @@ add_library(wtex_simulate STATIC
   simulate.cpp
 )
 target_link_libraries(wtex_simulate
-  PUBLIC wtex_core wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
+  PUBLIC wtex_core wtex_json wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
          nlohmann_json::nlohmann_json)
 
 add_executable(wtex-simulate main.cpp)

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "common/core/atomic_file.h"
-#include "simulate/json_fields.h"
+#include "common/json/fields.h"
 
 namespace wtex::sim {
 namespace {
 
-namespace jf = json_fields;
+namespace jf = wtex::json_fields;
 using nlohmann::json;
 
 // Coordinates and distances beyond this are certainly a typo (the renderer
@@ -428,13 +428,8 @@ Scene parse_or_throw(const json& j, const std::filesystem::path& file) {
 }  // namespace
 
 Result<Scene> parse_scene_json(const json& j, const std::filesystem::path& file) {
-  try {
-    return parse_or_throw(j, file);
-  } catch (const jf::FieldError& e) {
-    return make_error(ErrorCode::InvalidArgument, file.string() + ": " + e.what());
-  } catch (const json::exception& e) {
-    return make_error(ErrorCode::InvalidArgument, file.string() + ": " + e.what());
-  }
+  // Every problem of a scene file is a bad argument of wtex-simulate.
+  return jf::read_fields(file.string(), [&] { return parse_or_throw(j, file); }, ErrorCode::InvalidArgument);
 }
 
 Result<Scene> parse_scene(const std::filesystem::path& path) {

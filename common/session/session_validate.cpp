@@ -9,24 +9,37 @@
 #include <system_error>
 #include <tuple>
 
-#include "common/session/json_fields.h"
+#include "common/json/fields.h"
 #include "common/tensor/npy.h"
 #include "common/session/session_io.h"
 
 namespace wtex {
 
 namespace fs = std::filesystem;
-using session_json::at;
-using session_json::FieldReader;
-using session_json::join;
+using json_fields::join;
 
 namespace {
+
+std::string at(const std::string& path, size_t i) { return json_fields::index(path, i); }
+
+// The errors of one session file, in the readers' message shape
+// "<what>: <field path>: <problem>".
+class FieldErrors {
+ public:
+  explicit FieldErrors(const std::string& what) : what_(what) {}
+  Error error(ErrorCode code, const std::string& path, const std::string& problem) const {
+    return json_fields::field_error(code, what_, path, problem);
+  }
+
+ private:
+  const std::string& what_;
+};
 
 // Tolerance for "this 3x3 block is a rotation": poses are rigid, and 1e-6
 // leaves room for matrices printed with ~7 significant digits.
 constexpr double kRigidTolerance = 1e-6;
 
-Status check_relative_file(const FieldReader& r, const fs::path& dir, const std::string& rel,
+Status check_relative_file(const FieldErrors& r, const fs::path& dir, const std::string& rel,
                            const std::string& path) {
   if (rel.empty()) return r.error(ErrorCode::InvalidData, path, "file name is empty");
   const fs::path p(rel);
@@ -41,7 +54,7 @@ Status check_relative_file(const FieldReader& r, const fs::path& dir, const std:
   return ok_status();
 }
 
-Status check_rigid(const FieldReader& r, const glm::dmat4& m, const std::string& path) {
+Status check_rigid(const FieldErrors& r, const glm::dmat4& m, const std::string& path) {
   for (int c = 0; c < 4; ++c)
     for (int row = 0; row < 4; ++row)
       if (!std::isfinite(m[c][row])) return r.error(ErrorCode::InvalidData, path, "non-finite entry");
@@ -59,7 +72,7 @@ Status check_rigid(const FieldReader& r, const glm::dmat4& m, const std::string&
   return ok_status();
 }
 
-Status check_camera(const FieldReader& r, const Camera& cam) {
+Status check_camera(const FieldErrors& r, const Camera& cam) {
   const Intrinsics& k = cam.intrinsics;
   const std::string ip = "camera.intrinsics";
   if (!(k.fx > 0) || !std::isfinite(k.fx)) return r.error(ErrorCode::InvalidData, ip + ".fx", "must be > 0");
@@ -95,7 +108,7 @@ Status check_camera(const FieldReader& r, const Camera& cam) {
   return ok_status();
 }
 
-Status check_axes(const FieldReader& r, const Session& s) {
+Status check_axes(const FieldErrors& r, const Session& s) {
   if (s.axes.empty()) return r.error(ErrorCode::InvalidData, "axes", "at least one sampling axis is required");
   std::set<std::string> names;
   size_t points = 1;
@@ -118,7 +131,7 @@ Status check_axes(const FieldReader& r, const Session& s) {
   return ok_status();
 }
 
-Status check_lights(const FieldReader& r, const Session& s) {
+Status check_lights(const FieldErrors& r, const Session& s) {
   for (size_t i = 0; i < s.lights.size(); ++i) {
     const PointLight& l = s.lights[i];
     const std::string p = at("lights", i);
@@ -132,7 +145,7 @@ Status check_lights(const FieldReader& r, const Session& s) {
   return ok_status();
 }
 
-Status check_image_entry(const FieldReader& r, const Session& s, const ImageEntry& e,
+Status check_image_entry(const FieldErrors& r, const Session& s, const ImageEntry& e,
                          const std::string& p) {
   if (e.indices.size() != s.axes.size())
     return r.error(ErrorCode::InvalidData, join(p, "indices"),
@@ -180,7 +193,7 @@ Status check_image_entry(const FieldReader& r, const Session& s, const ImageEntr
 // Every grid point must be one measurement configuration (same view and
 // lights for all its images) seen through >= 2 distinct polarizer angles,
 // and no (point, polarizer, exposure) may repeat.
-Status check_grid(const FieldReader& r, const Session& s) {
+Status check_grid(const FieldErrors& r, const Session& s) {
   struct Point {
     size_t first_image;
     std::set<double> polarizers;
@@ -239,7 +252,7 @@ Status check_grid(const FieldReader& r, const Session& s) {
 
 // The .npy header must agree with what session.json declares, and the file
 // must hold exactly the data the header implies (no truncation).
-Status check_npy_header_matches(const FieldReader& r, const fs::path& file, const TexelData& t) {
+Status check_npy_header_matches(const FieldErrors& r, const fs::path& file, const TexelData& t) {
   const NpyLimits limits;
   std::ifstream in(file, std::ios::binary);
   if (!in) return r.error(ErrorCode::Io, "texel.file", "cannot open '" + t.file + "'");
@@ -268,7 +281,7 @@ Status check_npy_header_matches(const FieldReader& r, const fs::path& file, cons
   return ok_status();
 }
 
-Status check_texel(const FieldReader& r, const Session& s, const fs::path& dir) {
+Status check_texel(const FieldErrors& r, const Session& s, const fs::path& dir) {
   const TexelData& t = *s.texel;
   WTEX_TRY(check_relative_file(r, dir, t.file, "texel.file"));
   if (fs::path(t.file).extension() != ".npy")
@@ -307,7 +320,7 @@ Status check_texel(const FieldReader& r, const Session& s, const fs::path& dir) 
   return check_npy_header_matches(r, dir / t.file, t);
 }
 
-Status check_ground_truth(const FieldReader& r, const Session& s, const fs::path& dir) {
+Status check_ground_truth(const FieldErrors& r, const Session& s, const fs::path& dir) {
   const GroundTruth& g = *s.ground_truth;
   if (!g.albedo_file.empty()) {
     WTEX_TRY(check_relative_file(r, dir, g.albedo_file, "ground_truth.albedo"));
@@ -344,7 +357,7 @@ Status check_ground_truth(const FieldReader& r, const Session& s, const fs::path
 }  // namespace
 
 Status validate_session(const Session& s, const fs::path& dir, const std::string& what) {
-  const FieldReader r(what);
+  const FieldErrors r(what);
   const bool image_kind = s.kind == SessionKind::Image;
   WTEX_TRY(check_axes(r, s));
   WTEX_TRY(check_lights(r, s));

@@ -12,7 +12,7 @@ find_package(GTest REQUIRED)
 # libraries and each target's own sources. The rest of the build (encoder,
 # runtime, tests) carries ASan + UBSan only, so the asan suite that shares
 # this build is not slowed by hooks nobody reads.
-foreach(lib wtex_core wtex_container wtex_tensor wtex_image wtex_session wtex_mesh)
+foreach(lib wtex_core wtex_json wtex_container wtex_tensor wtex_image wtex_session wtex_mesh)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -34,8 +34,7 @@ wtex_add_fuzzer(fuzz_gltf SOURCES targets/fuzz_gltf.cpp LIBS wtex_mesh)
 wtex_add_fuzzer(fuzz_scene
   SOURCES targets/fuzz_scene.cpp
           ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp
-          ${PROJECT_SOURCE_DIR}/simulate/json_fields.cpp
-  LIBS wtex_core glm::glm nlohmann_json::nlohmann_json)
+  LIBS wtex_json)
 
 # Regenerates the seed-* files of tests/fuzz/corpus (not run by CI).
 add_executable(fuzz_make_seeds tools/make_seeds.cpp ${PROJECT_SOURCE_DIR}/tests/common/container/sample_container.cpp)

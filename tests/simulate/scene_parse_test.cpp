@@ -49,7 +49,7 @@ TEST(SceneParse, UnknownDiffuseModelAndUnknownKeys) {
   EXPECT_NE(parse_error(j).find("material.diffuse.model: unknown model 'minnaert'"), std::string::npos);
   j = test::small_sphere_scene();
   j["camera"]["fov"] = 30;
-  EXPECT_NE(parse_error(j).find("camera.fov: unknown key 'fov'"), std::string::npos);
+  EXPECT_NE(parse_error(j).find("camera.fov: unknown field 'fov'"), std::string::npos);
   j = test::small_sphere_scene();
   j["effects"] = {{"bloom", true}};
   EXPECT_NE(parse_error(j).find("effects.bloom: unknown effect 'bloom'"), std::string::npos);
@@ -67,7 +67,7 @@ TEST(SceneParse, MalformedValuesNameTheField) {
   EXPECT_NE(parse_error(j).find("material.specular.sigma: value -1 out of range"), std::string::npos);
   j = test::small_sphere_scene();
   j["rig"]["steps"] = 2.5;
-  EXPECT_NE(parse_error(j).find("rig.steps: expected an integer, got a fraction"), std::string::npos);
+  EXPECT_NE(parse_error(j).find("rig.steps: expected an integer, got 2.5"), std::string::npos);
 }
 
 TEST(SceneParse, SchemaVersionIsChecked) {

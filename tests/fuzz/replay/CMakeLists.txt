@@ -28,6 +28,6 @@ wtex_add_fuzz_replay(exr LIBS wtex_image)
 wtex_add_fuzz_replay(session LIBS wtex_session)
 wtex_add_fuzz_replay(gltf LIBS wtex_mesh ASSETS assets/meshes)
 wtex_add_fuzz_replay(scene
-  SOURCES ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp ${PROJECT_SOURCE_DIR}/simulate/json_fields.cpp
-  LIBS wtex_core glm::glm nlohmann_json::nlohmann_json
+  SOURCES ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp
+  LIBS wtex_json
   ASSETS assets/scenes)
