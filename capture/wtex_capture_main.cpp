@@ -72,7 +72,9 @@ static int run_tool(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   app.add_flag("--no-dark", no_dark, "do not capture or subtract a dark frame");
   app.add_option("--response", response_file, "measured camera response curve (default: the sRGB transfer function)");
-  app.add_option("--views", job.protocol.views, "turntable steps")->capture_default_str()->check(CLI::Range(1, 100000));
+  app.add_option("--views", job.protocol.views, "turntable steps (>= 2: one view is not a sampling axis)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
   app.add_option("--step-deg", job.protocol.step_deg, "turntable step in degrees")->capture_default_str();
   app.add_option("--start-deg", job.protocol.start_deg, "turntable angle of the first view")->capture_default_str();
   app.add_option("--polarizer", polarizers, "polarizer angles in degrees, comma-separated (>= 2 distinct)")

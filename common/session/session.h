@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "common/image/image.h"
 #include "common/image/image_io.h"
 #include "common/image/png_io.h"
+#include "common/tensor/tensor.h"
 
 namespace wtex {
 
@@ -90,9 +92,20 @@ struct PointLight {
   LightFalloff falloff = LightFalloff::None;
 };
 
+// Limits of the sampling grid (validate_session, docs/session.md "axes").
+// An image session's samples of one patch form the tensor (x, y, axes...)
+// that the encoder transforms and the container stores: rank <= 8. A texel
+// session's .npy holds (axes..., polarizer, height, width, channels): rank <= 8.
+inline constexpr size_t kMaxImageSessionAxes = kMaxTensorRank - 2;
+inline constexpr size_t kMaxTexelSessionAxes = kMaxTensorRank - 4;
+// A grid point's flat index (last axis fastest) is a 32-bit number in the
+// container (the sample part of a coefficient's packed index) and in the
+// runtime, so a grid has at most 2^32 points.
+inline constexpr uint64_t kMaxGridPoints = uint64_t{1} << 32;
+
 struct SamplingAxis {
   std::string name;            // unique, non-empty
-  std::vector<double> values;  // >= 1 value, finite
+  std::vector<double> values;  // >= 2 values, finite (one value is no axis)
   bool periodic = false;       // last value wraps to the first (e.g. 0..350 deg)
   std::string unit;            // free text: "deg", "index", ...
 };

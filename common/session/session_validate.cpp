@@ -108,24 +108,40 @@ Status check_camera(const FieldErrors& r, const Camera& cam) {
   return ok_status();
 }
 
+// The grid is the product of the axes: each has >= 2 finite values (one
+// value is a constant of the capture, not an axis to sample), the rank fits
+// the tensors built from it, and the point count fits a 32-bit index.
 Status check_axes(const FieldErrors& r, const Session& s) {
   if (s.axes.empty()) return r.error(ErrorCode::InvalidData, "axes", "at least one sampling axis is required");
+  const bool texel = s.kind == SessionKind::Texel;
+  const size_t max_axes = texel ? kMaxTexelSessionAxes : kMaxImageSessionAxes;
+  if (s.axes.size() > max_axes)
+    return r.error(ErrorCode::LimitExceeded, "axes",
+                   std::to_string(s.axes.size()) + " sampling axes; " + session_kind_name(s.kind) +
+                       " sessions have at most " + std::to_string(max_axes) +
+                       (texel ? " (the .npy tensor (axes..., polarizer, height, width, channels) has rank <= 8)"
+                              : " (a patch's samples form the tensor (x, y, axes...) of rank <= 8)"));
   std::set<std::string> names;
-  size_t points = 1;
+  uint64_t points = 1;
   for (size_t a = 0; a < s.axes.size(); ++a) {
     const SamplingAxis& ax = s.axes[a];
     const std::string p = at("axes", a);
     if (ax.name.empty()) return r.error(ErrorCode::InvalidData, join(p, "name"), "must not be empty");
     if (!names.insert(ax.name).second)
       return r.error(ErrorCode::InvalidData, join(p, "name"), "duplicate axis name '" + ax.name + "'");
-    if (ax.values.empty()) return r.error(ErrorCode::InvalidData, join(p, "values"), "must not be empty");
+    if (ax.values.size() < 2)
+      return r.error(ErrorCode::InvalidData, join(p, "values"),
+                     "axis '" + ax.name + "' has " + std::to_string(ax.values.size()) +
+                         " value(s); a sampling axis needs at least 2 (leave a constant out of the axes)");
     for (size_t i = 0; i < ax.values.size(); ++i)
       if (!std::isfinite(ax.values[i]))
         return r.error(ErrorCode::InvalidData, at(join(p, "values"), i), "must be finite");
-    // Cap the grid so that per-point bookkeeping cannot exhaust memory
-    // (points >= 1: every earlier axis was checked non-empty).
-    if (ax.values.size() > (size_t{1} << 32) / points)
-      return r.error(ErrorCode::LimitExceeded, "axes", "the grid has more than 2^32 points");
+    // points >= 1 and sizes >= 2, so the division is defined and the running
+    // product stays <= 2^32 (no overflow of 64 bits).
+    if (ax.values.size() > kMaxGridPoints / points)
+      return r.error(ErrorCode::LimitExceeded, "axes",
+                     "axes[0.." + std::to_string(a) + "] span more than 2^32 grid points (a grid point's flat "
+                     "index is 32-bit in the container and the runtime)");
     points *= ax.values.size();
   }
   return ok_status();
@@ -190,6 +206,24 @@ Status check_image_entry(const FieldErrors& r, const Session& s, const ImageEntr
   return ok_status();
 }
 
+// "(turntable_deg[1], light_index[0])": a grid point by its index tuple.
+std::string tuple_name(const Session& s, const std::vector<size_t>& idx) {
+  std::string out;
+  for (size_t a = 0; a < s.axes.size(); ++a)
+    out += (a ? ", " : "") + s.axes[a].name + "[" + std::to_string(idx[a]) + "]";
+  return "(" + out + ")";
+}
+
+// The index tuple of a flat grid index (last axis fastest; sizes >= 2).
+std::vector<size_t> grid_tuple(const Session& s, size_t flat) {
+  std::vector<size_t> idx(s.axes.size());
+  for (size_t a = s.axes.size(); a-- > 0;) {
+    idx[a] = flat % s.axes[a].values.size();
+    flat /= s.axes[a].values.size();
+  }
+  return idx;
+}
+
 // Every grid point must be one measurement configuration (same view and
 // lights for all its images) seen through >= 2 distinct polarizer angles,
 // and no (point, polarizer, exposure) may repeat.
@@ -197,7 +231,7 @@ Status check_grid(const FieldErrors& r, const Session& s) {
   struct Point {
     size_t first_image;
     std::set<double> polarizers;
-    std::set<std::pair<double, double>> shots;
+    std::map<std::pair<double, double>, size_t> shots;  // (polarizer, exposure) -> image
   };
   std::map<size_t, Point> points;
   for (size_t i = 0; i < s.images.size(); ++i) {
@@ -218,29 +252,22 @@ Status check_grid(const FieldErrors& r, const Session& s) {
                        "differs from the lights of images[" + std::to_string(pt.first_image) +
                            "] at the same grid point");
     }
-    if (!pt.shots.insert({e.polarizer_deg, e.exposure}).second)
+    auto [shot, unique] = pt.shots.try_emplace({e.polarizer_deg, e.exposure}, i);
+    if (!unique)
       return r.error(ErrorCode::InvalidData, at("images", i),
-                     "duplicates an earlier image (same grid point, polarizer angle and exposure)");
+                     "duplicates an earlier image: images[" + std::to_string(shot->second) +
+                         "] has the same index tuple " + tuple_name(s, grid_tuple(s, g)) +
+                         ", polarizer angle and exposure");
     pt.polarizers.insert(e.polarizer_deg);
   }
   const size_t total = grid_point_count(s);
   if (points.size() != total) {
-    // Name the first grid point without images, axis by axis.
-    size_t missing = 0;
+    size_t missing = 0;  // the first grid point without images
     while (points.count(missing)) ++missing;
-    std::string where;
-    size_t rest = missing;
-    std::vector<size_t> idx(s.axes.size());
-    for (size_t a = s.axes.size(); a-- > 0;) {
-      idx[a] = rest % s.axes[a].values.size();
-      rest /= s.axes[a].values.size();
-    }
-    for (size_t a = 0; a < s.axes.size(); ++a)
-      where += (a ? ", " : "") + s.axes[a].name + "[" + std::to_string(idx[a]) + "]";
     return r.error(ErrorCode::InvalidData, "images",
                    std::to_string(s.images.size()) + " images cover " +
                        std::to_string(points.size()) + " of the " + std::to_string(total) +
-                       " grid points; no image at (" + where + ")");
+                       " grid points; no image at " + tuple_name(s, grid_tuple(s, missing)));
   }
   for (const auto& [g, pt] : points)
     if (pt.polarizers.size() < 2)

@@ -21,7 +21,7 @@ TEST(AnalyticPixel, LambertSphereLitHeadOnGivesHalfAlbedoCosTheta) {
   j["mesh"] = {{"primitive", "sphere"}, {"radius", 1.0}, {"rings", 512}, {"segments", 1024}};
   j["camera"] = {{"width", w}, {"height", h}, {"fov_y_deg", 30}};
   j["rig"] = nlohmann::json::parse(R"({"type": "turntable", "view": {"eye": [0, 0, 5], "target": [0, 0, 0]},
-                                      "steps": 1, "step_deg": 0})");
+                                      "steps": 2, "step_deg": 180})");
   j["lights"] = nlohmann::json::parse(R"([{"position": [0, 0, 0], "frame": "camera", "intensity": [1, 1, 1]}])");
   j["material"]["albedo"] = {{"source", "procedural"}, {"pattern", "constant"}, {"color_a", {albedo.x, albedo.y, albedo.z}}};
   const auto scene_file = test::write_scene(dir.path(), "lambert.json", j);

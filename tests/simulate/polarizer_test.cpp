@@ -19,7 +19,7 @@ ImageF image_of(const std::filesystem::path& dir, size_t i) {
 TEST(PolarizerImages, CrossedBlocksSpecularUpToTheExtinctionRatio) {
   test::ScratchDir dir;
   nlohmann::json diffuse_only = test::small_sphere_scene();
-  diffuse_only["rig"]["steps"] = 1;
+  diffuse_only["rig"]["steps"] = 2;  // the fewest a turntable axis takes
   nlohmann::json shiny = diffuse_only;
   shiny["material"]["specular"] = {{"model", "torrance-sparrow"}, {"ks", {0.5, 0.5, 0.5}}, {"sigma", 0.3}};
   nlohmann::json leaky = shiny;

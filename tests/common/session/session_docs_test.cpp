@@ -34,19 +34,28 @@ void touch(const fs::path& dir, const std::string& rel) {
   std::ofstream(dir / rel) << "";
 }
 
-TEST(SessionDocs, ImageExampleIsValid) {
-  const std::string text = example("image");
-  ASSERT_FALSE(text.empty()) << "example not found in docs/session.md";
-  const json j = json::parse(text);
-  auto s = wtex::session_from_json(j, "docs/session.md image example");
-  ASSERT_TRUE(s.ok()) << s.error().message();
+// Parses an image-session example and validates it in a folder holding an
+// empty placeholder for every file it names.
+wtex::Result<wtex::Session> validated_image_example(const std::string& name) {
+  const std::string text = example(name);
+  const std::string what = "docs/session.md " + name + " example";
+  if (text.empty()) return wtex::make_error(wtex::ErrorCode::NotFound, what + " not found");
+  auto s = wtex::session_from_json(json::parse(text), what);
+  if (!s) return s;
   const fs::path dir = wtex_test::scratch_dir();
   touch(dir, s->mesh_file);
   for (const auto& e : s->images) touch(dir, e.file);
-  touch(dir, s->ground_truth->albedo_file);
-  for (const auto& f : s->ground_truth->noise_free_images) touch(dir, f);
-  auto st = wtex::validate_session(*s, dir, "docs/session.md image example");
-  EXPECT_TRUE(st.ok()) << st.error().message();
+  if (s->ground_truth) {
+    if (!s->ground_truth->albedo_file.empty()) touch(dir, s->ground_truth->albedo_file);
+    for (const auto& f : s->ground_truth->noise_free_images) touch(dir, f);
+  }
+  if (auto st = wtex::validate_session(*s, dir, what); !st.ok()) return st.error();
+  return s;
+}
+
+TEST(SessionDocs, ImageExampleIsValid) {
+  auto s = validated_image_example("image");
+  ASSERT_TRUE(s.ok()) << s.error().message();
   EXPECT_EQ(wtex::view_count(*s->camera), 3u);
   // The documented convention: the turntable centre lands on the optical
   // axis in front of the camera (z > 0, x = y = 0) in every view.
@@ -61,6 +70,13 @@ TEST(SessionDocs, ImageExampleIsValid) {
   auto again = wtex::session_from_json(wtex::session_to_json(*s), "again");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(wtex::session_to_json(*again), wtex::session_to_json(*s));
+}
+
+TEST(SessionDocs, TwoAxisImageExampleIsValid) {
+  auto s = validated_image_example("image-2d");
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  EXPECT_EQ(wtex::grid_point_count(*s), 4u);
+  EXPECT_EQ(s->images[6].indices, (std::vector<int>{1, 1}));
 }
 
 TEST(SessionDocs, TexelExampleIsValid) {

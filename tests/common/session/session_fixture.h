@@ -63,6 +63,46 @@ inline wtex::Session turntable_session() {
   return s;
 }
 
+// A valid image session over a grid of any rank: axis 0 is a turntable
+// (`sizes[0]` views, periodic when they cover 360 degrees), axis 1 (if any)
+// picks one of `sizes[1]` lamps, further axes are plain indices. Every grid
+// point has a 0 and a 90 degree image; images run over the grid in flat order.
+inline wtex::Session grid_session(const std::vector<size_t>& sizes) {
+  wtex::Session s = turntable_session();
+  s.images.clear();
+  s.axes.clear();
+  s.camera->turntable->angles_deg.clear();
+  for (size_t v = 0; v < sizes[0]; ++v) s.camera->turntable->angles_deg.push_back(360.0 * double(v) / double(sizes[0]));
+  s.axes.push_back({"turntable_deg", s.camera->turntable->angles_deg, true, "deg"});
+  for (size_t a = 1; a < sizes.size(); ++a) {
+    wtex::SamplingAxis ax{a == 1 ? "lamp" : "axis_" + std::to_string(a), {}, false, "index"};
+    for (size_t i = 0; i < sizes[a]; ++i) ax.values.push_back(double(i));
+    s.axes.push_back(ax);
+  }
+  const size_t lamps = sizes.size() > 1 ? sizes[1] : 1;
+  s.lights.assign(lamps, s.lights[0]);
+  for (size_t l = 0; l < lamps; ++l) s.lights[l].position.x += 0.25 * double(l);
+  const size_t points = wtex::grid_point_count(s);
+  for (size_t g = 0; g < points; ++g) {
+    std::vector<int> idx(sizes.size());
+    size_t rest = g;  // last axis fastest
+    for (size_t a = sizes.size(); a-- > 0;) {
+      idx[a] = int(rest % sizes[a]);
+      rest /= sizes[a];
+    }
+    for (int pol : {0, 90}) {
+      wtex::ImageEntry e;
+      e.file = "g" + std::to_string(g) + "_pol" + std::to_string(pol) + ".exr";
+      e.indices = idx;
+      e.polarizer_deg = pol;
+      e.view = idx[0];
+      e.lights = {sizes.size() > 1 ? idx[1] : 0};
+      s.images.push_back(e);
+    }
+  }
+  return s;
+}
+
 inline wtex::ImageF test_image(int seed, int w = 8, int h = 6) {
   wtex::ImageF img(w, h, 3);
   for (size_t i = 0; i < img.data.size(); ++i)

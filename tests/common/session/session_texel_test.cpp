@@ -100,4 +100,37 @@ TEST(TexelSession, NeedsTwoPolarizerAnglesAndFloat32) {
   EXPECT_NE(st.error().message().find("texel.dtype"), std::string::npos) << st.error().message();
 }
 
+TEST(TexelSession, AtMostFourAxesSoTheTensorFitsTheNpyRank) {
+  const fs::path root = wtex_test::scratch_dir();
+  wtex::Session s = texel_session();
+  s.axes = {{"light_azimuth", {0, 180}, true, "deg"}, {"light_zenith", {10, 40}, false, "deg"},
+            {"view_azimuth", {0, 180}, true, "deg"},  {"view_zenith", {10, 40}, false, "deg"},
+            {"wavelength", {450, 550}, false, "nm"}};
+  s.texel->shape = {2, 2, 2, 2, 2, 2, 5, 6, 3};  // rank 9: no .npy file can hold it
+  auto w = wtex::SessionWriter::begin(root / "texel");
+  ASSERT_TRUE(w.ok());
+  auto st = w->finish(s);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().code(), wtex::ErrorCode::LimitExceeded) << st.error().message();
+  EXPECT_NE(st.error().message().find("axes: 5 sampling axes; texel sessions have at most 4"), std::string::npos)
+      << st.error().message();
+  EXPECT_FALSE(fs::exists(root / "texel"));
+}
+
+TEST(TexelSession, FourAxesLoad) {
+  const fs::path dir = wtex_test::scratch_dir() / "texel";
+  wtex::Session s = texel_session();
+  s.axes = {{"light_azimuth", {0, 180}, true, "deg"}, {"light_zenith", {10, 40}, false, "deg"},
+            {"view_azimuth", {0, 120, 240}, true, "deg"}, {"view_zenith", {10, 40}, false, "deg"}};
+  s.texel->shape = {2, 2, 3, 2, 2, 5, 6, 3};
+  auto w = wtex::SessionWriter::begin(dir);
+  ASSERT_TRUE(w.ok());
+  write_texels(*w, {2, 2, 3, 2, 2, 5, 6, 3});
+  auto st = w->finish(s);
+  ASSERT_TRUE(st.ok()) << st.error().message();
+  auto loaded = wtex::load_session(dir);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(wtex::grid_point_count(*loaded), 24u);
+}
+
 }  // namespace

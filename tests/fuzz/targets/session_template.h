@@ -1,8 +1,8 @@
 // The small, valid session folder the session fuzz target validates its
 // inputs against (and make_seeds writes the seed session.json from): 4
 // turntable views x 2 polarizer angles of 8x6 RGB EXR exposures, a
-// tetrahedron mesh, a ground-truth albedo, and a texels.npy for texel-kind
-// inputs. Built in code so that nothing binary is committed for it.
+// tetrahedron mesh, a ground-truth albedo, and texels.npy / texels_3axis.npy
+// for texel-kind inputs. Built in code so that nothing binary is committed for it.
 #pragma once
 
 #include <cstdio>
@@ -68,9 +68,11 @@ inline bool write_template_session(const std::filesystem::path& dir) {
     if (!writer->add_image(s.images[i], images[i]).ok()) return false;
   if (!writer->write_image_file(s.ground_truth->albedo_file, wtex::ImageF(4, 4, 3, 0.5f)).ok()) return false;
   if (!writer->finish(s).ok()) return false;
-  // The texel-kind seed declares texels.npy of shape (4, 2, 4, 4, 3).
+  // The texel-kind seeds declare texels.npy of shape (4, 2, 4, 4, 3) and
+  // texels_3axis.npy of shape (2, 2, 2, 2, 4, 4, 3).
   wtex::Tensor<float> texels(wtex::Shape{4, 2, 4, 4, 3}, std::vector<float>(4 * 2 * 4 * 4 * 3, 0.25f));
-  return wtex::write_npy(dir / "texels.npy", texels).ok();
+  wtex::Tensor<float> texels_3axis(wtex::Shape{2, 2, 2, 2, 4, 4, 3}, std::vector<float>(16 * 4 * 4 * 3, 0.25f));
+  return wtex::write_npy(dir / "texels.npy", texels).ok() && wtex::write_npy(dir / "texels_3axis.npy", texels_3axis).ok();
 }
 
 }  // namespace wtex_fuzz

@@ -80,6 +80,76 @@ void exr_with(const fs::path& path, Imf::Compression compression, bool tiled, Im
   std::printf("%s\n", path.c_str());
 }
 
+// Sessions over grids of 2 and 3 axes built from the template's session.json
+// (its 8 exposures reused), and one input per grid error that
+// validate_session must name (missing tuple, duplicate tuple, a one-valued
+// axis, too many axes, more than 2^32 grid points).
+void grid_session_seeds(const fs::path& out, const std::string& template_json) {
+  using nlohmann::json;
+  const json base = json::parse(template_json);
+  auto axis = [](const std::string& name, std::vector<double> values, bool periodic, const char* unit) {
+    return json{{"name", name}, {"values", values}, {"periodic", periodic}, {"unit", unit}};
+  };
+  // turntable_deg (2 views) x light_index (2 lamps); grid point (v, k) reuses
+  // the template's exposures of its view 2v + k.
+  json two = base;
+  two["camera"]["turntable"]["angles_deg"] = {0, 180};
+  two["lights"] = {base["lights"][0], base["lights"][0]};
+  two["lights"][1]["position"] = {-0.5, -1.0, 0.0};
+  two["axes"] = {axis("turntable_deg", {0, 180}, true, "deg"), axis("light_index", {0, 1}, false, "index")};
+  for (json& e : two["images"]) {
+    const int t = e["view"].get<int>();
+    e["indices"] = {t / 2, t % 2};
+    e["view"] = t / 2;
+    e["lights"] = {t % 2};
+  }
+  put(out / "seed-image-2axis-session.json", two.dump() + "\n");
+  // turntable_deg x light_azimuth x light_zenith, 2 x 2 x 2, four lamps.
+  json three = two;
+  three["lights"] = {two["lights"][0], two["lights"][1], two["lights"][0], two["lights"][1]};
+  three["lights"][2]["position"] = {0.5, -2.0, 0.0};
+  three["lights"][3]["position"] = {-0.5, -2.0, 0.0};
+  three["axes"] = {axis("turntable_deg", {0, 180}, true, "deg"), axis("light_azimuth", {0, 180}, true, "deg"),
+                   axis("light_zenith", {30, 60}, false, "deg")};
+  three["images"] = json::array();
+  for (int z = 0; z < 2; ++z)
+    for (json e : two["images"]) {
+      const int v = e["indices"][0].get<int>(), a = e["indices"][1].get<int>();
+      e["indices"] = {v, a, z};
+      e["lights"] = {2 * z + a};
+      three["images"].push_back(e);
+    }
+  put(out / "seed-image-3axis-session.json", three.dump() + "\n");
+
+  json missing = two;
+  missing["images"].erase(3);
+  missing["images"].erase(2);
+  put(out / "seed-grid-missing-tuple.json", missing.dump() + "\n");
+  json duplicate = two;
+  duplicate["images"][3]["indices"] = {0, 0};
+  duplicate["images"][3]["lights"] = {0};
+  duplicate["images"][3]["exposure"] = duplicate["images"][1]["exposure"];  // else it is bracketing
+  put(out / "seed-grid-duplicate-tuple.json", duplicate.dump() + "\n");
+  json one_value = two;
+  one_value["axes"][1]["values"] = {0};
+  for (json& e : one_value["images"]) e["indices"][1] = 0;
+  put(out / "seed-grid-one-valued-axis.json", one_value.dump() + "\n");
+  json many = two;
+  for (int a = 2; a < 7; ++a) {
+    many["axes"].push_back(axis("extra_" + std::to_string(a), {0, 1}, false, "index"));
+    for (json& e : many["images"]) e["indices"].push_back(0);
+  }
+  put(out / "seed-grid-too-many-axes.json", many.dump() + "\n");
+  json huge = two;
+  std::vector<double> wide(2048);
+  for (size_t i = 0; i < wide.size(); ++i) wide[i] = static_cast<double>(i);
+  for (const char* name : {"u", "v", "w"}) {
+    huge["axes"].push_back(axis(name, wide, false, "index"));
+    for (json& e : huge["images"]) e["indices"].push_back(0);
+  }
+  put(out / "seed-grid-beyond-32-bits.json", huge.dump() + "\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,6 +220,15 @@ int main(int argc, char** argv) {
         R"( "axes": [{"name": "light_azimuth", "values": [0, 90, 180, 270], "periodic": true, "unit": "deg"}],)"
         R"( "texel": {"file": "texels.npy", "dtype": "<f4", "shape": [4, 2, 4, 4, 3], "polarizer_deg": [0, 90]}})"
         "\n");
+    put(root / "session" / "seed-texel-3axis-session.json",
+        R"({"schema": {"name": "wavetex-session", "version": 1}, "kind": "texel", "lights": [],)"
+        R"( "axes": [{"name": "light_azimuth", "values": [0, 180], "periodic": true, "unit": "deg"},)"
+        R"( {"name": "light_zenith", "values": [30, 60], "periodic": false, "unit": "deg"},)"
+        R"( {"name": "view_zenith", "values": [10, 40], "periodic": false, "unit": "deg"}],)"
+        R"( "texel": {"file": "texels_3axis.npy", "dtype": "<f4", "shape": [2, 2, 2, 2, 4, 4, 3],)"
+        R"( "polarizer_deg": [0, 90]}})"
+        "\n");
+    grid_session_seeds(root / "session", slurp(dir / "session.json"));
   }
 
   // gltf: external buffer with and without texture, an escaping URI (must
