@@ -4,6 +4,8 @@ find_package(glm REQUIRED)
 
 add_library(wtex_simulate STATIC
   scene_parse.cpp
+  rig_parse.cpp
+  dome.cpp
   primitives.cpp
   patterns.cpp
   surface.cpp

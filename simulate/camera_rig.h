@@ -33,7 +33,9 @@ struct RigLayout {
   std::vector<Shot> shots;
 };
 
-// Image-session rigs only (turntable, light-sweep, explicit).
+// Image-session rigs only (turntable, turntable-lights, light-sweep,
+// explicit, dome). Shots are in the session's flat grid order (last axis
+// fastest), so consecutive shots share a view wherever the grid allows.
 RigLayout build_rig_layout(const Scene& scene);
 
 // Session light from a scene light (same position, frame and intensity).

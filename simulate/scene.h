@@ -43,10 +43,12 @@ struct CameraSpec {
 };
 
 enum class RigKind {
-  Turntable,   // object rotates, camera and camera-frame lights fixed
-  LightSweep,  // one fixed view; image k has only light k on
-  Explicit,    // a listed camera placement and set of lights per grid point
-  TexelGrid,   // flat patch, light/view directions on a 4-D grid (texel session)
+  Turntable,        // object rotates, camera and camera-frame lights fixed
+  LightSweep,       // one fixed view; image k has only light k on
+  Explicit,         // a listed camera placement and set of lights per grid point
+  TexelGrid,        // flat patch, light/view directions on a 4-D grid (texel session)
+  TurntableLights,  // turntable × lamps fixed in the lab, one lamp on per image
+  Dome,             // fixed camera, lamps on a hemisphere: [turntable ×] azimuth × zenith
 };
 
 struct AxisSpec {
@@ -72,6 +74,17 @@ struct TexelGridSpec {
   AxisSpec light_azimuth, light_zenith, view_azimuth, view_zenith;
 };
 
+// Lamps on a hemisphere about `centre` (fixed in the lab, so camera-frame
+// lights): zenith from `pole` in (0°, 90°], azimuth about `pole` by the
+// right-hand rule, 0° towards the camera. One lamp per (azimuth, zenith).
+struct DomeSpec {
+  AxisSpec azimuth, zenith;  // degrees; named light_azimuth / light_zenith in the session
+  double radius = 4;         // lamp distance from the centre
+  glm::dvec3 centre{0.0};    // default: view.target
+  glm::dvec3 pole{0, 1, 0};  // default: view.up (normalised by the parser)
+  std::optional<TurntableSpec> turntable;  // a third axis, before the two light axes
+};
+
 // One grid point of an explicit rig: where the camera is and which lights are on.
 struct ExplicitShot {
   LookAt view;
@@ -80,11 +93,13 @@ struct ExplicitShot {
 
 struct RigSpec {
   RigKind kind = RigKind::Turntable;
-  LookAt view;              // Turntable / LightSweep: base camera placement
-  TurntableSpec turntable;  // Turntable
-  AxisSpec sweep_axis;      // LightSweep: one value per light; Explicit: one per shot
+  LookAt view;              // Turntable / LightSweep / TurntableLights / Dome: base camera placement
+  TurntableSpec turntable;  // Turntable / TurntableLights
+  // LightSweep and TurntableLights: one value per light; Explicit: one per shot.
+  AxisSpec sweep_axis;
   std::vector<ExplicitShot> shots;  // Explicit
   TexelGridSpec texel;      // TexelGrid
+  DomeSpec dome;            // Dome
 };
 
 // --- lights -------------------------------------------------------------------

@@ -4,6 +4,7 @@
 
 #include "common/core/atomic_file.h"
 #include "common/json/fields.h"
+#include "simulate/rig_parse.h"
 
 namespace wtex::sim {
 namespace {
@@ -11,11 +12,8 @@ namespace {
 namespace jf = wtex::json_fields;
 using nlohmann::json;
 
-// Coordinates and distances beyond this are certainly a typo (the renderer
-// works in single precision).
-constexpr double kMaxCoord = 1e6;
+constexpr double kMaxCoord = kMaxSceneCoord;
 constexpr int kMaxImageSide = 16384;
-constexpr int kMaxViews = 100000;
 
 const std::vector<std::string> kDiffuseNames = {"lambert", "oren-nayar"};
 const std::vector<std::string> kSpecularNames = {"none", "torrance-sparrow", "torrance-sparrow-full", "ward"};
@@ -59,120 +57,6 @@ MeshSpec parse_mesh(const json& j, const std::filesystem::path& scene_file) {
     m.centre = jf::vec3(j, "centre", path, glm::dvec3(0.0), -kMaxCoord, kMaxCoord);
   }
   return m;
-}
-
-LookAt parse_look_at(const json& obj, const std::string& parent) {
-  const std::string path = jf::join(parent, "view");
-  const json& j = jf::require(obj, "view", parent);
-  jf::check_object(j, path, {"eye", "target", "up"});
-  LookAt v;
-  v.eye = jf::vec3(j, "eye", path, std::nullopt, -kMaxCoord, kMaxCoord);
-  v.target = jf::vec3(j, "target", path, glm::dvec3(0.0), -kMaxCoord, kMaxCoord);
-  v.up = jf::vec3(j, "up", path, glm::dvec3(0, 1, 0), -kMaxCoord, kMaxCoord);
-  const glm::dvec3 f = v.target - v.eye;
-  // The camera basis needs a forward direction and an up not parallel to it.
-  if (!(glm::length(f) > 1e-9)) jf::fail(jf::join(path, "target"), "equals view.eye (no viewing direction)");
-  if (!(glm::length(glm::cross(f, v.up)) > 1e-9 * glm::length(f) * glm::length(v.up)))
-    jf::fail(jf::join(path, "up"), "is zero or parallel to the viewing direction");
-  return v;
-}
-
-// {"values": [...]} or {"start": a, "step": b, "count": n}, plus name/unit/periodic
-// where `named` allows them.
-AxisSpec parse_axis(const json& j, const std::string& path, bool named, const std::string& default_name) {
-  if (named)
-    jf::check_object(j, path, {"name", "unit", "values", "start", "step", "count", "periodic"});
-  else
-    jf::check_object(j, path, {"values", "start", "step", "count", "periodic"});
-  AxisSpec a;
-  a.name = named ? jf::string(j, "name", path, std::nullopt) : default_name;
-  if (a.name.empty()) jf::fail(jf::join(path, "name"), "empty axis name");
-  a.unit = named ? jf::string(j, "unit", path, "deg") : "deg";
-  a.periodic = jf::boolean(j, "periodic", path, false);
-  if (jf::has(j, "values")) {
-    if (jf::has(j, "start") || jf::has(j, "step") || jf::has(j, "count"))
-      jf::fail(path, "give either 'values' or 'start'/'step'/'count', not both");
-    a.values = jf::numbers(j, "values", path, -kMaxCoord, kMaxCoord, 1, kMaxViews);
-  } else {
-    const double start = jf::number(j, "start", path, std::nullopt, -kMaxCoord, kMaxCoord);
-    const double step = jf::number(j, "step", path, std::nullopt, -kMaxCoord, kMaxCoord);
-    const int count = jf::integer(j, "count", path, std::nullopt, 1, kMaxViews);
-    for (int i = 0; i < count; ++i) a.values.push_back(start + step * i);
-  }
-  return a;
-}
-
-void check_angle_range(const AxisSpec& a, const std::string& path, double lo, double hi) {
-  for (size_t i = 0; i < a.values.size(); ++i)
-    if (a.values[i] < lo || a.values[i] > hi)
-      jf::fail(path + ".values[" + std::to_string(i) + "]",
-               "angle " + std::to_string(a.values[i]) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                   "] degrees");
-}
-
-RigSpec parse_rig(const json& j) {
-  const std::string path = "rig";
-  RigSpec r;
-  const std::string type =
-      jf::choice(j, "type", path, "rig type", {"turntable", "light-sweep", "explicit", "texel-grid"}, std::nullopt);
-  if (type == "turntable") {
-    jf::check_object(j, path, {"type", "view", "steps", "step_deg", "start_deg", "axis", "centre"});
-    r.kind = RigKind::Turntable;
-    r.view = parse_look_at(j, path);
-    r.turntable.steps = jf::integer(j, "steps", path, std::nullopt, 1, kMaxViews);
-    r.turntable.step_deg = jf::number(j, "step_deg", path, std::nullopt, -360, 360);
-    r.turntable.start_deg = jf::number(j, "start_deg", path, 0.0, -360, 360);
-    r.turntable.axis = jf::vec3(j, "axis", path, glm::dvec3(0, 1, 0), -kMaxCoord, kMaxCoord);
-    // Division guard for the rotation axis normalisation.
-    if (!(glm::length(r.turntable.axis) > 1e-9)) jf::fail("rig.axis", "zero-length rotation axis");
-    r.turntable.centre = jf::vec3(j, "centre", path, r.view.target, -kMaxCoord, kMaxCoord);
-  } else if (type == "light-sweep") {
-    jf::check_object(j, path, {"type", "view", "axis"});
-    r.kind = RigKind::LightSweep;
-    r.view = parse_look_at(j, path);
-    r.sweep_axis = parse_axis(jf::require(j, "axis", path), "rig.axis", true, "");
-  } else if (type == "explicit") {
-    jf::check_object(j, path, {"type", "shots", "axis"});
-    r.kind = RigKind::Explicit;
-    r.sweep_axis = parse_axis(jf::require(j, "axis", path), "rig.axis", true, "");
-    const json& shots = jf::require(j, "shots", path);
-    if (!shots.is_array() || shots.empty()) jf::fail("rig.shots", "expected a non-empty array of shots");
-    for (size_t i = 0; i < shots.size(); ++i) {
-      const std::string sp = jf::index("rig.shots", i);
-      jf::check_object(shots[i], sp, {"view", "lights"});
-      ExplicitShot shot;
-      shot.view = parse_look_at(shots[i], sp);
-      // Light indices are checked against the light list in parse_or_throw.
-      for (double li : jf::numbers(shots[i], "lights", sp, 0, 1e6, 1, 1024)) {
-        if (li != std::floor(li)) jf::fail(jf::join(sp, "lights"), "light indices must be integers");
-        shot.lights.push_back(static_cast<int>(li));
-      }
-      r.shots.push_back(shot);
-    }
-  } else {
-    jf::check_object(j, path, {"type", "patch", "light_azimuth", "light_zenith", "view_azimuth", "view_zenith"});
-    r.kind = RigKind::TexelGrid;
-    const json& patch = jf::require(j, "patch", path);
-    jf::check_object(patch, "rig.patch", {"width", "height"});
-    r.texel.patch_width = jf::integer(patch, "width", "rig.patch", std::nullopt, 1, 4096);
-    r.texel.patch_height = jf::integer(patch, "height", "rig.patch", std::nullopt, 1, 4096);
-    struct Named {
-      const char* key;
-      AxisSpec* axis;
-      double lo, hi;
-    };
-    // Zenith angles stay below 90°: at exactly 90° every term is 0 by
-    // convention, which would put a dead slice in the tensor.
-    for (Named n : {Named{"light_azimuth", &r.texel.light_azimuth, -360, 360},
-                    Named{"light_zenith", &r.texel.light_zenith, 0, 89.999},
-                    Named{"view_azimuth", &r.texel.view_azimuth, -360, 360},
-                    Named{"view_zenith", &r.texel.view_zenith, 0, 89.999}}) {
-      const std::string p = jf::join(path, n.key);
-      *n.axis = parse_axis(jf::require(j, n.key, path), p, false, n.key);
-      check_angle_range(*n.axis, p, n.lo, n.hi);
-    }
-  }
-  return r;
 }
 
 LightSpec parse_light(const json& j, const std::string& path) {
@@ -378,27 +262,7 @@ Scene parse_or_throw(const json& j, const std::filesystem::path& file) {
   const json& lights = jf::require(j, "lights", "");
   if (!lights.is_array()) jf::fail("lights", "expected an array of lights");
   for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(parse_light(lights[i], jf::index("lights", i)));
-  if (texel) {
-    // The grid sets the light direction; only the intensity is used.
-    if (s.lights.size() != 1) jf::fail("lights", "a texel-grid rig takes exactly one light (its intensity is used)");
-  } else if (s.lights.empty()) {
-    jf::fail("lights", "at least one light is required");
-  }
-  if (s.rig.kind == RigKind::LightSweep && s.lights.size() != s.rig.sweep_axis.values.size())
-    jf::fail("rig.axis.values", "image count mismatch: " + std::to_string(s.rig.sweep_axis.values.size()) +
-                                    " sweep positions but " + std::to_string(s.lights.size()) +
-                                    " lights (a light-sweep takes one light per image)");
-
-  if (s.rig.kind == RigKind::Explicit) {
-    if (s.rig.shots.size() != s.rig.sweep_axis.values.size())
-      jf::fail("rig.axis.values", "image count mismatch: " + std::to_string(s.rig.sweep_axis.values.size()) +
-                                      " axis values but " + std::to_string(s.rig.shots.size()) + " shots");
-    for (size_t i = 0; i < s.rig.shots.size(); ++i)
-      for (int li : s.rig.shots[i].lights)
-        if (static_cast<size_t>(li) >= s.lights.size())
-          jf::fail(jf::index("rig.shots", i) + ".lights",
-                   "light " + std::to_string(li) + " does not exist (" + std::to_string(s.lights.size()) + " lights)");
-  }
+  check_rig_lights(s.rig, s.lights);
 
   const json& pol = jf::require(j, "polarizer", "");
   jf::check_object(pol, "polarizer", {"angles_deg"});

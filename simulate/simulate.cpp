@@ -114,8 +114,9 @@ Result<Mesh> load_scene_mesh(const Scene& scene, SimulateStats& stats) {
   return mesh_r;
 }
 
-// Turntable and light-sweep rigs: ray-cast every shot, compose the polarizer
-// images, apply the sensor effects and write them.
+// Image rigs: ray-cast every shot, compose the polarizer images, apply the
+// sensor effects and write them. Shots of one view are consecutive, so the
+// primary rays of a view are traced once for all its lights.
 Status simulate_image_session(const Run& run) {
   const Scene& scene = run.scene;
   const SimulateOptions& options = run.options;
@@ -189,12 +190,12 @@ Status simulate_image_session(const Run& run) {
     }
     std::vector<ShadingLight> lights;
     for (int li : shot.lights) {
-      const LightSpec& l = scene.lights[static_cast<size_t>(li)];
+      const PointLight& l = layout.lights[static_cast<size_t>(li)];
       ShadingLight s;
       const glm::dvec4 p(l.position, 1.0);
-      s.position = l.frame == LightFrameSpec::Camera ? glm::vec3(geometry.camera_to_object * p) : glm::vec3(l.position);
+      s.position = l.frame == LightFrame::Camera ? glm::vec3(geometry.camera_to_object * p) : glm::vec3(l.position);
       s.intensity = glm::vec3(l.intensity);
-      s.inverse_square = l.falloff == Falloff::InverseSquare;
+      s.inverse_square = l.falloff == LightFalloff::InverseSquare;
       lights.push_back(s);
     }
     renderer.render_shot(geometry, lights, shot_i, radiance);

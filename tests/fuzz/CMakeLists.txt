@@ -34,6 +34,7 @@ wtex_add_fuzzer(fuzz_gltf SOURCES targets/fuzz_gltf.cpp LIBS wtex_mesh)
 wtex_add_fuzzer(fuzz_scene
   SOURCES targets/fuzz_scene.cpp
           ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp
+          ${PROJECT_SOURCE_DIR}/simulate/rig_parse.cpp
   LIBS wtex_json)
 
 # Regenerates the seed-* files of tests/fuzz/corpus (not run by CI).

@@ -11,6 +11,7 @@ wtex_add_test(test_simulate
     determinism_test.cpp
     bad_input_test.cpp
     bundled_scenes_test.cpp
+    image_rigs_test.cpp
   LIBS wtex_simulate)
 # The bad-input tests run the real tool to check exit codes and messages.
 add_dependencies(test_simulate wtex-simulate)

@@ -1,6 +1,6 @@
-// The four bundled scenes parse, simulate and reload. fish, cloth and
-// ward-sphere run at full size; oren-nayar-4d runs on a reduced grid (the full
-// 1.6 GB tensor is a by-hand run, see docs/scene.md).
+// The bundled scenes parse, simulate and reload. fish, cloth, ward-sphere
+// and dome run at full size; oren-nayar-4d and duck-turntable-lights run on
+// reduced grids (their full sessions are by-hand runs, see docs/scene.md).
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -29,8 +29,9 @@ void check_image_session(const fs::path& scene_file, size_t expected_images, con
   EXPECT_GT(stats.primary_rays.load(), 0u);
 }
 
-TEST(BundledScenes, AllFourParse) {
-  for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "oren-nayar-4d.json"}) {
+TEST(BundledScenes, AllParse) {
+  for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "oren-nayar-4d.json",
+                           "duck-turntable-lights.json", "dome.json"}) {
     auto s = parse_scene(bundled(name));
     EXPECT_TRUE(s.ok()) << name << ": " << s.error().message();
   }
@@ -48,6 +49,48 @@ TEST(BundledScenes, ClothSimulatesAndReloads) { check_image_session(bundled("clo
 
 TEST(BundledScenes, WardSphereSimulatesAndReloads) {
   check_image_session(bundled("ward-sphere.json"), 64, "light_azimuth");
+}
+
+// The full scene is 36 steps × 8 lamps at 320×240 (576 images); here 2 steps
+// × the 4 lamps at 0, 90, 180 and 270 degrees at 80×60.
+TEST(BundledScenes, DuckTurntableLightsOnAReducedGridHasBothAxes) {
+  test::ScratchDir dir;
+  std::ifstream in(bundled("duck-turntable-lights.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["lights"].size(), 8u);
+  j["rig"]["steps"] = 2;
+  j["rig"]["light_axis"]["step"] = 90;
+  j["rig"]["light_axis"]["count"] = 4;
+  j["lights"] = {j["lights"][0], j["lights"][2], j["lights"][4], j["lights"][6]};
+  j["camera"]["width"] = 80;
+  j["camera"]["height"] = 60;
+  j["mesh"]["gltf"] = test::duck_path();
+  SimulateStats stats;
+  test::simulate_ok(test::write_scene(dir.path(), "duck_small.json", j), dir / "s", stats);
+  auto s = load_session(dir / "s");
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  ASSERT_EQ(s->axes.size(), 2u);
+  EXPECT_EQ(s->axes[0].name, "turntable_deg");
+  EXPECT_EQ(s->axes[1].name, "light_azimuth");
+  EXPECT_EQ(s->axes[1].values, (std::vector<double>{0, 90, 180, 270}));
+  EXPECT_TRUE(s->axes[1].periodic);
+  EXPECT_EQ(s->images.size(), 2u * 4u * 2u);
+  EXPECT_EQ(stats.primary_rays.load(), 2u * 80u * 60u);
+}
+
+TEST(BundledScenes, DomeSimulatesAndReloads) {
+  test::ScratchDir dir;
+  SimulateStats stats;
+  test::simulate_ok(bundled("dome.json"), dir / "s", stats);
+  auto s = load_session(dir / "s");
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  ASSERT_EQ(s->axes.size(), 2u);
+  EXPECT_TRUE(s->axes[0].periodic);
+  EXPECT_FALSE(s->axes[1].periodic);
+  EXPECT_EQ(s->lights.size(), 24u);
+  EXPECT_EQ(s->images.size(), 48u);
+  auto last = load_session_image(s.value(), 47);
+  ASSERT_TRUE(last.ok()) << last.error().message();
 }
 
 TEST(BundledScenes, OrenNayar4dOnAReducedGridGivesTheTexelTensor) {

@@ -29,5 +29,6 @@ wtex_add_fuzz_replay(session LIBS wtex_session)
 wtex_add_fuzz_replay(gltf LIBS wtex_mesh ASSETS assets/meshes)
 wtex_add_fuzz_replay(scene
   SOURCES ${PROJECT_SOURCE_DIR}/simulate/scene_parse.cpp
+          ${PROJECT_SOURCE_DIR}/simulate/rig_parse.cpp
   LIBS wtex_json
   ASSETS assets/scenes)
