@@ -3,8 +3,9 @@
 find_package(glm REQUIRED)
 
 add_library(wtex_simulate STATIC
-  json_fields.cpp
   scene_parse.cpp
+  rig_parse.cpp
+  dome.cpp
   primitives.cpp
   patterns.cpp
   surface.cpp
@@ -19,7 +20,7 @@ add_library(wtex_simulate STATIC
   simulate.cpp
 )
 target_link_libraries(wtex_simulate
-  PUBLIC wtex_core wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
+  PUBLIC wtex_core wtex_json wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
          nlohmann_json::nlohmann_json)
 
 add_executable(wtex-simulate main.cpp)
