@@ -6,6 +6,22 @@
 
 namespace wtex::container {
 
+const char* axis_role_name(AxisRole role) {
+  switch (role) {
+    case AxisRole::View: return "view";
+    case AxisRole::Light: return "light";
+    case AxisRole::Other: return "other";
+  }
+  return "other";
+}
+
+AxisRole default_axis_role(const std::string& name) {
+  auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  if (starts("view") || starts("turntable") || starts("camera")) return AxisRole::View;
+  if (starts("light") || starts("lamp")) return AxisRole::Light;
+  return AxisRole::Other;
+}
+
 namespace {
 
 using nlohmann::json;
@@ -89,7 +105,11 @@ Result<std::vector<uint8_t>> serialize_metadata(const Metadata& m) {
   doc["method"] = m.method;
   json axes = json::array();
   for (const SamplingAxis& a : m.sampling_axes)
-    axes.push_back({{"name", a.name}, {"units", a.units}, {"periodic", a.periodic}, {"values", a.values}});
+    axes.push_back({{"name", a.name},
+                    {"units", a.units},
+                    {"periodic", a.periodic},
+                    {"values", a.values},
+                    {"role", axis_role_name(a.role)}});
   doc["sampling_axes"] = std::move(axes);
   doc["encoder"] = m.encoder;
   doc["provenance"] = m.provenance;
@@ -167,6 +187,14 @@ Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::str
         return bad(ErrorCode::InvalidData, where, at + "values[" + std::to_string(k) + "] is not a number");
       axis.values.push_back((*values)[k].get<double>());
     }
+    // Files written before roles were recorded: the role the name implies.
+    auto role = get_string(a, "role", where, at, false);
+    if (!role) return role.error();
+    if (role->empty()) axis.role = default_axis_role(axis.name);
+    else if (*role == "view") axis.role = AxisRole::View;
+    else if (*role == "light") axis.role = AxisRole::Light;
+    else if (*role == "other") axis.role = AxisRole::Other;
+    else return bad(ErrorCode::InvalidData, where, at + "role \"" + *role + "\" is not view, light or other");
     m.sampling_axes.push_back(std::move(axis));
   }
   for (const char* key : {"encoder", "provenance"}) {

@@ -15,13 +15,22 @@ namespace wtex::container {
 
 inline constexpr int kMetadataSchemaVersion = 1;
 
+// What a sampling axis varies, which tells a viewer what moves it: the
+// orbit camera (View), the light control (Light) or a slider (Other).
+enum class AxisRole { View, Light, Other };
+const char* axis_role_name(AxisRole role);  // "view" | "light" | "other"
+// The role an axis name implies: "view…", "turntable…" and "camera…" are
+// View, "light…" and "lamp…" are Light, anything else Other.
+AxisRole default_axis_role(const std::string& name);
+
 // One sampling axis of the residual tensor (axis 2 + i of the coefficient
-// blocks): e.g. {"turntable", "deg", periodic, [0, 10, ..., 350]}.
+// blocks): e.g. {"turntable_deg", "deg", periodic, [0, 10, ..., 350], view}.
 struct SamplingAxis {
   std::string name;
   std::string units;
   bool periodic = false;
   std::vector<double> values;  // one per sample, finite
+  AxisRole role = AxisRole::Other;
   bool operator==(const SamplingAxis&) const = default;
 };
 

@@ -28,6 +28,8 @@ add_library(wtex_encoder_core STATIC
   model_fit.cpp
   method.cpp
   evaluation.cpp
+  decoded_model.cpp
+  point_evaluation.cpp
   albedo_score.cpp
   image_space_score.cpp
   holdout.cpp

@@ -226,7 +226,7 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   container::ContainerContents& c = parts.contents;
   c.metadata.method = method_name(options_.method);
   for (const SamplingAxis& a : session_.session.axes)
-    c.metadata.sampling_axes.push_back({a.name, a.unit, a.periodic, a.values});
+    c.metadata.sampling_axes.push_back({a.name, a.unit, a.periodic, a.values, container::default_axis_role(a.name)});
   c.metadata.encoder = encoder_metadata(options_, model.lobe.model);
   c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session_.session.dir.string()}};
   c.metadata.extra = session_extra(session_.session, session_.grid);

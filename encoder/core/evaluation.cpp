@@ -14,6 +14,7 @@
 #include "common/session/session_io.h"
 #include "common/wavelet/sparse_selection.h"
 #include "encoder/core/albedo_score.h"
+#include "encoder/core/decoded_model.h"
 #include "encoder/core/encode_options.h"
 #include "encoder/core/image_space_score.h"
 #include "encoder/core/residual_blocks.h"
@@ -33,7 +34,8 @@ nlohmann::json EvaluationReport::to_json() const {
                           {"psnr_image_db", finite(v.psnr_image_db)}});
   nlohmann::json j = {{"method", method},     {"ratio", ratio},           {"raw_bytes", raw_bytes},
                       {"bytes", bytes},       {"file_bytes", file_bytes}, {"section_bytes", section_bytes},
-                      {"psnr_db", finite(psnr_db)}, {"psnr_image_db", finite(psnr_image_db)},
+                      {"psnr_db", finite(psnr_db)},
+                      {"psnr_image_db", image_scored ? finite(psnr_image_db) : nlohmann::json(nullptr)},
                       {"valid_samples", valid_samples}, {"views", views_json}};
   if (albedo_psnr_db) j["albedo_psnr_db"] = finite(*albedo_psnr_db);
   if (albedo_psnr_db) {
@@ -49,15 +51,6 @@ nlohmann::json EvaluationReport::to_json() const {
 }
 
 namespace {
-
-SpecularModel model_from_container(container::SpecularModel m) {
-  switch (m) {
-    case container::SpecularModel::None: return SpecularModel::None;
-    case container::SpecularModel::SimplifiedTorranceSparrow: return SpecularModel::TorranceSparrowSimple;
-    case container::SpecularModel::TorranceSparrow: return SpecularModel::TorranceSparrowFull;
-  }
-  return SpecularModel::None;
-}
 
 // Albedo and lobe against the simulator's truth. The true albedo map is in
 // the mesh's texture space; a texel's texture coordinate interpolates the
@@ -95,16 +88,8 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   const container::ContainerView& v = c->view();
   const std::string name = container_path.string();
 
-  SamplingOptions so;
-  so.patch_size = static_cast<int>(v.atlas.patch_size);
-  so.shadow_test = false;  // only the fits use shadow tests
   float min_cos_incidence = FitOptions{}.min_cos_incidence;
-  const nlohmann::json& sampling = v.metadata.encoder.contains("sampling") ? v.metadata.encoder["sampling"] : nlohmann::json();
-  if (sampling.is_object()) {
-    so.min_cos_view = sampling.value("min_cos_view", so.min_cos_view);
-    so.depth_tolerance_px = sampling.value("depth_tolerance_px", so.depth_tolerance_px);
-    min_cos_incidence = sampling.value("min_cos_incidence", min_cos_incidence);
-  }
+  SamplingOptions so = container_sampling(v, &min_cos_incidence);
   // The albedo score needs to know which seen samples were lit (the fit's
   // cast-shadow test), so a session with a true albedo map is sampled with it.
   // (A session.json that does not load fails in sample_session with its error.)
@@ -120,27 +105,10 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
 
   // Decoded reflection parameters, per face texel.
   const int m = so.patch_size;
-  std::vector<glm::vec3> albedo(s.geometry.position.size(), glm::vec3(0.0f));
-  SpecularLobe lobe;
-  lobe.model = SpecularModel::None;
-  if (v.diffuse) {
-    auto a = decode::decode_albedo(*v.diffuse);
-    if (!a.ok()) return make_error(a.error().code(), name + ": " + a.error().detail());
-    for (size_t f = 0; f < v.atlas.face_count(); ++f) {
-      const container::PatchOrigin o = v.atlas.origins[f];
-      for (int y = 0; y < m; ++y)
-        for (int x = 0; x < m; ++x)
-          for (uint32_t ch = 0; ch < 3; ++ch)
-            albedo[s.geometry.index(f, x, y)][ch] = a->at(o.x + static_cast<uint32_t>(x), o.y + static_cast<uint32_t>(y), ch);
-    }
-  }
-  if (v.specular) {
-    const decode::Lobe l = decode::decode_lobe(*v.specular);
-    lobe.model = model_from_container(l.model);
-    lobe.ks = glm::vec3(l.ks[0], l.ks[1], l.ks[2]);
-    lobe.sigma = l.sigma;
-    lobe.eta = l.fresnel_ior > 1 ? l.fresnel_ior : 1.5f;
-  }
+  auto decoded = decode_model(v, s, name);
+  if (!decoded.ok()) return decoded.error();
+  std::vector<glm::vec3>& albedo = decoded->albedo;
+  const SpecularLobe lobe = decoded->lobe;
   ResidualContext rctx;
   rctx.setup = &s.setup;
   rctx.albedo = &albedo;
@@ -274,7 +242,8 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   }
   r.psnr_db = wavelet::psnr_db(total, 1.0, scored_values);
   WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), min_cos_incidence, options.albedo_csv, r));
-  if (options.image_space) {
+  // A texel session has no images to re-render: its texel space is the image.
+  if (options.image_space && s.session.kind == SessionKind::Image) {
     auto source = [&](size_t face, uint32_t ch) -> Result<std::vector<float>> {
       if (baseline_decoder) {
         std::array<std::vector<float>, 3> blocks;
@@ -303,6 +272,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
       n += img.value()[g].values;
     }
     r.psnr_image_db = wavelet::psnr_db(e, 1.0, n);
+    r.image_scored = true;
   }
   return r;
 }

@@ -37,6 +37,7 @@ struct EvaluationReport {
   nlohmann::json section_bytes = nlohmann::json::object();
   double psnr_db = 0;        // texel space, all valid samples, MAX = 255 on 8-bit-scaled values
   double psnr_image_db = 0;  // image space, covered pixels of the re-rendered input views
+  bool image_scored = false;  // false: no image space (texel sessions, --no-image-space)
   uint64_t valid_samples = 0;
   std::vector<GridScore> views;
   // Against the session's ground truth, when it has one (simulated sessions):

@@ -113,37 +113,41 @@ Status TexelStream::scatter(const ResidualContext& ctx, size_t face, const Chann
   });
 }
 
-Status fill_texel_views(const Session& session, const CaptureGrid& grid, const std::string& what,
-                        SamplerSetup& setup) {
-  // Which axis holds which angle; -1: absent (0°).
-  int light_az = -1, light_zen = -1, view_az = -1, view_zen = -1;
+Result<TexelPoint> texel_point(const Session& session, const std::vector<double>& values, const std::string& what) {
+  double light_az = 0, light_zen = 0, view_az = 0, view_zen = 0;  // an axis the session lacks is 0°
   for (size_t a = 0; a < session.axes.size(); ++a) {
     const std::string& n = session.axes[a].name;
-    int* slot = n == "light_azimuth" ? &light_az : n == "light_zenith" ? &light_zen : n == "view_azimuth" ? &view_az
-                : n == "view_zenith" ? &view_zen : nullptr;
+    double* slot = n == "light_azimuth" ? &light_az : n == "light_zenith" ? &light_zen : n == "view_azimuth" ? &view_az
+                   : n == "view_zenith" ? &view_zen : nullptr;
     if (!slot)
       return make_error(ErrorCode::InvalidData, what + ": texel-session axis '" + n +
                                                     "' is not one of light_azimuth, light_zenith, view_azimuth, "
                                                     "view_zenith");
-    *slot = static_cast<int>(a);
+    *slot = values[a];
   }
-  const glm::vec3 intensity = session.lights.empty() ? glm::vec3(1.0f) : glm::vec3(session.lights[0].intensity);
+  TexelPoint p;
+  p.view_centre = direction(view_zen, view_az);
+  p.light.position = direction(light_zen, light_az);
+  p.light.intensity = session.lights.empty() ? glm::vec3(1.0f) : glm::vec3(session.lights[0].intensity);
+  return p;
+}
+
+Status fill_texel_views(const Session& session, const CaptureGrid& grid, const std::string& what,
+                        SamplerSetup& setup) {
   setup.view_centres.assign(grid.size(), glm::vec3(0.0f));
   setup.lights.assign(grid.size(), {});
-  std::vector<size_t> index(session.axes.size(), 0);
-  auto angle = [&](int axis) { return axis < 0 ? 0.0 : session.axes[static_cast<size_t>(axis)].values[index[static_cast<size_t>(axis)]]; };
+  std::vector<double> values(session.axes.size(), 0.0);
   for (size_t g = 0; g < grid.size(); ++g) {
     // Row-major axis indices of grid point g (last axis fastest).
     size_t rem = g;
-    for (size_t a = index.size(); a-- > 0;) {
-      index[a] = rem % grid.axis_sizes[a];  // axis sizes >= 1 (session validation)
+    for (size_t a = values.size(); a-- > 0;) {
+      values[a] = session.axes[a].values[rem % grid.axis_sizes[a]];  // axis sizes >= 1 (session validation)
       rem /= grid.axis_sizes[a];
     }
-    setup.view_centres[g] = direction(angle(view_zen), angle(view_az));
-    LightSample l;
-    l.position = direction(angle(light_zen), angle(light_az));
-    l.intensity = intensity;
-    setup.lights[g] = {l};
+    auto p = texel_point(session, values, what);
+    if (!p.ok()) return p.error();
+    setup.view_centres[g] = p->view_centre;
+    setup.lights[g] = {p->light};
   }
   return ok_status();
 }

@@ -62,4 +62,12 @@ class TexelStream final : public SampleStore {
 Status fill_texel_views(const Session& session, const CaptureGrid& grid, const std::string& what,
                         SamplerSetup& setup);
 
+// The view direction (as a camera centre) and the light at one value per
+// session axis, on the grid or between its values.
+struct TexelPoint {
+  glm::vec3 view_centre{0.0f, 0.0f, 1.0f};
+  LightSample light;
+};
+Result<TexelPoint> texel_point(const Session& session, const std::vector<double>& axis_values, const std::string& what);
+
 }  // namespace wtex::encoder

@@ -8,6 +8,41 @@
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "encoder/core/evaluation.h"
+#include "encoder/core/point_evaluation.h"
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "wtex-eval: %s\n", message.c_str());
+  return 1;
+}
+
+// wtex-eval --at: one point of the sampling grid.
+int evaluate_point(const std::string& container, const std::string& session, const std::string& at,
+                   const std::string& images, const wtex::encoder::EvaluationOptions& o, const std::string& json_out) {
+  auto positions = wtex::encoder::parse_axis_positions(at);
+  if (!positions.ok()) return fail(positions.error().message());
+  wtex::encoder::PointRequest request;
+  request.at = positions.value();
+  request.budget = o.budget;
+  request.images_dir = images;
+  request.threads = o.threads;
+  auto r = wtex::encoder::evaluate_at_point(container, session, request);
+  if (!r.ok()) return fail(r.error().message());
+  std::printf("at              ");
+  for (size_t a = 0; a < r->axes.size(); ++a) std::printf("%s%s=%g", a ? ", " : "", r->axes[a].c_str(), r->positions[a]);
+  std::printf("%s\n", r->on_grid ? " (a grid point)" : " (between grid points)");
+  if (r->on_grid)
+    std::printf("PSNR (texel)    %.2f dB over %llu values\n", r->psnr_db, static_cast<unsigned long long>(r->values));
+  if (!r->model_evaluated) std::printf("model           not evaluated between an image session's grid points\n");
+  if (!json_out.empty()) {
+    auto st = wtex::write_file_atomic(json_out, r->to_json().dump(2) + "\n");
+    if (!st.ok()) return fail(st.error().message());
+  }
+  return 0;
+}
+
+}  // namespace
 
 static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-eval: decode a .wtex container on the CPU and score it against the capture session it was "
@@ -31,6 +66,13 @@ static int run_tool(int argc, char** argv) {
                  "per-sample albedo error, true and decoded albedo) to this file");
   bool no_image = false;
   app.add_flag("--no-image-space", no_image, "skip the image-space re-rendering");
+  std::string at, at_images;
+  app.add_option("--at", at,
+                 "NAME=VALUE[,NAME=VALUE...]: decode at one point of the sampling grid (values in the axis's units, "
+                 "on a grid point or between them; axes not named stay at their first value) and, on a grid point, "
+                 "score it; --json then writes that point's result");
+  app.add_option("--at-images", at_images,
+                 "with --at: write the decoded, model, residual (and on a grid point input) atlases there, EXR and PNG");
   std::string holdout;
   app.add_option("--holdout", holdout,
                  "every=K: the container was encoded with wtex-encode --holdout every=K; score only the samples it "
@@ -55,6 +97,7 @@ static int run_tool(int argc, char** argv) {
         return 1;
       }
 
+  if (!at.empty()) return evaluate_point(container, session, at, at_images, o, json_out);
   auto r = wtex::encoder::evaluate_container(container, session, o);
   if (!r.ok()) {
     std::fprintf(stderr, "wtex-eval: %s\n", r.error().message().c_str());
@@ -70,7 +113,7 @@ static int run_tool(int argc, char** argv) {
     std::printf("hold-out      scoring the samples not encoded (every %d-th axis-0 sample was), by interpolation\n",
                 r->holdout_every);
   std::printf("PSNR (texel)  %.3f dB over %llu samples\n", r->psnr_db, static_cast<unsigned long long>(r->valid_samples));
-  if (o.image_space) std::printf("PSNR (image)  %.3f dB over the covered pixels of the input views\n", r->psnr_image_db);
+  if (r->image_scored) std::printf("PSNR (image)  %.3f dB over the covered pixels of the input views\n", r->psnr_image_db);
   if (r->albedo_psnr_db) {
     std::printf("albedo        %.2f dB against the session's ground-truth albedo map, over %llu seen texels\n",
                 *r->albedo_psnr_db,

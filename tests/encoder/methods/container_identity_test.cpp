@@ -1,7 +1,8 @@
-// Byte identity of every method's container on small scenes: the digests in
-// golden_containers.json were written by the encoder before its methods
-// became objects over named stages (docs/encoder.md, "Methods"), and a
-// change to the pipeline's structure must reproduce them bit for bit.
+// Byte identity of every method's container on small scenes: a change to
+// the pipeline's structure must reproduce golden_containers.json bit for
+// bit. (The digests were first written by the encoder before its methods
+// became objects over named stages, which reproduced them; they were
+// rewritten once since, when the metadata gained each axis's role.)
 //
 // Regenerate (only for a change that is meant to alter the bytes, saying so
 // in its commit): WTEX_WRITE_GOLDEN=1 ctest -R ContainerIdentity, which
