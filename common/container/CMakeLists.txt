@@ -14,6 +14,7 @@ add_library(wtex_container STATIC
   coefficients_section.cpp
   float16.cpp
   compact_coefficients.cpp
+  entry_order.cpp
   eigen_texture_section.cpp
   jpeg2000_section.cpp
   zstd_frame.cpp

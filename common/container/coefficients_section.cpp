@@ -1,5 +1,7 @@
 #include "common/container/coefficients_section.h"
 
+#include "common/container/entry_order.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -297,6 +299,40 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
 
 // ------------------------------------------------------------ serialize
 
+namespace {
+
+// A float32 block's entries in stored order: descending |value|, ties by
+// index. False when two entries share a position.
+bool append_float_entries(const CoefficientBlock& b, std::vector<EntryRecord>& entries) {
+  std::vector<uint32_t> sorted_indices = b.indices;
+  std::sort(sorted_indices.begin(), sorted_indices.end());
+  if (std::adjacent_find(sorted_indices.begin(), sorted_indices.end()) != sorted_indices.end()) return false;
+  std::vector<uint32_t> perm(b.indices.size());
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t c) {
+    const double ma = std::fabs(static_cast<double>(b.values[a])), mc = std::fabs(static_cast<double>(b.values[c]));
+    return ma != mc ? ma > mc : b.indices[a] < b.indices[c];
+  });
+  for (uint32_t i : perm) entries.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.values[i])});
+  return true;
+}
+
+// An int32 block's entries in stored order (entry_order.h). False when two
+// entries share a position.
+bool append_int_entries(const CoefficientBlock& b, std::vector<EntryRecord>& entries) {
+  const size_t first = entries.size();
+  for (size_t i = 0; i < b.indices.size(); ++i)
+    entries.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.quantized[i])});
+  const std::span<EntryRecord> block(entries.data() + first, b.indices.size());
+  order_by_index(block);
+  for (size_t i = 1; i < block.size(); ++i)
+    if (block[i].index == block[i - 1].index) return false;
+  order_by_magnitude(block);
+  return true;
+}
+
+}  // namespace
+
 Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   const std::string where = "coefficients (writing)";
   if (set.axes.size() < 2 || set.axes.size() > kMaxRank)
@@ -330,27 +366,13 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
         if (!std::isfinite(x))
           return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) +
                                                             " has a value that is not finite");
+    records.push_back(BlockRecord{b.face, b.channel, entries.size(), static_cast<uint32_t>(n), b.scale, 0});
+    const bool unique = f32 ? append_float_entries(b, entries) : append_int_entries(b, entries);
     // Duplicate positions would be summed by a decoder; refuse them here, where
-    // a sort is cheap, rather than in the reader.
-    std::vector<uint32_t> sorted_indices = b.indices;
-    std::sort(sorted_indices.begin(), sorted_indices.end());
-    if (std::adjacent_find(sorted_indices.begin(), sorted_indices.end()) != sorted_indices.end())
+    // the sort is done anyway, rather than in the reader.
+    if (!unique)
       return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) + " channel " +
                                                         std::to_string(b.channel) + " repeats a position");
-    std::vector<uint32_t> perm(n);
-    std::iota(perm.begin(), perm.end(), 0u);
-    auto mag = [&](uint32_t i) -> double {
-      return f32 ? std::fabs(static_cast<double>(b.values[i])) : std::fabs(static_cast<double>(b.quantized[i]));
-    };
-    std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t c) {
-      double ma = mag(a);
-      double mc = mag(c);
-      return ma != mc ? ma > mc : b.indices[a] < b.indices[c];
-    });
-    records.push_back(BlockRecord{b.face, b.channel, entries.size(), static_cast<uint32_t>(n), b.scale, 0});
-    for (uint32_t i : perm)
-      entries.push_back(EntryRecord{b.indices[i], f32 ? std::bit_cast<uint32_t>(b.values[i])
-                                                      : std::bit_cast<uint32_t>(b.quantized[i])});
   }
 
   CoefficientsHeader h{};

@@ -1,5 +1,7 @@
 #include "common/container/compact_coefficients.h"
 
+#include "common/container/entry_order.h"
+
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
@@ -19,7 +21,7 @@ Error bad(ErrorCode code, const std::string& where, const std::string& what) {
 // Ascending index order of one block's entries: delta coding needs it.
 std::vector<EntryRecord> by_index(std::span<const EntryRecord> entries) {
   std::vector<EntryRecord> v(entries.begin(), entries.end());
-  std::sort(v.begin(), v.end(), [](const EntryRecord& a, const EntryRecord& b) { return a.index < b.index; });
+  order_by_index(v);
   return v;
 }
 
@@ -113,13 +115,9 @@ Result<ExpandedCoefficients> expand_compact_stream(std::span<const uint8_t> raw,
         return bad(ErrorCode::InvalidData, where, "entry " + std::to_string(e) + " value does not fit 32 bits");
       entries[e].value_bits = std::bit_cast<uint32_t>(static_cast<int32_t>(v));
     }
-    // Restore the stored order: descending magnitude, ties by index.
-    std::sort(entries + b.first_entry, entries + b.first_entry + b.entry_count,
-              [](const EntryRecord& a, const EntryRecord& c) {
-                const int64_t ma = std::llabs(std::bit_cast<int32_t>(a.value_bits));
-                const int64_t mc = std::llabs(std::bit_cast<int32_t>(c.value_bits));
-                return ma != mc ? ma > mc : a.index < c.index;
-              });
+    // Restore the stored order: descending magnitude, ties by index (the
+    // entries are in index order here, as the stream codes them).
+    order_by_magnitude(std::span<EntryRecord>(entries + b.first_entry, b.entry_count));
   }
   if (r.remaining() != 0)
     return bad(ErrorCode::InvalidData, where, std::to_string(r.remaining()) + " bytes follow the compact stream's values");

@@ -22,4 +22,13 @@ template <typename T>
 Result<Tensor<T>> inverse(const Tensor<T>& coeffs, const TransformSpec& spec, Wavelet wavelet,
                           Implementation impl = Implementation::Fast, int threads = 0);
 
+// The same, transforming `x` in its own memory when no axis needs padding
+// (or cropping): a large block is then never copied.
+template <typename T>
+Result<Tensor<T>> forward(Tensor<T>&& x, const TransformSpec& spec, Wavelet wavelet,
+                          Implementation impl = Implementation::Fast, int threads = 0);
+template <typename T>
+Result<Tensor<T>> inverse(Tensor<T>&& coeffs, const TransformSpec& spec, Wavelet wavelet,
+                          Implementation impl = Implementation::Fast, int threads = 0);
+
 }  // namespace wtex::wavelet

@@ -78,9 +78,27 @@ class StepWalk {
 
 }  // namespace
 
+// When even the finest albedo takes a negligible share of the budget, a
+// coarser one cannot buy the residual anything measurable: the finest step
+// is the split, and the walk (several full size searches) is skipped. A
+// texel session's one patch is such a case.
+constexpr double kNegligibleAlbedoShare = 0.01;
+
+Result<std::optional<size_t>> negligible_albedo_step(const ByteSplitProblem& p) {
+  if (!p.has_albedo || p.albedo_steps.size() < 2) return std::optional<size_t>();
+  auto finest = p.code_parameters(p.albedo_steps.front());
+  if (!finest.ok()) return finest.error();
+  if (static_cast<double>(finest->albedo_bytes) > kNegligibleAlbedoShare * p.size.target_bytes)
+    return std::optional<size_t>();
+  return std::optional<size_t>(0);
+}
+
 Result<ByteSplit> solve_byte_split(const ByteSplitProblem& p, int& iterations) {
+  auto negligible = negligible_albedo_step(p);
+  if (!negligible.ok()) return negligible.error();
   StepWalk walk(p, iterations);
-  WTEX_TRY(walk.walk_from(p.first_step));
+  if (negligible.value()) WTEX_TRY(walk.try_step(*negligible.value()));
+  else WTEX_TRY(walk.walk_from(p.first_step));
   if (!walk.found())
     return make_error(ErrorCode::InvalidArgument,
                       "impossible budget: ratio " + std::to_string(p.ratio) + ":1 allows " +

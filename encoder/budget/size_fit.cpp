@@ -53,7 +53,8 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     auto ap = apply_pass(ctx, thr, Quantization::Compact, search.coding.step_for(thr));
     if (!ap.ok()) return ap.error();
     ContainerParts trial = parts;
-    WTEX_TRY(attach_coefficients(*ctx.transform, ap->blocks, trial));
+    // The entries move into the trial: the fit keeps only their statistics.
+    WTEX_TRY(attach_coefficients(*ctx.transform, std::move(ap->blocks), trial));
     if (calibration) {
       if (!(calibration->file_over_search > 0)) {
         // First build of the encode: measure the level factor on it.

@@ -18,7 +18,7 @@ namespace wtex::encoder {
 
 struct CompactFit {
   ContainerParts parts;                // with the chosen coefficients attached
-  std::optional<ApplyResult> applied;  // empty until a fit succeeded
+  std::optional<ApplyResult> applied;  // empty until a fit succeeded; its blocks are in `parts`
   double psnr_db = 0;                  // measured after quantization
   uint64_t container_bytes = 0;        // serialized, mesh excluded (at the zstd level of `parts`)
 };

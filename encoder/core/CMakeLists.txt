@@ -18,6 +18,7 @@ add_library(wtex_encoder_core STATIC
   session_sampling.cpp
   texel_stream.cpp
   texel_session.cpp
+  texel_coefficients.cpp
   residual_fill.cpp
   residual_blocks.cpp
   block_transform.cpp

@@ -67,4 +67,13 @@ Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>
   return wavelet::inverse(coefficients, t.spec, t.wavelet, wavelet::Implementation::Fast, threads);
 }
 
+Result<Tensor<float>> forward_block(const BlockTransform& t, std::vector<float>&& block, int threads) {
+  return wavelet::forward(Tensor<float>(t.spec.shape, std::move(block)), t.spec, t.wavelet,
+                          wavelet::Implementation::Fast, threads);
+}
+
+Result<Tensor<float>> inverse_block(const BlockTransform& t, Tensor<float>&& coefficients, int threads) {
+  return wavelet::inverse(std::move(coefficients), t.spec, t.wavelet, wavelet::Implementation::Fast, threads);
+}
+
 }  // namespace wtex::encoder

@@ -35,5 +35,8 @@ Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, cons
 Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block, int threads = 1);
 // Inverse of a coefficient tensor back to the original shape.
 Result<Tensor<float>> inverse_block(const BlockTransform& t, const Tensor<float>& coefficients, int threads = 1);
+// The same in the block's own memory when the transform pads no axis.
+Result<Tensor<float>> forward_block(const BlockTransform& t, std::vector<float>&& block, int threads = 1);
+Result<Tensor<float>> inverse_block(const BlockTransform& t, Tensor<float>&& coefficients, int threads = 1);
 
 }  // namespace wtex::encoder

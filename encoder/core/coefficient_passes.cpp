@@ -8,6 +8,7 @@
 #include "common/container/coefficients_section.h"
 
 #include "common/core/parallel.h"
+#include "encoder/core/texel_coefficients.h"
 
 namespace wtex::encoder {
 
@@ -21,17 +22,29 @@ namespace {
 using ChannelBody = std::function<Status(size_t face, uint32_t channel, const std::vector<float>& block,
                                          const std::vector<uint8_t>& present, Tensor<float>& coefficients)>;
 
-Status transform_channel(const PassContext& ctx, size_t f, uint32_t c, const std::vector<float>& block,
-                         const std::vector<uint8_t>& present, int threads, const ChannelBody& body) {
-  auto r = forward_block(*ctx.transform, block, threads);
+// A body that does not read the block's values lets the transform take the
+// block's memory (no copy of a texel session's hundreds of MB).
+Status transform_channel(const PassContext& ctx, size_t f, uint32_t c, std::vector<float>& block,
+                         const std::vector<uint8_t>& present, int threads, bool body_reads_block,
+                         const ChannelBody& body) {
+  auto r = body_reads_block ? forward_block(*ctx.transform, block, threads)
+                            : forward_block(*ctx.transform, std::move(block), threads);
   if (!r.ok()) return r.error();
   return body(f, c, block, present, r.value());
 }
 
-Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body) {
+Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block) {
   const SampleStore& samples = *ctx.samples;
   const size_t faces = samples.face_count();
-  if (samples.streams()) {
+  if (ctx.direct) {
+    const std::vector<float> no_block;  // the body learns from the empty mask that there is none
+    const std::vector<uint8_t> no_mask;
+    for (uint32_t c = 0; c < 3; ++c) {
+      auto t = ctx.direct->coefficients(c, *ctx.residual);
+      if (!t.ok()) return t.error();
+      WTEX_TRY(body(0, c, no_block, no_mask, t.value()));
+    }
+  } else if (samples.streams()) {
     std::vector<float> blocks[3];
     std::vector<uint8_t> present;
     for (size_t f = 0; f < faces; ++f)
@@ -39,7 +52,7 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body) {
         std::array<bool, 3> which{};
         which[c] = true;
         WTEX_TRY(build_face_blocks(*ctx.residual, samples, f, blocks, present, which));
-        WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, ctx.threads, body));
+        WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, ctx.threads, body_reads_block, body));
         blocks[c] = {};
       }
   } else {
@@ -50,7 +63,8 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body) {
           std::vector<uint8_t> present;
           for (size_t f = begin; f < end; ++f) {
             WTEX_TRY(build_face_blocks(*ctx.residual, samples, f, blocks, present));
-            for (uint32_t c = 0; c < 3; ++c) WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, 1, body));
+            for (uint32_t c = 0; c < 3; ++c)
+              WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, 1, body_reads_block, body));
           }
           return ok_status();
         },
@@ -68,7 +82,7 @@ Result<wavelet::MagnitudeHistogram> histogram_pass(const PassContext& ctx) {
   Status st = for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
                                               Tensor<float>& coeffs) -> Status {
     return per_face[f].add(std::span<const float>(coeffs.data(), coeffs.size()));
-  });
+  }, false);
   if (!st.ok()) return st.error();
   // Merge in face order so the sums do not depend on thread scheduling.
   for (const auto& h : per_face) total.merge(h);
@@ -81,7 +95,7 @@ Result<std::vector<double>> collect_bin_pass(const PassContext& ctx, int bin) {
                                               Tensor<float>& coeffs) -> Status {
     wavelet::collect_bin(std::span<const float>(coeffs.data(), coeffs.size()), bin, per_face[f]);
     return ok_status();
-  });
+  }, false);
   if (!st.ok()) return st.error();
   std::vector<double> all;
   for (auto& v : per_face) all.insert(all.end(), v.begin(), v.end());
@@ -160,13 +174,27 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
   Status st = for_each_channel_block(ctx, [&](size_t f, uint32_t c, const std::vector<float>& block,
                                               const std::vector<uint8_t>& present, Tensor<float>& t) -> Status {
     FaceErrors& fe = per_face[f];
+    // Without a block (TexelCoefficients: every sample measured, nothing
+    // padded) the transform is orthonormal on the samples: the error is the
+    // coefficients' change, the energy theirs.
+    const bool parseval = present.empty();
+    const Tensor<float> original = parseval ? t : Tensor<float>();
     fe.stats.merge(wavelet::apply_threshold(std::span<float>(t.data(), t.size()), threshold));
     container::CoefficientBlock& b = out.blocks[f * 3 + c];
     b.face = static_cast<uint32_t>(f);
     b.channel = c;
     store_entries(t, q, step, layout.value(), ctx.transform->padded, b);
+    if (parseval) {
+      for (size_t i = 0; i < t.size(); ++i) {
+        const double d = static_cast<double>(original[i]) - t[i];
+        fe.squared_error += d * d;
+        fe.energy += static_cast<double>(original[i]) * original[i];
+      }
+      fe.values += t.size();
+      return ok_status();
+    }
     // The exact error at the measured samples, after quantization.
-    auto rec = inverse_block(*ctx.transform, t, ctx.samples->streams() ? ctx.threads : 1);
+    auto rec = inverse_block(*ctx.transform, std::move(t), ctx.samples->streams() ? ctx.threads : 1);
     if (!rec.ok()) return rec.error();
     const Tensor<float>& r = rec.value();
     for (size_t i = 0; i < present.size(); ++i) {
@@ -177,7 +205,7 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
       ++fe.values;
     }
     return ok_status();
-  });
+  }, true);
   if (!st.ok()) return st.error();
   for (const FaceErrors& fe : per_face) {
     out.stats.merge(fe.stats);

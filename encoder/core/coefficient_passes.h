@@ -16,9 +16,15 @@
 
 namespace wtex::encoder {
 
+class TexelCoefficients;  // texel_coefficients.h
+
 struct PassContext {
   const ResidualContext* residual = nullptr;
   const SampleStore* samples = nullptr;
+  // When set (a texel session it applies to), the passes take each channel's
+  // coefficients from it instead of building and transforming the blocks,
+  // and the apply pass's error follows from Parseval.
+  const TexelCoefficients* direct = nullptr;
   const BlockTransform* transform = nullptr;
   int threads = 0;
   std::function<void(size_t done, size_t total)> progress;  // called from the calling thread only

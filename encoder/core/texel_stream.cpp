@@ -1,5 +1,6 @@
 #include "encoder/core/texel_stream.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numbers>
@@ -97,20 +98,67 @@ Status TexelStream::visit(size_t, const SampleVisitor& visit) const {
   });
 }
 
+// The residual build of a texel session, written for its size: every
+// texel shares the patch's point and normal (texel_session.h), so the
+// model's geometry is computed once per grid point; points are taken in
+// chunks so that each texel's run of the chunk's grid points is written
+// contiguously into the [x][y][grid] blocks.
 Status TexelStream::scatter(const ResidualContext& ctx, size_t face, const ChannelBlocks& blocks,
                             std::vector<uint8_t>& present) const {
+  auto reader = NpySliceReader::open(tensor_);
+  if (!reader.ok()) return reader.error();
+  const size_t slices = reader->slices(), per_slice = grid_ / slices;  // open() checked the shape
+  const size_t pols = separator_.angle_count(), m = static_cast<size_t>(m_), texels = m * m;
   const size_t G = grid_;
-  return for_each_valid(true, [&](uint32_t g, uint32_t t, const glm::vec3& d, const glm::vec3& s) {
-    const CachedSample sample{t, g, d, s, true};
-    ObservationGeometry geo;
-    glm::vec3 v = sample.total();
-    if (ctx.content == BlockContent::Residual) v -= model_at(ctx, face, sample, geo);
-    const size_t x = t % static_cast<size_t>(m_), y = t / static_cast<size_t>(m_);
-    const size_t o = (x * static_cast<size_t>(m_) + y) * G + g;
-    for (int c = 0; c < 3; ++c)
-      if (blocks[c]) (*blocks[c])[o] = v[c];
-    present[o] = 1;
-  });
+  const bool residual = ctx.content == BlockContent::Residual;
+  const SamplerSetup& su = *ctx.setup;
+  const size_t first_texel = face * texels;
+  constexpr size_t kChunk = 64;
+  std::vector<float> slice(reader->slice_elements());
+  for (size_t s = 0; s < slices; ++s) {
+    WTEX_TRY(reader->read(s, 1, slice.data()));
+    const size_t chunks = (per_slice + kChunk - 1) / kChunk;
+    wtex::parallel_for(
+        chunks,
+        [&](size_t cb, size_t ce) {
+          std::vector<ObservationGeometry> geo(kChunk);
+          std::vector<float> values(pols);
+          for (size_t chunk = cb; chunk < ce; ++chunk) {
+            const size_t p0 = chunk * kChunk, p1 = std::min(per_slice, p0 + kChunk);
+            const size_t g0 = s * per_slice + p0;
+            if (residual)
+              for (size_t p = p0; p < p1; ++p)
+                observation_geometry(su.geometry->position[first_texel], su.geometry->normal[first_texel],
+                                     su.view_centres[g0 + p - p0], su.lights[g0 + p - p0], nullptr, ctx.lobe.model,
+                                     ctx.lobe.eta, geo[p - p0]);
+            for (size_t t = 0; t < texels; ++t) {
+              const glm::vec3 kd = residual ? (*ctx.albedo)[first_texel + t] : glm::vec3(0.0f);
+              const size_t row = ((t % m) * m + t / m) * G + g0;  // [x][y] of texel t = y·m + x
+              for (size_t p = p0; p < p1; ++p) {
+                const float* point = slice.data() + p * pols * texels * 3;
+                glm::vec3 v(0.0f);
+                bool finite = true;
+                for (int c = 0; c < 3 && finite; ++c) {
+                  for (size_t k = 0; k < pols; ++k) {
+                    values[k] = point[(k * texels + t) * 3 + static_cast<size_t>(c)];
+                    finite = finite && std::isfinite(values[k]);
+                  }
+                  const Separated sep = separator_.separate(values.data());
+                  v[c] = sep.diffuse + sep.specular;
+                }
+                if (!finite) continue;  // masked: filled later like an unseen sample
+                if (residual) v -= evaluate_reflection(kd, ctx.lobe, geo[p - p0]);
+                const size_t o = row + (p - p0);
+                for (int c = 0; c < 3; ++c)
+                  if (blocks[c]) (*blocks[c])[o] = v[c];
+                present[o] = 1;
+              }
+            }
+          }
+        },
+        threads_);
+  }
+  return ok_status();
 }
 
 Result<TexelPoint> texel_point(const Session& session, const std::vector<double>& values, const std::string& what) {

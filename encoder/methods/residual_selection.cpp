@@ -6,6 +6,7 @@
 #include "encoder/budget/byte_split.h"
 #include "encoder/budget/coefficient_count.h"
 #include "encoder/budget/psnr_search.h"
+#include "encoder/core/texel_coefficients.h"
 
 namespace wtex::encoder {
 
@@ -86,9 +87,16 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   passes.transform = job.transform;
   passes.threads = job.options->threads;
   passes.progress = [&](size_t d, size_t t) { ctx.observer.report_progress("wavelet", d, t); };
+  std::optional<TexelCoefficients> direct;
   std::optional<wavelet::MagnitudeHistogram> hist;
   {
     StageClock clock(report, "residual+dwt statistics");
+    if (TexelCoefficients::applies(in, *job.transform)) {
+      auto built = TexelCoefficients::build(in, *job.transform, job.options->threads);
+      if (!built.ok()) return built.error();
+      direct = std::move(built.value());
+      passes.direct = &*direct;
+    }
     auto h = histogram_pass(passes);
     if (!h.ok()) return h.error();
     hist = std::move(h.value());

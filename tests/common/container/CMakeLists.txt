@@ -1,5 +1,5 @@
 wtex_add_test(test_container
-  SOURCES
+  SOURCES entry_order_test.cpp
     sample_container.cpp
     round_trip_test.cpp
     reader_errors_test.cpp
