@@ -117,6 +117,97 @@ Result<Mesh> load_scene_mesh(const Scene& scene, SimulateStats& stats) {
 // Image rigs: ray-cast every shot, compose the polarizer images, apply the
 // sensor effects and write them. Shots of one view are consecutive, so the
 // primary rays of a view are traced once for all its lights.
+// The lights of one shot in object coordinates (camera-frame lamps follow
+// the camera of the shot's view).
+std::vector<ShadingLight> shot_lights(const RigLayout& layout, const Shot& shot, const ViewGeometry& geometry) {
+  std::vector<ShadingLight> lights;
+  for (int li : shot.lights) {
+    const PointLight& l = layout.lights[static_cast<size_t>(li)];
+    ShadingLight s;
+    const glm::dvec4 p(l.position, 1.0);
+    s.position = l.frame == LightFrame::Camera ? glm::vec3(geometry.camera_to_object * p) : glm::vec3(l.position);
+    s.intensity = glm::vec3(l.intensity);
+    s.inverse_square = l.falloff == LightFalloff::InverseSquare;
+    lights.push_back(s);
+  }
+  return lights;
+}
+
+// Polarizer p's image of a shot: the polarizer, then each effect the scene
+// asks for, in the order a camera applies them (exposure, noise, response,
+// clipping). The noise-free image goes to ground truth when asked for.
+Status polarizer_image(const Run& run, const ShotRadiance& radiance, size_t shot_i, size_t p, SessionWriter& writer,
+                       GroundTruth& truth, nlohmann::json& responses, ImageF& image) {
+  const Scene& scene = run.scene;
+  const EffectsSpec& fx = scene.effects;
+  SimulateStats& stats = run.stats;
+  const size_t image_key = shot_i * scene.polarizer_deg.size() + p;
+  {
+    StageTimer timer(stats, "effect.polarizer");
+    compose_polarized(radiance, scene.camera.width, scene.camera.height, scene.polarizer_deg[p], fx.extinction_ratio,
+                      image);
+  }
+  if (fx.exposure) {
+    StageTimer timer(stats, "effect.exposure");
+    scale_image(image, fx.exposure->scale);
+  }
+  if (scene.output.noise_free_images) {
+    StageTimer timer(stats, "write");
+    const std::string nf = "ground_truth/noise_free/shot_" + std::to_string(shot_i) + "_p" + std::to_string(p) + ".exr";
+    WTEX_TRY(writer.write_image_file(nf, image));
+    truth.noise_free_images.push_back(nf);
+  }
+  if (fx.noise) {
+    StageTimer timer(stats, "effect.noise");
+    add_sensor_noise(image, *fx.noise, run.options.seed, image_key, run.threads);
+  }
+  if (fx.camera_response) {
+    StageTimer timer(stats, "effect.camera_response");
+    const ResponseCurve curve = draw_response_curve(*fx.camera_response, run.options.seed, image_key);
+    apply_response_curve(image, curve, fx.exposure ? fx.exposure->saturation : 1.0);
+    responses.push_back({{"image", image_key}, {"gamma", curve.gamma}, {"gain", curve.gain}});
+  }
+  if (fx.exposure) {
+    StageTimer timer(stats, "effect.exposure");
+    saturate_image(image, fx.exposure->saturation);
+  }
+  return ok_status();
+}
+
+// The session's record of polarizer image p of a shot.
+ImageEntry image_entry(const Scene& scene, const Shot& shot, size_t shot_i, size_t p) {
+  const EffectsSpec& fx = scene.effects;
+  const int bit_depth = fx.exposure ? fx.exposure->bit_depth : 32;
+  ImageEntry entry;
+  entry.file = image_file_name(shot_i, p, bit_depth);
+  entry.indices = shot.indices;
+  entry.polarizer_deg = scene.polarizer_deg[p];
+  entry.exposure = fx.exposure ? fx.exposure->scale : 1.0;
+  entry.view = static_cast<int>(shot.view);
+  entry.lights = shot.lights;
+  entry.format = bit_depth == 32 ? ImageFileFormat::Exr : ImageFileFormat::Png;
+  entry.bit_depth = bit_depth;
+  entry.transfer = fx.exposure && fx.exposure->transfer == "srgb" ? TransferFunction::Srgb : TransferFunction::Linear;
+  return entry;
+}
+
+// What the effects drew (true poses, response curves) and the exposure, in
+// the session's calibration block.
+void record_effects_calibration(const EffectsSpec& fx, const nlohmann::json& true_poses, const nlohmann::json& responses,
+                                nlohmann::json& calibration) {
+  if (fx.pose_jitter) {
+    calibration["pose_jitter"] = {{"rotation_deg", fx.pose_jitter->rotation_deg},
+                                  {"translation", fx.pose_jitter->translation},
+                                  {"true_poses", true_poses}};
+  }
+  if (fx.camera_response) calibration["camera_response"] = responses;
+  if (fx.exposure)
+    calibration["exposure"] = {{"scale", fx.exposure->scale},
+                               {"saturation", fx.exposure->saturation},
+                               {"bit_depth", fx.exposure->bit_depth},
+                               {"transfer", fx.exposure->transfer}};
+}
+
 Status simulate_image_session(const Run& run) {
   const Scene& scene = run.scene;
   const SimulateOptions& options = run.options;
@@ -153,8 +244,6 @@ Status simulate_image_session(const Run& run) {
   ImageRenderer renderer(scene, mesh, rc.value(), tables, stats, threads, options.seed, eps);
   const EffectsSpec& fx = scene.effects;
   const int width = scene.camera.width, height = scene.camera.height;
-  const int bit_depth = fx.exposure ? fx.exposure->bit_depth : 32;
-  const double exposure = fx.exposure ? fx.exposure->scale : 1.0;
   const size_t n_pol = scene.polarizer_deg.size();
   Progress progress("simulate", layout.shots.size() * n_pol, options.quiet);
 
@@ -188,17 +277,7 @@ Status simulate_image_session(const Run& run) {
       renderer.trace_primary(true_pose, geometry);
       cached_view = shot.view;
     }
-    std::vector<ShadingLight> lights;
-    for (int li : shot.lights) {
-      const PointLight& l = layout.lights[static_cast<size_t>(li)];
-      ShadingLight s;
-      const glm::dvec4 p(l.position, 1.0);
-      s.position = l.frame == LightFrame::Camera ? glm::vec3(geometry.camera_to_object * p) : glm::vec3(l.position);
-      s.intensity = glm::vec3(l.intensity);
-      s.inverse_square = l.falloff == LightFalloff::InverseSquare;
-      lights.push_back(s);
-    }
-    renderer.render_shot(geometry, lights, shot_i, radiance);
+    renderer.render_shot(geometry, shot_lights(layout, shot, geometry), shot_i, radiance);
     if (fx.supersampling) {
       StageTimer timer(stats, "effect.supersampling");
       box_filter_radiance(radiance, width, height, fx.supersampling->per_axis);
@@ -207,46 +286,8 @@ Status simulate_image_session(const Run& run) {
     std::vector<ImageF> images(n_pol);
     std::vector<ImageEntry> entries(n_pol);
     for (size_t p = 0; p < n_pol; ++p) {
-      ImageF& image = images[p];
-      const size_t image_key = shot_i * n_pol + p;
-      {
-        StageTimer timer(stats, "effect.polarizer");
-        compose_polarized(radiance, width, height, scene.polarizer_deg[p], fx.extinction_ratio, image);
-      }
-      if (fx.exposure) {
-        StageTimer timer(stats, "effect.exposure");
-        scale_image(image, exposure);
-      }
-      if (scene.output.noise_free_images) {
-        StageTimer timer(stats, "write");
-        const std::string nf = "ground_truth/noise_free/shot_" + std::to_string(shot_i) + "_p" + std::to_string(p) + ".exr";
-        WTEX_TRY(writer.write_image_file(nf, image));
-        truth.noise_free_images.push_back(nf);
-      }
-      if (fx.noise) {
-        StageTimer timer(stats, "effect.noise");
-        add_sensor_noise(image, *fx.noise, options.seed, image_key, threads);
-      }
-      if (fx.camera_response) {
-        StageTimer timer(stats, "effect.camera_response");
-        const ResponseCurve curve = draw_response_curve(*fx.camera_response, options.seed, image_key);
-        apply_response_curve(image, curve, fx.exposure ? fx.exposure->saturation : 1.0);
-        responses.push_back({{"image", image_key}, {"gamma", curve.gamma}, {"gain", curve.gain}});
-      }
-      if (fx.exposure) {
-        StageTimer timer(stats, "effect.exposure");
-        saturate_image(image, fx.exposure->saturation);
-      }
-      ImageEntry& entry = entries[p];
-      entry.file = image_file_name(shot_i, p, bit_depth);
-      entry.indices = shot.indices;
-      entry.polarizer_deg = scene.polarizer_deg[p];
-      entry.exposure = exposure;
-      entry.view = static_cast<int>(shot.view);
-      entry.lights = shot.lights;
-      entry.format = bit_depth == 32 ? ImageFileFormat::Exr : ImageFileFormat::Png;
-      entry.bit_depth = bit_depth;
-      entry.transfer = fx.exposure && fx.exposure->transfer == "srgb" ? TransferFunction::Srgb : TransferFunction::Linear;
+      WTEX_TRY(polarizer_image(run, radiance, shot_i, p, writer, truth, responses, images[p]));
+      entries[p] = image_entry(scene, shot, shot_i, p);
     }
     {
       // Encoding (EXR zip / PNG deflate) and the fsync of each atomic write
@@ -278,17 +319,7 @@ Status simulate_image_session(const Run& run) {
     WTEX_TRY(write_ground_truth_maps(scene, &mesh, writer, truth, 0, 0));
   }
   session.ground_truth = truth;
-  if (fx.pose_jitter) {
-    session.calibration["pose_jitter"] = {{"rotation_deg", fx.pose_jitter->rotation_deg},
-                                          {"translation", fx.pose_jitter->translation},
-                                          {"true_poses", true_poses}};
-  }
-  if (fx.camera_response) session.calibration["camera_response"] = responses;
-  if (fx.exposure)
-    session.calibration["exposure"] = {{"scale", fx.exposure->scale},
-                                       {"saturation", fx.exposure->saturation},
-                                       {"bit_depth", fx.exposure->bit_depth},
-                                       {"transfer", fx.exposure->transfer}};
+  record_effects_calibration(fx, true_poses, responses, session.calibration);
   WTEX_TRY(run.write_stats(writer));
   return writer.finish(session);
 }

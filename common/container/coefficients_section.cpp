@@ -174,10 +174,10 @@ float CoefficientsView::entry_stored_value(uint64_t i) const {
 
 // ---------------------------------------------------------------- parse
 
-Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, const std::string& where) {
-  auto hr = load_payload_header<CoefficientsHeader>(payload, where);
-  if (!hr) return hr.error();
-  const CoefficientsHeader& h = *hr;
+namespace {
+
+// The header's counts and codes, before anything is allocated for them.
+Status check_coefficients_header(const CoefficientsHeader& h, const std::string& where) {
   if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::Compact))
     return bad(ErrorCode::Unsupported, where, "unknown entry encoding " + std::to_string(h.entry_encoding));
   if (h.channels == 0 || h.channels > limits::kMaxChannels)
@@ -192,6 +192,128 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
                                                     std::to_string(limits::kMaxEntries));
   if (h.decomposition > static_cast<uint32_t>(BlockDecomposition::Separable))
     return bad(ErrorCode::Unsupported, where, "unknown block decomposition " + std::to_string(h.decomposition));
+  return ok_status();
+}
+
+// The block table and the entries, in the payload (float and paper
+// storage) or expanded from the compact stream (which then owns them).
+struct CoefficientArrays {
+  std::span<const uint8_t> blocks, entries;
+  std::shared_ptr<const std::vector<uint8_t>> expanded;
+  uint64_t stored_bytes = 0;
+};
+
+Result<CoefficientArrays> compact_arrays(std::span<const uint8_t> payload, const CoefficientsHeader& h,
+                                         const std::string& where) {
+  // Caps first: nothing is allocated for a size the header has not
+  // justified against the limits and the stream's own length.
+  if (h.compact_raw_bytes > limits::kMaxCompactRawBytes)
+    return bad(ErrorCode::LimitExceeded, where, "compact stream declares " + std::to_string(h.compact_raw_bytes) +
+                                                    " decompressed bytes, above the limit of " +
+                                                    std::to_string(limits::kMaxCompactRawBytes));
+  if (h.compact_raw_bytes < min_compact_raw_bytes(h.block_count, h.entry_count))
+    return bad(ErrorCode::InvalidData, where, "compact stream of " + std::to_string(h.compact_raw_bytes) +
+                                                  " bytes cannot hold " + std::to_string(h.block_count) + " blocks and " +
+                                                  std::to_string(h.entry_count) + " entries");
+  const uint64_t expanded = uint64_t{h.block_count} * sizeof(BlockRecord) + h.entry_count * sizeof(EntryRecord);
+  if (expanded > limits::kMaxCompactExpandedBytes)
+    return bad(ErrorCode::LimitExceeded, where, "compact coefficients expand to " + std::to_string(expanded) +
+                                                    " bytes, above the limit of " +
+                                                    std::to_string(limits::kMaxCompactExpandedBytes));
+  if (h.entries_offset != 0)
+    return bad(ErrorCode::InvalidData, where, "compact coefficients have a separate entries array");
+  WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.compact_frame_bytes, 1, where,
+                       "compact zstd frame"));
+  auto raw = zstd_decompress(payload.subspan(h.block_table_offset, h.compact_frame_bytes), h.compact_raw_bytes, where);
+  if (!raw) return raw.error();
+  auto ex = expand_compact_stream(*raw, h.block_count, h.entry_count, where);
+  if (!ex) return ex.error();
+  CoefficientArrays a;
+  a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
+  const std::span<const uint8_t> all(*a.expanded);
+  a.blocks = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
+  a.entries = all.subspan(ex->entries_offset, h.entry_count * sizeof(EntryRecord));
+  a.stored_bytes = h.compact_frame_bytes;
+  return a;
+}
+
+Result<CoefficientArrays> payload_arrays(std::span<const uint8_t> payload, const CoefficientsHeader& h,
+                                         const std::string& where) {
+  WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.block_count, sizeof(BlockRecord), where,
+                       "block table"));
+  WTEX_TRY(check_array(payload, h.header_bytes, h.entries_offset, h.entry_count, sizeof(EntryRecord), where,
+                       "entries"));
+  CoefficientArrays a;
+  a.blocks = payload.subspan(h.block_table_offset, uint64_t{h.block_count} * sizeof(BlockRecord));
+  a.entries = payload.subspan(h.entries_offset, h.entry_count * sizeof(EntryRecord));
+  a.stored_bytes = h.entry_count * sizeof(EntryRecord);
+  return a;
+}
+
+// One block's entries [first, end): inside the block shape, finite, and
+// sorted by decreasing magnitude (what the budget prefix relies on).
+Status check_block_entries(std::span<const uint8_t> entries, EntryEncoding encoding, const IndexLayout& layout,
+                           uint64_t first, uint64_t end, const std::string& at, const std::string& where) {
+  double previous = 0;
+  for (uint64_t e = first; e < end; ++e) {
+    EntryRecord r = load_record<EntryRecord>(entries.data() + e * sizeof(EntryRecord));
+    UnpackedIndex u = unpack_index(layout, r.index);
+    if (u.x >= layout.x_length || u.y >= layout.y_length || u.sample >= layout.sample_count)
+      return bad(ErrorCode::OutOfBounds, where,
+                 at + "entry " + std::to_string(e) + " index " + std::to_string(r.index) + " = (x " +
+                     std::to_string(u.x) + ", y " + std::to_string(u.y) + ", sample " + std::to_string(u.sample) +
+                     ") is outside the block shape");
+    bool finite = true;
+    const double magnitude = stored_magnitude(encoding, r.value_bits, finite);
+    if (!finite) return bad(ErrorCode::InvalidData, where, at + "entry " + std::to_string(e) + " value is not finite");
+    if (e > first && magnitude > previous)
+      return bad(ErrorCode::InvalidData, where,
+                 at + "entry " + std::to_string(e) + " is larger in magnitude than the one before it");
+    previous = magnitude;
+  }
+  return ok_status();
+}
+
+}  // namespace
+
+// Every block: a channel in range, sorted by (face, channel) without
+// repeats, entry ranges in bounds and in order, a positive scale, and its
+// entries (check_block_entries).
+Status CoefficientsView::check_blocks(const std::string& where) const {
+  uint64_t previous_key = 0;
+  uint64_t previous_end = 0;
+  for (size_t bi = 0; bi < block_count_; ++bi) {
+    BlockInfo b = block(bi);
+    std::string at = "block " + std::to_string(bi) + " (face " + std::to_string(b.face) + ", channel " +
+                     std::to_string(b.channel) + "): ";
+    if (b.channel >= channels_)
+      return bad(ErrorCode::OutOfBounds, where, at + "channel is not below the channel count " + std::to_string(channels_));
+    uint64_t key = (uint64_t{b.face} << 32) | b.channel;
+    if (bi > 0 && key <= previous_key)
+      return bad(ErrorCode::InvalidData, where, at + "blocks are not sorted by (face, channel) without repeats");
+    previous_key = key;
+    uint64_t end = 0;
+    if (!checked_add(b.first_entry, b.entry_count, end) || end > entry_count_)
+      return bad(ErrorCode::OutOfBounds, where, at + "entry range [" + std::to_string(b.first_entry) + ", +" +
+                                                    std::to_string(b.entry_count) + ") is past the " +
+                                                    std::to_string(entry_count_) + " entries");
+    if (b.first_entry < previous_end)
+      return bad(ErrorCode::InvalidData, where, at + "entry range overlaps the previous block's");
+    previous_end = end;
+    // The scale multiplies every stored value; 0, negative or NaN would
+    // silently erase or flip the block.
+    if (!std::isfinite(b.scale) || b.scale <= 0.f)
+      return bad(ErrorCode::InvalidData, where, at + "scale is not a positive number");
+    WTEX_TRY(check_block_entries(entries_, encoding_, layout_, b.first_entry, end, at, where));
+  }
+  return ok_status();
+}
+
+Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, const std::string& where) {
+  auto hr = load_payload_header<CoefficientsHeader>(payload, where);
+  if (!hr) return hr.error();
+  const CoefficientsHeader& h = *hr;
+  WTEX_TRY(check_coefficients_header(h, where));
   CoefficientsView v;
   v.encoding_ = static_cast<EntryEncoding>(h.entry_encoding);
   v.channels_ = h.channels;
@@ -207,93 +329,15 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
   auto layout = make_index_layout(v.axes_);
   if (!layout) return bad(layout.error().code(), where, layout.error().detail());
   v.layout_ = *layout;
-
   v.block_count_ = h.block_count;
   v.entry_count_ = h.entry_count;
-  if (v.encoding_ == EntryEncoding::Compact) {
-    // Caps first: nothing is allocated for a size the header has not
-    // justified against the limits and the stream's own length.
-    if (h.compact_raw_bytes > limits::kMaxCompactRawBytes)
-      return bad(ErrorCode::LimitExceeded, where, "compact stream declares " + std::to_string(h.compact_raw_bytes) +
-                                                      " decompressed bytes, above the limit of " +
-                                                      std::to_string(limits::kMaxCompactRawBytes));
-    if (h.compact_raw_bytes < min_compact_raw_bytes(h.block_count, h.entry_count))
-      return bad(ErrorCode::InvalidData, where, "compact stream of " + std::to_string(h.compact_raw_bytes) +
-                                                    " bytes cannot hold " + std::to_string(h.block_count) + " blocks and " +
-                                                    std::to_string(h.entry_count) + " entries");
-    const uint64_t expanded = uint64_t{h.block_count} * sizeof(BlockRecord) + h.entry_count * sizeof(EntryRecord);
-    if (expanded > limits::kMaxCompactExpandedBytes)
-      return bad(ErrorCode::LimitExceeded, where, "compact coefficients expand to " + std::to_string(expanded) +
-                                                      " bytes, above the limit of " +
-                                                      std::to_string(limits::kMaxCompactExpandedBytes));
-    if (h.entries_offset != 0)
-      return bad(ErrorCode::InvalidData, where, "compact coefficients have a separate entries array");
-    WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.compact_frame_bytes, 1, where,
-                         "compact zstd frame"));
-    auto raw = zstd_decompress(payload.subspan(h.block_table_offset, h.compact_frame_bytes), h.compact_raw_bytes, where);
-    if (!raw) return raw.error();
-    auto ex = expand_compact_stream(*raw, h.block_count, h.entry_count, where);
-    if (!ex) return ex.error();
-    const uint64_t entries_offset = ex->entries_offset;
-    auto owned = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
-    const std::span<const uint8_t> all(*owned);
-    v.blocks_ = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
-    v.entries_ = all.subspan(entries_offset, h.entry_count * sizeof(EntryRecord));
-    v.expanded_ = std::move(owned);
-    v.stored_bytes_ = h.compact_frame_bytes;
-  } else {
-    WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.block_count, sizeof(BlockRecord), where,
-                         "block table"));
-    WTEX_TRY(check_array(payload, h.header_bytes, h.entries_offset, h.entry_count, sizeof(EntryRecord), where,
-                         "entries"));
-    v.blocks_ = payload.subspan(h.block_table_offset, uint64_t{h.block_count} * sizeof(BlockRecord));
-    v.entries_ = payload.subspan(h.entries_offset, h.entry_count * sizeof(EntryRecord));
-    v.stored_bytes_ = h.entry_count * sizeof(EntryRecord);
-  }
-
-  uint64_t previous_key = 0;
-  uint64_t previous_end = 0;
-  for (size_t bi = 0; bi < v.block_count_; ++bi) {
-    BlockInfo b = v.block(bi);
-    std::string at = "block " + std::to_string(bi) + " (face " + std::to_string(b.face) + ", channel " +
-                     std::to_string(b.channel) + "): ";
-    if (b.channel >= v.channels_)
-      return bad(ErrorCode::OutOfBounds, where, at + "channel is not below the channel count " + std::to_string(v.channels_));
-    uint64_t key = (uint64_t{b.face} << 32) | b.channel;
-    if (bi > 0 && key <= previous_key)
-      return bad(ErrorCode::InvalidData, where, at + "blocks are not sorted by (face, channel) without repeats");
-    previous_key = key;
-    uint64_t end = 0;
-    if (!checked_add(b.first_entry, b.entry_count, end) || end > v.entry_count_)
-      return bad(ErrorCode::OutOfBounds, where, at + "entry range [" + std::to_string(b.first_entry) + ", +" +
-                                                    std::to_string(b.entry_count) + ") is past the " +
-                                                    std::to_string(v.entry_count_) + " entries");
-    if (b.first_entry < previous_end)
-      return bad(ErrorCode::InvalidData, where, at + "entry range overlaps the previous block's");
-    previous_end = end;
-    // The scale multiplies every stored value; 0, negative or NaN would
-    // silently erase or flip the block.
-    if (!std::isfinite(b.scale) || b.scale <= 0.f)
-      return bad(ErrorCode::InvalidData, where, at + "scale is not a positive number");
-    double previous = 0;
-    for (uint64_t e = b.first_entry; e < end; ++e) {
-      EntryRecord r = load_record<EntryRecord>(v.entries_.data() + e * sizeof(EntryRecord));
-      UnpackedIndex u = unpack_index(v.layout_, r.index);
-      if (u.x >= v.layout_.x_length || u.y >= v.layout_.y_length || u.sample >= v.layout_.sample_count)
-        return bad(ErrorCode::OutOfBounds, where,
-                   at + "entry " + std::to_string(e) + " index " + std::to_string(r.index) + " = (x " +
-                       std::to_string(u.x) + ", y " + std::to_string(u.y) + ", sample " + std::to_string(u.sample) +
-                       ") is outside the block shape");
-      bool finite = true;
-      const double magnitude = stored_magnitude(v.encoding_, r.value_bits, finite);
-      if (!finite)
-        return bad(ErrorCode::InvalidData, where, at + "entry " + std::to_string(e) + " value is not finite");
-      if (e > b.first_entry && magnitude > previous)
-        return bad(ErrorCode::InvalidData, where,
-                   at + "entry " + std::to_string(e) + " is larger in magnitude than the one before it");
-      previous = magnitude;
-    }
-  }
+  auto arrays = v.encoding_ == EntryEncoding::Compact ? compact_arrays(payload, h, where) : payload_arrays(payload, h, where);
+  if (!arrays) return arrays.error();
+  v.blocks_ = arrays->blocks;
+  v.entries_ = arrays->entries;
+  v.expanded_ = std::move(arrays->expanded);
+  v.stored_bytes_ = arrays->stored_bytes;
+  WTEX_TRY(v.check_blocks(where));
   return v;
 }
 

@@ -146,6 +146,8 @@ class CoefficientsView {
 
  private:
   friend Result<CoefficientsView> parse_coefficients(std::span<const uint8_t>, const std::string&);
+  // parse_coefficients' check of every block and entry against the header.
+  Status check_blocks(const std::string& where) const;
   EntryEncoding encoding_ = EntryEncoding::Float32;
   uint32_t channels_ = 0;
   BlockDecomposition decomposition_ = BlockDecomposition::Mallat;

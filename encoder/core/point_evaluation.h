@@ -25,7 +25,7 @@ Result<AxisPositions> parse_axis_positions(const std::string& text);
 struct PointRequest {
   AxisPositions at;     // axes not named stay at their first value
   double budget = 1.0;  // share of each block's entries decoded (a prefix)
-    // When set: decoded.{exr,png}, model.{exr,png} (where evaluated),
+  // When set: decoded.{exr,png}, model.{exr,png} (where evaluated),
   // residual.exr and, on a grid point, input.{exr,png} (the session's
   // samples there, unseen texels black): linear EXR, sRGB PNG.
   std::filesystem::path images_dir;

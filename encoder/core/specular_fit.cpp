@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
@@ -46,32 +48,30 @@ double specular_sse(const SpecularProblem& problem, const glm::dvec3& ks, double
   return sse;
 }
 
-SpecularFit fit_specular(const SpecularProblem& problem, const SpecularFitOptions& o) {
-  SpecularFit fit;
-  fit.sigma = o.sigma_default;
-  fit.samples = problem.samples.size();
-  if (problem.samples.empty()) {
-    fit.note = "no specular samples";
-    return fit;
-  }
+namespace {
 
-  // --- Robust scale of the signal: the 99.5th percentile of luminance.
-  std::vector<double> lum(problem.samples.size());
-  for (size_t i = 0; i < lum.size(); ++i) lum[i] = luminance(glm::dvec3(problem.samples[i].specular));
+// The 99.5th percentile of the samples' luminance: a scale of the signal
+// that a few hot pixels do not move.
+double robust_luminance_max(const std::vector<double>& lum) {
   std::vector<double> sorted = lum;
   const size_t q = std::min(sorted.size() - 1, static_cast<size_t>(0.995 * static_cast<double>(sorted.size())));
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(q), sorted.end());
-  const double robust_max = sorted[q];
-  if (!(robust_max > 1e-6)) {
-    // No specular light at all: report K_s = 0 rather than fit noise.
-    fit.note = "no specular signal (99.5th percentile of I_s is ~0)";
-    fit.initial_rms = fit.final_rms = std::sqrt(specular_sse(problem, fit.ks, fit.sigma) /
-                                                static_cast<double>(problem.samples.size()));
-    return fit;
-  }
+  return sorted[q];
+}
 
-  // --- Log-linear initialisation on single-term samples inside the lobe:
-  // ln(I_s,c / w_c) = ln K_s,c − α² / 2σ², one slope shared by the channels.
+// Where Levenberg–Marquardt starts.
+struct LobeStart {
+  glm::dvec3 ks{0.0};
+  double sigma = 0;
+  bool sigma_known = false;
+  std::string note;
+};
+
+// Log-linear initialisation on single-term samples inside the lobe:
+// ln(I_s,c / w_c) = ln K_s,c − α² / 2σ², one slope shared by the channels.
+// Too few such samples: the default lobe, scaled to the data's mean.
+LobeStart initial_lobe(const SpecularProblem& problem, const std::vector<double>& lum, double robust_max,
+                       const SpecularFitOptions& o) {
   double sx = 0, sxx = 0, n = 0;
   glm::dvec3 sy(0.0), sxy(0.0);
   for (size_t i = 0; i < problem.samples.size(); ++i) {
@@ -93,9 +93,8 @@ SpecularFit fit_specular(const SpecularProblem& problem, const SpecularFitOption
     sxy += x * y;
     n += 1;
   }
-  glm::dvec3 ks(0.0);
-  double sigma = o.sigma_default;
-  bool sigma_known = false;
+  LobeStart start;
+  start.sigma = o.sigma_default;
   if (n >= 2) {
     const double var = sxx - sx * sx / n;  // n >= 2
     if (var > 1e-12 * std::max(1.0, sxx)) {
@@ -103,49 +102,57 @@ SpecularFit fit_specular(const SpecularProblem& problem, const SpecularFitOption
       const glm::dvec3 cov = sxy - sx * sy / n;
       const double slope = (cov.r + cov.g + cov.b) / (3.0 * var);  // var > 0 checked
       if (slope < 0) {
-        sigma = std::sqrt(-1.0 / (2.0 * slope));  // slope < 0, so the root is real
-        sigma = std::clamp(sigma, o.sigma_min, o.sigma_max);
-        sigma_known = true;
+        start.sigma = std::sqrt(-1.0 / (2.0 * slope));  // slope < 0, so the root is real
+        start.sigma = std::clamp(start.sigma, o.sigma_min, o.sigma_max);
+        start.sigma_known = true;
       }
-      for (int c = 0; c < 3; ++c) ks[c] = std::exp((sy[c] - slope * sx) / n);
+      for (int c = 0; c < 3; ++c) start.ks[c] = std::exp((sy[c] - slope * sx) / n);
     } else {
       // Every sample at the same α (collinear design): the slope is unknown.
-      for (int c = 0; c < 3; ++c) ks[c] = std::exp(sy[c] / n);
-      fit.note = "all lobe samples at one angle: sigma not determined by the log-linear fit";
+      for (int c = 0; c < 3; ++c) start.ks[c] = std::exp(sy[c] / n);
+      start.note = "all lobe samples at one angle: sigma not determined by the log-linear fit";
     }
+    return start;
   }
-  if (!sigma_known && n < 2) {
-    // Too few single-term samples: start from the default lobe and a scale
-    // that matches the data's mean.
-    double num = 0, den = 0;
-    for (const SpecularSample& s : problem.samples) {
-      const LobeSum l = lobe_sum(problem, s, sigma);
-      num += luminance(glm::dvec3(s.specular));
-      den += luminance(l.value);
-    }
-    const double k = den > 0 ? num / den : 0.0;  // den = 0: no light reaches any sample
-    ks = glm::dvec3(k);
+  double num = 0, den = 0;
+  for (const SpecularSample& s : problem.samples) {
+    const LobeSum l = lobe_sum(problem, s, start.sigma);
+    num += luminance(glm::dvec3(s.specular));
+    den += luminance(l.value);
   }
-  fit.initial_rms = std::sqrt(specular_sse(problem, ks, sigma) / static_cast<double>(problem.samples.size()));
+  start.ks = glm::dvec3(den > 0 ? num / den : 0.0);  // den = 0: no light reaches any sample
+  return start;
+}
 
-  // --- Levenberg–Marquardt on θ = (K_r, K_g, K_b, σ).
+// JᵀJ and Jᵀr of the residuals K_s,c · lobe_c − I_s,c over θ = (K_r, K_g, K_b, σ).
+void normal_equations(const SpecularProblem& problem, const glm::dvec3& ks, double sigma, Eigen::Matrix4d& jtj,
+                      Eigen::Vector4d& jtr) {
+  jtj = Eigen::Matrix4d::Zero();
+  jtr = Eigen::Vector4d::Zero();
+  for (const SpecularSample& s : problem.samples) {
+    const LobeSum l = lobe_sum(problem, s, sigma);
+    for (int c = 0; c < 3; ++c) {
+      const double r = ks[c] * l.value[c] - s.specular[c];
+      Eigen::Vector4d j = Eigen::Vector4d::Zero();
+      j(c) = l.value[c];
+      j(3) = ks[c] * l.dsigma[c];
+      jtj += j * j.transpose();
+      jtr += j * r;
+    }
+  }
+}
+
+// Levenberg–Marquardt on θ = (K_r, K_g, K_b, σ) from (ks, sigma), in place.
+// Returns the iterations taken; `sse` is the final sum of squared residuals.
+int levenberg_marquardt(const SpecularProblem& problem, const SpecularFitOptions& o, glm::dvec3& ks, double& sigma,
+                        double& sse) {
   double lambda = 1e-3;
-  double sse = specular_sse(problem, ks, sigma);
+  sse = specular_sse(problem, ks, sigma);
   int it = 0;
   for (; it < o.max_iterations; ++it) {
-    Eigen::Matrix4d jtj = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d jtr = Eigen::Vector4d::Zero();
-    for (const SpecularSample& s : problem.samples) {
-      const LobeSum l = lobe_sum(problem, s, sigma);
-      for (int c = 0; c < 3; ++c) {
-        const double r = ks[c] * l.value[c] - s.specular[c];
-        Eigen::Vector4d j = Eigen::Vector4d::Zero();
-        j(c) = l.value[c];
-        j(3) = ks[c] * l.dsigma[c];
-        jtj += j * j.transpose();
-        jtr += j * r;
-      }
-    }
+    Eigen::Matrix4d jtj;
+    Eigen::Vector4d jtr;
+    normal_equations(problem, ks, sigma, jtj, jtr);
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {
       Eigen::Matrix4d a = jtj;
@@ -173,13 +180,40 @@ SpecularFit fit_specular(const SpecularProblem& problem, const SpecularFitOption
     }
     if (!improved) break;
   }
-  fit.iterations = std::min(it, o.max_iterations);
-  fit.ks = ks;
-  fit.sigma = sigma;
-  fit.final_rms = std::sqrt(sse / static_cast<double>(problem.samples.size()));
-  fit.has_specular = luminance(ks) > 0;
+  return std::min(it, o.max_iterations);
+}
+
+}  // namespace
+
+SpecularFit fit_specular(const SpecularProblem& problem, const SpecularFitOptions& o) {
+  SpecularFit fit;
+  fit.sigma = o.sigma_default;
+  fit.samples = problem.samples.size();
+  if (problem.samples.empty()) {
+    fit.note = "no specular samples";
+    return fit;
+  }
+  std::vector<double> lum(problem.samples.size());
+  for (size_t i = 0; i < lum.size(); ++i) lum[i] = luminance(glm::dvec3(problem.samples[i].specular));
+  const double robust_max = robust_luminance_max(lum);
+  const double count = static_cast<double>(problem.samples.size());  // > 0: checked above
+  if (!(robust_max > 1e-6)) {
+    // No specular light at all: report K_s = 0 rather than fit noise.
+    fit.note = "no specular signal (99.5th percentile of I_s is ~0)";
+    fit.initial_rms = fit.final_rms = std::sqrt(specular_sse(problem, fit.ks, fit.sigma) / count);
+    return fit;
+  }
+  LobeStart start = initial_lobe(problem, lum, robust_max, o);
+  fit.note = start.note;
+  fit.initial_rms = std::sqrt(specular_sse(problem, start.ks, start.sigma) / count);
+  double sse = 0;
+  fit.iterations = levenberg_marquardt(problem, o, start.ks, start.sigma, sse);
+  fit.ks = start.ks;
+  fit.sigma = start.sigma;
+  fit.final_rms = std::sqrt(sse / count);
+  fit.has_specular = luminance(fit.ks) > 0;
   // σ is meaningful when the lobe has signal and the data span several angles.
-  fit.sigma_determined = fit.has_specular && (sigma_known || fit.note.empty());
+  fit.sigma_determined = fit.has_specular && (start.sigma_known || fit.note.empty());
   if (!fit.has_specular) {
     fit.ks = glm::dvec3(0.0);
     if (fit.note.empty()) fit.note = "fit converged to K_s = 0";

@@ -1,6 +1,7 @@
 #include "encoder/core/texel_sampler.h"
 
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -84,16 +85,97 @@ bool footprint_lit(const ShadowMasks& lit, size_t g, double u, double v) {
   return m[i] && m[i + 1] && m[i + w] && m[i + w + 1];
 }
 
+// Where texel (p, n) of a face with normal fn lands in grid point gp's view,
+// or nothing when that view cannot measure it: facing away, behind the
+// camera, or hidden or at a silhouette by the depth test (`depth_edge`
+// counts those).
+std::optional<glm::dvec2> visible_pixel(const SamplerSetup& s, const GridPoint& gp, const glm::vec3& p,
+                                        const glm::vec3& n, const glm::vec3& fn, uint64_t& depth_edge) {
+  const glm::vec3 to_cam = s.view_centres[gp.view] - p;
+  const float dist = glm::length(to_cam);
+  if (!(dist > s.ray_offset)) return std::nullopt;  // camera at the surface: no view direction
+  const glm::vec3 v = to_cam / dist;
+  // Both normals must face the camera: the geometric one decides what is
+  // physically visible, the interpolated one what the model shades.
+  if (!(glm::dot(fn, v) > 0.0f) || !(glm::dot(n, v) > s.min_cos_view)) return std::nullopt;
+  const glm::dvec4 pc = s.view_poses[gp.view] * glm::dvec4(glm::dvec3(p), 1.0);
+  if (!(pc.z > 1e-9)) return std::nullopt;  // behind the camera: no projection
+  const glm::dvec2 px(s.intrinsics.fx * pc.x / pc.z + s.intrinsics.cx, s.intrinsics.fy * pc.y / pc.z + s.intrinsics.cy);
+  if (s.depth) {
+    // One pixel spans z/fx object units; a surface slanted by θ_r changes
+    // depth by up to that over tan θ_r, hence the 1/cos θ_r (floored so
+    // grazing samples still get a finite tolerance).
+    const float cos_r = std::max(glm::dot(fn, v), 0.05f);
+    const float tol = s.depth_tolerance_px * static_cast<float>(pc.z / s.intrinsics.fx) / cos_r;
+    if (!footprint_sees_surface((*s.depth)[gp.view], s.geometry->face_normal, px.x, px.y, static_cast<float>(pc.z), tol,
+                                fn)) {
+      ++depth_edge;
+      return std::nullopt;
+    }
+  }
+  return px;
+}
+
+enum class PolarizerRead { Ok, Outside, Saturated };
+
+// Every polarizer image of grid point gp, bilinear at px.
+PolarizerRead read_polarizers(const SamplerSetup& s, const GridPoint& gp, const glm::dvec2& px,
+                              std::vector<glm::vec3>& pol_rgb) {
+  pol_rgb.resize(gp.images.size());
+  bool inside = true, sat = false;
+  for (size_t k = 0; k < gp.images.size() && inside; ++k) {
+    inside = sample_bilinear((*s.images)[gp.images[k]], px.x, px.y, pol_rgb[k]);
+    for (int ch = 0; ch < 3 && inside; ++ch) {
+      if (!std::isfinite(pol_rgb[k][ch])) inside = false;
+      if (pol_rgb[k][ch] >= gp.saturation) sat = true;
+    }
+  }
+  if (!inside) return PolarizerRead::Outside;
+  return sat ? PolarizerRead::Saturated : PolarizerRead::Ok;
+}
+
+// Whether no light that is on is blocked at texel (p, n) of grid point g:
+// from the shadow masks of the pixels it was read from, or by tracing rays.
+bool shadow_free_sample(const SamplerSetup& s, size_t g, const glm::vec3& p, const glm::vec3& n, const glm::vec3& fn,
+                        const glm::dvec2& px, uint64_t& shadow_rays) {
+  if (s.shadow_masks && s.depth) {
+    // The texel's own terminator (below), then the pixels it was read from.
+    for (const LightSample& l : s.lights[g]) {
+      const glm::vec3 to_l = l.position - p;
+      if (!(glm::dot(fn, to_l) > 0.0f) && glm::dot(n, to_l) > 0.0f) return false;
+    }
+    return footprint_lit(*s.shadow_masks, g, px.x, px.y);
+  }
+  if (!s.occluded) return true;
+  const glm::vec3 origin = p + s.ray_offset * fn;
+  for (const LightSample& l : s.lights[g]) {
+    const glm::vec3 to_l = l.position - p;
+    const float dl = glm::length(to_l);
+    if (!(dl > 2 * s.ray_offset)) continue;  // light at the surface: nothing to block
+    // Light behind the face while the interpolated normal still faces it
+    // (the smooth-shading terminator): the face's own surface blocks the
+    // light, as it does in a real object (and in wtex-simulate, whose
+    // shadow ray then leaves through the back). The sample is dark, not lit
+    // at the model's N·L: shadowed.
+    if (!(glm::dot(fn, to_l) > 0.0f)) {
+      if (glm::dot(n, to_l) > 0.0f) return false;
+      continue;  // both normals face away: the model gives no light either
+    }
+    ++shadow_rays;
+    if (s.occluded(origin, to_l / dl, dl - 2 * s.ray_offset)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSamples& out, SamplerCounters& counters) {
   const TexelGeometry& geo = *s.geometry;
   const CaptureGrid& grid = *s.grid;
-  const int m = geo.atlas.patch_size;
   const size_t texels = geo.atlas.texels_per_patch();
   const size_t G = grid.size();
   out.face = face;
-  out.m = m;
+  out.m = geo.atlas.patch_size;
   out.grid = G;
   out.flags.assign(texels * G, 0);
   out.diffuse.assign(texels * G, glm::vec3(0.0f));
@@ -102,49 +184,18 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
   uint64_t shadow_rays = 0, valid = 0, saturated = 0, depth_edge = 0;
   std::vector<float> pol_values;
   std::vector<glm::vec3> pol_rgb;
-
   for (size_t t = 0; t < texels; ++t) {
     const size_t gi = face * texels + t;
     if (!geo.usable(gi)) continue;
     const glm::vec3 p = geo.position[gi];
     const glm::vec3 n = geo.normal[gi];
-    const glm::vec3 origin = p + s.ray_offset * fn;
     for (size_t g = 0; g < G; ++g) {
       const GridPoint& gp = grid.points[g];
-      const glm::vec3 c = s.view_centres[gp.view];
-      const glm::vec3 to_cam = c - p;
-      const float dist = glm::length(to_cam);
-      if (!(dist > s.ray_offset)) continue;  // camera at the surface: no view direction
-      const glm::vec3 v = to_cam / dist;
-      // Both normals must face the camera: the geometric one decides what is
-      // physically visible, the interpolated one what the model shades.
-      if (!(glm::dot(fn, v) > 0.0f) || !(glm::dot(n, v) > s.min_cos_view)) continue;
-      const glm::dvec4 pc = s.view_poses[gp.view] * glm::dvec4(glm::dvec3(p), 1.0);
-      if (!(pc.z > 1e-9)) continue;  // behind the camera: no projection
-      const double u = s.intrinsics.fx * pc.x / pc.z + s.intrinsics.cx;
-      const double vv = s.intrinsics.fy * pc.y / pc.z + s.intrinsics.cy;
-      if (s.depth) {
-        // One pixel spans z/fx object units; a surface slanted by θ_r changes
-        // depth by up to that over tan θ_r, hence the 1/cos θ_r (floored so
-        // grazing samples still get a finite tolerance).
-        const float cos_r = std::max(glm::dot(fn, v), 0.05f);
-        const float tol = s.depth_tolerance_px * static_cast<float>(pc.z / s.intrinsics.fx) / cos_r;
-        if (!footprint_sees_surface((*s.depth)[gp.view], geo.face_normal, u, vv, static_cast<float>(pc.z), tol, fn)) {
-          ++depth_edge;
-          continue;
-        }
-      }
-      pol_rgb.resize(gp.images.size());
-      bool inside = true, sat = false;
-      for (size_t k = 0; k < gp.images.size() && inside; ++k) {
-        inside = sample_bilinear((*s.images)[gp.images[k]], u, vv, pol_rgb[k]);
-        for (int ch = 0; ch < 3 && inside; ++ch) {
-          if (!std::isfinite(pol_rgb[k][ch])) inside = false;
-          if (pol_rgb[k][ch] >= gp.saturation) sat = true;
-        }
-      }
-      if (!inside) continue;
-      if (sat) {
+      const std::optional<glm::dvec2> px = visible_pixel(s, gp, p, n, fn, depth_edge);
+      if (!px) continue;
+      const PolarizerRead read = read_polarizers(s, gp, *px, pol_rgb);
+      if (read == PolarizerRead::Outside) continue;
+      if (read == PolarizerRead::Saturated) {
         ++saturated;
         continue;
       }
@@ -156,41 +207,8 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
         out.diffuse[o][ch] = sep.diffuse;
         out.specular[o][ch] = sep.specular;
       }
-      uint8_t flags = kSampleValid;
-      bool shadow_free = true;
-      if (shadow_test && s.shadow_masks && s.depth) {
-        // The texel's own terminator (below), then the pixels it was read from.
-        for (const LightSample& l : s.lights[g]) {
-          const glm::vec3 to_l = l.position - p;
-          if (!(glm::dot(fn, to_l) > 0.0f) && glm::dot(n, to_l) > 0.0f) shadow_free = false;
-        }
-        if (shadow_free) shadow_free = footprint_lit(*s.shadow_masks, g, u, vv);
-      } else if (shadow_test && s.occluded) {
-        for (const LightSample& l : s.lights[g]) {
-          const glm::vec3 to_l = l.position - p;
-          const float dl = glm::length(to_l);
-          if (!(dl > 2 * s.ray_offset)) continue;  // light at the surface: nothing to block
-          // Light behind the face while the interpolated normal still
-          // faces it (the smooth-shading terminator): the face's own
-          // surface blocks the light, as it does in a real object (and in
-          // wtex-simulate, whose shadow ray then leaves through the back).
-          // The sample is dark, not lit at the model's N·L: shadowed.
-          if (!(glm::dot(fn, to_l) > 0.0f)) {
-            if (glm::dot(n, to_l) > 0.0f) {
-              shadow_free = false;
-              break;
-            }
-            continue;  // both normals face away: the model gives no light either
-          }
-          ++shadow_rays;
-          if (s.occluded(origin, to_l / dl, dl - 2 * s.ray_offset)) {
-            shadow_free = false;
-            break;
-          }
-        }
-      }
-      if (shadow_free) flags |= kSampleShadowFree;
-      out.flags[o] = flags;
+      const bool shadow_free = !shadow_test || shadow_free_sample(s, g, p, n, fn, *px, shadow_rays);
+      out.flags[o] = kSampleValid | (shadow_free ? kSampleShadowFree : 0);
       ++valid;
     }
   }
