@@ -33,7 +33,11 @@ class EigenTextureDecoder final : public BaselineDecoder {
     d->m_ = e.patch_size;
     d->views_ = e.views;
     d->step_ = e.step;
-    d->order_ = used_texel_order(e.patch_size);
+    // A texel session's one face is a square patch: every texel is stored, none mirrored.
+    d->square_ = !v.atlas.face_flags.empty() &&
+                 std::all_of(v.atlas.face_flags.begin(), v.atlas.face_flags.end(),
+                             [](uint32_t flags) { return (flags & container::kFaceSquarePatch) != 0; });
+    d->order_ = used_texel_order(e.patch_size, d->square_);
     d->origins_ = v.atlas.origins;
     container::DiffuseParams mean;
     mean.codec = container::DiffuseCodec::Coded;
@@ -85,12 +89,13 @@ class EigenTextureDecoder final : public BaselineDecoder {
       for (int c = 0; c < 3; ++c)
         for (size_t g = 0; g < G; ++g) blocks[c][(tx * m + ty) * G + g] = x[g * V + t * 3 + c];
     }
-    mirror_blocks(blocks, m_, G);
+    if (!square_) mirror_blocks(blocks, m_, G);
     return ok_status();
   }
   const char* method() const override { return "eigen-texture"; }
 
  private:
+  bool square_ = false;
   uint32_t m_ = 0, views_ = 0, mean_width_ = 0;
   float step_ = 0;
   std::vector<uint32_t> order_;

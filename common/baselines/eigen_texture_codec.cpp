@@ -10,11 +10,11 @@ using container::put_varint;
 using container::unzigzag;
 using container::zigzag;
 
-std::vector<uint32_t> used_texel_order(uint32_t m) {
+std::vector<uint32_t> used_texel_order(uint32_t m, bool square) {
   std::vector<uint32_t> order;
-  order.reserve(static_cast<size_t>(m) * (m + 1) / 2);
+  order.reserve(square ? static_cast<size_t>(m) * m : static_cast<size_t>(m) * (m + 1) / 2);
   for (uint32_t y = 0; y < m; ++y)
-    for (uint32_t x = 0; x + y + 1 <= m; ++x) order.push_back(y * m + x);
+    for (uint32_t x = 0; x < m && (square || x + y + 1 <= m); ++x) order.push_back(y * m + x);
   return order;
 }
 

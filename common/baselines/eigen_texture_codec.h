@@ -39,7 +39,9 @@ inline float eigen_basis_step(int32_t scale_code) { return std::exp2(-static_cas
 
 // The used texels of an m×m patch in stream order: rows y = 0..m−1, then
 // columns x = 0..m−1−y (the triangle's half, x + y ≤ m − 1).
-std::vector<uint32_t> used_texel_order(uint32_t m);  // entries y·m + x
+// The texels a patch stores, entries y·m + x: the triangle's half (x + y < m),
+// or every texel of a square patch (a texel session's, kFaceSquarePatch).
+std::vector<uint32_t> used_texel_order(uint32_t m, bool square = false);
 
 // The raw (pre-zstd) stream. InvalidArgument when a component's arrays do
 // not have `views` and `values` entries.

@@ -43,6 +43,7 @@ nlohmann::json EncodeReport::to_json() const {
   j["depth_edge_samples"] = depth_edge_samples;
   j["masked_samples"] = masked_samples;
   j["budget_iterations"] = budget_iterations;
+  if (!budget_note.empty()) j["budget_note"] = budget_note;
   return j;
 }
 

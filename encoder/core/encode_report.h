@@ -37,6 +37,9 @@ struct EncodeReport {
   uint64_t depth_rays = 0, depth_edge_samples = 0;
   uint64_t masked_samples = 0;  // texel sessions: non-finite samples, not measured
   int budget_iterations = 0;
+  // Set when the file differs from what the budget asked for (an eigen-texture
+  // file that holds every eigen-vector and is still below the target size).
+  std::string budget_note;
   nlohmann::json to_json() const;
 };
 

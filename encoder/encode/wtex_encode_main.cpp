@@ -35,6 +35,7 @@ void print_report(const wtex::encoder::EncodeReport& r) {
               static_cast<unsigned long long>(r.container_bytes), static_cast<unsigned long long>(r.file_bytes),
               static_cast<unsigned long long>(r.raw_bytes), r.ratio);
   std::printf("PSNR (texel)      %.2f dB\n", r.psnr_texel_db);
+  if (!r.budget_note.empty()) std::printf("note              %s\n", r.budget_note.c_str());
   double total = 0;
   for (const auto& s : r.stages) {
     std::printf("  %-26s %8.3f s\n", s.stage.c_str(), s.seconds);

@@ -26,6 +26,7 @@ constexpr int kZstdLevel = 9;
 // Everything about the layout of one face's matrix.
 struct Shape {
   uint32_t m = 0;
+  bool square = false;          // a texel session's square patch: every texel used
   size_t views = 0;             // rows G
   std::vector<uint32_t> order;  // used texels, stream order (y·m + x)
   std::vector<int> index_of;    // y·m + x → position in `order`, −1 for unused texels
@@ -36,7 +37,8 @@ Shape make_shape(const SampledSession& in) {
   Shape s;
   s.m = static_cast<uint32_t>(in.geometry.atlas.patch_size);
   s.views = in.grid.size();
-  s.order = baselines::used_texel_order(s.m);
+  s.square = in.geometry.atlas.square_patches;
+  s.order = baselines::used_texel_order(s.m, s.square);
   s.index_of.assign(static_cast<size_t>(s.m) * s.m, -1);
   for (size_t t = 0; t < s.order.size(); ++t) s.index_of[s.order[t]] = static_cast<int>(t);
   return s;
@@ -68,28 +70,68 @@ struct Candidate {
   double bytes = 0;  // estimated stored bytes
 };
 
+// One principal component of a face: its squared singular value and the
+// unit vectors u over the views (rows) and v over the values (columns).
+struct Principal {
+  double lambda = 0;  // s²
+  Eigen::VectorXd u, v;
+};
+
+// The components in order of decreasing singular value, from the small side
+// of the SVD: the G × G Gram matrix r rᵀ when the views are fewer than the
+// values (36 views, 408 values for m = 16), else the V × V matrix rᵀ r (a
+// texel session's 262,144 grid points over 768 values). Its eigenvalues are
+// the squared singular values either way. Components are formed on demand:
+// a caller usually stops after a few.
+class PrincipalComponents {
+ public:
+  explicit PrincipalComponents(const Eigen::MatrixXd& r)
+      : r_(r), wide_(r.rows() <= r.cols()),
+        gram_(wide_ ? Eigen::MatrixXd(r * r.transpose()) : Eigen::MatrixXd(r.transpose() * r)), es_(gram_) {}
+
+  size_t size() const { return es_.info() == Eigen::Success ? static_cast<size_t>(gram_.rows()) : 0; }
+
+  // Component i (0 = largest), or nothing once the matrix's rank leaves only
+  // rounding noise.
+  std::optional<Principal> component(size_t i) const {
+    const Eigen::Index col = static_cast<Eigen::Index>(size() - 1 - i);  // ascending order: last is largest
+    Principal p;
+    p.lambda = es_.eigenvalues()(col);
+    // sqrt and the divisions below need a clearly positive eigenvalue; the
+    // rest is numerical noise of a rank-deficient matrix.
+    if (!(p.lambda > 1e-18 * std::max(1.0, gram_.trace()))) return std::nullopt;
+    const double s = std::sqrt(p.lambda);
+    if (wide_) {
+      p.u = es_.eigenvectors().col(col);
+      p.v = r_.transpose() * p.u / s;  // unit basis vector over the values
+    } else {
+      p.v = es_.eigenvectors().col(col);
+      p.u = r_ * p.v / s;  // unit vector over the views
+    }
+    return p;
+  }
+
+ private:
+  const Eigen::MatrixXd& r_;
+  bool wide_;
+  Eigen::MatrixXd gram_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
+};
+
 // PCA of (input − decoded mean), components in order of decreasing
 // singular value, quantized at `step`. With `kept`, only the first `limit`
 // components are quantized into it; with `candidates`, every useful
 // component's gain and cost are recorded.
 void face_pca(const Eigen::MatrixXd& r, double step, size_t limit, EigenFace* kept, std::vector<Candidate>* candidates) {
   const size_t G = static_cast<size_t>(r.rows()), V = static_cast<size_t>(r.cols());
-  // G ≤ V in practice (36 views, 408 values), so the G × G Gram matrix is
-  // the small side of the SVD; its eigenvalues are the squared singular values.
-  const Eigen::MatrixXd gram = r * r.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(gram);
-  if (es.info() != Eigen::Success) return;
   const double noise = static_cast<double>(G + V) * step * step / 12.0;  // quantization error a component adds
-  const size_t n = std::min(limit, G);
+  const PrincipalComponents pcs(r);
+  const size_t n = std::min(limit, pcs.size());
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Index col = static_cast<Eigen::Index>(G - 1 - i);  // ascending order: last is largest
-    const double lambda = es.eigenvalues()(col);
-    // sqrt and the division below need a clearly positive eigenvalue; the
-    // rest is numerical noise of a rank-deficient matrix.
-    if (!(lambda > 1e-18 * std::max(1.0, gram.trace()))) break;
-    const double s = std::sqrt(lambda);
-    const Eigen::VectorXd u = es.eigenvectors().col(col);
-    const Eigen::VectorXd v = r.transpose() * u / s;  // unit basis vector over the values
+    const std::optional<Principal> component = pcs.component(i);
+    if (!component) break;
+    const Principal& pc = *component;
+    const double s = std::sqrt(pc.lambda);  // lambda > 0 (PrincipalComponents::component)
     EigenComponent c;
     c.scale_code = static_cast<int32_t>(std::lround(16.0 * std::log2(s / step)));  // s, step > 0
     const double bs = baselines::eigen_basis_step(c.scale_code);
@@ -98,16 +140,16 @@ void face_pca(const Eigen::MatrixXd& r, double step, size_t limit, EigenFace* ke
     double bits = 16;  // scale code and count
     bool any = false;
     for (size_t g = 0; g < G; ++g) {
-      c.coefficients[g] = static_cast<int32_t>(std::lround(s * u(static_cast<Eigen::Index>(g)) / step));
+      c.coefficients[g] = static_cast<int32_t>(std::lround(s * pc.u(static_cast<Eigen::Index>(g)) / step));
       any |= c.coefficients[g] != 0;
       bits += estimated_bits(c.coefficients[g]);
     }
     for (size_t j = 0; j < V; ++j) {
       // bs > 0 (a power of two times step); the clamp keeps a far-off scale code in 32 bits.
-      c.basis[j] = static_cast<int32_t>(std::clamp(std::round(v(static_cast<Eigen::Index>(j)) / bs), -2.0e9, 2.0e9));
+      c.basis[j] = static_cast<int32_t>(std::clamp(std::round(pc.v(static_cast<Eigen::Index>(j)) / bs), -2.0e9, 2.0e9));
       bits += estimated_bits(c.basis[j]);
     }
-    const double gain = lambda - noise;
+    const double gain = pc.lambda - noise;
     if (candidates) {
       if (!any || !(gain > 0)) break;  // later components are smaller still
       candidates->push_back({gain, bits / 8.0});
@@ -321,7 +363,10 @@ Result<StepResult> EigenTextureCoder::run_to_size(double step, double mean_facto
       res.components = components;
     }
     if (best_miss <= size.size_tolerance / 2) break;
-    if (miss < 0 && budget >= all_bytes) break;  // everything is in and it is still short
+    if (miss < 0 && budget >= all_bytes) {  // everything is in and it is still short
+      res.holds_everything = std::fabs(miss) == best_miss;  // the file kept is this one
+      break;
+    }
     if (miss < 0) under = std::max(under, budget);
     else over = std::min(over, budget);
     const double comp = bytes - fixed;
@@ -331,7 +376,7 @@ Result<StepResult> EigenTextureCoder::run_to_size(double step, double mean_facto
     if (!(std::fabs(next - budget) > 0.5)) break;  // one estimated byte apart: the selection cannot change
     budget = next;
   }
-  if (best_miss > size.size_tolerance) {
+  if (best_miss > size.size_tolerance && !(size.accept_short && res.holds_everything)) {
     res.status = StepResult::Status::CannotFill;
     res.note = "every eigen-vector at this step gives " + std::to_string(res.file ? res.file->container_bytes() : 0) +
                " bytes";
@@ -353,7 +398,8 @@ Status EigenTextureCoder::code_mean(double mean_step, std::vector<float>& mean_h
     const glm::ivec2 o = atlas.patch_origin(f);
     for (size_t y = 0; y < m; ++y)
       for (size_t x = 0; x < m; ++x) {
-        const glm::ivec2 src = mirror_texel(static_cast<int>(x), static_cast<int>(y), static_cast<int>(m));
+        const glm::ivec2 src = shape.square ? glm::ivec2(static_cast<int>(x), static_cast<int>(y))
+                                            : mirror_texel(static_cast<int>(x), static_cast<int>(y), static_cast<int>(m));
         const int t = shape.index_of[static_cast<size_t>(src.y) * m + static_cast<size_t>(src.x)];
         for (int c = 0; c < 3; ++c)
           rgb[((o.y + y) * w + o.x + x) * 3 + c] = means_[f * V + static_cast<size_t>(t) * 3 + c];

@@ -25,12 +25,16 @@ struct StepResult {
   std::optional<BuiltContainer> file;
   double psnr_db = -std::numeric_limits<double>::infinity();
   uint64_t components = 0;
+  bool holds_everything = false;  // every useful eigen-vector of every face is in the file
   std::string note;
 };
 
 struct EigenSizeSearch {
   double target_bytes = 0;       // raw / R
   double size_tolerance = 0.03;  // accepted relative miss
+  // Accept a file below the target when it already holds every eigen-vector
+  // (nothing more to spend the bytes on at this step).
+  bool accept_short = false;
 };
 
 class EigenTextureCoder {

@@ -63,6 +63,25 @@ class StepGrid {
     return make_error(ErrorCode::NotFound, why_);
   }
 
+  // When the finest step cannot fill the budget with every eigen-vector in
+  // (data of low rank: a noise-free Oren–Nayar patch is nearly rank 3), the
+  // method has nothing left to spend bytes on: that file, below the target,
+  // is its encode at this budget.
+  Result<std::optional<Key>> saturated() {
+    const Key finest{kStepLo, 0};
+    auto r = at(finest);
+    if (!r.ok()) return r.error();
+    if (r.value()->status != StepResult::Status::CannotFill || !r.value()->holds_everything) return std::optional<Key>{};
+    EigenSizeSearch short_ok = size_;
+    short_ok.accept_short = true;
+    auto full = coder_.run_to_size(std::exp2(static_cast<double>(kStepLo)) / 255.0, 1.0, short_ok,
+                                   ctx_.report.budget_iterations);
+    if (!full.ok()) return full.error();
+    if (full->status != StepResult::Status::Ok) return std::optional<Key>{};
+    tried_[finest] = std::move(full.value());
+    return std::optional<Key>{finest};
+  }
+
   // PSNR taken as unimodal along one parameter: from `from`, step the
   // parameter `along` (0: step, 1: mean factor) towards the better side.
   Result<Key> walk(Key from, int along) {
@@ -129,9 +148,18 @@ Result<StepResult> EigenTextureMethod::search_steps(const StageContext& ctx) {
                              options_.search.size_tolerance};
   StepGrid grid(*coder_, size, ctx);
   auto start = grid.find_feasible();
-  if (!start.ok())
-    return impossible_budget(options_, size.target_bytes,
-                             "and no quantization step from 1/8 to 128 levels meets it (" + start.error().detail() + ")");
+  if (!start.ok()) {
+    auto full = grid.saturated();
+    if (!full.ok()) return full.error();
+    if (!full.value())
+      return impossible_budget(options_, size.target_bytes,
+                               "and no quantization step from 1/8 to 128 levels meets it (" + start.error().detail() + ")");
+    StepResult best = grid.take_best();
+    ctx.report.budget_note = "eigen-texture holds every eigen-vector at the finest step (1/8 level) in " +
+                             std::to_string(best.file->container_bytes()) + " bytes, below the target of " +
+                             std::to_string(static_cast<uint64_t>(size.target_bytes)) + ": the file is smaller";
+    return best;
+  }
   auto at_step = grid.walk(start.value(), 0);
   if (!at_step.ok()) return at_step.error();
   auto at_mean = grid.walk(at_step.value(), 1);

@@ -89,8 +89,20 @@ TEST(TexelEncode, EveryApplicableMethodEncodesAndWtexEvalAgrees) {
     EXPECT_TRUE(e["psnr_image_db"].is_null());  // no images to re-render
   }
   // The residual carries what Lambert cannot: far above the model alone.
-  EXPECT_GT(read_json(scratch() / "wt.json")["psnr_texel_db"].get<double>(),
-            read_json(scratch() / "mo.json")["psnr_texel_db"].get<double>() + 20);
+  const double model_db = read_json(scratch() / "mo.json")["psnr_texel_db"].get<double>();
+  EXPECT_GT(read_json(scratch() / "wt.json")["psnr_texel_db"].get<double>(), model_db + 20);
+  // PCA over the whole square patch (not the triangle half of a mesh patch):
+  // the noise-free patch is albedo × shading, nearly rank 1, so four
+  // eigen-vectors hold it.
+  EXPECT_GT(read_json(scratch() / "eigen.json")["psnr_texel_db"].get<double>(), model_db + 20);
+}
+
+TEST(TexelEncode, EigenTextureBelowItsBudgetSaysSo) {
+  // Every eigen-vector at the finest step fits in far less than 1/5 of the raw bytes.
+  Encoded r = encode(texel_session(), "eigen_ratio", "--method eigen-texture --ratio 5");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_GT(r.report["ratio"].get<double>(), 5 * 1.5);
+  EXPECT_NE(r.report["budget_note"].get<std::string>().find("every eigen-vector"), std::string::npos);
 }
 
 TEST(TexelEncode, JpegTwoThousandIsRefusedByName) {
