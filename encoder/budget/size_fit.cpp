@@ -45,9 +45,14 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   double request = std::min(room / seed, static_cast<double>(total));
   // Two latest (request, coefficient bytes) points for a log-log secant.
   double prev_request = 0, prev_bytes = 0;
+  // Requests known to give too small / too large a file. Bytes are not
+  // strictly monotonic in the request (the quantization step follows the
+  // threshold, and zstd's gain varies), so a secant step may leave this
+  // bracket; it then bisects it geometrically instead of oscillating.
+  double under = 0, over = std::numeric_limits<double>::infinity();
   CompactFit best;
   std::string tries;
-  for (int it = 0; it < 8; ++it) {
+  for (int it = 0; it < 12; ++it) {
     ++iterations;
     const double thr = threshold_from_histogram(hist, static_cast<uint64_t>(std::max(1.0, request)));
     auto ap = apply_pass(ctx, thr, Quantization::Compact, search.coding.step_for(thr));
@@ -112,6 +117,9 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       const double slope = std::log(coef_bytes / prev_bytes) / std::log(request / prev_request);  // both ratios != 1
       if (slope > 0.2 && slope < 5) next = request * std::pow(room / coef_bytes, 1.0 / slope);
     }
+    if (rel < 0) under = std::max(under, request);
+    else over = std::min(over, request);
+    if (under > 0 && std::isfinite(over) && !(next > under && next < over)) next = std::sqrt(under * over);  // both > 0
     prev_request = request;
     prev_bytes = coef_bytes;
     request = std::min(next, static_cast<double>(total));
