@@ -1,8 +1,11 @@
 // Rate–distortion sweep: every method at every target ratio, on one
 // sampling of the session, so the methods see exactly the same samples.
+// With image_space, each container is also scored as wtex-eval scores it
+// in image space (it samples the session again per point: slower).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +22,9 @@ struct RdPoint {
   double ratio = 0;
   uint64_t bytes = 0;
   double psnr_db = 0;
+  std::optional<double> psnr_image_db;  // with image_space: wtex-eval's image-space PSNR
   double encode_seconds = 0;
-  std::string note;
+  std::string note;  // unreachable: why; reached: set when the file is not at the target size
 };
 
 struct RdSweep {
@@ -28,11 +32,13 @@ struct RdSweep {
   std::string storage;
   uint64_t raw_bytes = 0;
   std::vector<RdPoint> points;
+  std::vector<RdPoint> skipped;  // methods that do not apply to the session, with why
   nlohmann::json to_json() const;
 };
 
 Result<RdSweep> run_rd_sweep(const std::filesystem::path& session, const std::vector<MethodId>& methods,
                              const std::vector<double>& ratios, const EncodeOptions& base,
-                             const std::filesystem::path& scratch_dir, const ProgressFn& progress = {});
+                             const std::filesystem::path& scratch_dir, const ProgressFn& progress = {},
+                             bool image_space = false);
 
 }  // namespace wtex::encoder

@@ -31,6 +31,9 @@ std::string rd_markdown_table(const RdSweep& sweep, const std::vector<double>& r
       if (!hit) std::snprintf(b, sizeof b, " |");
       else if (!hit->reached) std::snprintf(b, sizeof b, " unreachable |");
       else if (hit->target_ratio == 0) std::snprintf(b, sizeof b, " %.2f dB (fixed %.1f:1) |", hit->psnr_db, hit->ratio);
+      else if (!hit->note.empty())  // reached with a smaller file than asked for (eigen-texture saturated)
+        std::snprintf(b, sizeof b, " %.2f dB (all at %.3g:1) |", hit->psnr_db, hit->ratio);
+      else if (hit->psnr_image_db) std::snprintf(b, sizeof b, " %.2f dB (image %.2f dB) |", hit->psnr_db, *hit->psnr_image_db);
       else std::snprintf(b, sizeof b, " %.2f dB |", hit->psnr_db);
       s += b;
     }

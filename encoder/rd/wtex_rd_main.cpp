@@ -33,6 +33,11 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--plot", plot_out, "write a PSNR-vs-ratio plot (PNG, via matplotlib)");
   app.add_option("--table", table_out, "write the Markdown table");
   app.add_option("--threads", base.threads, "worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--patch-size,-m", base.sampling.patch_size, "texels per patch side m (see wtex-encode --help)")
+      ->capture_default_str();
+  bool image_space = false;
+  app.add_flag("--image-space", image_space,
+               "also score each encode in image space (wtex-eval's re-rendered input views; image sessions only)");
   app.add_option("--decomposition", decomposition, "block transform: separable | mallat (see wtex-encode --help)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -77,7 +82,7 @@ static int run_tool(int argc, char** argv) {
   auto progress = [&](const std::string& stage, size_t done, size_t total) {
     std::fprintf(stderr, tty ? "\r%-24s %zu/%zu   " : "%-24s %zu/%zu\n", stage.c_str(), done, total);
   };
-  auto sweep = wtex::encoder::run_rd_sweep(session, ms, ratios, base, scratch, progress);
+  auto sweep = wtex::encoder::run_rd_sweep(session, ms, ratios, base, scratch, progress, image_space);
   std::error_code ec;
   fs::remove_all(scratch, ec);
   if (tty) std::fprintf(stderr, "\n");
@@ -85,7 +90,8 @@ static int run_tool(int argc, char** argv) {
   const std::string table = wtex::encoder::rd_markdown_table(sweep.value(), ratios);
   std::printf("%s", table.c_str());
   for (const auto& p : sweep->points)
-    if (!p.reached) std::printf("%s at %g:1: %s\n", p.method.c_str(), p.target_ratio, p.note.c_str());
+    if (!p.note.empty()) std::printf("%s at %g:1: %s\n", p.method.c_str(), p.target_ratio, p.note.c_str());
+  for (const auto& p : sweep->skipped) std::printf("%s skipped: %s\n", p.method.c_str(), p.note.c_str());
   if (!table_out.empty()) {
     auto s = wtex::write_file_atomic(table_out, table);
     if (!s.ok()) return fail(s.error().message());

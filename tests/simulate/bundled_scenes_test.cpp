@@ -30,7 +30,8 @@ void check_image_session(const fs::path& scene_file, size_t expected_images, con
 }
 
 TEST(BundledScenes, AllParse) {
-  for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "oren-nayar-4d.json",
+  for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "ward-sphere-16.json", "oren-nayar-4d.json",
+                           "oren-nayar-4d-half.json",
                            "duck-turntable-lights.json", "dome.json"}) {
     auto s = parse_scene(bundled(name));
     EXPECT_TRUE(s.ok()) << name << ": " << s.error().message();
