@@ -31,8 +31,7 @@ endif()
 # Every program lands in <build>/bin, where tests and scripts look for it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# Project-rooted includes: #include "common/core/result.h".
-include_directories(${PROJECT_SOURCE_DIR})
+include(GNUInstallDirs)
 
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -45,7 +44,7 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_program(WTEX_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 add_subdirectory(common)
-foreach(part simulate encoder capture runtime)
+foreach(part simulate encoder capture runtime sdk export)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
@@ -61,3 +60,7 @@ endif()
 if(ENABLE_FUZZING)
   add_subdirectory(tests/fuzz)
 endif()
+
+# cmake --install: programs, docs, the public libraries and their CMake
+# package (docs/embedding.md); cpack -G DEB packs the same tree.
+include(cmake/install.cmake)

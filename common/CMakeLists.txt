@@ -5,8 +5,13 @@ add_library(wtex_core STATIC
   core/parallel.cpp
   core/guarded_main.cpp
   core/progress_bar.cpp
+  core/base64.cpp
 )
 target_link_libraries(wtex_core PUBLIC Threads::Threads)
+# Project-rooted includes (#include "common/core/result.h") for everything
+# that links the core, in the build tree only: internal headers are never
+# installed (the public ones are in sdk/include, docs/embedding.md).
+target_include_directories(wtex_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
 foreach(part json tensor wavelet container decode baselines image mesh raycast brdf session)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

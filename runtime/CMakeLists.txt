@@ -79,7 +79,9 @@ add_library(wtex_runtime STATIC
   viewer.cpp
 )
 add_dependencies(wtex_runtime wtex_shaders)
-target_include_directories(wtex_runtime PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The generated shader headers are the runtime's own (and its tests'): private,
+# never part of what an installed target asks its users to include.
+target_include_directories(wtex_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # -include cstdint: the glslangValidator headers use uint32_t without including it.
 # Vulkan structs are written `T x{sType}`: the remaining members are
 # value-initialised (zero), which is what -Wmissing-field-initializers flags.

@@ -12,3 +12,5 @@ add_library(wtex_brdf STATIC
   ward.cpp
 )
 target_link_libraries(wtex_brdf PUBLIC glm::glm)
+# It links no wtex_core, so it carries the project-rooted includes itself.
+target_include_directories(wtex_brdf PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -13,3 +13,5 @@ wtex_add_test(test_runtime_vulkan
   LIBS wtex_runtime)
 # The tests make their container with the real tools and drive the real binary.
 add_dependencies(test_runtime_vulkan wtex-view wtex-simulate wtex-encode wtex-eval)
+# brdf_glsl_test.cpp runs the runtime's generated probe shader header.
+target_include_directories(test_runtime_vulkan PRIVATE ${PROJECT_BINARY_DIR}/runtime/generated)
