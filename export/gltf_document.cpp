@@ -81,7 +81,7 @@ Result<GltfDocument> make_gltf_document(const ExportModel& model, const std::str
   static_assert(std::endian::native == std::endian::little, "glTF buffers are little-endian");
   GltfDocument d;
   d.json = {{"asset", {{"version", "2.0"}, {"generator", generator}}},
-            {"extensionsUsed", {"KHR_materials_specular"}},
+            {"extensionsUsed", nlohmann::json::array({"KHR_materials_specular"})},
             {"scene", 0},
             {"scenes", {{{"nodes", {0}}}}},
             {"nodes", {{{"mesh", 0}, {"name", "wavetex object"}}}},

@@ -23,7 +23,8 @@ function(wtex_add_public_library target export_name)
   # never interpose on each other.
   target_link_options(${target} PRIVATE -Wl,--exclude-libs,ALL)
   # INSTALL_RPATH: libwavetex_vulkan finds libwavetex beside itself.
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} VERSION ${PROJECT_VERSION}
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                             EXPORT_NAME ${export_name} VERSION ${PROJECT_VERSION}
                                              SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                                              INSTALL_RPATH "$ORIGIN")
 endfunction()

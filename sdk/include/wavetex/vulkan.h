@@ -28,7 +28,7 @@ struct GpuFrame {
   double draw_ms = 0;     // GPU time of the draw
 };
 
-class GpuRenderer {
+class WAVETEX_API GpuRenderer {
  public:
   // Creates the device and uploads the container. Throws wavetex::Error
   // naming the file (or "Vulkan" when no device can be created).

@@ -15,12 +15,18 @@
 #include <string>
 #include <vector>
 
+// The libraries are built with hidden visibility: what is marked here is
+// their whole exported interface.
+#define WAVETEX_API __attribute__((visibility("default")))
+
 namespace wavetex {
 
 // "MAJOR.MINOR.PATCH" of the library the program runs with.
-const char* version();
+WAVETEX_API const char* version();
 
-class Error : public std::runtime_error {
+// Default visibility so that a catch in the application matches the type
+// the library throws.
+class WAVETEX_API Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -55,7 +61,7 @@ struct ObjectInfo {
 
 // One opened container. Movable, not copyable; thread-compatible (const
 // calls may run concurrently).
-class Object {
+class WAVETEX_API Object {
  public:
   // Reads and validates the whole file (checksums included).
   static Object open(const std::filesystem::path& path);

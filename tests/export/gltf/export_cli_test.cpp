@@ -7,6 +7,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "common/container/container_reader.h"
@@ -58,25 +59,26 @@ tinygltf::Material load_material(const fs::path& file) {
 void expect_matches(const fs::path& file, const wtex::ImageF& expected) {
   auto c = wtex::container::read_container(kContainer);
   ASSERT_TRUE(c.ok()) << c.error().message();
+  const wtex::container::ContainerView& v = c->view();
   auto mesh = wtex::load_gltf(file);
   ASSERT_TRUE(mesh.ok()) << mesh.error().message();
-  ASSERT_EQ(mesh->triangle_count(), c->mesh.face_count());
-  ASSERT_EQ(mesh->vertex_count(), 3u * c->mesh.face_count());
+  ASSERT_EQ(mesh->triangle_count(), v.mesh.face_count());
+  ASSERT_EQ(mesh->vertex_count(), 3u * v.mesh.face_count());
   ASSERT_TRUE(mesh->base_color.has_value());
   const wtex::ImageF& tex = *mesh->base_color;
-  ASSERT_EQ(tex.width, int(c->atlas.width));
-  ASSERT_EQ(tex.height, int(c->atlas.height));
-  for (uint32_t f = 0; f < c->mesh.face_count(); ++f) {
+  ASSERT_EQ(tex.width, int(v.atlas.width));
+  ASSERT_EQ(tex.height, int(v.atlas.height));
+  for (uint32_t f = 0; f < v.mesh.face_count(); ++f) {
     const glm::vec2 uv = mesh->texcoords[mesh->indices[3 * f]];
     const int x = int(uv.x * tex.width), y = int(uv.y * tex.height);  // the corner texel's centre
-    EXPECT_EQ(x, int(c->atlas.origins[f].x));
-    EXPECT_EQ(y, int(c->atlas.origins[f].y));
+    EXPECT_EQ(x, int(v.atlas.origins[f].x));
+    EXPECT_EQ(y, int(v.atlas.origins[f].y));
     for (int ch = 0; ch < 3; ++ch)  // within one 8-bit sRGB code
       EXPECT_NEAR(wtex::linear_to_srgb(tex.at(x, y, ch)), wtex::linear_to_srgb(std::clamp(expected.at(x, y, ch), 0.f, 1.f)),
                   0.6 / 255.0)
           << "face " << f << " channel " << ch;
   }
-  const wtex::exporter::PbrSpecular s = wtex::exporter::map_specular(wtex::decode::decode_lobe(*c->specular));
+  const wtex::exporter::PbrSpecular s = wtex::exporter::map_specular(wtex::decode::decode_lobe(*v.specular));
   ASSERT_TRUE(s.present);
   const tinygltf::Material m = load_material(file);
   EXPECT_NEAR(m.pbrMetallicRoughness.roughnessFactor, s.roughness, 1e-6);

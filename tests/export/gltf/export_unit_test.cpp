@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/geometric.hpp>
+
 #include "common/container/container_reader.h"
 #include "export/export_model.h"
 #include "export/gltf_document.h"

@@ -27,7 +27,7 @@ TEST(PublicApi, OpenReportsTheContainer) {
   const wavetex::Object o = wavetex::Object::open(kContainer);
   const wavetex::ObjectInfo& i = o.info();
   EXPECT_EQ(i.method, "wavelet-texture");
-  EXPECT_EQ(i.face_count, 144u);  // 6 rings x 12 segments x 2
+  EXPECT_EQ(i.face_count, 120u);  // 6 rings x 12 segments x 2, less the 2 x 12 zero-area pole triangles
   EXPECT_EQ(i.view_count, 8u);
   EXPECT_EQ(i.patch_size, 8u);
   EXPECT_TRUE(i.has_albedo && i.has_residual && i.lobe.present);
