@@ -5,9 +5,16 @@
 #   wavetex_vulkan   (wavetex::runtime)   the Vulkan decode + shading
 set(wtex_sdk_include ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
-# What goes into a shared object must be position independent.
-set_target_properties(wtex_core wtex_container wtex_tensor wtex_wavelet wtex_brdf wtex_decode wtex_image
-                      wtex_runtime_cpu wtex_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# What goes into a shared object must be position independent. The programs
+# link the same archives: -fno-semantic-interposition keeps the inlining of
+# functions within a file that -fPIC alone forbids (a function could be
+# interposed), so the programs keep the inlining they had as -fPIE code.
+set(wtex_sdk_internal wtex_core wtex_container wtex_tensor wtex_wavelet wtex_brdf wtex_decode wtex_image
+                      wtex_runtime_cpu wtex_runtime)
+set_target_properties(${wtex_sdk_internal} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(lib ${wtex_sdk_internal})
+  target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
+endforeach()
 
 # add_public_library(TARGET EXPORT_NAME SOURCES... LIBS ...)
 function(wtex_add_public_library target export_name)
