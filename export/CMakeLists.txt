@@ -6,6 +6,7 @@ add_library(wtex_export STATIC
   pbr_mapping.cpp
   atlas_mesh.cpp
   atlas_images.cpp
+  export_model.cpp
   gltf_document.cpp
   gltf_file.cpp
   texture_files.cpp
