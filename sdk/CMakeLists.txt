@@ -3,6 +3,7 @@
 # sees only the API in sdk/include/wavetex and links nothing else of ours.
 #   wavetex          (wavetex::container) container reader + CPU decode/render
 #   wavetex_vulkan   (wavetex::runtime)   the Vulkan decode + shading
+find_package(Vulkan REQUIRED)
 set(wtex_sdk_include ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 # What goes into a shared object must be position independent. The programs
@@ -40,6 +41,6 @@ wtex_add_public_library(wavetex container
   SOURCES object.cpp image_convert.cpp
   LIBS wtex_runtime_cpu wtex_container wtex_decode wtex_core)
 wtex_add_public_library(wavetex_vulkan runtime
-  SOURCES gpu_renderer.cpp image_convert.cpp
+  SOURCES gpu_renderer.cpp frame_blit.cpp image_convert.cpp
   LIBS wtex_runtime
-  PUBLIC_LIBS wavetex)
+  PUBLIC_LIBS wavetex Vulkan::Vulkan)

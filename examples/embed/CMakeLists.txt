@@ -16,6 +16,7 @@ find_package(wavetex ${WTEX_EMBED_VERSION} CONFIG REQUIRED)
 add_executable(embed_cpu embed_cpu.cpp ppm.cpp)
 target_link_libraries(embed_cpu PRIVATE wavetex::container)
 
-# The GPU decode + shading.
-add_executable(embed_gpu embed_gpu.cpp ppm.cpp)
+# The GPU decode + shading, read back and into an image of its own (plain
+# Vulkan: wavetex::runtime brings Vulkan::Vulkan with it).
+add_executable(embed_gpu embed_gpu.cpp ppm.cpp target_image.cpp)
 target_link_libraries(embed_gpu PRIVATE wavetex::runtime)

@@ -29,7 +29,7 @@ cmake -S "$source/examples/embed" -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE
 cmake --build "$work/example" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 
 "$work/example/embed_cpu" "$container" 2 "$work/cpu.ppm"
-"$work/example/embed_gpu" "$container" 2 "$work/gpu.ppm"
+"$work/example/embed_gpu" "$container" 2 "$work/gpu.ppm" --validation
 test -s "$work/cpu.ppm" && test -s "$work/gpu.ppm"
 # A version the package does not agree with is refused.
 if cmake -S "$source/examples/embed" -B "$work/wrong" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
