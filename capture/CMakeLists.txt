@@ -29,4 +29,4 @@ target_link_libraries(wtex_capture PUBLIC wtex_session wtex_image wtex_mesh wtex
                                    PRIVATE PkgConfig::TURBOJPEG)
 
 add_executable(wtex-capture wtex_capture_main.cpp)
-target_link_libraries(wtex-capture PRIVATE wtex_capture CLI11::CLI11)
+target_link_libraries(wtex-capture PRIVATE wtex_capture wtex_cli)

@@ -19,6 +19,7 @@
 #include "capture/replay_source.h"
 #include "capture/v4l2_list.h"
 #include "capture/v4l2_source.h"
+#include "common/cli/cli.h"
 #include "common/core/guarded_main.h"
 #include "common/mesh/gltf_io.h"
 
@@ -46,8 +47,10 @@ static int run_tool(int argc, char** argv) {
   CaptureJob job;
   std::vector<double> polarizers = {0, 90};
   bool list = false, resume = false, restart = false, no_dark = false, auto_exposure = false;
+  wtex::cli::Verbosity verbosity;
+  wtex::cli::add_version(app, "wtex-capture");
   app.add_flag("--list", list, "list the V4L2 devices with their formats, sizes and frame rates, then exit");
-  app.add_option("-o,--output", output, "session folder to create (written only when every shot is done)");
+  wtex::cli::add_output(app, output, "session folder to create (written only when every shot is done)");
   app.add_option("--calibration", calibration_file, "camera intrinsics, turntable pose and lights (docs/session.md)");
   app.add_option("--mesh", mesh_file, "the object's glTF mesh, in the calibration's object coordinates");
   auto* dev = app.add_option("--device", device, "V4L2 capture node")->capture_default_str();
@@ -84,15 +87,22 @@ static int run_tool(int argc, char** argv) {
                  "do not prompt: wait this many seconds at every step (motorized turntable and polarizer)");
   app.add_flag("--resume", resume, "continue the interrupted capture of --output");
   app.add_flag("--restart", restart, "discard the interrupted capture of --output and start again");
-  app.add_flag("--overwrite", job.overwrite, "replace an existing session at --output");
-  app.add_flag("-q,--quiet", job.quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  wtex::cli::add_force(app, job.overwrite, "replace an existing session at --output (--overwrite is the same flag)",
+                       "--overwrite");
+  wtex::cli::add_verbosity(app, verbosity, "no progress lines", "also print the version on stderr");
+  if (auto rc = wtex::cli::parse(app, "wtex-capture", argc, argv)) return *rc;
+  job.quiet = verbosity.quiet;
+  wtex::cli::announce(verbosity, "wtex-capture");
 
   if (list) {
     auto s = list_devices(stdout, *dev ? device : std::string());
     return s.ok() ? 0 : fail(s.error().message());
   }
-  if (output.empty()) return fail("--output is required (or --list)");
+  if (output.empty()) return fail("-o/--output is required (or --list)");
+  // The session folder, before the calibration, the mesh and the camera.
+  // --resume and --restart continue or replace an interrupted capture there.
+  if (!resume && !restart)
+    if (auto problem = wtex::cli::output_problem(output, true, job.overwrite)) return fail(*problem);
   if (calibration_file.empty()) return fail("--calibration FILE.json is required (docs/session.md, calibration files)");
   if (mesh_file.empty()) return fail("--mesh FILE.gltf is required (the object's mesh in calibration coordinates)");
   if (resume && restart) return fail("--resume and --restart exclude each other");
@@ -126,7 +136,7 @@ static int run_tool(int argc, char** argv) {
   }
   std::error_code ec;
   if (fs::exists(output, ec) && !job.overwrite)
-    return fail(output + ": already exists (pass --overwrite to replace a finished session)");
+    return fail(output + ": already exists (pass --force to replace a finished session)");
   FrameFormat requested;
   requested.fourcc = *fourcc;
   requested.width = width ? width : job.calibration.intrinsics.width;

@@ -8,7 +8,7 @@ add_library(wtex_core STATIC
 )
 target_link_libraries(wtex_core PUBLIC Threads::Threads)
 
-foreach(part json tensor wavelet container decode baselines image mesh raycast brdf session)
+foreach(part cli json tensor wavelet container decode baselines image mesh raycast brdf session)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -88,7 +88,7 @@ target_compile_options(wtex_runtime PUBLIC -Wno-missing-field-initializers)
 target_link_libraries(wtex_runtime PUBLIC wtex_runtime_cpu Vulkan::Vulkan)
 
 add_executable(wtex-view wtex_view_main.cpp)
-target_link_libraries(wtex-view PRIVATE wtex_runtime CLI11::CLI11)
+target_link_libraries(wtex-view PRIVATE wtex_runtime wtex_cli)
 # The window (GLFW, swapchain, ImGui overlay); links itself into wtex-view.
 add_subdirectory(window)
 

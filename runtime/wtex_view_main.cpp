@@ -12,6 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/cli/cli.h"
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/median.h"
@@ -39,6 +41,7 @@ namespace {
 struct ViewArgs {
   std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
+  wtex::cli::Verbosity verbosity;
   std::string script;
   uint32_t width = 0, height = 0, frames = 1;
   std::optional<uint32_t> view_index;
@@ -50,9 +53,15 @@ struct ViewArgs {
 };
 
 void add_options(CLI::App& app, ViewArgs& a) {
+  wtex::cli::add_version(app, "wtex-view");
   app.add_option("container", a.input, "the .wtex file")->required();
-  app.add_flag("--headless", a.headless, "render to --out without a window");
-  app.add_option("--out", a.out, "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is appended");
+  app.add_flag("--headless", a.headless, "render to -o/--output without a window");
+  wtex::cli::add_output(app, a.out,
+                        "output image: .png (8-bit sRGB) or .exr (linear float); with --frames N, _0000 etc. is "
+                        "appended (--out is the same option)",
+                        "--out");
+  wtex::cli::add_verbosity(app, a.verbosity, "no warnings on stderr",
+                           "also print the version and, headless, the decode, draw and frame medians on stderr");
   // 0 would read as "unset": leaving the option out is how to get the camera's size.
   const CLI::Validator pixels(
       [](std::string& v) -> std::string {
@@ -95,13 +104,15 @@ void add_options(CLI::App& app, ViewArgs& a) {
 }
 
 int run_window(const ViewArgs& a) {
-  if (!a.out.empty()) return fail("--out needs --headless");
+  if (!a.out.empty()) return fail("-o/--output needs --headless");
   if (a.frames != 1) return fail("--frames needs --headless");
   if (a.azimuth || a.elevation || a.distance || !a.lights.empty())
     return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light need --headless");
   auto wmode = wtex::runtime::window::parse_display_mode(a.mode_name);
   if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
   if (!(a.budget > 0 && a.budget <= 1)) return fail("--budget must be in (0, 1]");
+  if (!a.timings.empty())
+    if (auto problem = wtex::cli::output_problem(a.timings)) return fail(*problem);
   wtex::runtime::window::WindowAppOptions w;
   w.container = a.input;
   w.context.validation = a.validation;
@@ -123,7 +134,7 @@ int run_window(const ViewArgs& a) {
 // The headless options that must hold before anything is rendered.
 std::optional<std::string> headless_option_error(const ViewArgs& a) {
   if (!a.script.empty() || a.no_vsync) return "--script and --no-vsync are for the window (without --headless)";
-  if (a.out.empty()) return "--out FRAME.png|FRAME.exr is required";
+  if (a.out.empty()) return "-o/--output FRAME.png|FRAME.exr is required";
   if (!(a.budget > 0 && a.budget <= 1)) return "--budget must be in (0, 1]";
   if (a.frames < 1) return "--frames must be at least 1";
   if (a.width > uint32_t(wtex::kMaxImageDimension) || a.height > uint32_t(wtex::kMaxImageDimension))
@@ -140,7 +151,7 @@ std::optional<std::string> headless_option_error(const ViewArgs& a) {
 
 wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::Viewer& v,
                                     const wtex::runtime::HeadlessFigures& f) {
-  const nlohmann::json j = {{"device", v.context().device_name()},
+  nlohmann::json j = {{"device", v.context().device_name()},
                             {"decode_ms_median", median(f.decode_ms)},
                             {"draw_ms_median", median(f.draw_ms)},
                             {"frame_ms_median", median(f.frame_ms)},
@@ -148,10 +159,18 @@ wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::View
                             {"frames", a.frames},
                             {"precision", a.precision_name},
                             {"frame_format", a.frame_format_name},
+                            {"decode_path", v.decode_path()},
                             {"fp16_clamped", v.fp16_clamped()},
                             {"validation", v.context().validation_enabled()},
                             {"validation_messages", v.context().validation_faults()}};
+  wtex::cli::stamp_json(j, "wtex-view-timings", 2, "wtex-view");
   return wtex::write_file_atomic(a.timings, j.dump(2) + "\n");
+}
+
+// --verbose: the medians a --timings file would hold.
+void print_figures(const wtex::runtime::HeadlessFigures& f) {
+  std::fprintf(stderr, "decode %.3f ms, draw %.3f ms, frame %.3f ms (medians of %zu frame(s))\n", median(f.decode_ms),
+               median(f.draw_ms), median(f.frame_ms), f.frame_ms.size());
 }
 
 int run_headless(const ViewArgs& a) {
@@ -161,6 +180,11 @@ int run_headless(const ViewArgs& a) {
   if (!mode) return fail(mode.error().message());
   auto presenter = HeadlessPresenter::make(a.out, a.frames);
   if (!presenter) return fail(presenter.error().message());
+  // Every output path, before the device starts and anything is rendered.
+  for (uint32_t i = 0; i < a.frames; ++i)
+    if (auto problem = wtex::cli::output_problem(presenter->path_of(i).string())) return fail(*problem);
+  if (!a.timings.empty())
+    if (auto problem = wtex::cli::output_problem(a.timings)) return fail(*problem);
   // The program owns the device; the viewer draws on it.
   ContextOptions co;
   co.validation = a.validation;
@@ -176,7 +200,7 @@ int run_headless(const ViewArgs& a) {
   auto viewer = Viewer::open(*ctx.value(), a.input, options);
   if (!viewer) return fail(viewer.error().message());
   Viewer& v = *viewer.value();
-  if (v.fp16_clamped() > 0)
+  if (v.fp16_clamped() > 0 && !a.verbosity.quiet)
     std::fprintf(stderr, "wtex-view: warning: %s: %llu coefficient(s) beyond the float16 range, clamped to +-65504\n",
                  a.input.c_str(), static_cast<unsigned long long>(v.fp16_clamped()));
   ViewRequest req;
@@ -191,6 +215,7 @@ int run_headless(const ViewArgs& a) {
   if (auto st = run_frame_loop(frames, presenter.value()); !st) return fail(st.error().message());
   if (!a.timings.empty())
     if (auto st = write_headless_timings(a, v, frames.figures()); !st) return fail(st.error().message());
+  if (a.verbosity.verbose) print_figures(frames.figures());
   // Only now do the frames reach their paths: a failure at any frame above
   // (a GPU fault, a full disk) returned with the staged ones still hidden,
   // and the presenter's destructor removed them.
@@ -204,7 +229,8 @@ int run_view(int argc, char** argv) {
   CLI::App app{"Render a .wtex container with Vulkan: in a window, or with --headless to a PNG or EXR file"};
   ViewArgs a;
   add_options(app, a);
-  CLI11_PARSE(app, argc, argv);
+  if (auto rc = wtex::cli::parse(app, "wtex-view", argc, argv)) return *rc;
+  wtex::cli::announce(a.verbosity, "wtex-view");
   auto precision = wtex::runtime::parse_decode_precision(a.precision_name);
   if (!precision) return fail(precision.error().message());
   a.precision = precision.value();

@@ -20,8 +20,8 @@ add_library(wtex_simulate STATIC
   simulate.cpp
 )
 target_link_libraries(wtex_simulate
-  PUBLIC wtex_core wtex_json wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
+  PUBLIC wtex_core wtex_cli wtex_json wtex_brdf wtex_image wtex_mesh wtex_raycast wtex_session wtex_tensor glm::glm
          nlohmann_json::nlohmann_json)
 
 add_executable(wtex-simulate main.cpp)
-target_link_libraries(wtex-simulate PRIVATE wtex_simulate CLI11::CLI11)
+target_link_libraries(wtex-simulate PRIVATE wtex_simulate wtex_cli)

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli/cli.h"
 #include "common/core/guarded_main.h"
 #include "simulate/scene_parse.h"
 #include "simulate/simulate.h"
@@ -18,14 +19,21 @@ static int run_tool(int argc, char** argv) {
   std::string scene_path, out_dir;
   uint64_t seed = 1;
   int threads = 0;
-  bool quiet = false, force = false;
+  wtex::cli::Verbosity verbosity;
+  bool force = false;
+  wtex::cli::add_version(app, "wtex-simulate");
   app.add_option("scene", scene_path, "Scene file (JSON)")->required();
-  app.add_option("-o,--output", out_dir, "Session folder to create")->required();
+  wtex::cli::add_output(app, out_dir, "Session folder to create")->required();
   app.add_option("--seed", seed, "Seed of every random effect (noise, jitter, bounce rays, response)");
-  app.add_option("--threads", threads, "Worker threads (default: WTEX_THREADS or all cores)")->check(CLI::Range(0, 1024));
-  app.add_flag("--quiet", quiet, "No progress output and no summary");
-  app.add_flag("--force", force, "Replace SESSION_DIR if it already holds a session");
-  CLI11_PARSE(app, argc, argv);
+  wtex::cli::add_threads(app, threads);
+  wtex::cli::add_verbosity(app, verbosity, "No progress output and no summary",
+                           "Also print the version and thread count on stderr");
+  wtex::cli::add_force(app, force, "Replace SESSION_DIR if it already holds a session");
+  if (auto rc = wtex::cli::parse(app, "wtex-simulate", argc, argv)) return *rc;
+  // The output folder, before the scene is read and rendered.
+  if (auto problem = wtex::cli::output_problem(out_dir, true, force)) return wtex::cli::fail("wtex-simulate", *problem);
+  wtex::cli::announce(verbosity, "wtex-simulate", threads);
+  const bool quiet = verbosity.quiet;
 
   auto scene = wtex::sim::parse_scene(scene_path);
   if (!scene.ok()) {

@@ -6,6 +6,7 @@
 #include <future>
 #include <memory>
 
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/parallel.h"
 #include "common/session/session_io.h"
@@ -60,7 +61,9 @@ struct Run {
     stats.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto p = writer.path_for(kStatsFileName);
     if (!p.ok()) return p.error();
-    return write_file_atomic(p.value(), stats.to_json().dump(2) + "\n");
+    nlohmann::json j = stats.to_json();
+    cli::stamp_json(j, "wtex-simulate-stats", 1, "wtex-simulate");
+    return write_file_atomic(p.value(), j.dump(2) + "\n");
   }
 };
 

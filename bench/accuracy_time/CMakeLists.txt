@@ -13,7 +13,7 @@ add_library(wtex_accuracy_time STATIC
 target_link_libraries(wtex_accuracy_time PUBLIC wtex_container wtex_core nlohmann_json::nlohmann_json)
 
 add_executable(wtex-bench wtex_bench_main.cpp)
-target_link_libraries(wtex-bench PRIVATE wtex_accuracy_time CLI11::CLI11)
+target_link_libraries(wtex-bench PRIVATE wtex_accuracy_time wtex_cli)
 target_compile_definitions(wtex-bench PRIVATE
   WTEX_SYSTEM_PYTHON="${WTEX_SYSTEM_PYTHON}"
   WTEX_ACCURACY_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_accuracy_time.py")

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/accuracy_time/accuracy_time.h"
+#include "common/cli/cli.h"
 #include "common/core/guarded_main.h"
 
 namespace {
@@ -29,6 +30,10 @@ fs::path own_bin_dir() {
 static int run_tool(int argc, char** argv) {
   CLI::App app{"wtex-bench: sweeps over the project's programs (run as subprocesses)"};
   app.require_subcommand(1);
+  app.fallthrough();  // -q/-v after the subcommand too
+  wtex::cli::Verbosity verbosity;
+  wtex::cli::add_version(app, "wtex-bench");
+  wtex::cli::add_verbosity(app, verbosity, "no progress lines", "also print the version on stderr");
   auto* at = app.add_subcommand(
       "accuracy-time",
       "Vary one knob at a time around the default encode/decode setting and measure texel- and image-space PSNR "
@@ -38,7 +43,8 @@ static int run_tool(int argc, char** argv) {
   wtex::bench::AccuracyTimeOptions o;
   std::string session, out, scene, work, bin_dir, doc, knobs;
   at->add_option("session", session, "capture session folder (holds session.json)")->required();
-  at->add_option("--out", out, "output folder for the CSVs, tables, plots and report.md")->required();
+  wtex::cli::add_output(*at, out, "output folder for the CSVs, tables, plots and report.md (created; files in it are replaced)", "--out")
+      ->required();
   at->add_option("--scene", scene,
                  "the scene the session was simulated from; enables the effects knob (variants re-simulated)");
   at->add_flag("--quick", o.quick, "smoke test: one non-default value per knob, three ratios");
@@ -51,8 +57,7 @@ static int run_tool(int argc, char** argv) {
   at->add_option("--height", o.measure.view_height, "wtex-view frame height")->capture_default_str();
   at->add_option("--frames", o.measure.view_frames, "new views per wtex-view run (median reported; >= 2)")
       ->capture_default_str();
-  at->add_option("--threads", o.measure.threads, "--threads for wtex-simulate/encode/eval (0: theirs, all cores)")
-      ->capture_default_str();
+  wtex::cli::add_threads(*at, o.measure.threads)->description("--threads for wtex-simulate/encode/eval (0: theirs, all cores)");
   at->add_option("--interreflection-samples", o.measure.interreflection_samples,
                  "bounce rays per pixel of the 'scene + interreflection' variant")
       ->capture_default_str();
@@ -71,7 +76,10 @@ static int run_tool(int argc, char** argv) {
                "record a failed program in its row (table, CSV) and go on, instead of stopping at the first failure");
   at->add_option("--doc", doc, "also replace the generated section of this Markdown file (between "
                                "<!-- accuracy-time:begin --> and <!-- accuracy-time:end -->)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto rc = wtex::cli::parse(app, "wtex-bench", argc, argv)) return *rc;
+  wtex::cli::announce(verbosity, "wtex-bench", o.measure.threads);
+  // The output folder before the sweep: it is created or added to.
+  if (auto problem = wtex::cli::output_problem(out, true, true)) return wtex::cli::fail("wtex-bench", *problem);
 
   if (o.measure.view_frames < 2) {
     std::fprintf(stderr, "wtex-bench: --frames must be at least 2\n");
@@ -95,7 +103,8 @@ static int run_tool(int argc, char** argv) {
     if (b > a) o.knobs.push_back(knobs.substr(a, b - a));
     a = b + 1;
   }
-  auto progress = [](const std::string& line) {
+  auto progress = [&verbosity](const std::string& line) {
+    if (verbosity.quiet) return;
     std::fprintf(stderr, "%s\n", line.c_str());
     std::fflush(stderr);
   };

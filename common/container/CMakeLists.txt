@@ -28,4 +28,4 @@ target_link_libraries(wtex_container
   PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD)
 
 add_executable(wtex-inspect inspect/wtex_inspect_main.cpp)
-target_link_libraries(wtex-inspect PRIVATE wtex_container CLI11::CLI11)
+target_link_libraries(wtex-inspect PRIVATE wtex_container wtex_cli)

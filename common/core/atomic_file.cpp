@@ -4,6 +4,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -12,6 +14,44 @@
 namespace wtex {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The temporary files open now, readable from a signal handler: fixed
+// slots (no allocation), each free, being filled, or holding a path. More
+// writers open at once than slots just go unregistered (a stale temporary
+// is still removed by the next run, as after SIGKILL).
+enum : int { kSlotFree = 0, kSlotFilling = 1, kSlotHeld = 2 };
+struct PendingSlot {
+  std::atomic<int> state{kSlotFree};
+  char path[4096];
+};
+std::array<PendingSlot, 32> g_pending;
+
+int register_pending(const fs::path& temp) {
+  const std::string& p = temp.native();
+  if (p.size() >= sizeof(PendingSlot::path)) return -1;
+  for (size_t i = 0; i < g_pending.size(); ++i) {
+    int expected = kSlotFree;
+    if (!g_pending[i].state.compare_exchange_strong(expected, kSlotFilling)) continue;
+    std::memcpy(g_pending[i].path, p.c_str(), p.size() + 1);
+    g_pending[i].state.store(kSlotHeld);
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void unregister_pending(int& slot) {
+  if (slot >= 0) g_pending[static_cast<size_t>(slot)].state.store(kSlotFree);
+  slot = -1;
+}
+
+}  // namespace
+
+void remove_pending_temp_files() {
+  for (auto& s : g_pending)
+    if (s.state.load() == kSlotHeld) ::unlink(s.path);
+}
 
 AtomicFileWriter::AtomicFileWriter(fs::path target) : target_(std::move(target)) {
   // Same directory as the target, so rename() is atomic (same file system).
@@ -38,6 +78,7 @@ void remove_files_of_dead_processes(const fs::path& dir_in, const std::string& p
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
+  unregister_pending(pending_slot_);
   if (fd_ >= 0) ::close(fd_);
   if (!committed_) {
     std::error_code ec;
@@ -50,6 +91,8 @@ Status AtomicFileWriter::open() {
   // never output (readers open the target name, which appears by rename
   // alone), and the next writer of the target removes it once that pid is gone.
   remove_files_of_dead_processes(target_.parent_path(), target_.filename().string() + ".tmp.", "");
+  // Registered before it exists, so a signal in between finds no gap.
+  if (pending_slot_ < 0) pending_slot_ = register_pending(temp_);
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0)
     return make_error(ErrorCode::Io, target_.string() + ": cannot create temporary file " +
@@ -82,9 +125,9 @@ Status AtomicFileWriter::pad_to(uint64_t alignment) {
   return write(zeros.data(), zeros.size());
 }
 
-Status AtomicFileWriter::commit() {
+Status AtomicFileWriter::commit(bool sync) {
   if (fd_ < 0) return make_error(ErrorCode::Io, target_.string() + ": commit before open");
-  if (::fsync(fd_) != 0)
+  if (sync && ::fsync(fd_) != 0)
     return make_error(ErrorCode::Io, target_.string() + ": fsync failed: " + std::strerror(errno));
   if (::close(fd_) != 0) {
     fd_ = -1;
@@ -94,6 +137,7 @@ Status AtomicFileWriter::commit() {
   if (::rename(temp_.c_str(), target_.c_str()) != 0)
     return make_error(ErrorCode::Io, target_.string() + ": rename failed: " + std::strerror(errno));
   committed_ = true;
+  unregister_pending(pending_slot_);
   return ok_status();
 }
 

@@ -27,8 +27,10 @@ class AtomicFileWriter {
   // Zero bytes until the file size is a multiple of `alignment`.
   Status pad_to(uint64_t alignment);
   uint64_t position() const { return position_; }
-  // fsync + rename over the target.
-  Status commit();
+  // fsync + rename over the target. Without `sync` the data is not forced
+  // to disk first: a power cut may then leave an empty or old file at the
+  // target, but a crash or a kill still never leaves a partial one.
+  Status commit(bool sync = true);
 
   const std::filesystem::path& temp_path() const { return temp_; }
 
@@ -38,7 +40,13 @@ class AtomicFileWriter {
   int fd_ = -1;
   uint64_t position_ = 0;
   bool committed_ = false;
+  int pending_slot_ = -1;  // this writer's entry in the pending-file registry
 };
+
+// Removes the temporary file of every writer between open() and commit() or
+// destruction: for a SIGINT/SIGTERM handler that exits at once (no
+// destructor runs). Async-signal-safe: atomics and unlink() only.
+void remove_pending_temp_files();
 
 // Removes the files of `dir` named prefix + <pid> + suffix whose process no
 // longer exists: what a SIGKILL between writing a staged file and renaming it

@@ -145,7 +145,7 @@ Result<SessionWriter> SessionWriter::begin(const fs::path& target_dir, const Opt
   if (fs::exists(target, ec)) {
     if (!options.overwrite)
       return make_error(ErrorCode::InvalidArgument,
-                        target.string() + ": already exists (pass overwrite to replace it)");
+                        target.string() + ": already exists (pass --force to replace it)");
     if (!replaceable(target))
       return make_error(ErrorCode::InvalidArgument,
                         target.string() + ": exists and is neither empty nor a session folder; "

@@ -345,14 +345,14 @@ Result<std::string> encode_npy_header(DType dtype, const Shape& shape, int major
 }
 
 template <typename T>
-Status write_npy(const std::filesystem::path& path, const Tensor<T>& tensor) {
+Status write_npy(const std::filesystem::path& path, const Tensor<T>& tensor, bool sync) {
   auto header = encode_npy_header(sizeof(T) == 4 ? DType::Float32 : DType::Float64, tensor.shape(), 1);
   if (!header) return header.error();
   AtomicFileWriter w(path);
   WTEX_TRY(w.open());
   WTEX_TRY(w.write(header->data(), header->size()));
   WTEX_TRY(w.write(tensor.data(), tensor.size() * sizeof(T)));
-  return w.commit();
+  return w.commit(sync);
 }
 
 Status write_npy(const std::filesystem::path& path, const AnyTensor& tensor) {
@@ -361,7 +361,7 @@ Status write_npy(const std::filesystem::path& path, const AnyTensor& tensor) {
 
 template Result<Tensor<float>> read_npy_as<float>(const std::filesystem::path&, const NpyLimits&);
 template Result<Tensor<double>> read_npy_as<double>(const std::filesystem::path&, const NpyLimits&);
-template Status write_npy<float>(const std::filesystem::path&, const Tensor<float>&);
-template Status write_npy<double>(const std::filesystem::path&, const Tensor<double>&);
+template Status write_npy<float>(const std::filesystem::path&, const Tensor<float>&, bool);
+template Status write_npy<double>(const std::filesystem::path&, const Tensor<double>&, bool);
 
 }  // namespace wtex

@@ -79,8 +79,9 @@ Result<Tensor<T>> read_npy_as(const std::filesystem::path& path, const NpyLimits
 Result<std::string> encode_npy_header(DType dtype, const Shape& shape, int major_version = 1);
 
 // Writes atomically (temp file + rename): a failure leaves no partial file.
+// `sync` false skips the fsync before the rename (AtomicFileWriter::commit).
 template <typename T>
-Status write_npy(const std::filesystem::path& path, const Tensor<T>& tensor);
+Status write_npy(const std::filesystem::path& path, const Tensor<T>& tensor, bool sync = true);
 Status write_npy(const std::filesystem::path& path, const AnyTensor& tensor);
 
 }  // namespace wtex

@@ -24,4 +24,4 @@ add_executable(wtex-dwt
   tool/wtex_dwt_main.cpp
   tool/dwt_commands.cpp
 )
-target_link_libraries(wtex-dwt PRIVATE wtex_wavelet CLI11::CLI11)
+target_link_libraries(wtex-dwt PRIVATE wtex_wavelet wtex_cli)

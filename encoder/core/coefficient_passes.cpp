@@ -8,6 +8,7 @@
 #include "common/container/coefficients_section.h"
 
 #include "common/core/parallel.h"
+#include "common/core/progress_bar.h"
 #include "encoder/core/texel_coefficients.h"
 
 namespace wtex::encoder {
@@ -36,6 +37,8 @@ Status transform_channel(const PassContext& ctx, size_t f, uint32_t c, std::vect
 Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block) {
   const SampleStore& samples = *ctx.samples;
   const size_t faces = samples.face_count();
+  // Faces counted as they finish, so a long pass shows its progress.
+  ProgressCounter progress(faces, ctx.progress);
   if (ctx.direct) {
     const std::vector<float> no_block;  // the body learns from the empty mask that there is none
     const std::vector<uint8_t> no_mask;
@@ -54,6 +57,7 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
         WTEX_TRY(build_face_blocks(*ctx.residual, samples, f, blocks, present, which));
         WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, ctx.threads, body_reads_block, body));
         blocks[c] = {};
+        if (c == 2) progress.add();
       }
   } else {
     WTEX_TRY(wtex::parallel_for_status(
@@ -65,12 +69,13 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
             WTEX_TRY(build_face_blocks(*ctx.residual, samples, f, blocks, present));
             for (uint32_t c = 0; c < 3; ++c)
               WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, 1, body_reads_block, body));
+            progress.add();
           }
           return ok_status();
         },
         ctx.threads));
   }
-  if (ctx.progress) ctx.progress(faces, faces);
+  progress.finish();
   return ok_status();
 }
 

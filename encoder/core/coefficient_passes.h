@@ -27,7 +27,7 @@ struct PassContext {
   const TexelCoefficients* direct = nullptr;
   const BlockTransform* transform = nullptr;
   int threads = 0;
-  std::function<void(size_t done, size_t total)> progress;  // called from the calling thread only
+  std::function<void(size_t done, size_t total)> progress;  // from any thread, one call at a time
 };
 
 // Pass 1: magnitude histogram of every coefficient of every block.

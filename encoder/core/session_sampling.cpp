@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "common/core/parallel.h"
+#include "common/core/progress_bar.h"
 #include "common/session/session_io.h"
 #include "encoder/core/shadow_masks.h"
 #include "encoder/core/texel_session.h"
@@ -21,12 +22,19 @@ SampledSession::~SampledSession() = default;
 
 namespace {
 
+// One stage's (done, total) reports, for a ProgressCounter.
+ProgressCounter::Report stage_reporter(const StageProgress& progress, const char* stage) {
+  if (!progress) return {};
+  return [progress, stage](size_t done, size_t total) { progress(stage, done, total); };
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 Status load_images(SampledSession& s, int threads, const StageProgress& progress) {
   s.images.resize(s.session.images.size());
+  ProgressCounter counter(s.images.size(), stage_reporter(progress, "load images"));
   WTEX_TRY(wtex::parallel_for_status(
       s.images.size(),
       [&](size_t b, size_t e) -> Status {
@@ -34,11 +42,12 @@ Status load_images(SampledSession& s, int threads, const StageProgress& progress
           auto img = load_session_image(s.session, i);
           if (!img.ok()) return img.error();
           s.images[i] = std::move(img.value());
+          counter.add();
         }
         return ok_status();
       },
       threads));
-  if (progress) progress("load images", s.images.size(), s.images.size());
+  counter.finish();
   return ok_status();
 }
 
@@ -74,6 +83,9 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   s.stats.load_seconds = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
+  // One step: the depth and shadow maps report no finer progress, but the
+  // stage's line shows that they run and how long they took.
+  if (progress) progress("depth+shadow maps", 0, 1);
   auto atlas = make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
   if (!atlas.ok()) return atlas.error();
   s.geometry = compute_texel_geometry(s.mesh, atlas.value());
@@ -110,11 +122,13 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   const Intrinsics& k = s.session.camera->intrinsics;
   s.stats.depth_rays = static_cast<uint64_t>(s.depth.size()) * static_cast<uint64_t>(k.width) * static_cast<uint64_t>(k.height);
   s.stats.depth_seconds = seconds_since(t0);
+  if (progress) progress("depth+shadow maps", 1, 1);
 
   t0 = std::chrono::steady_clock::now();
   const size_t faces = s.geometry.atlas.faces;
   s.cache.faces.assign(faces, {});
   SamplerCounters counters;
+  ProgressCounter sampled(faces, stage_reporter(progress, "sample+separate"));
   wtex::parallel_for(
       faces,
       [&](size_t b, size_t e) {
@@ -122,10 +136,11 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
         for (size_t f = b; f < e; ++f) {
           sample_face(s.setup, f, o.shadow_test, fs, counters);
           cache_face_samples(fs, s.cache.faces[f]);
+          sampled.add();
         }
       },
       threads);
-  if (progress) progress("sample+separate", faces, faces);
+  sampled.finish();
   s.stats.shadow_rays += counters.shadow_rays;
   s.stats.saturated_samples = counters.saturated_samples;
   s.stats.depth_edge_samples = counters.depth_edge_samples;

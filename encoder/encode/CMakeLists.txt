@@ -1,2 +1,2 @@
 add_executable(wtex-encode wtex_encode_main.cpp)
-target_link_libraries(wtex-encode PRIVATE wtex_encoder CLI11::CLI11)
+target_link_libraries(wtex-encode PRIVATE wtex_encoder wtex_cli)

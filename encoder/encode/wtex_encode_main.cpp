@@ -8,6 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli/cli.h"
+#include "common/cli/interrupt_cleanup.h"
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
@@ -53,16 +56,25 @@ static int run_tool(int argc, char** argv) {
   double ratio = 0, psnr = 0;
   long long coefficients = -1;
   wtex::encoder::EncodeOptions o;
-  bool quiet = false, verbose = false, no_shadow_test = false;
+  wtex::cli::Verbosity verbosity;
+  bool no_shadow_test = false;
   std::string holdout;
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
-  app.add_option("-o,--output", output, "output .wtex file (written atomically)")->required();
-  auto* r = app.add_option("--ratio", ratio, "budget: compression ratio R (raw 8-bit texel samples / container bytes without the mesh)");
-  auto* p = app.add_option("--psnr", psnr, "budget: PSNR target in dB over the valid texel samples (met within --psnr-tolerance)");
-  auto* c = app.add_option("--coefficients", coefficients, "budget: number of wavelet coefficients to keep");
+  wtex::cli::add_version(app, "wtex-encode");
+  wtex::cli::add_output(app, output, "output .wtex file (written atomically; an existing file is replaced)")->required();
+  auto* r = app.add_option("--ratio", ratio,
+                           "budget: compression ratio R > 0 (raw 8-bit texel samples / container bytes without the "
+                           "mesh); the default budget, 20, when no budget is given")
+                ->check(CLI::PositiveNumber);
+  auto* p = app.add_option("--psnr", psnr, "budget: PSNR target in dB (> 0) over the valid texel samples (met within --psnr-tolerance)")
+                ->check(CLI::PositiveNumber);
+  auto* c = app.add_option("--coefficients", coefficients, "budget: number of wavelet coefficients to keep (>= 0)")
+                ->check(CLI::NonNegativeNumber);
   r->excludes(p)->excludes(c);
   p->excludes(c);
-  app.add_option("--psnr-tolerance", o.search.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB")->capture_default_str();
+  app.add_option("--psnr-tolerance", o.search.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB (> 0)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--method", method,
                  "wavelet-texture | model-only | image-based | eigen-texture (per-triangle PCA baseline; --ratio or "
                  "--coefficients = eigen-vectors) | jpeg2000 (OpenJPEG per view baseline; --ratio)")->capture_default_str();
@@ -92,16 +104,16 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--holdout", holdout,
                  "every=K: encode only every K-th sample of the first sampling axis (the turntable), so that wtex-eval "
                  "--holdout every=K can score the others through interpolation");
-  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+  wtex::cli::add_threads(app, o.threads);
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
-  app.add_flag("-q,--quiet", quiet, "no progress output");
-  app.add_flag("-v,--verbose", verbose, "print every step of the budget search on stderr");
-  CLI11_PARSE(app, argc, argv);
+  wtex::cli::add_verbosity(app, verbosity, "no progress output", "print every step of the budget search on stderr");
+  if (auto rc = wtex::cli::parse(app, "wtex-encode", argc, argv)) return *rc;
 
-  auto fail = [](const std::string& msg) {
-    std::fprintf(stderr, "wtex-encode: %s\n", msg.c_str());
-    return 1;
-  };
+  auto fail = [](const std::string& msg) { return wtex::cli::fail("wtex-encode", msg); };
+  // The outputs' paths, before minutes of work.
+  for (const std::string& out : {output, timings})
+    if (!out.empty())
+      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
   auto m = wtex::encoder::parse_method(method);
   if (!m.ok()) return fail(m.error().message());
   o.method = m.value();
@@ -130,16 +142,20 @@ static int run_tool(int argc, char** argv) {
   else if (*c) o.budget = {wtex::encoder::Budget::Kind::Coefficients, static_cast<double>(coefficients)};
   else o.budget = {wtex::encoder::Budget::Kind::Ratio, *r ? ratio : 20.0};
 
-  wtex::ProgressBar bar(stderr, !quiet);
+  // Ctrl-C or a kill during the encode: the staged container is removed.
+  wtex::cli::install_interrupt_cleanup("wtex-encode");
+  wtex::ProgressBar bar(stderr, !verbosity.quiet);
   wtex::encoder::EncodeObserver observer;
   observer.progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
-  if (verbose) observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  if (verbosity.verbose) observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   auto report = wtex::encoder::encode_session(session_dir, output, o, observer);
   bar.finish();
   if (!report.ok()) return fail(report.error().message());
   print_report(report.value());
   if (!timings.empty()) {
-    auto s = wtex::write_file_atomic(timings, report->to_json().dump(2) + "\n");
+    nlohmann::json j = report->to_json();
+    wtex::cli::stamp_json(j, "wtex-encode-timings", 1, "wtex-encode");
+    auto s = wtex::write_file_atomic(timings, j.dump(2) + "\n");
     if (!s.ok()) return fail(s.error().message());
   }
   return 0;

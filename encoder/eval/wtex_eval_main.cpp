@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli/cli.h"
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "encoder/core/evaluation.h"
@@ -12,14 +14,18 @@
 
 namespace {
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "wtex-eval: %s\n", message.c_str());
-  return 1;
+int fail(const std::string& message) { return wtex::cli::fail("wtex-eval", message); }
+
+// The report file, stamped with its schema and the tool's version.
+wtex::Status write_report(const std::string& path, nlohmann::json j, const char* schema) {
+  wtex::cli::stamp_json(j, schema, 1, "wtex-eval");
+  return wtex::write_file_atomic(path, j.dump(2) + "\n");
 }
 
 // wtex-eval --at: one point of the sampling grid.
 int evaluate_point(const std::string& container, const std::string& session, const std::string& at,
-                   const std::string& images, const wtex::encoder::EvaluationOptions& o, const std::string& json_out) {
+                   const std::string& images, const wtex::encoder::EvaluationOptions& o, const std::string& json_out,
+                   bool quiet) {
   auto positions = wtex::encoder::parse_axis_positions(at);
   if (!positions.ok()) return fail(positions.error().message());
   wtex::encoder::PointRequest request;
@@ -29,16 +35,15 @@ int evaluate_point(const std::string& container, const std::string& session, con
   request.threads = o.threads;
   auto r = wtex::encoder::evaluate_at_point(container, session, request);
   if (!r.ok()) return fail(r.error().message());
+  if (!json_out.empty())
+    if (auto st = write_report(json_out, r->to_json(), "wtex-eval-point"); !st.ok()) return fail(st.error().message());
+  if (quiet) return 0;
   std::printf("at              ");
   for (size_t a = 0; a < r->axes.size(); ++a) std::printf("%s%s=%g", a ? ", " : "", r->axes[a].c_str(), r->positions[a]);
   std::printf("%s\n", r->on_grid ? " (a grid point)" : " (between grid points)");
   if (r->on_grid)
     std::printf("PSNR (texel)    %.2f dB over %llu values\n", r->psnr_db, static_cast<unsigned long long>(r->values));
   if (!r->model_evaluated) std::printf("model           not evaluated between an image session's grid points\n");
-  if (!json_out.empty()) {
-    auto st = wtex::write_file_atomic(json_out, r->to_json().dump(2) + "\n");
-    if (!st.ok()) return fail(st.error().message());
-  }
   return 0;
 }
 
@@ -50,13 +55,17 @@ static int run_tool(int argc, char** argv) {
   std::string container, session, json_out;
   wtex::encoder::EvaluationOptions o;
   bool per_view = false;
+  wtex::cli::Verbosity verbosity;
+  wtex::cli::add_version(app, "wtex-eval");
   app.add_option("container", container, ".wtex file")->required();
   app.add_option("session", session, "capture session folder")->required();
-  app.add_option("--json", json_out, "write {method, ratio, bytes, psnr_db, views: [...]} to this file");
+  wtex::cli::add_output(app, json_out, "write the report {schema, tool, method, ratio, bytes, psnr_db, views: [...]} as JSON to this file", "--json");
   app.add_option("--budget", o.budget, "share of each block's coefficients to decode, (0, 1]")
       ->check(CLI::Range(1e-9, 1.0))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+  wtex::cli::add_threads(app, o.threads);
+  wtex::cli::add_verbosity(app, verbosity, "print nothing on stdout (the --output file and the exit status only)",
+                           "also print the version and thread count, and the PSNR of every grid point");
   app.add_flag("--per-view", per_view, "print the PSNR of every grid point");
   std::string images;
   app.add_option("--images", images, "write every re-rendered input view to this folder (linear EXR)");
@@ -77,32 +86,32 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--holdout", holdout,
                  "every=K: the container was encoded with wtex-encode --holdout every=K; score only the samples it "
                  "left out, which it reaches by interpolating the residual between its neighbours (periodic turntable)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto rc = wtex::cli::parse(app, "wtex-eval", argc, argv)) return *rc;
+  wtex::cli::announce(verbosity, "wtex-eval", o.threads);
+  per_view = per_view || verbosity.verbose;
   o.image_space = !no_image;
   o.render_dir = images;
   o.albedo_csv = albedo_csv;
   if (!holdout.empty()) {
     auto h = wtex::encoder::parse_holdout(holdout);
-    if (!h.ok()) {
-      std::fprintf(stderr, "wtex-eval: %s\n", h.error().message().c_str());
-      return 1;
-    }
+    if (!h.ok()) return fail(h.error().message());
     o.holdout = h.value();
   }
   // The output files' paths, before the decode and the scoring.
   for (const std::string& out : {json_out, albedo_csv})
     if (!out.empty())
-      if (auto st = wtex::check_output_file(out); !st.ok()) {
-        std::fprintf(stderr, "wtex-eval: %s\n", st.error().message().c_str());
-        return 1;
-      }
+      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
+  // Image folders are created or added to: only their path is checked.
+  for (const std::string& dir : {images, at_images})
+    if (!dir.empty())
+      if (auto problem = wtex::cli::output_problem(dir, true, true)) return fail(*problem);
 
-  if (!at.empty()) return evaluate_point(container, session, at, at_images, o, json_out);
+  if (!at.empty()) return evaluate_point(container, session, at, at_images, o, json_out, verbosity.quiet);
   auto r = wtex::encoder::evaluate_container(container, session, o);
-  if (!r.ok()) {
-    std::fprintf(stderr, "wtex-eval: %s\n", r.error().message().c_str());
-    return 1;
-  }
+  if (!r.ok()) return fail(r.error().message());
+  if (!json_out.empty())
+    if (auto st = write_report(json_out, r->to_json(), "wtex-eval"); !st.ok()) return fail(st.error().message());
+  if (verbosity.quiet) return 0;
   std::printf("method        %s\n", r->method.c_str());
   std::printf("bytes         %llu without the mesh (file %llu), raw %llu -> ratio %.2f:1\n",
               static_cast<unsigned long long>(r->bytes), static_cast<unsigned long long>(r->file_bytes),
@@ -131,13 +140,6 @@ static int run_tool(int argc, char** argv) {
   if (per_view)
     for (const auto& v : r->views)
       std::printf("  grid %4zu view %4zu  texel %.3f dB  image %.3f dB\n", v.grid, v.view, v.psnr_db, v.psnr_image_db);
-  if (!json_out.empty()) {
-    auto st = wtex::write_file_atomic(json_out, r->to_json().dump(2) + "\n");
-    if (!st.ok()) {
-      std::fprintf(stderr, "wtex-eval: %s\n", st.error().message().c_str());
-      return 1;
-    }
-  }
   return 0;
 }
 

@@ -86,7 +86,15 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   passes.samples = &in.samples();
   passes.transform = job.transform;
   passes.threads = job.options->threads;
-  passes.progress = [&](size_t d, size_t t) { ctx.observer.report_progress("wavelet", d, t); };
+  // Each pass over the faces is one progress line, named by the stage it
+  // serves; the budget search of select+quantize runs several, numbered.
+  std::string phase = "dwt statistics";
+  int pass = 0;
+  passes.progress = [&](size_t d, size_t t) {
+    if (d == 0) ++pass;  // ProgressCounter reports (0, total) first
+    const std::string label = phase == "select+quantize" ? phase + " pass " + std::to_string(pass) : phase;
+    ctx.observer.report_progress(label, d, t);
+  };
   std::optional<TexelCoefficients> direct;
   std::optional<wavelet::MagnitudeHistogram> hist;
   {
@@ -105,6 +113,8 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   std::optional<Selected> selected;
   {
     StageClock clock(report, "select+quantize");
+    phase = "select+quantize";
+    pass = 0;
     auto s = solve_budget(ctx, job, passes, albedo, *hist, parts);
     if (!s.ok()) return s.error();
     selected = std::move(s.value());

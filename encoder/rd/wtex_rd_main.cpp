@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli/cli.h"
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/wavelet/transform_spec.h"
@@ -23,23 +25,28 @@ static int run_tool(int argc, char** argv) {
   std::string session, methods = "all", ratios_text = "5,10,20,35,50,100", json_out, plot_out, table_out, storage = "compact",
               decomposition = "separable";
   wtex::encoder::EncodeOptions base;
+  wtex::cli::Verbosity verbosity;
+  wtex::cli::add_version(app, "wtex-rd");
   app.add_option("session", session, "capture session folder")->required();
   app.add_option("--methods", methods, "comma list of wavelet-texture, model-only, image-based, eigen-texture, jpeg2000, or 'all' (with "
                  "--storage paper, 'all' is the first three: the baselines have no paper storage)")
       ->capture_default_str();
   app.add_option("--ratios", ratios_text, "target compression ratios")->capture_default_str();
   app.add_option("--storage", storage, "paper | compact (see wtex-encode --help)")->capture_default_str();
-  app.add_option("--json", json_out, "write the sweep as JSON");
+  wtex::cli::add_output(app, json_out, "write the sweep as JSON", "--json");
   app.add_option("--plot", plot_out, "write a PSNR-vs-ratio plot (PNG, via matplotlib)");
   app.add_option("--table", table_out, "write the Markdown table");
-  app.add_option("--threads", base.threads, "worker threads (0: all cores)")->capture_default_str();
+  wtex::cli::add_threads(app, base.threads);
+  wtex::cli::add_verbosity(app, verbosity, "no progress lines", "also print the version and thread count");
   app.add_option("--decomposition", decomposition, "block transform: separable | mallat (see wtex-encode --help)")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  auto fail = [](const std::string& m) {
-    std::fprintf(stderr, "wtex-rd: %s\n", m.c_str());
-    return 1;
-  };
+  if (auto rc = wtex::cli::parse(app, "wtex-rd", argc, argv)) return *rc;
+  auto fail = [](const std::string& m) { return wtex::cli::fail("wtex-rd", m); };
+  // The outputs' paths, before the sweep's many encodes.
+  for (const std::string& out : {json_out, plot_out, table_out})
+    if (!out.empty())
+      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
+  wtex::cli::announce(verbosity, "wtex-rd", base.threads);
 
   auto st = wtex::encoder::parse_storage(storage);
   if (!st.ok()) return fail(st.error().message());
@@ -75,12 +82,13 @@ static int run_tool(int argc, char** argv) {
   const fs::path scratch = fs::temp_directory_path() / ("wtex-rd-" + std::to_string(::getpid()));
   const bool tty = ::isatty(2);
   auto progress = [&](const std::string& stage, size_t done, size_t total) {
+    if (verbosity.quiet) return;
     std::fprintf(stderr, tty ? "\r%-24s %zu/%zu   " : "%-24s %zu/%zu\n", stage.c_str(), done, total);
   };
   auto sweep = wtex::encoder::run_rd_sweep(session, ms, ratios, base, scratch, progress);
   std::error_code ec;
   fs::remove_all(scratch, ec);
-  if (tty) std::fprintf(stderr, "\n");
+  if (tty && !verbosity.quiet) std::fprintf(stderr, "\n");
   if (!sweep.ok()) return fail(sweep.error().message());
   const std::string table = wtex::encoder::rd_markdown_table(sweep.value(), ratios);
   std::printf("%s", table.c_str());
@@ -93,7 +101,9 @@ static int run_tool(int argc, char** argv) {
   std::string json_path = json_out;
   if (json_path.empty() && !plot_out.empty()) json_path = (scratch.string() + ".json");
   if (!json_path.empty()) {
-    auto s = wtex::write_file_atomic(json_path, sweep->to_json().dump(2) + "\n");
+    nlohmann::json j = sweep->to_json();
+    wtex::cli::stamp_json(j, "wtex-rd", 1, "wtex-rd");
+    auto s = wtex::write_file_atomic(json_path, j.dump(2) + "\n");
     if (!s.ok()) return fail(s.error().message());
   }
   if (!plot_out.empty()) {

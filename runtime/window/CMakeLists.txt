@@ -38,6 +38,6 @@ add_library(wtex_window STATIC
   reference_cache.cpp
   overlay_panel.cpp
   window_app.cpp)
-target_link_libraries(wtex_window PUBLIC wtex_window_core wtex_runtime wtex_imgui_backends)
+target_link_libraries(wtex_window PUBLIC wtex_window_core wtex_runtime wtex_imgui_backends wtex_cli)
 
 target_link_libraries(wtex-view PRIVATE wtex_window)

@@ -13,6 +13,7 @@
 #include <imgui_impl_vulkan.h>
 #include <nlohmann/json.hpp>
 
+#include "common/cli/json_stamp.h"
 #include "common/core/atomic_file.h"
 #include "common/core/median.h"
 #include "common/image/srgb.h"
@@ -397,10 +398,12 @@ Status App::write_timings() const {
   const Viewer* v = opened_.viewer.get();
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& [k, p] : points_) pts.push_back({{"budget", p.budget}, {"decode_ms", p.decode_ms}, {"psnr_db", p.psnr_db}});
+  // The headless file's key names for the same figures (frame_ms_median:
+  // the GPU frame), under the same schema.
   nlohmann::json j = {{"device", ctx_ ? ctx_->device_name() : ""},
                       {"frames", frames_},
                       {"wall_frame_ms_median", median(wall_ms_)},
-                      {"gpu_frame_ms_median", median(gpu_frame_ms_)},
+                      {"frame_ms_median", median(gpu_frame_ms_)},
                       {"decode_ms_median", median(decode_ms_all_)},
                       {"render_wall_ms_median", median(render_wall_ms_)},
                       {"present_wall_ms_median", median(present_wall_ms_)},
@@ -412,6 +415,7 @@ Status App::write_timings() const {
                       {"fp16_clamped", v ? v->fp16_clamped() : 0},
                       {"validation", ctx_ && ctx_->validation_enabled()},
                       {"validation_messages", ctx_ ? ctx_->validation_faults() : 0}};
+  cli::stamp_json(j, "wtex-view-timings", 2, "wtex-view");
   return write_file_atomic(o_.timings, j.dump(2) + "\n");
 }
 

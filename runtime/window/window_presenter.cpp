@@ -1,6 +1,7 @@
 #include "runtime/window/window_presenter.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <utility>
 
@@ -10,6 +11,7 @@
 #include <imgui_impl_vulkan.h>
 
 #include "common/image/png_io.h"
+#include "common/image/srgb.h"
 #include "runtime/viewer.h"
 #include "runtime/vk_object.h"
 
@@ -508,14 +510,18 @@ Status WindowPresenter::write_screenshot(const ScreenshotRequest& shot) {
   void* p = nullptr;
   WTEX_VK(vkMapMemory(ctx_.device(), readback_.memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
   const uint8_t* px = static_cast<const uint8_t*>(p);
-  // The swapchain holds sRGB codes already: store them as they are (code/255
-  // with the linear transfer writes the same byte back).
+  // The swapchain holds sRGB codes: decoded here and encoded again by the
+  // writer, which gives the same bytes back (srgb_png_test) and marks the
+  // file sRGB like a headless PNG (a linear gAMA 1.0 chunk on sRGB codes
+  // made viewers show it washed out).
+  std::array<float, 256> linear{};
+  for (size_t code = 0; code < linear.size(); ++code) linear[code] = srgb_to_linear(float(code) / 255.0f);
   ImageF img(int(extent_w_), int(extent_h_), 3);
   const bool swap = bgra(format_.format);
   for (size_t i = 0; i < img.pixel_count(); ++i)
-    for (int c = 0; c < 3; ++c) img.data[3 * i + c] = px[4 * i + (swap ? 2 - c : c)] / 255.0f;
+    for (int c = 0; c < 3; ++c) img.data[3 * i + c] = linear[px[4 * i + (swap ? 2 - c : c)]];
   vkUnmapMemory(ctx_.device(), readback_.memory);
-  return write_png(img, shot.path, 8, TransferFunction::Linear);
+  return write_png(img, shot.path, 8, TransferFunction::Srgb);
 }
 
 }  // namespace wtex::runtime::window

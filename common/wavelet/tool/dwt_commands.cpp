@@ -1,6 +1,7 @@
 #include "common/wavelet/tool/dwt_commands.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <span>
@@ -55,22 +56,36 @@ Result<Plan> make_plan(const CommonArgs& args, const Shape& shape) {
   return Plan{*w, *spec, args.reference ? Implementation::Reference : Implementation::Fast};
 }
 
-template <typename T>
-Status forward_typed(const CommonArgs& args, const Tensor<T>& x, const std::string& output) {
-  auto plan = make_plan(args, x.shape());
-  if (!plan) return plan.error();
-  auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
-  if (!c) return about_file(args.input, c.error());
-  return write_npy(output, *c);
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The input tensor is moved in, so the transform runs in its memory and the
+// output is written from it: one buffer the size of the tensor.
 template <typename T>
-Status inverse_typed(const CommonArgs& args, const Tensor<T>& c, const std::string& output) {
-  auto plan = make_plan(args, c.shape());
+Status transform_typed(const CommonArgs& args, Tensor<T> x, const OutputArgs& out, bool is_forward, double read_s) {
+  auto plan = make_plan(args, x.shape());
   if (!plan) return plan.error();
-  auto x = inverse(c, plan->spec, plan->wavelet, plan->impl, args.threads);
-  if (!x) return about_file(args.input, x.error());
-  return write_npy(output, *x);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto y = is_forward ? forward(std::move(x), plan->spec, plan->wavelet, plan->impl, args.threads)
+                      : inverse(std::move(x), plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!y) return about_file(args.input, y.error());
+  const double transform_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  WTEX_TRY(write_npy(out.path, *y, !out.no_sync));
+  if (out.verbose)
+    std::fprintf(stderr, "read %.3f s, transform %.3f s, write%s %.3f s\n", read_s, transform_s,
+                 out.no_sync ? " (no fsync)" : " + fsync", seconds_since(t1));
+  return ok_status();
+}
+
+Status run_transform(const CommonArgs& args, const OutputArgs& out, bool is_forward) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto x = read_npy(args.input);
+  if (!x) return x.error();
+  const double read_s = seconds_since(t0);
+  return std::visit(
+      [&](auto& t) { return transform_typed(args, std::move(t), out, is_forward, read_s); }, *x);
 }
 
 template <typename T>
@@ -85,6 +100,10 @@ double squared_difference(const Tensor<T>& a, const Tensor<T>& b) {
 
 template <typename T>
 Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::vector<double>& keeps) {
+  // --quiet: the exit status only.
+  auto say = [&](const char* format, auto... values) {
+    if (!args.quiet) std::printf(format, values...);
+  };
   auto plan = make_plan(args, x.shape());
   if (!plan) return plan.error();
   auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
@@ -102,16 +121,16 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
     if (!axes.empty()) axes += ',';
     axes += std::to_string(a);
   }
-  std::printf("input     %s\n", args.input.c_str());
-  std::printf("shape     %s %s\n", shape_to_string(x.shape()).c_str(), sizeof(T) == 4 ? "float32" : "float64");
-  std::printf("transform %s, %d level(s) on axes %s, periodization, %s implementation\n", wavelet_name(plan->wavelet),
+  say("input     %s\n", args.input.c_str());
+  say("shape     %s %s\n", shape_to_string(x.shape()).c_str(), sizeof(T) == 4 ? "float32" : "float64");
+  say("transform %s, %d level(s) on axes %s, periodization, %s implementation\n", wavelet_name(plan->wavelet),
               args.levels, axes.c_str(), args.reference ? "reference" : "fast");
   if (!args.padding.empty()) {
-    std::printf("padding   %s: coefficients %s\n", padding_name(plan->spec.padding),
+    say("padding   %s: coefficients %s\n", padding_name(plan->spec.padding),
                 shape_to_string(c->shape()).c_str());
   }
-  std::printf("full round trip: max abs error %.3e (peak %.6g)\n", max_err, peak);
-  std::printf("%8s %12s %16s %16s %10s\n", "keep", "kept", "dropped_energy", "squared_error", "psnr_db");
+  say("full round trip: max abs error %.3e (peak %.6g)\n", max_err, peak);
+  say("%8s %12s %16s %16s %10s\n", "keep", "kept", "dropped_energy", "squared_error", "psnr_db");
   // Blocks along axis 0 stand in for the encoder's shards.
   const size_t blocks = x.rank() > 0 && x.shape()[0] > 0 ? x.shape()[0] : 1;
   const size_t per_block = c->size() / blocks;  // blocks >= 1 by construction
@@ -125,7 +144,7 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
     auto y = inverse(sparse, plan->spec, plan->wavelet, plan->impl, args.threads);
     if (!y) return about_file(args.input, y.error());
     const double err = squared_difference(x, *y);
-    std::printf("%8.4f %12llu %16.6e %16.6e %10.2f\n", keep, static_cast<unsigned long long>(sel->stats.kept),
+    say("%8.4f %12llu %16.6e %16.6e %10.2f\n", keep, static_cast<unsigned long long>(sel->stats.kept),
                 sel->stats.dropped_energy, err, psnr_db(err, peak, x.size()));
   }
   return ok_status();
@@ -133,17 +152,9 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
 
 }  // namespace
 
-Status run_forward(const CommonArgs& args, const std::string& output) {
-  auto x = read_npy(args.input);
-  if (!x) return x.error();
-  return std::visit([&](const auto& t) { return forward_typed(args, t, output); }, *x);
-}
+Status run_forward(const CommonArgs& args, const OutputArgs& out) { return run_transform(args, out, true); }
 
-Status run_inverse(const CommonArgs& args, const std::string& output) {
-  auto c = read_npy(args.input);
-  if (!c) return c.error();
-  return std::visit([&](const auto& t) { return inverse_typed(args, t, output); }, *c);
-}
+Status run_inverse(const CommonArgs& args, const OutputArgs& out) { return run_transform(args, out, false); }
 
 Status run_roundtrip(const CommonArgs& args, const std::vector<double>& keeps) {
   for (double k : keeps) {

@@ -20,10 +20,20 @@ struct CommonArgs {
   // requiring divisible lengths; empty = strict pywt-compatible mode.
   std::string padding;
   std::string periodic_axes;  // "3": axes never padded (need divisible lengths)
+  bool quiet = false;         // roundtrip: no report
 };
 
-Status run_forward(const CommonArgs& args, const std::string& output);
-Status run_inverse(const CommonArgs& args, const std::string& output);
+// Where forward/inverse write, and how.
+struct OutputArgs {
+  std::string path;
+  bool no_sync = false;  // skip the fsync before the rename
+  bool verbose = false;  // print read/transform/write seconds on stderr
+};
+
+// Each reads the input into one buffer, transforms it there (when no axis
+// is padded) and writes the result from that same buffer.
+Status run_forward(const CommonArgs& args, const OutputArgs& out);
+Status run_inverse(const CommonArgs& args, const OutputArgs& out);
 // Prints the report on stdout; keep_fractions each in (0, 1].
 Status run_roundtrip(const CommonArgs& args, const std::vector<double>& keep_fractions);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/cli/cli.h"
 #include "common/core/guarded_main.h"
 #include "common/wavelet/tool/dwt_commands.h"
 
@@ -15,7 +16,7 @@ void add_common(CLI::App* cmd, wtex::wavelet::tool::CommonArgs& a, const char* i
   cmd->add_option("--wavelet", a.wavelet, "db1 (haar), db2 or db4")->capture_default_str();
   cmd->add_option("--levels", a.levels, "decomposition levels on every chosen axis")->required();
   cmd->add_option("--axes", a.axes, "comma-separated axes to transform, e.g. 1,2,3 (default: all)");
-  cmd->add_option("--threads", a.threads, "worker threads (0: WTEX_THREADS or all cores)")->capture_default_str();
+  wtex::cli::add_threads(*cmd, a.threads);
   cmd->add_flag("--reference", a.reference, "use the plain reference transform instead of the fast one");
 }
 
@@ -27,16 +28,30 @@ static int run_tool(int argc, char** argv) {
       "Periodization mode; every chosen axis must be divisible by 2^levels.\n"
       "Coefficients use the in-place Mallat layout of pywt.coeffs_to_array(pywt.wavedecn(...))."};
   app.require_subcommand(1);
+  // -q/-v may come after the subcommand too.
+  app.fallthrough();
   wtex::wavelet::tool::CommonArgs args;
-  std::string output, keep_text = "0.01,0.05,0.25";
+  wtex::wavelet::tool::OutputArgs out;
+  std::string output_positional, keep_text = "0.01,0.05,0.25";
+  wtex::cli::Verbosity verbosity;
+  wtex::cli::add_version(app, "wtex-dwt");
+  wtex::cli::add_verbosity(app, verbosity, "roundtrip: print no report (the exit status only)",
+                           "print the version and the seconds spent reading, transforming and writing on stderr");
 
+  auto add_output = [&](CLI::App* cmd, const char* what) {
+    cmd->add_option("output", output_positional, std::string(what) + " (.npy); or -o");
+    wtex::cli::add_output(*cmd, out.path, std::string(what) + " (.npy), written atomically");
+    cmd->add_flag("--no-sync", out.no_sync,
+                  "do not fsync the output before renaming it into place (faster; a power cut may then leave an "
+                  "empty or old file, never a partial one at the path)");
+  };
   CLI::App* fwd = app.add_subcommand("forward", "IN.npy -> coefficient tensor OUT.npy (same dtype)");
   add_common(fwd, args, "input tensor (.npy)");
-  fwd->add_option("output", output, "coefficients (.npy)")->required();
+  add_output(fwd, "coefficients");
 
   CLI::App* inv = app.add_subcommand("inverse", "coefficient tensor -> reconstructed tensor (same dtype)");
   add_common(inv, args, "coefficients (.npy)");
-  inv->add_option("output", output, "reconstruction (.npy)")->required();
+  add_output(inv, "reconstruction");
 
   CLI::App* rt = app.add_subcommand("roundtrip", "transform, reconstruct and report errors when keeping a fraction "
                                                  "of the largest coefficients");
@@ -46,13 +61,20 @@ static int run_tool(int argc, char** argv) {
                  "zero|smooth: pad non-periodic axes to a multiple of 2^levels (default: require divisible lengths)");
   rt->add_option("--periodic-axes", args.periodic_axes, "with --padding: comma-separated axes never padded, e.g. 3");
 
-  CLI11_PARSE(app, argc, argv);
+  if (auto rc = wtex::cli::parse(app, "wtex-dwt", argc, argv)) return *rc;
+  wtex::cli::announce(verbosity, "wtex-dwt", args.threads);
+  out.verbose = verbosity.verbose;
+  args.quiet = verbosity.quiet;
 
   wtex::Status st = wtex::ok_status();
-  if (fwd->parsed()) {
-    st = wtex::wavelet::tool::run_forward(args, output);
-  } else if (inv->parsed()) {
-    st = wtex::wavelet::tool::run_inverse(args, output);
+  if (fwd->parsed() || inv->parsed()) {
+    if (!output_positional.empty() && !out.path.empty())
+      return wtex::cli::fail("wtex-dwt", "give the output once: as the second argument or with -o, not both");
+    if (out.path.empty()) out.path = output_positional;
+    if (out.path.empty()) return wtex::cli::fail("wtex-dwt", "an output file is required (-o OUT.npy)");
+    // Before the input is read and transformed.
+    if (auto problem = wtex::cli::output_problem(out.path)) return wtex::cli::fail("wtex-dwt", *problem);
+    st = fwd->parsed() ? wtex::wavelet::tool::run_forward(args, out) : wtex::wavelet::tool::run_inverse(args, out);
   } else {
     std::vector<double> keeps;
     std::stringstream ss(keep_text);
@@ -63,16 +85,12 @@ static int run_tool(int argc, char** argv) {
         keeps.push_back(std::stod(item, &used));
         if (used != item.size()) throw std::invalid_argument(item);
       } catch (const std::exception&) {
-        std::fprintf(stderr, "wtex-dwt: --keep: '%s' is not a comma-separated list of numbers\n", keep_text.c_str());
-        return 2;
+        return wtex::cli::fail("wtex-dwt", "--keep: '" + keep_text + "' is not a comma-separated list of numbers");
       }
     }
     st = wtex::wavelet::tool::run_roundtrip(args, keeps);
   }
-  if (!st.ok()) {
-    std::fprintf(stderr, "wtex-dwt: %s\n", st.error().message().c_str());
-    return 1;
-  }
+  if (!st.ok()) return wtex::cli::fail("wtex-dwt", st.error().message());
   return 0;
 }
 

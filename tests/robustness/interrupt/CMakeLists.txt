@@ -8,7 +8,7 @@ set_property(TARGET wtex_stop_shim PROPERTY COMPILE_OPTIONS "")
 set_property(TARGET wtex_stop_shim PROPERTY LINK_OPTIONS "")
 target_link_libraries(wtex_stop_shim PRIVATE ${CMAKE_DL_LIBS})
 
-wtex_add_test(test_robustness_interrupt SOURCES kill_test.cpp out_of_memory_test.cpp
+wtex_add_test(test_robustness_interrupt SOURCES kill_test.cpp out_of_memory_test.cpp signal_test.cpp
   LIBS wtex_container wtex_session nlohmann_json::nlohmann_json)
 target_compile_definitions(test_robustness_interrupt PRIVATE WTEX_STOP_SHIM="$<TARGET_FILE:wtex_stop_shim>")
 add_dependencies(test_robustness_interrupt wtex_stop_shim wtex-encode wtex-simulate)
