@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -41,6 +43,30 @@ CLI::Option* add_threads(CLI::App& app, int& threads) {
                                                   " (0: WTEX_THREADS if set, else all cores)")
       ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
+}
+
+namespace {
+
+// A validator accepting finite numbers for which `ok` holds.
+CLI::Validator number_check(bool (*ok)(double), const std::string& want, const std::string& name) {
+  return CLI::Validator(
+      [ok, want](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || !ok(v)) return "must be " + want + ", not '" + text + "'";
+        return "";
+      },
+      name);
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_check([](double v) { return v > 0; }, "a number above 0", "POSITIVE");
+}
+
+CLI::Validator non_negative_number() {
+  return number_check([](double v) { return v >= 0; }, "a number of at least 0", "NON-NEGATIVE");
 }
 
 namespace {
@@ -93,19 +119,21 @@ std::optional<std::string> output_problem(const std::string& path, bool is_folde
     if (st.ok()) return std::nullopt;
     return st.error().message();
   }
-  if (path.empty()) return "the output path is empty";
+  if (path.empty()) return "InvalidArgument: the output path is empty";
   std::error_code ec;
   const fs::path p = fs::absolute(fs::path(path), ec).lexically_normal();
-  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) return path + ": is a file; give the path of a folder to create";
-  if (fs::exists(p, ec) && !force) return path + ": already exists (pass --force to replace it)";
+  // The codes and the form of check_output_file's messages.
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+    return "InvalidArgument: " + path + ": is a file; give the path of a folder to create";
+  if (fs::exists(p, ec) && !force) return "InvalidArgument: " + path + ": already exists (pass --force to replace it)";
   // Missing parents are created with the folder: the nearest one that
   // exists must be a folder this process can write in.
   fs::path existing = p.parent_path();
   while (!existing.empty() && !fs::exists(existing, ec) && existing != existing.root_path())
     existing = existing.parent_path();
-  if (!fs::is_directory(existing, ec)) return path + ": " + existing.string() + " is not a folder";
+  if (!fs::is_directory(existing, ec)) return "Io: " + path + ": " + existing.string() + " is not a folder";
   if (::access(existing.c_str(), W_OK | X_OK) != 0)
-    return path + ": cannot write in " + existing.string() + ": " + std::strerror(errno);
+    return "Io: " + path + ": cannot write in " + existing.string() + ": " + std::strerror(errno);
   return std::nullopt;
 }
 

@@ -34,6 +34,11 @@ CLI::Option* add_force(CLI::App& app, bool& force, const std::string& help, cons
 void add_verbosity(CLI::App& app, Verbosity& v, const std::string& quiet_help, const std::string& verbose_help);
 CLI::Option* add_threads(CLI::App& app, int& threads);
 
+// Validators with short messages ("must be a number above 0, not '-5'")
+// rather than CLI11's ranges, which print the largest double in full.
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+
 // Parses argv. nullopt: go on. A value: the exit status to return now (0
 // after --help or --version, 1 after a parser error, printed as one line).
 std::optional<int> parse(CLI::App& app, const std::string& tool, int argc, char** argv);

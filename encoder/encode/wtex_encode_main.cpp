@@ -65,15 +65,15 @@ static int run_tool(int argc, char** argv) {
   auto* r = app.add_option("--ratio", ratio,
                            "budget: compression ratio R > 0 (raw 8-bit texel samples / container bytes without the "
                            "mesh); the default budget, 20, when no budget is given")
-                ->check(CLI::PositiveNumber);
+                ->check(wtex::cli::positive_number());
   auto* p = app.add_option("--psnr", psnr, "budget: PSNR target in dB (> 0) over the valid texel samples (met within --psnr-tolerance)")
-                ->check(CLI::PositiveNumber);
+                ->check(wtex::cli::positive_number());
   auto* c = app.add_option("--coefficients", coefficients, "budget: number of wavelet coefficients to keep (>= 0)")
-                ->check(CLI::NonNegativeNumber);
+                ->check(wtex::cli::non_negative_number());
   r->excludes(p)->excludes(c);
   p->excludes(c);
   app.add_option("--psnr-tolerance", o.search.psnr_tolerance_db, "allowed PSNR overshoot for --psnr, dB (> 0)")
-      ->check(CLI::PositiveNumber)
+      ->check(wtex::cli::positive_number())
       ->capture_default_str();
   app.add_option("--method", method,
                  "wavelet-texture | model-only | image-based | eigen-texture (per-triangle PCA baseline; --ratio or "

@@ -1,13 +1,19 @@
 #include "common/wavelet/tool/dwt_commands.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <span>
 
+#include "common/core/atomic_file.h"
 #include "common/tensor/npy.h"
 #include "common/wavelet/dwt.h"
+#include "common/wavelet/dwt_fast.h"
+#include "common/wavelet/dwt_reference.h"
 #include "common/wavelet/sparse_selection.h"
 
 namespace wtex::wavelet::tool {
@@ -79,8 +85,71 @@ Status transform_typed(const CommonArgs& args, Tensor<T> x, const OutputArgs& ou
   return ok_status();
 }
 
+// One anonymous mapping for a whole tensor, asking for huge pages: a 200 MB
+// tensor then takes about a hundred page faults instead of fifty thousand
+// (what a std::vector costs, zero-filled before the file is read over it).
+class TensorBuffer {
+ public:
+  explicit TensorBuffer(size_t bytes) : bytes_(std::max<size_t>(bytes, 1)) {
+    void* p = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();  // guarded_main reports it
+    ::madvise(p, bytes_, MADV_HUGEPAGE);          // a hint: without it, plain pages
+    data_ = static_cast<float*>(p);
+  }
+  ~TensorBuffer() { ::munmap(data_, bytes_); }
+  TensorBuffer(const TensorBuffer&) = delete;
+  TensorBuffer& operator=(const TensorBuffer&) = delete;
+  float* data() const { return data_; }
+
+ private:
+  size_t bytes_;
+  float* data_ = nullptr;
+};
+
+// float32 files of rank >= 1 (every file the encoder exchanges): read into
+// one buffer, transformed there, written from it.
+Status transform_float32_file(const CommonArgs& args, NpySliceReader& reader, const OutputArgs& out, bool is_forward,
+                              std::chrono::steady_clock::time_point t0) {
+  const Shape shape = reader.header().shape;
+  auto plan = make_plan(args, shape);
+  if (!plan) return plan.error();
+  const size_t count = reader.slices() * reader.slice_elements();
+  TensorBuffer buffer(count * sizeof(float));
+  WTEX_TRY(reader.read(0, reader.slices(), buffer.data()));
+  const double read_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (const std::vector<int>& levels : decomposition_passes(plan->spec.levels, plan->spec.decomposition)) {
+    Status st = ok_status();
+    if (plan->impl == Implementation::Reference)
+      st = is_forward ? forward_reference(buffer.data(), shape, levels, plan->wavelet)
+                      : inverse_reference(buffer.data(), shape, levels, plan->wavelet);
+    else
+      st = is_forward ? forward_fast(buffer.data(), shape, levels, plan->wavelet, args.threads)
+                      : inverse_fast(buffer.data(), shape, levels, plan->wavelet, args.threads);
+    if (!st) return about_file(args.input, st.error());
+  }
+  const double transform_s = seconds_since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  auto header = encode_npy_header(DType::Float32, shape, 1);
+  if (!header) return header.error();
+  AtomicFileWriter w(out.path);
+  WTEX_TRY(w.open());
+  WTEX_TRY(w.write(header->data(), header->size()));
+  WTEX_TRY(w.write(buffer.data(), count * sizeof(float)));
+  WTEX_TRY(w.commit(!out.no_sync));
+  if (out.verbose)
+    std::fprintf(stderr, "read %.3f s, transform %.3f s, write%s %.3f s\n", read_s, transform_s,
+                 out.no_sync ? " (no fsync)" : " + fsync", seconds_since(t2));
+  return ok_status();
+}
+
 Status run_transform(const CommonArgs& args, const OutputArgs& out, bool is_forward) {
   const auto t0 = std::chrono::steady_clock::now();
+  // The strict pywt mode never pads, so the coefficients fit the input's
+  // buffer; float64 and rank-0 files take the general path below.
+  auto reader = NpySliceReader::open(args.input);
+  if (reader) return transform_float32_file(args, *reader, out, is_forward, t0);
+  // Otherwise read_npy below reports a damaged file's error itself.
   auto x = read_npy(args.input);
   if (!x) return x.error();
   const double read_s = seconds_since(t0);

@@ -16,17 +16,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct ToolRun {
   int status = -1;
   std::string output;  // stdout + stderr
 };
 
 fs::path scratch() { return wtex_test::process_scratch("wtex_cli_conventions"); }
 
-Run run(const std::string& tool, const std::vector<std::string>& args) {
+ToolRun run(const std::string& tool, const std::vector<std::string>& args) {
   std::string cmd = wtex_test::program(tool).string();
   for (const std::string& a : args) cmd += " '" + a + "'";
-  Run r;
+  ToolRun r;
   r.status = wtex_test::run_program(cmd, scratch(), &r.output);
   return r;
 }
@@ -66,7 +66,7 @@ bool built(const Tool& t) { return fs::exists(wtex_test::program(t.name)); }
 TEST(CliConventions, VersionNamesToolVersionAndRevision) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
-    const Run r = run(t.name, {"--version"});
+    const ToolRun r = run(t.name, {"--version"});
     EXPECT_EQ(r.status, 0) << t.name << ": " << r.output;
     EXPECT_EQ(r.output.rfind(t.name + " " + WTEX_PROJECT_VERSION + " (git ", 0), 0u) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
@@ -81,7 +81,7 @@ TEST(CliConventions, UnknownOptionIsOneLineAndExitOne) {
     args.insert(args.end(), {"-o", (scratch() / "unused").string()});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
     args.push_back("--no-such-option");
-    const Run r = run(t.name, args);
+    const ToolRun r = run(t.name, args);
     EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
     EXPECT_EQ(r.output.rfind(t.name + ": ", 0), 0u) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
@@ -101,9 +101,10 @@ TEST(CliConventions, BadOutputPathIsRefusedBeforeTheInputsAreRead) {
     std::vector<std::string> args = t.before_output;
     args.insert(args.end(), {"-o", bad.string()});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
-    const Run r = run(t.name, args);
+    const ToolRun r = run(t.name, args);
     EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
-    EXPECT_EQ(r.output.rfind(t.name + ": " + bad.string() + ": is a ", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.rfind(t.name + ": ", 0), 0u) << r.output;
+    EXPECT_NE(r.output.find(bad.string() + ": is a "), std::string::npos) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
     // Nothing was written beside it.
     EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 0) << t.name;
@@ -116,7 +117,7 @@ TEST(CliConventions, NegativeThreadsAreRefused) {
     std::vector<std::string> args = t.before_output;
     args.insert(args.end(), {"-o", (scratch() / "x").string(), "--threads", "-1"});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
-    const Run r = run(t.name, args);
+    const ToolRun r = run(t.name, args);
     EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
     EXPECT_EQ(r.output.rfind(t.name + ": --threads", 0), 0u) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
@@ -126,13 +127,13 @@ TEST(CliConventions, NegativeThreadsAreRefused) {
 TEST(CliConventions, HelpListsTheCommonOptions) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
-    const Run top = run(t.name, {"--help"});
+    const ToolRun top = run(t.name, {"--help"});
     EXPECT_EQ(top.status, 0) << t.name;
     for (const char* o : {"--version", "-q,--quiet", "-v,--verbose"})
       EXPECT_NE(top.output.find(o), std::string::npos) << t.name << " lacks " << o;
     // -o lives on the subcommand of the tools that have them.
     const bool sub = t.name == "wtex-dwt" || t.name == "wtex-bench";
-    const Run help = sub ? run(t.name, {t.before_output[0], "--help"}) : top;
+    const ToolRun help = sub ? run(t.name, {t.before_output[0], "--help"}) : top;
     EXPECT_NE(help.output.find("-o,--output"), std::string::npos) << t.name << ": " << help.output;
   }
 }
@@ -142,29 +143,29 @@ TEST(CliConventions, EncodeRefusesNonsenseBudgetsAndNamesItsDefault) {
                                                  {"--ratio", "0"}, {"--ratio", "-3"}, {"--psnr", "-1"}}) {
     std::vector<std::string> args = {"missing-session", "-o", (scratch() / "x.wtex").string()};
     args.insert(args.end(), budget.begin(), budget.end());
-    const Run r = run("wtex-encode", args);
+    const ToolRun r = run("wtex-encode", args);
     EXPECT_EQ(r.status, 1) << budget[0] << " " << budget[1] << ": " << r.output;
-    EXPECT_EQ(r.output.rfind("wtex-encode: " + budget[0], 0), 0u) << r.output;
+    EXPECT_EQ(r.output.rfind("wtex-encode: " + budget[0] + ": must be a number", 0), 0u) << r.output;
     EXPECT_FALSE(fs::exists(scratch() / "x.wtex"));
   }
-  const Run help = run("wtex-encode", {"--help"});
+  const ToolRun help = run("wtex-encode", {"--help"});
   EXPECT_NE(help.output.find("the default budget, 20"), std::string::npos) << help.output;
 }
 
 TEST(CliConventions, ViewKeepsOutAsAliasAndCaptureOverwrite) {
   const fs::path folder = scratch() / "alias.png";
   fs::create_directories(folder);
-  const Run view = run("wtex-view", {"missing.wtex", "--headless", "--out", folder.string()});
+  const ToolRun view = run("wtex-view", {"missing.wtex", "--headless", "--out", folder.string()});
   EXPECT_EQ(view.status, 1) << view.output;
   EXPECT_NE(view.output.find(folder.string() + ": is a folder"), std::string::npos) << view.output;
   if (!fs::exists(wtex_test::program("wtex-capture"))) return;
   // --overwrite is --force: an existing session folder may then be replaced,
   // so the check goes on to the missing calibration.
-  const Run cap = run("wtex-capture", {"-o", folder.string(), "--overwrite", "--calibration", "missing.json",
+  const ToolRun cap = run("wtex-capture", {"-o", folder.string(), "--overwrite", "--calibration", "missing.json",
                                        "--mesh", "missing.gltf"});
   EXPECT_EQ(cap.status, 1) << cap.output;
   EXPECT_NE(cap.output.find("missing.json"), std::string::npos) << cap.output;
-  const Run refused = run("wtex-capture", {"-o", folder.string(), "--calibration", "missing.json", "--mesh", "m.gltf"});
+  const ToolRun refused = run("wtex-capture", {"-o", folder.string(), "--calibration", "missing.json", "--mesh", "m.gltf"});
   EXPECT_NE(refused.output.find("already exists (pass --force"), std::string::npos) << refused.output;
 }
 

@@ -139,3 +139,42 @@ TEST(DwtTool, RoundtripWithPaddingCropsAndNeverExceedsDroppedEnergy) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("axis 1 (length 13)"), std::string::npos) << r.output;
 }
+
+// -o is the second argument under another name; --no-sync writes the same
+// bytes; both forms at once are refused. float32 takes the in-place path,
+// float64 the general one: the inverse of each gives the input back.
+TEST(DwtTool, OutputOptionNoSyncAndBothPaths) {
+  test::TempDir dir("dwt_tool_output");
+  const auto in32 = dir / "x32.npy", in64 = dir / "x64.npy";
+  ASSERT_TRUE(write_npy(in32, test::random_tensor<float>({2, 8, 8, 4}, 3)).ok());
+  ASSERT_TRUE(write_npy(in64, test::random_tensor<double>({2, 8, 8, 4}, 3)).ok());
+  const std::string flags = " --levels 2 --axes 1,2,3";
+  auto read = [](const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  for (const auto& in : {in32, in64}) {
+    const auto a = dir / "a.npy", b = dir / "b.npy", back = dir / "back.npy";
+    ASSERT_EQ(test::run_command(test::wtex_dwt() + " forward " + in.string() + " " + a.string() + flags).exit_code, 0);
+    auto r = test::run_command(test::wtex_dwt() + " forward " + in.string() + " -o " + b.string() + " --no-sync -v" + flags);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("write (no fsync)"), std::string::npos) << r.output;
+    EXPECT_EQ(read(a), read(b));
+    ASSERT_EQ(test::run_command(test::wtex_dwt() + " inverse " + a.string() + " -o " + back.string() + flags).exit_code, 0);
+    auto x = read_npy(in), y = read_npy(back);
+    ASSERT_TRUE(x.ok() && y.ok());
+    std::visit(
+        [&](const auto& tx) {
+          using T = std::decay_t<decltype(tx)>;
+          const auto& ty = std::get<T>(*y);
+          ASSERT_EQ(tx.size(), ty.size());
+          for (size_t i = 0; i < tx.size(); ++i) ASSERT_NEAR(double(tx[i]), double(ty[i]), 1e-4) << i;
+        },
+        *x);
+  }
+  auto r = test::run_command(test::wtex_dwt() + " forward " + in32.string() + " " + (dir / "c.npy").string() + " -o " +
+                             (dir / "d.npy").string() + flags);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("not both"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.npy") || std::filesystem::exists(dir / "d.npy"));
+}
