@@ -18,8 +18,8 @@ const char* g_tool = "wtex";
 // temporary files.
 void on_signal(int sig) {
   remove_pending_temp_files();
-  const char* what = sig == SIGINT ? ": interrupted (SIGINT); the temporary output was removed\n"
-                                   : ": terminated (SIGTERM); the temporary output was removed\n";
+  const char* what = sig == SIGINT ? ": interrupted (SIGINT); no output written (temporary files removed)\n"
+                                   : ": terminated (SIGTERM); no output written (temporary files removed)\n";
   ssize_t ignored = ::write(2, g_tool, std::strlen(g_tool));
   ignored = ::write(2, what, std::strlen(what));
   (void)ignored;

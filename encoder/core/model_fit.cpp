@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/core/parallel.h"
+#include "common/core/progress_bar.h"
 #include "encoder/core/lambert_fit.h"
 #include "encoder/core/specular_fit.h"
 
@@ -50,7 +51,8 @@ SpecularProblem concatenate(std::vector<SpecularProblem>& per_face) {
 
 // Accumulates the Lambert normal equations of every texel and a
 // deterministic subsample of lobe observations, from shadow-free samples.
-Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, int threads) {
+Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, int threads,
+                                const ProgressFn& progress) {
   FitData fit;
   const size_t faces = s.geometry.atlas.faces;
   const size_t per = s.geometry.atlas.texels_per_patch();
@@ -61,11 +63,14 @@ Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, in
   const uint32_t keep_below = static_cast<uint32_t>(keep_fraction * 4294967295.0);
   std::vector<SpecularProblem> per_face(faces);
   const bool want_specular = o.specular != SpecularModel::None;
+  ProgressCounter counter(faces, [&progress](size_t d, size_t t) {
+    if (progress) progress("fit samples", d, t);
+  });
   WTEX_TRY(wtex::parallel_for_status(
       faces,
       [&](size_t b, size_t e) -> Status {
         ObservationGeometry geo;
-        for (size_t f = b; f < e; ++f)
+        for (size_t f = b; f < e; ++f) {
           WTEX_TRY(samples.visit(f, [&](const CachedSample& c) {
             if (!c.shadow_free) return;
             const size_t gi = f * per + c.texel;
@@ -78,9 +83,12 @@ Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, in
               return;
             add_specular_sample(c, geo, per_face[f]);
           }));
+          counter.add();
+        }
         return ok_status();
       },
       threads));
+  counter.finish();
   fit.specular = concatenate(per_face);
   return fit;
 }
@@ -95,11 +103,11 @@ FittedModel empty_model(const SampledSession& session) {
 }
 
 Result<FittedModel> fit_reflection_model(const SampledSession& in, const FitOptions& o, int threads,
-                                         EncodeReport& report) {
+                                         EncodeReport& report, const ProgressFn& progress) {
   FittedModel model;
   model.lobe.model = o.specular;
   model.lobe.eta = o.fresnel_ior;
-  auto gathered = gather_fit_data(in, o, threads);
+  auto gathered = gather_fit_data(in, o, threads, progress);
   if (!gathered.ok()) return gathered.error();
   const FitData& fit = gathered.value();
   std::vector<LambertTexel> texels(in.geometry.position.size());
@@ -114,7 +122,11 @@ Result<FittedModel> fit_reflection_model(const SampledSession& in, const FitOpti
   if (model.lobe.model != SpecularModel::None) {
     SpecularFitOptions so;
     so.max_iterations = o.iterations;
+    // One step: the iterations report nothing finer, but the line shows
+    // that the fit runs and what it took.
+    if (progress) progress("fit lobe", 0, 1);
     report.specular = fit_specular(fit.specular, so);
+    if (progress) progress("fit lobe", 1, 1);
     model.lobe.ks = glm::vec3(report.specular.ks);
     model.lobe.sigma = static_cast<float>(report.specular.sigma);
     if (!report.specular.has_specular) model.lobe.model = SpecularModel::None;

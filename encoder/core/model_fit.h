@@ -26,8 +26,9 @@ FittedModel empty_model(const SampledSession& session);
 
 // Fits the albedo of every texel (unmeasured texels filled from their patch)
 // and the global lobe; reports the lobe fit and the filled texel count.
-// Io when a streamed store cannot be read.
+// Io when a streamed store cannot be read. `progress` hears "fit samples"
+// per face and "fit lobe" before and after the lobe's iterations.
 Result<FittedModel> fit_reflection_model(const SampledSession& session, const FitOptions& options, int threads,
-                                         EncodeReport& report);
+                                         EncodeReport& report, const ProgressFn& progress = {});
 
 }  // namespace wtex::encoder

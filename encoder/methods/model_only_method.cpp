@@ -22,7 +22,7 @@ std::unique_ptr<Method> ModelOnlyMethod::create(const EncodeOptions& options) {
 
 Result<FittedModel> ModelOnlyMethod::fit(const StageContext& ctx) {
   StageClock clock(ctx.report, "fit");
-  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report);
+  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report, ctx.observer.progress);
 }
 
 Result<ContainerParts> ModelOnlyMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {

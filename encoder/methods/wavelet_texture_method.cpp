@@ -12,7 +12,7 @@ std::unique_ptr<Method> WaveletTextureMethod::create(const EncodeOptions& option
 
 Result<FittedModel> WaveletTextureMethod::fit(const StageContext& ctx) {
   StageClock clock(ctx.report, "fit");
-  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report);
+  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report, ctx.observer.progress);
 }
 
 Result<ContainerParts> WaveletTextureMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {
