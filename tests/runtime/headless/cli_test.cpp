@@ -37,6 +37,9 @@ TEST(WtexView, WritesPngAndTimingsWithoutValidationMessages) {
   EXPECT_GT(j["decode_ms_median"].get<double>(), 0.0);
   EXPECT_NE(j["device"].get<std::string>().find("llvmpipe"), std::string::npos);
   EXPECT_EQ(j["frame_format"].get<std::string>(), "half");
+  EXPECT_EQ(j["schema"]["name"], "wtex-view-timings");
+  EXPECT_EQ(j["tool"]["name"], "wtex-view");
+  EXPECT_TRUE(j.contains("decode_path"));
 }
 
 TEST(WtexView, StagedFrameOfAKilledRunIsRemoved) {

@@ -126,6 +126,16 @@ TEST(WindowXvfb, ScriptedSessionMatchesHeadlessWithoutValidationMessages) {
   ASSERT_EQ(win.width, kSize);
   ASSERT_EQ(win.height, kSize);
   EXPECT_GE(psnr(win, ref), 45.0);
+  // Both say they hold sRGB codes: an sRGB chunk and no linear gAMA, which
+  // made viewers show the window's screenshots washed out.
+  for (const fs::path& shot : {d / "view3.png", headless}) {
+    std::ifstream in(shot, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(bytes.find("sRGB"), std::string::npos) << shot;
+    EXPECT_EQ(bytes.find("gAMA"), std::string::npos) << shot;
+  }
+  EXPECT_EQ(r.timings["schema"]["name"], "wtex-view-timings");
+  EXPECT_TRUE(r.timings.contains("frame_ms_median") && r.timings.contains("decode_ms_median"));
   // The same view after the bad file: the old container is still shown.
   EXPECT_GE(psnr(png(d / "after_bad_plain.png"), ref), 45.0);
   // The overlay screenshot has the panel on it, and after the bad file its
