@@ -100,7 +100,12 @@ TEST(CaptureErrors, UnwritableOutputFolder) {
   for (const fs::path& out : outs) {
     std::string log;
     EXPECT_NE(run(capture_args("yuyv", out, "yuyv", 0), &log), 0) << out;
-    EXPECT_NE(log.find("cannot create the capture folder"), std::string::npos) << log;
+    // Refused by the check of the output before the work (a path through
+    // a file, a folder it cannot write in) or when the folder is created.
+    const bool named = log.find("cannot create the capture folder") != std::string::npos ||
+                       log.find(out.string() + ": " + out.parent_path().string() + " is not a folder") != std::string::npos ||
+                       log.find("cannot write in") != std::string::npos;
+    EXPECT_TRUE(named) << log;
     EXPECT_FALSE(fs::exists(out));
   }
   if (fs::exists(ro)) fs::permissions(ro, fs::perms::owner_all);
