@@ -94,7 +94,8 @@ TEST(EncodeBadInput, OutputPathAndBudgetAreCheckedBeforeTheSessionIsRead) {
                 &log),
             1);
   EXPECT_NE(log.find("no_such does not exist"), std::string::npos) << log;
-  expect_clean_failure(s, "--ratio 0", "--ratio must be positive");
+  expect_clean_failure(s, "--ratio 0", "--ratio: must be a number above 0");
+  expect_clean_failure(s, "--coefficients -5", "--coefficients: must be a number of at least 0");
 }
 
 TEST(EncodeBadInput, MissingSessionFolder) {
