@@ -108,6 +108,7 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
   wtex::cli::add_verbosity(app, verbosity, "no progress output", "print every step of the budget search on stderr");
   if (auto rc = wtex::cli::parse(app, "wtex-encode", argc, argv)) return *rc;
+  wtex::cli::announce(verbosity, "wtex-encode", o.threads);
 
   auto fail = [](const std::string& msg) { return wtex::cli::fail("wtex-encode", msg); };
   // The outputs' paths, before minutes of work.

@@ -124,6 +124,21 @@ TEST(CliConventions, NegativeThreadsAreRefused) {
   }
 }
 
+// -v names the build before anything else; the run then fails on the
+// missing input, as it would without -v.
+TEST(CliConventions, VerboseNamesTheBuildFirst) {
+  for (const Tool& t : tools()) {
+    if (!built(t)) continue;
+    std::vector<std::string> args = t.before_output;
+    args.insert(args.end(), {"-o", (scratch() / "verbose-out").string(), "-v"});
+    args.insert(args.end(), t.after_output.begin(), t.after_output.end());
+    const ToolRun r = run(t.name, args);
+    EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
+    EXPECT_EQ(r.output.rfind(t.name + " " + WTEX_PROJECT_VERSION + " (git ", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.find("worker threads") != std::string::npos, t.has_threads) << r.output;
+  }
+}
+
 TEST(CliConventions, HelpListsTheCommonOptions) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
