@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -70,6 +71,22 @@ struct EncodeObserver {
   void report_trace(const std::string& line) const {
     if (trace) trace(line);
   }
+};
+
+// A stage with no finer progress, shown as one step: (0, 1) when it starts
+// and (1, 1) when it ends, so that its line says it runs and what it took.
+class ProgressStep {
+ public:
+  ProgressStep(const EncodeObserver& observer, std::string stage) : observer_(observer), stage_(std::move(stage)) {
+    observer_.report_progress(stage_, 0, 1);
+  }
+  ~ProgressStep() { observer_.report_progress(stage_, 1, 1); }
+  ProgressStep(const ProgressStep&) = delete;
+  ProgressStep& operator=(const ProgressStep&) = delete;
+
+ private:
+  const EncodeObserver& observer_;
+  std::string stage_;
 };
 
 }  // namespace wtex::encoder

@@ -17,6 +17,7 @@ Result<ContainerParts> ImageBasedMethod::code_parameters(const StageContext& ctx
   if (!t.ok()) return t.error();
   transform_ = std::move(t.value());
   StageClock clock(ctx.report, "code parameters");
+  const ProgressStep step(ctx.observer, "code parameters");
   return ParameterCoder(ctx.session, options_, false, &*transform_).code(model, options_.search.albedo_step);
 }
 

@@ -27,6 +27,7 @@ Result<FittedModel> ModelOnlyMethod::fit(const StageContext& ctx) {
 
 Result<ContainerParts> ModelOnlyMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {
   StageClock clock(ctx.report, "code parameters");
+  const ProgressStep step(ctx.observer, "code parameters");
   const ParameterCoder coder(ctx.session, options_, true, nullptr);
   const bool size_by_step =
       options_.storage == Storage::Compact && options_.budget.kind == Budget::Kind::Ratio && !(options_.search.albedo_step > 0);

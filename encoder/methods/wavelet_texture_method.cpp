@@ -20,6 +20,7 @@ Result<ContainerParts> WaveletTextureMethod::code_parameters(const StageContext&
   if (!t.ok()) return t.error();
   transform_ = std::move(t.value());
   StageClock clock(ctx.report, "code parameters");
+  const ProgressStep step(ctx.observer, "code parameters");
   coder_.emplace(ctx.session, options_, true, &*transform_);
   return coder_->code(model, options_.search.albedo_step);
 }
