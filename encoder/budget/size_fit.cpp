@@ -22,6 +22,20 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
   return lo * std::pow(hi / lo, 1.0 - kept_share);
 }
 
+namespace {
+
+// A container build, reported as one progress step.
+Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch& search) {
+  const int level = parts.contents.coefficients ? parts.contents.coefficients->zstd_level : 0;
+  const std::string stage = "container build (zstd " + std::to_string(level) + ")";
+  if (search.progress) search.progress(stage, 0, 1);
+  auto built = build_container_bytes(parts);
+  if (search.progress) search.progress(stage, 1, 1);
+  return built;
+}
+
+}  // namespace
+
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                const SizeSearch& search, int& iterations, double* bytes_per_coefficient,
                                SizeSearchCalibration* calibration) {
@@ -58,10 +72,10 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     if (calibration) {
       if (!(calibration->file_over_search > 0)) {
         // First build of the encode: measure the level factor on it.
-        auto at_file = build_container_bytes(trial);
+        auto at_file = build_shown(trial, search);
         if (!at_file.ok()) return at_file.error();
         trial.contents.coefficients->zstd_level = kSearchZstdLevel;
-        auto at_search = build_container_bytes(trial);
+        auto at_search = build_shown(trial, search);
         if (!at_search.ok()) return at_search.error();
         const double search_bytes = static_cast<double>(at_search->file.size() - at_search->mesh_bytes);
         // search_bytes > 0: the container has a header and sections.
@@ -71,7 +85,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       }
       trial.contents.coefficients->zstd_level = kSearchZstdLevel;
     }
-    auto built = build_container_bytes(trial);
+    auto built = build_shown(trial, search);
     if (!built.ok()) return built.error();
     const uint64_t bytes = built->file.size() - built->mesh_bytes;
     room = target_bytes - fixed;
@@ -133,7 +147,7 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
       return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");
     const uint64_t search_bytes = fit.container_bytes;
     fit.parts.contents.coefficients->zstd_level = calibration.file_level;
-    auto built = build_container_bytes(fit.parts);
+    auto built = build_shown(fit.parts, search);
     if (!built.ok()) return built.error();
     const uint64_t bytes = built->file.size() - built->mesh_bytes;
     const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > 0 (checked by the caller)

@@ -47,12 +47,14 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
 // not land in the tolerance. Adds the passes it ran to `iterations`.
 // `bytes_per_coefficient`, when given and > 0, seeds the first request and
 // receives the cost measured on the last try (for the next albedo step).
-// `trace` gets one line per build.
+// `trace` gets one line per build; `progress` sees each build as one step
+// ("container build (zstd N)"): a build at the file's level takes seconds.
 struct SizeSearch {
   double target_bytes = 0;
   double size_tolerance = 0.03;
   CoefficientCoding coding;
   TraceFn trace;
+  ProgressFn progress;
 };
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                const SizeSearch& search, int& iterations, double* bytes_per_coefficient = nullptr,

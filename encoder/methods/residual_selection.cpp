@@ -39,7 +39,7 @@ Result<Selected> solve_budget(const StageContext& ctx, const ResidualJob& job, c
     p.histogram = &hist;
     p.ratio = o.budget.value;
     p.size = {static_cast<double>(report.raw_bytes) / o.budget.value, o.search.size_tolerance, coding,
-              ctx.observer.trace};
+              ctx.observer.trace, ctx.observer.progress};
     p.albedo_steps = job.has_albedo ? albedo_step_candidates(o.search.albedo_step) : std::vector<float>{0.0f};
     p.first_step = first_albedo_step(p.albedo_steps);
     p.has_albedo = job.has_albedo;
