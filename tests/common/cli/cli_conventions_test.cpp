@@ -185,3 +185,18 @@ TEST(CliConventions, ViewKeepsOutAsAliasAndCaptureOverwrite) {
 }
 
 }  // namespace
+
+namespace {
+
+// An existing session folder: refused, naming the flag that replaces it
+// (it once said "pass overwrite").
+TEST(CliConventions, SimulateRefusesAnExistingFolderNamingForce) {
+  const fs::path dir = scratch() / "existing-session";
+  fs::create_directories(dir);
+  const ToolRun r = run("wtex-simulate", {"missing-scene.json", "-o", dir.string()});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(dir.string() + ": already exists (pass --force to replace it)"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
