@@ -13,7 +13,7 @@ target_link_libraries(wtex_core PUBLIC Threads::Threads)
 # installed (the public ones are in sdk/include, docs/embedding.md).
 target_include_directories(wtex_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
-foreach(part json tensor wavelet container decode baselines image mesh raycast brdf session)
+foreach(part cli json tensor wavelet container decode baselines image mesh raycast brdf session)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

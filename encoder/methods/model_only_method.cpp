@@ -22,11 +22,12 @@ std::unique_ptr<Method> ModelOnlyMethod::create(const EncodeOptions& options) {
 
 Result<FittedModel> ModelOnlyMethod::fit(const StageContext& ctx) {
   StageClock clock(ctx.report, "fit");
-  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report);
+  return fit_reflection_model(ctx.session, options_.fit, options_.threads, ctx.report, ctx.observer.progress);
 }
 
 Result<ContainerParts> ModelOnlyMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {
   StageClock clock(ctx.report, "code parameters");
+  const ProgressStep step(ctx.observer, "code parameters");
   const ParameterCoder coder(ctx.session, options_, true, nullptr);
   const bool size_by_step =
       options_.storage == Storage::Compact && options_.budget.kind == Budget::Kind::Ratio && !(options_.search.albedo_step > 0);

@@ -1,12 +1,19 @@
 #include "common/wavelet/tool/dwt_commands.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <span>
 
+#include "common/core/atomic_file.h"
 #include "common/tensor/npy.h"
 #include "common/wavelet/dwt.h"
+#include "common/wavelet/dwt_fast.h"
+#include "common/wavelet/dwt_reference.h"
 #include "common/wavelet/sparse_selection.h"
 
 namespace wtex::wavelet::tool {
@@ -55,22 +62,99 @@ Result<Plan> make_plan(const CommonArgs& args, const Shape& shape) {
   return Plan{*w, *spec, args.reference ? Implementation::Reference : Implementation::Fast};
 }
 
-template <typename T>
-Status forward_typed(const CommonArgs& args, const Tensor<T>& x, const std::string& output) {
-  auto plan = make_plan(args, x.shape());
-  if (!plan) return plan.error();
-  auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
-  if (!c) return about_file(args.input, c.error());
-  return write_npy(output, *c);
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The input tensor is moved in, so the transform runs in its memory and the
+// output is written from it: one buffer the size of the tensor.
 template <typename T>
-Status inverse_typed(const CommonArgs& args, const Tensor<T>& c, const std::string& output) {
-  auto plan = make_plan(args, c.shape());
+Status transform_typed(const CommonArgs& args, Tensor<T> x, const OutputArgs& out, bool is_forward, double read_s) {
+  auto plan = make_plan(args, x.shape());
   if (!plan) return plan.error();
-  auto x = inverse(c, plan->spec, plan->wavelet, plan->impl, args.threads);
-  if (!x) return about_file(args.input, x.error());
-  return write_npy(output, *x);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto y = is_forward ? forward(std::move(x), plan->spec, plan->wavelet, plan->impl, args.threads)
+                      : inverse(std::move(x), plan->spec, plan->wavelet, plan->impl, args.threads);
+  if (!y) return about_file(args.input, y.error());
+  const double transform_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  WTEX_TRY(write_npy(out.path, *y, !out.no_sync));
+  if (out.verbose)
+    std::fprintf(stderr, "read %.3f s, transform %.3f s, write%s %.3f s\n", read_s, transform_s,
+                 out.no_sync ? " (no fsync)" : " + fsync", seconds_since(t1));
+  return ok_status();
+}
+
+// One anonymous mapping for a whole tensor, asking for huge pages: a 200 MB
+// tensor then takes about a hundred page faults instead of fifty thousand
+// (what a std::vector costs, zero-filled before the file is read over it).
+class TensorBuffer {
+ public:
+  explicit TensorBuffer(size_t bytes) : bytes_(std::max<size_t>(bytes, 1)) {
+    void* p = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();  // guarded_main reports it
+    ::madvise(p, bytes_, MADV_HUGEPAGE);          // a hint: without it, plain pages
+    data_ = static_cast<float*>(p);
+  }
+  ~TensorBuffer() { ::munmap(data_, bytes_); }
+  TensorBuffer(const TensorBuffer&) = delete;
+  TensorBuffer& operator=(const TensorBuffer&) = delete;
+  float* data() const { return data_; }
+
+ private:
+  size_t bytes_;
+  float* data_ = nullptr;
+};
+
+// float32 files of rank >= 1 (every file the encoder exchanges): read into
+// one buffer, transformed there, written from it.
+Status transform_float32_file(const CommonArgs& args, NpySliceReader& reader, const OutputArgs& out, bool is_forward,
+                              std::chrono::steady_clock::time_point t0) {
+  const Shape shape = reader.header().shape;
+  auto plan = make_plan(args, shape);
+  if (!plan) return plan.error();
+  const size_t count = reader.slices() * reader.slice_elements();
+  TensorBuffer buffer(count * sizeof(float));
+  WTEX_TRY(reader.read(0, reader.slices(), buffer.data()));
+  const double read_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (const std::vector<int>& levels : decomposition_passes(plan->spec.levels, plan->spec.decomposition)) {
+    Status st = ok_status();
+    if (plan->impl == Implementation::Reference)
+      st = is_forward ? forward_reference(buffer.data(), shape, levels, plan->wavelet)
+                      : inverse_reference(buffer.data(), shape, levels, plan->wavelet);
+    else
+      st = is_forward ? forward_fast(buffer.data(), shape, levels, plan->wavelet, args.threads)
+                      : inverse_fast(buffer.data(), shape, levels, plan->wavelet, args.threads);
+    if (!st) return about_file(args.input, st.error());
+  }
+  const double transform_s = seconds_since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  auto header = encode_npy_header(DType::Float32, shape, 1);
+  if (!header) return header.error();
+  AtomicFileWriter w(out.path);
+  WTEX_TRY(w.open());
+  WTEX_TRY(w.write(header->data(), header->size()));
+  WTEX_TRY(w.write(buffer.data(), count * sizeof(float)));
+  WTEX_TRY(w.commit(!out.no_sync));
+  if (out.verbose)
+    std::fprintf(stderr, "read %.3f s, transform %.3f s, write%s %.3f s\n", read_s, transform_s,
+                 out.no_sync ? " (no fsync)" : " + fsync", seconds_since(t2));
+  return ok_status();
+}
+
+Status run_transform(const CommonArgs& args, const OutputArgs& out, bool is_forward) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // The strict pywt mode never pads, so the coefficients fit the input's
+  // buffer; float64 and rank-0 files take the general path below.
+  auto reader = NpySliceReader::open(args.input);
+  if (reader) return transform_float32_file(args, *reader, out, is_forward, t0);
+  // Otherwise read_npy below reports a damaged file's error itself.
+  auto x = read_npy(args.input);
+  if (!x) return x.error();
+  const double read_s = seconds_since(t0);
+  return std::visit(
+      [&](auto& t) { return transform_typed(args, std::move(t), out, is_forward, read_s); }, *x);
 }
 
 template <typename T>
@@ -85,6 +169,10 @@ double squared_difference(const Tensor<T>& a, const Tensor<T>& b) {
 
 template <typename T>
 Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::vector<double>& keeps) {
+  // --quiet: the exit status only.
+  auto say = [&](const char* format, auto... values) {
+    if (!args.quiet) std::printf(format, values...);
+  };
   auto plan = make_plan(args, x.shape());
   if (!plan) return plan.error();
   auto c = forward(x, plan->spec, plan->wavelet, plan->impl, args.threads);
@@ -102,16 +190,16 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
     if (!axes.empty()) axes += ',';
     axes += std::to_string(a);
   }
-  std::printf("input     %s\n", args.input.c_str());
-  std::printf("shape     %s %s\n", shape_to_string(x.shape()).c_str(), sizeof(T) == 4 ? "float32" : "float64");
-  std::printf("transform %s, %d level(s) on axes %s, periodization, %s implementation\n", wavelet_name(plan->wavelet),
+  say("input     %s\n", args.input.c_str());
+  say("shape     %s %s\n", shape_to_string(x.shape()).c_str(), sizeof(T) == 4 ? "float32" : "float64");
+  say("transform %s, %d level(s) on axes %s, periodization, %s implementation\n", wavelet_name(plan->wavelet),
               args.levels, axes.c_str(), args.reference ? "reference" : "fast");
   if (!args.padding.empty()) {
-    std::printf("padding   %s: coefficients %s\n", padding_name(plan->spec.padding),
+    say("padding   %s: coefficients %s\n", padding_name(plan->spec.padding),
                 shape_to_string(c->shape()).c_str());
   }
-  std::printf("full round trip: max abs error %.3e (peak %.6g)\n", max_err, peak);
-  std::printf("%8s %12s %16s %16s %10s\n", "keep", "kept", "dropped_energy", "squared_error", "psnr_db");
+  say("full round trip: max abs error %.3e (peak %.6g)\n", max_err, peak);
+  say("%8s %12s %16s %16s %10s\n", "keep", "kept", "dropped_energy", "squared_error", "psnr_db");
   // Blocks along axis 0 stand in for the encoder's shards.
   const size_t blocks = x.rank() > 0 && x.shape()[0] > 0 ? x.shape()[0] : 1;
   const size_t per_block = c->size() / blocks;  // blocks >= 1 by construction
@@ -125,7 +213,7 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
     auto y = inverse(sparse, plan->spec, plan->wavelet, plan->impl, args.threads);
     if (!y) return about_file(args.input, y.error());
     const double err = squared_difference(x, *y);
-    std::printf("%8.4f %12llu %16.6e %16.6e %10.2f\n", keep, static_cast<unsigned long long>(sel->stats.kept),
+    say("%8.4f %12llu %16.6e %16.6e %10.2f\n", keep, static_cast<unsigned long long>(sel->stats.kept),
                 sel->stats.dropped_energy, err, psnr_db(err, peak, x.size()));
   }
   return ok_status();
@@ -133,17 +221,9 @@ Status roundtrip_typed(const CommonArgs& args, const Tensor<T>& x, const std::ve
 
 }  // namespace
 
-Status run_forward(const CommonArgs& args, const std::string& output) {
-  auto x = read_npy(args.input);
-  if (!x) return x.error();
-  return std::visit([&](const auto& t) { return forward_typed(args, t, output); }, *x);
-}
+Status run_forward(const CommonArgs& args, const OutputArgs& out) { return run_transform(args, out, true); }
 
-Status run_inverse(const CommonArgs& args, const std::string& output) {
-  auto c = read_npy(args.input);
-  if (!c) return c.error();
-  return std::visit([&](const auto& t) { return inverse_typed(args, t, output); }, *c);
-}
+Status run_inverse(const CommonArgs& args, const OutputArgs& out) { return run_transform(args, out, false); }
 
 Status run_roundtrip(const CommonArgs& args, const std::vector<double>& keeps) {
   for (double k : keeps) {
