@@ -1,4 +1,4 @@
-# wtex-view: the Vulkan runtime (headless for now) and its library.
+# wtex-view: the Vulkan runtime (headless and in a window) and its library.
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
 find_program(WTEX_GLSLANG glslangValidator REQUIRED)
@@ -51,6 +51,10 @@ add_custom_target(wtex_shaders DEPENDS ${wtex_shader_headers})
 # usable by tools that must not link Vulkan.
 add_library(wtex_runtime_cpu STATIC
   view_setup.cpp
+  axis_point.cpp
+  axis_sweep.cpp
+  frame_governor.cpp
+  frame_upscale.cpp
   synthesis_table.cpp
   sample_synthesis.cpp
   patch_culling.cpp
@@ -77,6 +81,8 @@ add_library(wtex_runtime STATIC
   headless_presenter.cpp
   headless_frames.cpp
   viewer.cpp
+  texel_patch_frame.cpp
+  texel_frames.cpp
 )
 add_dependencies(wtex_runtime wtex_shaders)
 target_include_directories(wtex_runtime PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

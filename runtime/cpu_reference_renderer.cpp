@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "common/decode/block_decoder.h"
+#include "common/decode/point_decoder.h"
 #include "common/decode/decoded_parameters.h"
 #include "common/decode/patch_lookup.h"
 #include "common/decode/point_light_shading.h"
@@ -44,6 +45,32 @@ Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerV
         for (const decode::GridWeight& w : weights) v += w.weight * t.value()[(size_t(x) * m + y) * samples + w.flat_index];
         atlas[(size_t(info.channel) * H + (o.y + y)) * W + (o.x + x)] = static_cast<float>(v);
       }
+  }
+  return atlas;
+}
+
+Result<std::vector<float>> decode_residual_atlas_at_point_cpu(const container::ContainerView& c,
+                                                              const std::vector<double>& positions, double budget) {
+  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  std::vector<float> atlas(size_t(3) * W * H, 0.0f);
+  if (!c.coefficients) return atlas;
+  const container::CoefficientsView& cv = *c.coefficients;
+  auto dec = decode::PointDecoder::make(cv);
+  if (!dec) return dec.error();
+  if (dec->patch_x() != m || dec->patch_y() != m)
+    return make_error(ErrorCode::InvalidData, "coefficient blocks are not the atlas's " + std::to_string(m) + "x" +
+                                                  std::to_string(m) + " patches");
+  auto rows = dec->rows_at(c.metadata.sampling_axes, positions);
+  if (!rows) return rows.error();
+  for (size_t b = 0; b < cv.block_count(); ++b) {
+    const container::BlockInfo info = cv.block(b);
+    if (info.channel >= 3 || info.face >= c.atlas.face_count()) continue;
+    auto t = dec->decode(cv, b, rows.value(), budget);
+    if (!t) return t.error();
+    const container::PatchOrigin o = c.atlas.origins[info.face];
+    for (uint32_t x = 0; x < m; ++x)
+      for (uint32_t y = 0; y < m; ++y)
+        atlas[(size_t(info.channel) * H + (o.y + y)) * W + (o.x + x)] = t.value()[size_t(x) * m + y];
   }
   return atlas;
 }

@@ -29,5 +29,12 @@ Result<CpuRender> render_cpu_reference(const container::ContainerView& c, const 
 // width*height floats (the layout the GPU decode writes). Texels of no face are 0.
 Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerView& c,
                                                      const std::vector<decode::GridWeight>& weights, double budget);
+// The same atlas at a point of the sampling grid (one position per axis, in
+// the axes' units) decoded with the point decoder (common/decode/point_decoder.h:
+// per axis the 1-D synthesis rows blended at the position, their product
+// per entry), independently of the interpolation weights the GPU gets.
+// Separable blocks only (InvalidArgument otherwise).
+Result<std::vector<float>> decode_residual_atlas_at_point_cpu(const container::ContainerView& c,
+                                                              const std::vector<double>& positions, double budget);
 
 }  // namespace wtex::runtime

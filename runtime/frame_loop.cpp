@@ -26,7 +26,7 @@ Status run_frame_loop(FrameSource& source, Presenter& presenter) {
     const FramePlan& p = *plan.value();
     if (p.viewer && p.view) {
       const auto start = Clock::now();
-      const Result<FrameTimings> t = p.viewer->render(*p.view);
+      const Result<FrameTimings> t = p.viewer->render(*p.view, p.resolution_scale);
       WTEX_TRY(source.rendered(t, ms_since(start)));
     }
     auto frame = source.compose_frame();

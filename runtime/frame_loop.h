@@ -20,6 +20,7 @@ namespace wtex::runtime {
 struct FramePlan {
   Viewer* viewer = nullptr;       // renders `view`; null: nothing to render this frame
   std::optional<ViewSetup> view;  // nullopt: the viewer's last frame stays as it is
+  double resolution_scale = 1.0;  // the frame-time governor's (runtime/frame_governor.h)
 };
 
 class FrameSource {

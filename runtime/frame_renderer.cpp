@@ -1,6 +1,10 @@
 #include "runtime/frame_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+
+#include "runtime/frame_upscale.h"
 
 #include "common/container/float16.h"
 #include "runtime/pipeline_util.h"
@@ -49,6 +53,8 @@ Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx,
 Status FrameRenderer::create_targets(uint32_t width, uint32_t height) {
   width_ = width;
   height_ = height;
+  scaled_w_ = width;
+  scaled_h_ = height;
   auto c = create_image(ctx_,
                         {width, height, 1, color_format_,
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
@@ -269,10 +275,11 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &cba;
-  // The scissor is the frame's render area (record()).
-  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_SCISSOR};
+  // The scissor is the frame's render area and the viewport its scaled
+  // size (record()).
+  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_VIEWPORT};
   VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dyn.dynamicStateCount = 1;
+  dyn.dynamicStateCount = 2;
   dyn.pDynamicStates = dynamic;
   VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   ci.stageCount = 2;
@@ -294,7 +301,10 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
   return ok_status();
 }
 
-Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
+Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u, double scale) {
+  if (!(scale > 0 && scale <= 1)) return make_error(ErrorCode::InvalidArgument, "resolution scale must be in (0, 1]");
+  scaled_w_ = std::clamp(uint32_t(std::lround(scale * width_)), 1u, width_);
+  scaled_h_ = std::clamp(uint32_t(std::lround(scale * height_)), 1u, height_);
   // The pipeline that reads as many residual slots as have a weight.
   static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
   residual_slots_ = u.residual_weights.y != 0.0f ? 2 : 1;
@@ -308,8 +318,8 @@ Status FrameRenderer::set_uniforms(const gpu::FrameUniforms& u) {
   // Clear and render only where this frame's mesh can be and where the
   // last frame's was (it may have left pixels there).
   drawn_ = options_.clear_object_rect
-               ? project_box(u.view_proj.m, gpu_.bounds_lo, gpu_.bounds_hi, width_, height_)
-               : full_rect(width_, height_);
+               ? project_box(u.view_proj.m, gpu_.bounds_lo, gpu_.bounds_hi, scaled_w_, scaled_h_)
+               : full_rect(scaled_w_, scaled_h_);
   area_ = unite(last_drawn_, drawn_);
   std::vector<uint8_t> bytes(sizeof(u));
   std::memcpy(bytes.data(), &u, sizeof(u));
@@ -334,6 +344,8 @@ void FrameRenderer::record(VkCommandBuffer cb) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1][light_count_]);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdSetScissor(cb, 0, 1, &rect);
+  const VkViewport vp{0, 0, float(scaled_w_), float(scaled_h_), 0, 1};
+  vkCmdSetViewport(cb, 0, 1, &vp);
   vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
   vkCmdEndRenderPass(cb);
   last_drawn_ = drawn_;
@@ -354,7 +366,8 @@ Result<ImageF> FrameRenderer::read_color(bool with_coverage) const {
     for (size_t i = 0; i < img.pixel_count(); ++i)
       for (int k = 0; k < ch; ++k) img.data[ch * i + k] = p[4 * i + k];
   }
-  return img;
+  if (scaled_w_ == width_ && scaled_h_ == height_) return img;
+  return upscale_bilinear(img, int(scaled_w_), int(scaled_h_), int(width_), int(height_));
 }
 
 }  // namespace wtex::runtime

@@ -42,14 +42,22 @@ class FrameRenderer {
  public:
   static Result<std::unique_ptr<FrameRenderer>> create(const Context& ctx, const GpuContainer& gpu, uint32_t width,
                                                        uint32_t height, const FrameRendererOptions& options);
-  Status set_uniforms(const gpu::FrameUniforms& u);
+  // `scale` in (0, 1]: the frame renders into the top-left
+  // round(scale × size) pixels of the target (the governor's resolution
+  // scale, runtime/frame_governor.h); read_color and the window's blit
+  // stretch them to the full size.
+  Status set_uniforms(const gpu::FrameUniforms& u, double scale = 1.0);
   // The render pass over the rectangle set_uniforms chose; the pixels
   // outside it keep the background the target was cleared to.
   void record(VkCommandBuffer cb);
   // The rectangle the last record() cleared and rendered.
   PixelRect render_area() const { return area_; }
+  // The pixels the last frame rendered: the top-left corner of the target.
+  uint32_t rendered_width() const { return scaled_w_; }
+  uint32_t rendered_height() const { return scaled_h_; }
   // The colour target as linear RGB, or RGBA with alpha = 1 where a face
-  // was drawn (after the frame finished).
+  // was drawn (after the frame finished), at the target's full size (a
+  // scaled frame upscaled bilinearly).
   Result<ImageF> read_color(bool with_coverage = false) const;
   // The colour target itself (GENERAL layout once a frame has finished).
   const Image& color_target() const { return color_; }
@@ -67,6 +75,7 @@ class FrameRenderer {
   const Context& ctx_;
   const GpuContainer& gpu_;
   uint32_t width_ = 0, height_ = 0;
+  uint32_t scaled_w_ = 0, scaled_h_ = 0;  // the viewport of the last frame
   FrameRendererOptions options_;
   PixelRect area_, last_drawn_;  // last_drawn_ starts as the whole target
   PixelRect drawn_;              // this frame's mesh rectangle (set_uniforms)

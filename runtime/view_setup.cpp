@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "runtime/axis_point.h"
 #include "shaders/runtime_layout.h"
 
 namespace wtex::runtime {
@@ -46,6 +47,64 @@ double azimuth_of(V3 c, V3 centre) {
   const V3 d = sub(c, centre);
   return std::atan2(d[0], d[2]) * 180.0 / std::numbers::pi;  // atan2 is defined everywhere
 }
+// The orbit's point on the sampling axes: the first view-role axis follows
+// the orbit azimuth, mapped through the azimuths of the captured views of
+// its first two grid points (a turntable step); other axes stay at their
+// first value.
+Result<std::vector<double>> orbit_axis_positions(const container::ContainerView& c, const decode::CapturedCamera& cam,
+                                                 V3 centre, const nlohmann::json& grid, double az) {
+  const auto& axes = c.metadata.sampling_axes;
+  std::vector<double> pos;
+  for (const auto& a : axes) pos.push_back(a.values.empty() ? 0.0 : a.values[0]);
+  size_t va = 0;
+  while (va < axes.size() && axes[va].role != container::AxisRole::View) ++va;
+  if (va == axes.size() || axes[va].values.size() < 2) return pos;
+  uint64_t stride = 1;
+  for (size_t a = va + 1; a < axes.size(); ++a) stride *= axes[a].values.size();
+  auto is_view = [](const nlohmann::json& p) {
+    return p.is_object() && p.contains("view") && p["view"].is_number_integer() && p["view"].get<int64_t>() >= 0;
+  };
+  if (!grid.is_array() || grid.size() <= stride || !is_view(grid[0]) || !is_view(grid[stride])) return pos;
+  const uint64_t v0 = grid[0]["view"].get<uint64_t>(), v1 = grid[stride]["view"].get<uint64_t>();
+  if (v0 >= cam.poses.size() || v1 >= cam.poses.size()) return pos;
+  const double a0 = azimuth_of(centre_of(cam.poses[v0]), centre);
+  const double step = wrap_deg(azimuth_of(centre_of(cam.poses[v1]), centre) - a0);
+  // A first step with no azimuth change cannot map the orbit: stay at the first sample.
+  if (std::abs(step) > 1e-9)
+    pos[va] = axes[va].values[0] + wrap_deg(az - a0) / step * (axes[va].values[1] - axes[va].values[0]);
+  return pos;
+}
+
+struct AxisPlacement {
+  std::vector<double> positions;
+  std::vector<decode::GridWeight> weights;
+  std::vector<LightShare> lights;
+};
+
+// Applies the request's axis settings to `positions` and blends the grid
+// there. A captured view that nothing moves keeps the lights its images
+// were taken under.
+Result<AxisPlacement> place_on_axes(const container::ContainerView& c, const ViewRequest& request,
+                                    const nlohmann::json& grid, std::vector<double> positions,
+                                    const std::optional<std::vector<uint32_t>>& captured_lights) {
+  const auto& axes = c.metadata.sampling_axes;
+  WTEX_TRY(apply_light_direction(axes, request.light_azimuth_deg, request.light_zenith_deg, positions));
+  WTEX_TRY(decode::apply_axis_positions(axes, request.at, positions));
+  AxisPlacement out;
+  auto w = decode::interpolation_weights(axes, positions);
+  if (!w) return w.error();
+  out.weights = std::move(w.value());
+  out.positions = std::move(positions);
+  const bool moved = !request.at.empty() || request.light_azimuth_deg || request.light_zenith_deg;
+  if (captured_lights && !moved) {
+    for (uint32_t l : *captured_lights) out.lights.push_back({l, 1.0});
+    return out;
+  }
+  auto l = lights_of_blend(grid, out.weights);
+  if (!l) return l.error();
+  out.lights = std::move(l.value());
+  return out;
+}
 }  // namespace
 
 std::array<double, 3> to_camera(const std::array<double, 16>& P, const std::array<double, 3>& p) {
@@ -78,13 +137,16 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
   s.height = request.height ? request.height : cam.height;
   // Same field of view at another resolution: scale the intrinsics.
   const double sx = double(s.width) / cam.width, sy = double(s.height) / cam.height;  // sizes >= 1 (checked)
-  std::vector<uint32_t> lights_on;
+  std::vector<double> positions;
+  std::optional<std::vector<uint32_t>> captured_lights;  // --view-index: the lights its images were taken under
   if (request.view_index) {
     auto v = decode::captured_view(c.metadata.extra, *request.view_index);
     if (!v) return v.error();
     s.pose = v->pose;
-    s.weights = {{v->grid_index, 1.0f}};
-    lights_on = v->lights;
+    auto p = decode::grid_point_positions(c.metadata.sampling_axes, v->grid_index);
+    if (!p) return p.error();
+    positions = std::move(p.value());
+    captured_lights = v->lights;
     s.fx = cam.fx * sx;
     s.fy = cam.fy * sy;
     s.cx = cam.cx * sx;
@@ -126,57 +188,27 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
     s.fy = cam.fx * sx * (cam.fy / cam.fx);  // square pixels as captured; fx > 0 checked
     s.cx = 0.5 * s.width;
     s.cy = 0.5 * s.height;
-    // Position on the sampling axes: the first axis follows the orbit
-    // azimuth, mapped through the azimuths of the captured views of grid
-    // points 0 and 1 (a turntable step); other axes stay at their first value.
-    const auto& axes = c.metadata.sampling_axes;
-    std::vector<double> pos;
-    for (const auto& a : axes) pos.push_back(a.values.empty() ? 0.0 : a.values[0]);
-    uint32_t grid_lights_from = 0;
-    if (!axes.empty() && axes[0].values.size() >= 2) {
-      uint32_t stride = 1;
-      for (size_t a = 1; a < axes.size(); ++a) stride *= static_cast<uint32_t>(axes[a].values.size());
-      const nlohmann::json& g0 = grid;
-      auto is_view = [](const nlohmann::json& p) {
-        return p.is_object() && p.contains("view") && p["view"].is_number_integer() && p["view"].get<int64_t>() >= 0;
-      };
-      if (g0.is_array() && g0.size() > stride && is_view(g0[0]) && is_view(g0[stride])) {
-        const uint32_t v0 = g0[0]["view"].get<uint32_t>(), v1 = g0[stride]["view"].get<uint32_t>();
-        if (v0 < cam.poses.size() && v1 < cam.poses.size()) {
-          const double a0 = azimuth_of(centre_of(cam.poses[v0]), centre);
-          const double step = wrap_deg(azimuth_of(centre_of(cam.poses[v1]), centre) - a0);
-          // A first step with no azimuth change cannot map the orbit: stay at the first sample.
-          if (std::abs(step) > 1e-9)
-            pos[0] = axes[0].values[0] + wrap_deg(az - a0) / step * (axes[0].values[1] - axes[0].values[0]);
-        }
-      }
-    }
-    auto w = decode::interpolation_weights(axes, pos);
-    if (!w) return w.error();
-    s.weights = w.value();
-    if (!s.weights.empty()) {
-      // Lights of the heaviest grid point (the lighting the residual was captured under).
-      auto best = std::max_element(s.weights.begin(), s.weights.end(),
-                                   [](auto& a, auto& b) { return a.weight < b.weight; });
-      grid_lights_from = best->flat_index;
-    }
-    const nlohmann::json& gp = grid;
-    if (gp.is_array() && grid_lights_from < gp.size() && gp[grid_lights_from].is_object() &&
-        gp[grid_lights_from].contains("lights") && gp[grid_lights_from]["lights"].is_array())
-      for (const auto& l : gp[grid_lights_from]["lights"]) {
-        if (!l.is_number_integer() || l.get<int64_t>() < 0)
-          return make_error(ErrorCode::InvalidData, "metadata extra.grid_points lists a light that is not an index");
-        lights_on.push_back(l.get<uint32_t>());
-      }
+    auto p = orbit_axis_positions(c, cam, centre, grid, az);
+    if (!p) return p.error();
+    positions = std::move(p.value());
   }
-  if (request.lights) lights_on = *request.lights;
+  auto point = place_on_axes(c, request, grid, std::move(positions), captured_lights);
+  if (!point) return point.error();
+  s.weights = std::move(point->weights);
+  s.axis_positions = std::move(point->positions);
+  std::vector<LightShare> lights_on = std::move(point->lights);
+  if (request.lights) {
+    lights_on.clear();
+    for (uint32_t li : *request.lights) lights_on.push_back({li, 1.0});
+  }
   // The shaders hold at most WTEX_MAX_LIGHTS lights (runtime_layout.h); more
   // would be dropped from the GPU image but not from the CPU reference.
   if (lights_on.size() > WTEX_MAX_LIGHTS)
     return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::LimitExceeded,
                       std::to_string(lights_on.size()) + " lights are on; the runtime shades at most " +
                           std::to_string(WTEX_MAX_LIGHTS));
-  for (uint32_t li : lights_on) {
+  for (const LightShare& on : lights_on) {
+    const uint32_t li = on.light;
     if (li >= lights_r->size())
       return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::InvalidData,
                         "light " + std::to_string(li) + " is not one of the " + std::to_string(lights_r->size()) +
@@ -184,7 +216,7 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
     const decode::RigLight& l = lights_r.value()[li];
     FrameLight fl;
     fl.position = l.camera_frame ? to_object(s.pose, l.position) : l.position;
-    fl.intensity = l.intensity;
+    for (int k = 0; k < 3; ++k) fl.intensity[k] = l.intensity[k] * on.share;
     s.lights.push_back(fl);
   }
   s.camera_position = centre_of(s.pose);

@@ -10,6 +10,7 @@
 
 #include "common/container/container_reader.h"
 #include "common/core/result.h"
+#include "common/decode/axis_positions.h"
 #include "common/decode/view_interpolation.h"
 
 namespace wtex::runtime {
@@ -27,6 +28,14 @@ struct ViewRequest {
   // zero for the CLI. Ignored with view_index. Last, so that positional
   // initialisers of the fields above stay valid.
   std::array<double, 3> target_offset{};
+  // Positions on named sampling axes (--at, in each axis's units: degrees
+  // for angles), applied after the camera placed the view axes and after
+  // the light shortcuts: any axis can be set, a view axis too. With them
+  // the lights are those of the grid points the point blends
+  // (runtime/axis_point.h), so the model and the residual move together.
+  decode::AxisPositions at;
+  // --light-azimuth / --light-zenith: the light axis whose name holds the word.
+  std::optional<double> light_azimuth_deg, light_zenith_deg;
 };
 
 struct FrameLight {
@@ -41,6 +50,7 @@ struct ViewSetup {
   std::array<double, 3> camera_position{};  // object space
   std::vector<FrameLight> lights;
   std::vector<decode::GridWeight> weights;   // residual blend over the sampling grid
+  std::vector<double> axis_positions;        // the point on each sampling axis the weights blend
   double near_plane = 0, far_plane = 0;      // from the mesh bounds
 };
 

@@ -180,7 +180,7 @@ Status Viewer::ensure_renderer(uint32_t width, uint32_t height) {
   return ok_status();
 }
 
-Result<FrameTimings> Viewer::render(const ViewSetup& view) {
+Result<FrameTimings> Viewer::render(const ViewSetup& view, double resolution_scale) {
   WTEX_TRY(ensure_renderer(view.width, view.height));
   FrameTimings t;
   std::array<float, kResidualSlots> weights{};
@@ -195,7 +195,8 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view) {
   static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
   u.residual_weights = {weights[0], weights[1], 0, 0};
   slot_weights_ = weights;
-  WTEX_TRY(renderer_->set_uniforms(u));
+  WTEX_TRY(renderer_->set_uniforms(u, resolution_scale));
+  t.resolution_scale = resolution_scale;
   auto draw = submit_timed([&](VkCommandBuffer cb) { renderer_->record(cb); });
   if (!draw) return draw.error();
   t.draw_ms = draw.value();

@@ -53,6 +53,7 @@ struct FrameTimings {
   // Slots that started on a new grid sample or blend this frame; the other
   // decodes only added blocks that turned to face the camera.
   uint32_t new_samples = 0;
+  double resolution_scale = 1.0;  // the share of the width and height rendered (runtime/frame_governor.h)
 };
 
 class Viewer {
@@ -95,7 +96,12 @@ class Viewer {
   PixelRect last_render_area() const { return renderer_ ? renderer_->render_area() : PixelRect{}; }
   // Decodes what the view's residual needs and the atlas slots do not hold
   // yet (runtime/atlas_slots.h), then draws.
-  Result<FrameTimings> render(const ViewSetup& view);
+  // `resolution_scale` in (0, 1]: render round(scale × size) pixels and
+  // upscale (the frame-time governor; read_frame returns the full size).
+  Result<FrameTimings> render(const ViewSetup& view, double resolution_scale = 1.0);
+  // The pixels the last frame rendered, the top-left corner of frame_target().
+  uint32_t rendered_width() const { return renderer_ ? renderer_->rendered_width() : 0; }
+  uint32_t rendered_height() const { return renderer_ ? renderer_->rendered_height() : 0; }
   // Linear RGB, or RGBA with alpha = coverage.
   Result<ImageF> read_frame(bool with_coverage = false) const;
   // The last frame's residual atlas (3 layers of atlas width*height floats,

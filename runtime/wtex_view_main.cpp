@@ -3,6 +3,7 @@
 //   wtex-view OBJECT.wtex --headless --out FRAME.png|FRAME.exr [options]
 //   wtex-view OBJECT.wtex [--script FILE] [--no-vsync] [options]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <new>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "runtime/frame_loop.h"
 #include "runtime/headless_frames.h"
 #include "runtime/headless_presenter.h"
+#include "runtime/texel_frames.h"
 #include "runtime/viewer.h"
 #include "runtime/window/viewer_script.h"
 #include "runtime/window/window_app.h"
@@ -39,8 +41,10 @@ namespace {
 struct ViewArgs {
   std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
-  std::string script;
-  uint32_t width = 0, height = 0, frames = 1;
+  std::string script, at, sweep;
+  std::optional<double> light_azimuth, light_zenith;
+  uint32_t width = 0, height = 0, frames = 1, settle_frames = 0;
+  double frame_budget_ms = 0;
   std::optional<uint32_t> view_index;
   std::optional<double> azimuth, elevation, distance;
   double budget = 1.0;
@@ -70,6 +74,14 @@ void add_options(CLI::App& app, ViewArgs& a) {
   app.add_option("--light", a.lights,
                  "rig light index (metadata extra.lights) to switch on instead of the captured ones; repeatable")
       ->delimiter(',');
+  app.add_option("--at", a.at,
+                 "NAME=VALUE[,NAME=VALUE...]: put the frame at this point of the sampling grid (each axis by value, "
+                 "in its units: degrees for angles; on a grid point or between them); the lights follow the light axes");
+  app.add_option("--light-azimuth", a.light_azimuth, "set the light axis whose name holds 'azimuth' (degrees)");
+  app.add_option("--light-zenith", a.light_zenith, "set the light axis whose name holds 'zenith' (degrees)");
+  app.add_option("--sweep", a.sweep,
+                 "with --frames N: the camera stays and sampling axis NAME moves (a periodic axis over one period, "
+                 "an open one from its first value to its last)");
   app.add_option("--mode", a.mode_name, "full | model | residual | diffuse | specular");
   app.add_option("--budget", a.budget, "share of each block's largest coefficients to decode, in (0, 1]");
   app.add_option("--precision", a.precision_name,
@@ -79,6 +91,12 @@ void add_options(CLI::App& app, ViewArgs& a) {
                  "colour target: half (default; RGBA16F, 11 significant bits, faster) | float (RGBA32F: the "
                  "shader's float32 result, for EXR output that keeps it)");
   app.add_option("--frames", a.frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
+  app.add_option("--frame-budget-ms", a.frame_budget_ms,
+                 "headless: the frame-time governor's target; the moving frames of --frames N render at the "
+                 "resolution scale that keeps the GPU frame time within it, upscaled (0, the default: off)");
+  app.add_option("--settle-frames", a.settle_frames,
+                 "headless, with --frames: K more frames at the last view without movement (the governor returns "
+                 "to full resolution)");
   app.add_option("--timings", a.timings, "write GPU timestamp medians as JSON");
   app.add_option("--device", a.device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
   app.add_flag("--validation", a.validation, "enable the Khronos validation layer (always on in debug builds)");
@@ -97,8 +115,13 @@ void add_options(CLI::App& app, ViewArgs& a) {
 int run_window(const ViewArgs& a) {
   if (!a.out.empty()) return fail("--out needs --headless");
   if (a.frames != 1) return fail("--frames needs --headless");
-  if (a.azimuth || a.elevation || a.distance || !a.lights.empty())
-    return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light need --headless");
+  if (a.frame_budget_ms != 0 || a.settle_frames != 0)
+    return fail("--frame-budget-ms and --settle-frames are headless options for now (the window renders at full "
+                "resolution)");
+  if (a.azimuth || a.elevation || a.distance || !a.lights.empty() || !a.at.empty() || a.light_azimuth ||
+      a.light_zenith || !a.sweep.empty())
+    return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light/--at/"
+                "--light-azimuth/--light-zenith/--sweep need --headless");
   auto wmode = wtex::runtime::window::parse_display_mode(a.mode_name);
   if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
   if (!(a.budget > 0 && a.budget <= 1)) return fail("--budget must be in (0, 1]");
@@ -126,13 +149,15 @@ std::optional<std::string> headless_option_error(const ViewArgs& a) {
   if (a.out.empty()) return "--out FRAME.png|FRAME.exr is required";
   if (!(a.budget > 0 && a.budget <= 1)) return "--budget must be in (0, 1]";
   if (a.frames < 1) return "--frames must be at least 1";
+  if (!(a.frame_budget_ms >= 0) || !std::isfinite(a.frame_budget_ms))
+    return "--frame-budget-ms must be 0 (off) or a positive number of milliseconds";
   if (a.width > uint32_t(wtex::kMaxImageDimension) || a.height > uint32_t(wtex::kMaxImageDimension))
     return "--width/--height must be at most " + std::to_string(wtex::kMaxImageDimension);
   // The image writers' cap, checked before anything is rendered.
   if (uint64_t(a.width) * a.height > wtex::kMaxImagePixels)
     return "--width x --height must be at most " + std::to_string(wtex::kMaxImagePixels) + " pixels";
-  if (a.view_index && a.frames > 1)
-    return "--view-index renders one captured view; it cannot be combined with --frames";
+  if (a.view_index && a.frames > 1 && a.sweep.empty())
+    return "--view-index renders one captured view; it cannot be combined with --frames (unless with --sweep)";
   if (a.view_index && (a.azimuth || a.elevation || a.distance))
     return "--view-index cannot be combined with --azimuth/--elevation/--distance";
   return std::nullopt;
@@ -145,7 +170,11 @@ wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::View
                             {"draw_ms_median", median(f.draw_ms)},
                             {"frame_ms_median", median(f.frame_ms)},
                             {"table_ms_median", median(f.table_ms)},
-                            {"frames", a.frames},
+                            {"frames", a.frames + a.settle_frames},
+                            {"frame_budget_ms", a.frame_budget_ms},
+                            {"resolution_scale", f.resolution_scale},
+                            {"frame_ms", f.frame_ms},
+                            {"draw_ms", f.draw_ms},
                             {"precision", a.precision_name},
                             {"frame_format", a.frame_format_name},
                             {"fp16_clamped", v.fp16_clamped()},
@@ -154,12 +183,38 @@ wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::View
   return wtex::write_file_atomic(a.timings, j.dump(2) + "\n");
 }
 
+// A texel-session container: the patch on a camera-facing quad at the
+// point --at and the light shortcuts name (runtime/texel_patch_frame.h).
+int run_texel_headless(const ViewArgs& a, wtex::runtime::Viewer& v, wtex::runtime::HeadlessPresenter& presenter) {
+  using namespace wtex::runtime;
+  if (a.view_index || a.azimuth || a.elevation || a.distance || !a.lights.empty() || a.frame_budget_ms != 0 ||
+      a.settle_frames != 0 || (a.frames > 1 && a.sweep.empty()))
+    return fail(a.input + ": a texel-session container has no camera or rig: set the point with --at, "
+                          "--light-azimuth/--light-zenith and --sweep NAME --frames N");
+  wtex::decode::AxisPositions at;
+  if (a.light_azimuth) at.emplace_back("light_azimuth", *a.light_azimuth);
+  if (a.light_zenith) at.emplace_back("light_zenith", *a.light_zenith);
+  if (!a.at.empty()) {
+    auto parsed = wtex::decode::parse_axis_positions(a.at);
+    if (!parsed) return fail(parsed.error().message());
+    at.insert(at.end(), parsed->begin(), parsed->end());
+  }
+  TexelFrames frames(v, at, a.frames, a.sweep, a.width ? a.width : 256, a.height ? a.height : 256, a.input);
+  if (auto st = run_frame_loop(frames, presenter); !st) return fail(st.error().message());
+  if (!a.timings.empty())
+    if (auto st = write_headless_timings(a, v, HeadlessFigures{}); !st) return fail(st.error().message());
+  if (auto st = presenter.commit(); !st) return fail(st.error().message());
+  const uint32_t faults = v.context().validation_faults();
+  if (faults > 0) return fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");
+  return 0;
+}
+
 int run_headless(const ViewArgs& a) {
   using namespace wtex::runtime;
   if (auto e = headless_option_error(a)) return fail(*e);
   auto mode = parse_render_mode(a.mode_name);
   if (!mode) return fail(mode.error().message());
-  auto presenter = HeadlessPresenter::make(a.out, a.frames);
+  auto presenter = HeadlessPresenter::make(a.out, a.frames + a.settle_frames);
   if (!presenter) return fail(presenter.error().message());
   // The program owns the device; the viewer draws on it.
   ContextOptions co;
@@ -179,6 +234,7 @@ int run_headless(const ViewArgs& a) {
   if (v.fp16_clamped() > 0)
     std::fprintf(stderr, "wtex-view: warning: %s: %llu coefficient(s) beyond the float16 range, clamped to +-65504\n",
                  a.input.c_str(), static_cast<unsigned long long>(v.fp16_clamped()));
+  if (wtex::runtime::is_texel_container(v.container())) return run_texel_headless(a, v, presenter.value());
   ViewRequest req;
   req.view_index = a.view_index;
   req.width = a.width;
@@ -187,7 +243,14 @@ int run_headless(const ViewArgs& a) {
   req.distance = a.distance;
   req.azimuth_deg = a.azimuth;
   if (!a.lights.empty()) req.lights = a.lights;
-  HeadlessFrames frames(v, req, a.frames, a.input);
+  if (!a.at.empty()) {
+    auto at = wtex::decode::parse_axis_positions(a.at);
+    if (!at) return fail(at.error().message());
+    req.at = std::move(at.value());
+  }
+  req.light_azimuth_deg = a.light_azimuth;
+  req.light_zenith_deg = a.light_zenith;
+  HeadlessFrames frames(v, req, a.frames, a.input, a.sweep, a.frame_budget_ms, a.settle_frames);
   if (auto st = run_frame_loop(frames, presenter.value()); !st) return fail(st.error().message());
   if (!a.timings.empty())
     if (auto st = write_headless_timings(a, v, frames.figures()); !st) return fail(st.error().message());

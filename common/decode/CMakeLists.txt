@@ -11,5 +11,6 @@ add_library(wtex_decode STATIC
   point_light_shading.cpp
   view_interpolation.cpp
   point_decoder.cpp
+  axis_positions.cpp
 )
 target_link_libraries(wtex_decode PUBLIC wtex_container wtex_wavelet wtex_brdf wtex_core glm::glm)

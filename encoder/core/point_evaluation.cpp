@@ -142,24 +142,6 @@ Status write_pair(const ImageF& img, const fs::path& dir, const std::string& ste
 
 }  // namespace
 
-Result<AxisPositions> parse_axis_positions(const std::string& text) {
-  AxisPositions out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      return make_error(ErrorCode::InvalidArgument, "--at: '" + item + "' is not NAME=VALUE");
-    char* end = nullptr;
-    const std::string value = item.substr(eq + 1);
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !std::isfinite(v))
-      return make_error(ErrorCode::InvalidArgument, "--at: '" + value + "' is not a finite number");
-    out.emplace_back(item.substr(0, eq), v);
-  }
-  if (out.empty()) return make_error(ErrorCode::InvalidArgument, "--at: no NAME=VALUE given");
-  return out;
-}
-
 nlohmann::json PointEvaluation::to_json() const {
   nlohmann::json at = nlohmann::json::object();
   for (size_t a = 0; a < axes.size(); ++a) at[axes[a]] = positions[a];

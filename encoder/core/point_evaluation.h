@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/result.h"
+#include "common/decode/axis_positions.h"
 
 namespace wtex::encoder {
 
-// "light_azimuth=45,view_zenith=30": one position per named axis, in the
-// axis's units (degrees for angles). InvalidArgument naming the bad part.
-using AxisPositions = std::vector<std::pair<std::string, double>>;
-Result<AxisPositions> parse_axis_positions(const std::string& text);
+// "light_azimuth=45,view_zenith=30" (common/decode/axis_positions.h).
+using decode::AxisPositions;
+using decode::parse_axis_positions;
 
 struct PointRequest {
   AxisPositions at;     // axes not named stay at their first value

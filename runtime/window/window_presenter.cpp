@@ -340,9 +340,14 @@ Status WindowPresenter::init_imgui() {
 }
 
 Result<bool> WindowPresenter::present(const Frame& frame) {
+  source_w_ = source_h_ = 0;  // the whole source image
   if (frame.image) return present_cpu(*frame.image);
   const Image* target = frame.viewer ? frame.viewer->frame_target() : nullptr;
   if (!target) return make_error(ErrorCode::InvalidArgument, "no frame was rendered to show");
+  // A frame the governor rendered below full resolution fills the target's
+  // top-left corner: the blit stretches that corner.
+  source_w_ = frame.viewer->rendered_width();
+  source_h_ = frame.viewer->rendered_height();
   return present_image(*target);
 }
 
@@ -414,7 +419,8 @@ void WindowPresenter::record_blit(VkCommandBuffer cb, VkImage dst, const Image& 
                 VK_PIPELINE_STAGE_TRANSFER_BIT);
   image_barrier(cb, dst, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
                 VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-  // Aspect kept: the largest centred rectangle of the source's shape.
+  // Aspect kept: the largest centred rectangle of the full source's shape.
+  const uint32_t sw = source_w_ ? source_w_ : src.width, sh = source_h_ ? source_h_ : src.height;
   const double s = std::min(double(extent_w_) / src.width, double(extent_h_) / src.height);  // sizes >= 1
   const int32_t w = std::max(1, int32_t(src.width * s + 0.5)), h = std::max(1, int32_t(src.height * s + 0.5));
   const int32_t x0 = (int32_t(extent_w_) - w) / 2, y0 = (int32_t(extent_h_) - h) / 2;
@@ -428,12 +434,14 @@ void WindowPresenter::record_blit(VkCommandBuffer cb, VkImage dst, const Image& 
   }
   VkImageBlit blit{};
   blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.srcOffsets[1] = {int32_t(src.width), int32_t(src.height), 1};
+  blit.srcOffsets[1] = {int32_t(sw), int32_t(sh), 1};
+  // A governor-scaled frame is stretched smoothly; anything else as before.
+  const bool scaled = sw != src.width || sh != src.height;
   blit.dstSubresource = blit.srcSubresource;
   blit.dstOffsets[0] = {x0, y0, 0};
   blit.dstOffsets[1] = {x0 + w, y0 + h, 1};
   vkCmdBlitImage(cb, src.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                 &blit, VK_FILTER_NEAREST);
+                 &blit, scaled ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
   image_barrier(cb, src.image, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
                 VK_ACCESS_TRANSFER_READ_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }

@@ -80,6 +80,9 @@ class WindowPresenter : public Presenter {
   };
   // The source blitted into swapchain image `dst` (aspect kept).
   void record_blit(VkCommandBuffer cb, VkImage dst, const Image& src) const;
+  // The part of the source image the frame holds (its top-left corner; 0:
+  // the whole image), set per frame by present().
+  uint32_t source_w_ = 0, source_h_ = 0;
   // `dst` copied into the screenshot read-back buffer.
   void record_screenshot_copy(VkCommandBuffer cb, VkImage dst, ImageState& state) const;
   // The ImGui overlay drawn over swapchain image `index`.

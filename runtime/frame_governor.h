@@ -1,0 +1,36 @@
+// The frame-time governor (--frame-budget-ms): while the camera, the light
+// or the budget moves, each frame renders at a resolution scale chosen from
+// the GPU timestamps of the frames before it so that its frame time stays
+// within the budget, and is upscaled to the output; once input stops the
+// next frame is at full resolution. Vulkan-free, so tests can drive it.
+//
+// The model: a frame costs decode + draw, where the decode does not depend
+// on the resolution and the draw's cost grows with the pixels (scale²). The
+// last frame gives the draw's cost per unit of scale² at its scale; the
+// decode is predicted by the largest decode of the last few frames (a move
+// can decode a new sample on any frame).
+#pragma once
+
+#include <deque>
+
+namespace wtex::runtime {
+
+class FrameGovernor {
+ public:
+  // budget_ms <= 0 turns the governor off: every frame at scale 1.
+  explicit FrameGovernor(double budget_ms, double min_scale = 0.25);
+
+  bool enabled() const { return budget_ms_ > 0; }
+  // The scale of the next frame, in [min_scale, 1]: 1 when input stopped
+  // (`moving` false) or the governor is off.
+  double next_scale(bool moving) const;
+  // What the last frame cost (GPU ms) at the scale it was rendered at.
+  void record(double scale, double decode_ms, double draw_ms);
+
+ private:
+  double budget_ms_ = 0, min_scale_ = 0.25;
+  double draw_per_area_ = 0;  // draw ms per unit of scale² (0: nothing measured yet)
+  std::deque<double> decode_ms_;
+};
+
+}  // namespace wtex::runtime
