@@ -44,7 +44,7 @@ struct ViewArgs {
   std::string script, at, sweep;
   std::optional<double> light_azimuth, light_zenith;
   uint32_t width = 0, height = 0, frames = 1, settle_frames = 0;
-  double frame_budget_ms = 0;
+  std::optional<double> frame_budget_ms;  // headless default 0 (off), window 16
   std::optional<uint32_t> view_index;
   std::optional<double> azimuth, elevation, distance;
   double budget = 1.0;
@@ -92,8 +92,9 @@ void add_options(CLI::App& app, ViewArgs& a) {
                  "shader's float32 result, for EXR output that keeps it)");
   app.add_option("--frames", a.frames, "render an orbit of N frames (azimuth steps of 360/N from --azimuth, default 0)");
   app.add_option("--frame-budget-ms", a.frame_budget_ms,
-                 "headless: the frame-time governor's target; the moving frames of --frames N render at the "
-                 "resolution scale that keeps the GPU frame time within it, upscaled (0, the default: off)");
+                 "the frame-time governor's target: frames while the view moves render at the resolution scale "
+                 "that keeps the GPU frame time within it, upscaled; 0 turns it off (default: 16 in the window, "
+                 "0 headless, where it applies to the moving frames of --frames N)");
   app.add_option("--settle-frames", a.settle_frames,
                  "headless, with --frames: K more frames at the last view without movement (the governor returns "
                  "to full resolution)");
@@ -115,9 +116,9 @@ void add_options(CLI::App& app, ViewArgs& a) {
 int run_window(const ViewArgs& a) {
   if (!a.out.empty()) return fail("--out needs --headless");
   if (a.frames != 1) return fail("--frames needs --headless");
-  if (a.frame_budget_ms != 0 || a.settle_frames != 0)
-    return fail("--frame-budget-ms and --settle-frames are headless options for now (the window renders at full "
-                "resolution)");
+  if (a.settle_frames != 0) return fail("--settle-frames needs --headless");
+  if (a.frame_budget_ms && !(*a.frame_budget_ms >= 0 && std::isfinite(*a.frame_budget_ms)))
+    return fail("--frame-budget-ms must be 0 (off) or a positive number of milliseconds");
   if (a.azimuth || a.elevation || a.distance || !a.lights.empty() || !a.at.empty() || a.light_azimuth ||
       a.light_zenith || !a.sweep.empty())
     return fail("the window starts at a captured view (--view-index); --azimuth/--elevation/--distance/--light/--at/"
@@ -140,6 +141,7 @@ int run_window(const ViewArgs& a) {
   w.frame_format = a.frame_format;
   if (!a.script.empty()) w.script = a.script;
   w.timings = a.timings;
+  w.frame_budget_ms = a.frame_budget_ms.value_or(16.0);
   return wtex::runtime::window::run_window_app(w);
 }
 
@@ -149,7 +151,7 @@ std::optional<std::string> headless_option_error(const ViewArgs& a) {
   if (a.out.empty()) return "--out FRAME.png|FRAME.exr is required";
   if (!(a.budget > 0 && a.budget <= 1)) return "--budget must be in (0, 1]";
   if (a.frames < 1) return "--frames must be at least 1";
-  if (!(a.frame_budget_ms >= 0) || !std::isfinite(a.frame_budget_ms))
+  if (a.frame_budget_ms && !(*a.frame_budget_ms >= 0 && std::isfinite(*a.frame_budget_ms)))
     return "--frame-budget-ms must be 0 (off) or a positive number of milliseconds";
   if (a.width > uint32_t(wtex::kMaxImageDimension) || a.height > uint32_t(wtex::kMaxImageDimension))
     return "--width/--height must be at most " + std::to_string(wtex::kMaxImageDimension);
@@ -171,7 +173,7 @@ wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::View
                             {"frame_ms_median", median(f.frame_ms)},
                             {"table_ms_median", median(f.table_ms)},
                             {"frames", a.frames + a.settle_frames},
-                            {"frame_budget_ms", a.frame_budget_ms},
+                            {"frame_budget_ms", a.frame_budget_ms.value_or(0.0)},
                             {"resolution_scale", f.resolution_scale},
                             {"frame_ms", f.frame_ms},
                             {"draw_ms", f.draw_ms},
@@ -187,7 +189,7 @@ wtex::Status write_headless_timings(const ViewArgs& a, const wtex::runtime::View
 // point --at and the light shortcuts name (runtime/texel_patch_frame.h).
 int run_texel_headless(const ViewArgs& a, wtex::runtime::Viewer& v, wtex::runtime::HeadlessPresenter& presenter) {
   using namespace wtex::runtime;
-  if (a.view_index || a.azimuth || a.elevation || a.distance || !a.lights.empty() || a.frame_budget_ms != 0 ||
+  if (a.view_index || a.azimuth || a.elevation || a.distance || !a.lights.empty() || a.frame_budget_ms.value_or(0) != 0 ||
       a.settle_frames != 0 || (a.frames > 1 && a.sweep.empty()))
     return fail(a.input + ": a texel-session container has no camera or rig: set the point with --at, "
                           "--light-azimuth/--light-zenith and --sweep NAME --frames N");
@@ -250,7 +252,7 @@ int run_headless(const ViewArgs& a) {
   }
   req.light_azimuth_deg = a.light_azimuth;
   req.light_zenith_deg = a.light_zenith;
-  HeadlessFrames frames(v, req, a.frames, a.input, a.sweep, a.frame_budget_ms, a.settle_frames);
+  HeadlessFrames frames(v, req, a.frames, a.input, a.sweep, a.frame_budget_ms.value_or(0.0), a.settle_frames);
   if (auto st = run_frame_loop(frames, presenter.value()); !st) return fail(st.error().message());
   if (!a.timings.empty())
     if (auto st = write_headless_timings(a, v, frames.figures()); !st) return fail(st.error().message());

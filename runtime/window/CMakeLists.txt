@@ -28,6 +28,7 @@ add_library(wtex_window_core STATIC
   render_choice.cpp
   viewer_script.cpp
   orbit_camera.cpp
+  axis_controls.cpp
   image_compare.cpp
   container_facts.cpp)
 target_link_libraries(wtex_window_core PUBLIC wtex_runtime_cpu)

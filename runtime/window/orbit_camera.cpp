@@ -99,12 +99,19 @@ Status CameraRig::place_at_view(OrbitCamera& cam, uint32_t view) const {
   cam.target_offset = {0, 0, 0};
   cam.captured_view = view;
   cam.grid_point.reset();
+  cam.at.clear();  // a captured view is shown exactly: the axis settings start again from it
   return ok_status();
 }
 
 void CameraRig::orbit(OrbitCamera& cam, double daz, double del) const {
   cam.captured_view.reset();
   cam.grid_point.reset();
+  // The orbit drives the view axes again: drop their slider settings.
+  std::erase_if(cam.at, [&](const auto& p) {
+    for (const auto& a : c_->metadata.sampling_axes)
+      if (a.name == p.first) return a.role == container::AxisRole::View;
+    return false;
+  });
   cam.azimuth_deg = std::remainder(cam.azimuth_deg + daz, 360.0);
   // Short of the poles, where the orbit's image x axis is undefined.
   cam.elevation_deg = std::clamp(cam.elevation_deg + del, -89.0, 89.0);
@@ -195,9 +202,18 @@ Result<ViewSetup> CameraRig::setup(const OrbitCamera& cam, uint32_t width, uint3
   ViewRequest req;
   req.width = width;
   req.height = height;
+  // The axis settings (sliders, light drag, script `at`) apply after the
+  // camera; on a stepped grid point they start from its values.
+  const bool exact_grid_point = cam.captured_view && cam.grid_point && cam.at.empty();
+  if (cam.captured_view && cam.grid_point && !cam.at.empty()) {
+    auto p = decode::grid_point_positions(c_->metadata.sampling_axes, *cam.grid_point);
+    if (!p) return p.error();
+    for (size_t a = 0; a < p->size(); ++a) req.at.emplace_back(c_->metadata.sampling_axes[a].name, p.value()[a]);
+  }
+  req.at.insert(req.at.end(), cam.at.begin(), cam.at.end());
   if (cam.captured_view) {
     req.view_index = cam.captured_view;
-    if (cam.grid_point && *cam.grid_point < grid_.size()) req.lights = grid_[*cam.grid_point].lights;
+    if (exact_grid_point && *cam.grid_point < grid_.size()) req.lights = grid_[*cam.grid_point].lights;
   } else {
     req.azimuth_deg = cam.azimuth_deg;
     req.elevation_deg = cam.elevation_deg;
@@ -206,7 +222,7 @@ Result<ViewSetup> CameraRig::setup(const OrbitCamera& cam, uint32_t width, uint3
   }
   auto s = setup_view(*c_, req);
   if (!s) return s.error();
-  if (cam.captured_view && cam.grid_point) s->weights = {{*cam.grid_point, 1.0f}};
+  if (exact_grid_point) s->weights = {{*cam.grid_point, 1.0f}};
   if (cam.light_yaw_deg != 0 || cam.light_pitch_deg != 0) {
     const V3 t{centre_[0] + cam.target_offset[0], centre_[1] + cam.target_offset[1], centre_[2] + cam.target_offset[2]};
     V3 x, y;

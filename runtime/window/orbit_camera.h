@@ -18,7 +18,10 @@ struct OrbitCamera {
   std::array<double, 3> target_offset{};  // from the mesh centre
   std::optional<uint32_t> captured_view;  // exact camera of this captured view
   std::optional<uint32_t> grid_point;     // with the residual and lights of this grid point
-  double light_yaw_deg = 0, light_pitch_deg = 0;  // the light drag, about the target
+  double light_yaw_deg = 0, light_pitch_deg = 0;  // the light drag, about the target (no light axes)
+  // Sampling-axis settings (runtime/window/axis_controls.h), applied after
+  // the camera; a jump to a captured view clears them.
+  decode::AxisPositions at;
 };
 
 class CameraRig {

@@ -76,12 +76,20 @@ PanelActions draw_panel(const PanelModel& m) {
   float pct = float(m.budget * 100);
   if (ImGui::SliderFloat("budget", &pct, 1.0f, 100.0f, "%.0f %% of coefficients")) act.budget = pct / 100.0;
   if (ImGui::SmallButton("frame object (F)")) act.frame = true;
+  for (const AxisSlider& a : m.axes) {
+    float v = float(a.value);
+    const std::string label = a.name + " (" + a.role + ")";
+    if (ImGui::SliderFloat(label.c_str(), &v, float(a.lo), float(a.hi), "%.2f")) act.axis = {{a.name, double(v)}};
+  }
 
   ImGui::Separator();
   ImGui::TextDisabled("live");
   ImGui::Text("decode %.2f ms (GPU), %s", m.decode_ms, m.decode_path.c_str());
   ImGui::Text("frame %.2f ms GPU, %.1f ms wall", m.gpu_frame_ms, m.wall_frame_ms);
   ImGui::Text("%ux%u, %s", m.width, m.height, m.present_mode.c_str());
+  if (m.frame_budget_ms > 0)
+    ImGui::Text("resolution scale %.2f (budget %.0f ms)", m.resolution_scale, m.frame_budget_ms);
+  else ImGui::TextDisabled("resolution scale 1 (governor off)");
   ImGui::Text("decoded %llu entries, %s", static_cast<unsigned long long>(m.footprint.entries),
               bytes_text(m.footprint.bytes).c_str());
   if (m.psnr_db) ImGui::Text("PSNR %.2f dB vs view %d", *m.psnr_db, m.psnr_view);

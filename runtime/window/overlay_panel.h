@@ -17,6 +17,12 @@ struct BudgetPoint {
   double budget = 0, decode_ms = 0, psnr_db = 0;
 };
 
+// One sampling axis's slider: its position in the frame on screen.
+struct AxisSlider {
+  std::string name, role;  // role: "view" | "light" | "other"
+  double lo = 0, hi = 0, value = 0;
+};
+
 struct PanelModel {
   const ContainerFacts* facts = nullptr;
   DisplayMode mode = DisplayMode::Full;
@@ -35,6 +41,9 @@ struct PanelModel {
   std::string message;
   bool message_is_error = false;
   uint32_t validation_faults = 0;
+  std::vector<AxisSlider> axes;
+  double resolution_scale = 1;  // the frame-time governor's scale of the frame on screen
+  double frame_budget_ms = 0;   // its target (0: off)
 };
 
 struct PanelActions {
@@ -42,6 +51,7 @@ struct PanelActions {
   std::optional<double> budget;
   bool dismiss_message = false;
   bool frame = false;
+  std::optional<std::pair<std::string, double>> axis;  // a slider moved: axis name and value
 };
 
 // Inside an ImGui frame (between NewFrame and Render).

@@ -25,6 +25,7 @@ bool numbers(std::istringstream& in, int n, double* out) {
 const char* script_help() {
   return "Script lines: SECONDS ACTION [ARGS]  ('#' comments; times since the first frame, non-decreasing).\n"
          "  orbit DAZ DEL | pan DX DY | dolly FACTOR | light DAZ DEL | view N | step AXIS DELTA | frame\n"
+         "  at NAME VALUE (sampling axis NAME at VALUE, in its units)\n"
          "  resize W H (window size in screen units)\n"
          "  budget F | mode full|model|residual|diffuse|specular|error | open FILE.wtex\n"
          "  screenshot FILE.png [overlay] | quit\n"
@@ -93,6 +94,9 @@ Result<std::vector<ScriptAction>> parse_script(const std::string& text, const st
       }
       if (in >> extra) return bad(name, line, "screenshot: unexpected '" + extra + "'");
       a.verb = ScriptVerb::Screenshot;
+    } else if (verb == "at") {
+      if (!(in >> a.text) || !numbers(in, 1, v)) return bad(name, line, "at takes an axis name and a number");
+      a.verb = ScriptVerb::At;
     } else if (verb == "quit" || verb == "frame") {
       if (!numbers(in, 0, v)) return bad(name, line, verb + " takes no arguments");
       a.verb = verb == "quit" ? ScriptVerb::Quit : ScriptVerb::Frame;

@@ -11,13 +11,13 @@
 
 namespace wtex::runtime::window {
 
-enum class ScriptVerb { Orbit, Pan, Dolly, Light, View, Step, Budget, Mode, Frame, Resize, Open, Screenshot, Quit };
+enum class ScriptVerb { Orbit, Pan, Dolly, Light, View, Step, Budget, Mode, Frame, Resize, Open, Screenshot, Quit, At };
 
 struct ScriptAction {
   double at_seconds = 0;  // since the first frame; non-decreasing through the file
   ScriptVerb verb = ScriptVerb::Quit;
   double a = 0, b = 0;    // orbit/light: degrees; pan: pixels; dolly: factor; budget: fraction; view/step/resize: numbers
-  std::string text;       // mode name, screenshot or container path
+  std::string text;       // mode name, screenshot or container path, at: the axis name (a: its value)
   bool overlay = false;   // screenshot: include the ImGui overlay
   int line = 0;
 };

@@ -16,7 +16,9 @@
 #include "common/core/atomic_file.h"
 #include "common/core/median.h"
 #include "common/image/srgb.h"
+#include "runtime/frame_governor.h"
 #include "runtime/frame_loop.h"
+#include "runtime/window/axis_controls.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/glfw_window.h"
 #include "runtime/window/image_compare.h"
@@ -59,7 +61,7 @@ struct OpenedContainer {
 // draws the overlay and picks what the presenter shows.
 class App : public FrameSource {
  public:
-  explicit App(const WindowAppOptions& o) : o_(o), mode_(o.mode), budget_(o.budget) {}
+  explicit App(const WindowAppOptions& o) : o_(o), mode_(o.mode), budget_(o.budget), governor_(o.frame_budget_ms) {}
   int run();
 
   Result<bool> keep_going() override;
@@ -80,6 +82,13 @@ class App : public FrameSource {
   void set_mode(DisplayMode m);
   void set_budget(double b);
   void request_screenshot(const std::filesystem::path& path, bool overlay);
+  // The light drag (mouse or script): along the light axes, or without
+  // any, a rotation of the rig's lights about the target.
+  void move_light(double d_first, double d_second);
+  void set_axis(const std::string& name, double value);
+  // The scale of this frame: the governor's while the view moves, 1 when
+  // input stopped or a screenshot is pending.
+  double plan_scale();
   Status update_probe();
   void note(const std::string& text, bool error);
   PanelModel panel_model() const;
@@ -100,6 +109,10 @@ class App : public FrameSource {
   DisplayMode mode_;
   double budget_;
   bool dirty_ = true;
+  bool moved_ = false;  // camera, light, axes or budget changed since the last planned frame
+  FrameGovernor governor_;
+  double last_scale_ = 1.0;           // of the frame on screen
+  std::vector<double> shown_positions_;  // its point on the sampling axes
   uint32_t width_ = 0, height_ = 0;
   InputEvents events_;  // of this frame
   // Live figures.
@@ -130,7 +143,7 @@ class App : public FrameSource {
   std::optional<std::filesystem::path> pending_open_;
   bool quit_ = false;
   // Exit figures.
-  std::vector<double> wall_ms_, gpu_frame_ms_, decode_ms_all_, render_wall_ms_, present_wall_ms_;
+  std::vector<double> wall_ms_, gpu_frame_ms_, decode_ms_all_, render_wall_ms_, present_wall_ms_, scales_;
   uint32_t frames_ = 0;
   Clock::time_point last_frame_ = Clock::now();
 };
@@ -210,6 +223,17 @@ void App::set_budget(double b) {
   }
   budget_ = b;
   dirty_ = true;
+  moved_ = true;
+}
+
+void App::move_light(double d_first, double d_second) {
+  if (!move_light_axes(cam_, opened_.viewer->container().metadata.sampling_axes, shown_positions_, d_first, d_second))
+    opened_.rig->move_light(cam_, d_first, d_second);
+}
+
+void App::set_axis(const std::string& name, double value) {
+  if (auto st = set_axis_by_name(cam_, opened_.viewer->container().metadata.sampling_axes, name, value); !st)
+    note(st.error().message(), true);
 }
 
 void App::request_screenshot(const std::filesystem::path& path, bool overlay) { shot_ = ScreenshotRequest{path, overlay}; }
@@ -237,18 +261,18 @@ void App::handle_input(const InputEvents& ev) {
                       glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS ||
                       glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS;
     if ((dx != 0 || dy != 0) && (left || right)) {
-      if (left && ctrl) rig.move_light(cam_, dx * 0.4, dy * 0.4);
+      if (left && ctrl) move_light(dx * 0.4, dy * 0.4);
       else if (right || shift) rig.pan(cam_, dx, dy, width_);
       else rig.orbit(cam_, -dx * 0.3, dy * 0.3);
-      dirty_ = true;
+      dirty_ = moved_ = true;
     }
     if (ev.scroll != 0) {
       rig.dolly(cam_, std::pow(0.9, ev.scroll));
-      dirty_ = true;
+      dirty_ = moved_ = true;
     }
     if (ev.double_click) {
       rig.recentre(cam_);
-      dirty_ = true;
+      dirty_ = moved_ = true;
     }
   }
   if (io.WantCaptureKeyboard) return;
@@ -263,7 +287,7 @@ void App::handle_input(const InputEvents& ev) {
     else if (k == GLFW_KEY_UP || k == GLFW_KEY_DOWN) st = rig.step_axis(cam_, 1, k == GLFW_KEY_UP ? 1 : -1);
     else continue;
     if (!st) note(st.error().message(), true);
-    dirty_ = true;
+    dirty_ = moved_ = true;
   }
 }
 
@@ -284,7 +308,8 @@ void App::run_script() {
       case ScriptVerb::Orbit: rig.orbit(cam_, a.a, a.b); break;
       case ScriptVerb::Pan: rig.pan(cam_, a.a, a.b, width_); break;
       case ScriptVerb::Dolly: rig.dolly(cam_, a.a); break;
-      case ScriptVerb::Light: rig.move_light(cam_, a.a, a.b); break;
+      case ScriptVerb::Light: move_light(a.a, a.b); break;
+      case ScriptVerb::At: set_axis(a.text, a.a); break;
       case ScriptVerb::View: st = rig.jump_to_view(cam_, uint32_t(a.a)); break;
       case ScriptVerb::Step: st = rig.step_axis(cam_, uint32_t(a.a), int(a.b)); break;
       case ScriptVerb::Frame: rig.frame(cam_, width_, height_); break;
@@ -296,7 +321,7 @@ void App::run_script() {
       case ScriptVerb::Quit: quit_ = true; return;
     }
     if (!st) note("script line " + std::to_string(a.line) + ": " + st.error().message(), true);
-    dirty_ = true;
+    dirty_ = moved_ = true;
   }
 }
 
@@ -379,6 +404,14 @@ PanelModel App::panel_model() const {
   m.message = message_;
   m.message_is_error = message_is_error_;
   m.validation_faults = opened_.viewer->context().validation_faults();
+  const auto& axes = opened_.viewer->container().metadata.sampling_axes;
+  for (size_t a = 0; a < axes.size(); ++a) {
+    const AxisRange r = axis_range(axes[a]);
+    const double v = a < shown_positions_.size() ? shown_positions_[a] : r.lo;
+    m.axes.push_back({axes[a].name, container::axis_role_name(axes[a].role), r.lo, r.hi, v});
+  }
+  m.resolution_scale = last_scale_;
+  m.frame_budget_ms = o_.frame_budget_ms;
   return m;
 }
 
@@ -390,6 +423,19 @@ void App::apply(const PanelActions& a) {
     opened_.rig->frame(cam_, width_, height_);
     dirty_ = true;
   }
+  if (a.axis) {
+    set_axis(a.axis->first, a.axis->second);
+    dirty_ = moved_ = true;
+  }
+}
+
+double App::plan_scale() {
+  // A frame the governor scaled is refined at full resolution as soon as
+  // nothing moves, even if nothing else asks for a new frame.
+  if (!dirty_ && last_scale_ < 1.0 && !moved_) dirty_ = true;
+  const bool moving = moved_ && !shot_;
+  moved_ = false;
+  return governor_.next_scale(moving);
 }
 
 Status App::write_timings() const {
@@ -405,6 +451,9 @@ Status App::write_timings() const {
                       {"render_wall_ms_median", median(render_wall_ms_)},
                       {"present_wall_ms_median", median(present_wall_ms_)},
                       {"renders", render_wall_ms_.size()},
+                      {"frame_budget_ms", o_.frame_budget_ms},
+                      {"resolution_scale", scales_},
+                      {"gpu_frame_ms", gpu_frame_ms_},
                       {"present_mode", presenter_ ? presenter_->present_mode_name() : ""},
                       {"swapchain_recreations", presenter_ ? presenter_->swapchain_recreations() : 0},
                       {"budget_points", pts},
@@ -451,10 +500,12 @@ Result<std::optional<FramePlan>> App::plan_frame() {
   }
   if (auto st = update_probe(); !st) return named(st.error());
   FramePlan plan;
+  const double scale = plan_scale();
   if (dirty_ && mode_ != DisplayMode::Error) {
     auto setup = opened_.rig->setup(cam_, width_, height_);
     if (!setup) return named(setup.error());
-    plan = FramePlan{opened_.viewer.get(), std::move(setup.value())};
+    shown_positions_ = setup->axis_positions;
+    plan = FramePlan{opened_.viewer.get(), std::move(setup.value()), scale};
   }
   return std::optional<FramePlan>(std::move(plan));
 }
@@ -468,6 +519,9 @@ Status App::rendered(const Result<FrameTimings>& t, double wall_ms) {
     decode_ms_all_.push_back(t->decode_ms);
   }
   gpu_frame_ms_.push_back(t->frame_ms);
+  governor_.record(t->resolution_scale, t->decode_ms, t->draw_ms);
+  last_scale_ = t->resolution_scale;
+  scales_.push_back(t->resolution_scale);
   dirty_ = false;
   return ok_status();
 }

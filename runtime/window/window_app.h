@@ -28,6 +28,9 @@ struct WindowAppOptions {
   FrameFormat frame_format = FrameFormat::Half;       // ViewerOptions::frame_format (--frame-format)
   std::optional<std::filesystem::path> script;
   std::string timings;  // JSON of the frame figures at exit
+  // The frame-time governor's target while the view moves
+  // (runtime/frame_governor.h); 0 turns it off.
+  double frame_budget_ms = 16.0;
 };
 
 // Runs until the window closes or the script quits. Returns the exit status:

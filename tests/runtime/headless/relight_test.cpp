@@ -18,7 +18,6 @@
 #include "common/image/image_io.h"
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime_test_util.h"
-#include "tests/support/sphere_scene.h"
 
 namespace {
 using namespace wtex::runtime;
@@ -29,40 +28,20 @@ struct Relit {
   double container_image_psnr = 0;
 };
 
-void run_or_throw(const std::string& cmd, const char* what) {
-  std::string log;
-  if (runtime_test::run(cmd, &log) != 0) throw std::runtime_error(std::string(what) + " failed: " + log);
-}
-
-// Made once per process: simulate (8 views × 3 lamps, 96 px), encode, wtex-eval --images --json.
+// Made once per process: the lamp container and wtex-eval --images --json of it.
 const Relit& relit() {
   static const Relit r = [] {
     Relit out;
-    const fs::path dir = runtime_test::scratch() / "relight";
-    fs::create_directories(dir);
-    wtex_test::SphereSceneSize z;
-    z.pixels = 96;
-    z.views = 8;
-    z.step_deg = 45;
-    nlohmann::json scene = wtex_test::sphere_scene_json(z);
-    scene["rig"]["type"] = "turntable-lights";
-    scene["lights"] = nlohmann::json::parse(R"([{"position": [-2, -1, 0.5], "frame": "camera"},
-                                                {"position": [0, -2, 1], "frame": "camera"},
-                                                {"position": [2, 1, 0.5], "frame": "camera"}])");
-    std::ofstream(dir / "scene.json") << scene.dump();
-    out.session = dir / "session";
-    out.container = dir / "relight.wtex";
-    out.renders = dir / "eval_images";
-    const std::string tools = runtime_test::bin("wtex-simulate").string();
-    run_or_throw(tools + " " + (dir / "scene.json").string() + " -o " + out.session.string() + " --quiet",
-                 "wtex-simulate");
-    run_or_throw(runtime_test::bin("wtex-encode").string() + " " + out.session.string() + " -o " +
-                     out.container.string() + " -m 8 --coefficients 30000 --quiet",
-                 "wtex-encode");
-    const fs::path json = dir / "eval.json";
-    run_or_throw(runtime_test::bin("wtex-eval").string() + " " + out.container.string() + " " +
-                     out.session.string() + " --images " + out.renders.string() + " --json " + json.string(),
-                 "wtex-eval");
+    const runtime_test::LampContainer& c = runtime_test::turntable_lights_container();
+    out.session = c.session;
+    out.container = c.container;
+    out.renders = c.container.parent_path() / "eval_images";
+    const fs::path json = c.container.parent_path() / "eval.json";
+    std::string log;
+    if (runtime_test::run(runtime_test::bin("wtex-eval").string() + " " + out.container.string() + " " +
+                              out.session.string() + " --images " + out.renders.string() + " --json " + json.string(),
+                          &log) != 0)
+      throw std::runtime_error("wtex-eval failed: " + log);
     std::ifstream in(json);
     out.container_image_psnr = nlohmann::json::parse(in)["psnr_image_db"].get<double>();
     return out;

@@ -1,6 +1,7 @@
 #include "runtime_test_util.h"
 
 #include "tests/support/program_runner.h"
+#include "tests/support/sphere_scene.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -64,6 +65,37 @@ fs::path sphere_container(const std::string& variant) {
           &log) != 0)
     throw std::runtime_error("wtex-encode failed: " + log);
   return out;
+}
+
+const LampContainer& turntable_lights_container() {
+  static const LampContainer c = [] {
+    LampContainer out;
+    const fs::path dir = scratch() / "lamps";
+    fs::create_directories(dir);
+    wtex_test::SphereSceneSize z;
+    z.pixels = 96;
+    z.views = 8;
+    z.step_deg = 45;
+    nlohmann::json scene = wtex_test::sphere_scene_json(z);
+    scene["rig"]["type"] = "turntable-lights";
+    scene["lights"] = nlohmann::json::parse(R"([{"position": [-2, -1, 0.5], "frame": "camera"},
+                                                {"position": [0, -2, 1], "frame": "camera"},
+                                                {"position": [2, 1, 0.5], "frame": "camera"}])");
+    std::ofstream(dir / "scene.json") << scene.dump();
+    out.session = dir / "session";
+    out.container = dir / "lamps.wtex";
+    std::string log;
+    if (run(bin("wtex-simulate").string() + " " + (dir / "scene.json").string() + " -o " + out.session.string() +
+                " --quiet",
+            &log) != 0)
+      throw std::runtime_error("wtex-simulate failed: " + log);
+    if (run(bin("wtex-encode").string() + " " + out.session.string() + " -o " + out.container.string() +
+                " -m 8 --coefficients 30000 --quiet",
+            &log) != 0)
+      throw std::runtime_error("wtex-encode failed: " + log);
+    return out;
+  }();
+  return c;
 }
 
 void write_with_coefficients(const wtex::container::ContainerView& c, wtex::container::CoefficientSet coefficients,

@@ -30,6 +30,15 @@ fs::path scratch();
 // Made once per process and variant with wtex-simulate + wtex-encode.
 fs::path sphere_container(const std::string& variant = "separable");
 
+// A small 2-axis container: the sphere (96 px) on a turntable of 8 steps
+// of 45° under 3 lamps fixed in the lab that fire one at a time (the
+// turntable-lights rig: axes turntable_deg × light_index), -m 8, 30000
+// coefficients. Made once per process.
+struct LampContainer {
+  fs::path session, container;
+};
+const LampContainer& turntable_lights_container();
+
 // The viewer's defaults (lavapipe is selected as a side effect).
 wtex::runtime::ViewerOptions test_options();
 // Validation on, lavapipe; the tests fail on any validation fault.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../headless/runtime_test_util.h"
+#include "runtime/window/axis_controls.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/image_compare.h"
 #include "runtime/window/orbit_camera.h"
@@ -44,6 +45,37 @@ TEST(ViewerScript, RejectsBadLinesNamingFileAndLine) {
     EXPECT_NE(s.error().message().find("bad.txt:"), std::string::npos) << s.error().message();
   }
   EXPECT_FALSE(load_script("/nonexistent/script.txt").ok());
+}
+
+TEST(ViewerScript, AtTakesAnAxisNameAndAValue) {
+  auto s = parse_script("0 at light_index 1.5\n", "t.txt");
+  ASSERT_TRUE(s.ok()) << s.error().message();
+  EXPECT_EQ((*s)[0].verb, ScriptVerb::At);
+  EXPECT_EQ((*s)[0].text, "light_index");
+  EXPECT_DOUBLE_EQ((*s)[0].a, 1.5);
+  for (const char* bad : {"0 at", "0 at light_index", "0 at light_index x", "0 at light_index 1 2"})
+    EXPECT_FALSE(parse_script(bad, "bad.txt").ok()) << bad;
+}
+
+// Sliders and the light drag set axis positions: periodic axes wrap, open
+// ones clamp, an index axis moves one step per 30 degrees of drag.
+TEST(AxisControls, SetWrapsOrClampsAndTheLightDragFollowsTheLightAxes) {
+  using wtex::container::AxisRole;
+  const std::vector<wtex::container::SamplingAxis> axes = {
+      {"turntable_deg", "deg", true, {0, 90, 180, 270}, AxisRole::View},
+      {"light_index", "index", false, {0, 1, 2}, AxisRole::Light}};
+  OrbitCamera cam;
+  set_axis(cam, axes[0], 370);
+  ASSERT_EQ(cam.at.size(), 1u);
+  EXPECT_DOUBLE_EQ(cam.at[0].second, 10);
+  EXPECT_DOUBLE_EQ(axis_range(axes[0]).hi, 360);
+  ASSERT_TRUE(move_light_axes(cam, axes, {0, 1}, 30, 0));
+  EXPECT_EQ(cam.at[1].first, "light_index");
+  EXPECT_DOUBLE_EQ(cam.at[1].second, 2);
+  ASSERT_TRUE(move_light_axes(cam, axes, {0, 2}, 90, 0));
+  EXPECT_DOUBLE_EQ(cam.at[1].second, 2) << "an open axis clamps at its last value";
+  EXPECT_FALSE(move_light_axes(cam, {axes[0]}, {0}, 30, 0)) << "no light axis";
+  EXPECT_FALSE(set_axis_by_name(cam, axes, "nope", 1).ok());
 }
 
 class CameraTest : public ::testing::Test {

@@ -68,13 +68,13 @@ struct ViewerRun {
   nlohmann::json timings;
 };
 
-ViewerRun run_script(const std::string& script_text, const std::string& tag, const std::string& extra_args = "") {
+ViewerRun run_script(const std::string& script_text, const std::string& tag, const std::string& extra_args = "",
+                     const fs::path& container = runtime_test::sphere_container()) {
   runtime_test::select_lavapipe();
   const fs::path script = scratch() / (tag + "_script.txt"), timings = scratch() / (tag + "_timings.json");
   std::ofstream(script) << script_text;
   ViewerRun r;
-  r.rc = run_xvfb(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
-                 " --validation --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) +
+  r.rc = run_xvfb(bin("wtex-view").string() + " " + container.string() + " --validation --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) +
                  " --script " + script.string() + " --timings " + timings.string() + extra_args,
              &r.log);
   if (fs::exists(timings)) r.timings = nlohmann::json::parse(std::ifstream(timings));
@@ -185,6 +185,35 @@ TEST(WindowXvfb, Fp16DecodeMatchesHeadlessFp16) {
   ASSERT_EQ(win.width, kSize);
   EXPECT_GE(psnr(win, ref), 45.0);
   EXPECT_LE(changed_pixels(win, ref), size_t(5));
+}
+
+// On a turntable × lamp container the script moves the light along the
+// light axis (`at light_index 2`, then a light drag of -30°: one lamp step
+// back): each screenshot matches --headless --at at the same point, and
+// the relit frames differ from the first lamp's.
+TEST(WindowXvfb, ScriptMovesTheLightAlongTheLightAxis) {
+  const fs::path d = scratch();
+  const fs::path lamp = runtime_test::turntable_lights_container().container;
+  const fs::path s0 = d / "lamp_0.png", s2 = d / "lamp_2.png", s1 = d / "lamp_1.png";
+  const ViewerRun r = run_script("0 view 3\n0.1 screenshot " + s0.string() + "\n0.2 at light_index 2\n0.3 screenshot " +
+                                     s2.string() + "\n0.4 light -30 0\n0.5 screenshot " + s1.string() + "\n0.6 quit\n",
+                                 "lamp", "", lamp);
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
+  const wtex::ImageF w0 = png(s0), w2 = png(s2), w1 = png(s1);
+  EXPECT_LT(psnr(w0, w2), 30.0) << "lamp 2 lights the sphere from elsewhere";
+  EXPECT_LT(psnr(w2, w1), 30.0);
+  for (const auto& [value, shot] : {std::pair<int, const wtex::ImageF*>{2, &w2}, {1, &w1}}) {
+    const fs::path ref = d / ("lamp_headless_" + std::to_string(value) + ".png");
+    std::string log;
+    ASSERT_EQ(run(bin("wtex-view").string() + " " + lamp.string() + " --validation --headless --view-index 3 --at "
+                      "light_index=" + std::to_string(value) + " --width " + std::to_string(kSize) + " --height " +
+                      std::to_string(kSize) + " --out " + ref.string(),
+                  &log),
+              0)
+        << log;
+    EXPECT_GE(psnr(*shot, png(ref)), 45.0) << "light_index " << value;
+  }
 }
 
 TEST(WindowXvfb, ResizeRecreatesTheSwapchainWithoutVsync) {
