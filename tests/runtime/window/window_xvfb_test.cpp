@@ -216,6 +216,27 @@ TEST(WindowXvfb, ScriptMovesTheLightAlongTheLightAxis) {
   }
 }
 
+// The governor in the window: with a 1 ms budget, frames while the script
+// orbits render below full resolution, and once input stops the next frame
+// is at full resolution without any further action.
+TEST(WindowXvfb, GovernorScalesWhileOrbitingAndRefinesWhenStill) {
+  std::string script = "0 view 3\n";
+  for (int i = 1; i <= 5; ++i) script += "0." + std::to_string(i) + " orbit 8 0\n";
+  script += "1.2 quit\n";
+  const ViewerRun r = run_script(script, "governor", " --frame-budget-ms 1");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  const auto scales = r.timings["resolution_scale"].get<std::vector<double>>();
+  ASSERT_GE(scales.size(), 6u);
+  size_t below = 0;
+  for (double v : scales) below += v < 1.0;
+  EXPECT_GE(below, 3u) << "orbit frames at reduced resolution";
+  EXPECT_EQ(scales.back(), 1.0) << "the last frame, after the orbit, is refined";
+  EXPECT_EQ(r.timings["frame_budget_ms"].get<double>(), 1.0);
+  const ViewerRun off = run_script(script, "governor_off", " --frame-budget-ms 0");
+  ASSERT_EQ(off.rc, 0) << off.log;
+  for (double v : off.timings["resolution_scale"].get<std::vector<double>>()) EXPECT_EQ(v, 1.0);
+}
+
 TEST(WindowXvfb, ResizeRecreatesTheSwapchainWithoutVsync) {
   const fs::path before = scratch() / "small.png", after = scratch() / "resized.png";
   runtime_test::select_lavapipe();
