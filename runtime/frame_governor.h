@@ -5,10 +5,13 @@
 // next frame is at full resolution. Vulkan-free, so tests can drive it.
 //
 // The model: a frame costs decode + draw, where the decode does not depend
-// on the resolution and the draw's cost grows with the pixels (scale²). The
-// last frame gives the draw's cost per unit of scale² at its scale; the
-// decode is predicted by the largest decode of the last few frames (a move
-// can decode a new sample on any frame).
+// on the resolution and the draw is a fixed part (vertices, primitives,
+// clears: on lavapipe a quarter-scale fish frame still draws in about a
+// third of the full one's time) plus a part that grows with the pixels:
+// draw(s) = fixed + per_area · s². Two recent frames at different scales
+// give both parts; with one scale measured so far the fixed part is taken
+// as 0. The decode is predicted by the largest decode of the last few
+// frames (a move can decode a new sample on any frame).
 #pragma once
 
 #include <deque>
@@ -29,7 +32,10 @@ class FrameGovernor {
 
  private:
   double budget_ms_ = 0, min_scale_ = 0.25;
-  double draw_per_area_ = 0;  // draw ms per unit of scale² (0: nothing measured yet)
+  struct Draw {
+    double scale = 0, ms = 0;
+  };
+  Draw last_, other_;  // the last draw, and the last one at another scale (scale 0: none)
   std::deque<double> decode_ms_;
 };
 

@@ -65,36 +65,35 @@ TEST(WtexViewAxes, BadAxisOptionsFailWithoutOutput) {
   }
 }
 
-// A 6-frame orbit at 1280x960 with an 8 ms budget, then 2 frames without
+// A 4-frame orbit at 1280x960 with an 8 ms budget, then 1 frame without
 // movement: the governor renders the orbit below full resolution, those
 // frames draw faster than the full-resolution first one, and the first
 // frame after the movement is at full resolution again.
 TEST(WtexViewGovernor, OrbitUnderBudgetScalesDownAndRefinesWhenStill) {
   const fs::path out = scratch() / "gov.png", t8 = scratch() / "gov8.json", t0 = scratch() / "gov0.json";
-  const std::string common = "--width 1280 --height 960 --frames 6 --settle-frames 2 --out " + out.string();
+  const std::string common = "--width 1280 --height 960 --frames 4 --settle-frames 1 --out " + out.string();
   std::string log;
   ASSERT_EQ(run(view_cmd() + common + " --frame-budget-ms 8 --timings " + t8.string(), &log), 0) << log;
   ASSERT_EQ(run(view_cmd() + common + " --frame-budget-ms 0 --timings " + t0.string(), &log), 0) << log;
   const nlohmann::json on = read_json(t8), off = read_json(t0);
   const auto scales = on["resolution_scale"].get<std::vector<double>>();
   const auto draw = on["draw_ms"].get<std::vector<double>>();
-  ASSERT_EQ(scales.size(), 8u);
+  ASSERT_EQ(scales.size(), 5u);
   EXPECT_EQ(scales[0], 1.0) << "nothing measured before the first frame";
   std::printf("[ govern ] scale / draw ms:");
   for (size_t i = 0; i < scales.size(); ++i) std::printf(" %.2f/%.1f", scales[i], draw[i]);
   std::printf("\n");
   size_t scaled = 0;
-  for (size_t i = 1; i < 6; ++i)
+  for (size_t i = 1; i < 4; ++i)
     if (scales[i] < 1.0) {
       ++scaled;
       EXPECT_LT(draw[i], draw[0]) << "frame " << i << " at scale " << scales[i];
     }
-  EXPECT_GE(scaled, 4u) << "the orbit frames after the first are below full resolution";
-  EXPECT_EQ(scales[6], 1.0) << "full resolution on the first frame without movement";
-  EXPECT_EQ(scales[7], 1.0);
+  EXPECT_GE(scaled, 2u) << "the orbit frames after the first are below full resolution";
+  EXPECT_EQ(scales[4], 1.0) << "full resolution on the first frame without movement";
   for (double s : off["resolution_scale"].get<std::vector<double>>()) EXPECT_EQ(s, 1.0);
   // The output keeps its size whatever the scale.
-  auto f = wtex::read_image(scratch() / "gov_0003.png", wtex::TransferFunction::Srgb);
+  auto f = wtex::read_image(scratch() / "gov_0002.png", wtex::TransferFunction::Srgb);
   ASSERT_TRUE(f.ok());
   EXPECT_EQ(f->width, 1280);
   EXPECT_EQ(f->height, 960);

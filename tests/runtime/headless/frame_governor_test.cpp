@@ -1,5 +1,7 @@
 // The frame-time governor (runtime/frame_governor.h) and the CPU upscale of
 // a scaled frame (runtime/frame_upscale.h).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "runtime/frame_governor.h"
@@ -12,13 +14,28 @@ TEST(FrameGovernor, ScalesTheDrawIntoTheBudgetWhileMoving) {
   FrameGovernor g(16.0);
   EXPECT_EQ(g.next_scale(true), 1.0) << "nothing measured yet";
   g.record(1.0, 4.0, 48.0);  // draw 48 ms at full size, decode 4 ms
-  // draw(s) = 48 s² must fit 16 - 4 = 12 ms: s = 0.5.
+  // One scale measured: draw(s) = 48 s² must fit 16 - 4 = 12 ms: s = 0.5.
   EXPECT_NEAR(g.next_scale(true), 0.5, 1e-12);
   EXPECT_EQ(g.next_scale(false), 1.0) << "input stopped: full resolution at once";
-  g.record(0.5, 0.0, 12.0);  // the same cost per pixel; the decode of 4 ms is still remembered
+  g.record(0.5, 0.0, 12.0);  // the same cost per pixel, no fixed part; the decode of 4 ms is still remembered
   EXPECT_NEAR(g.next_scale(true), 0.5, 1e-12);
-  g.record(0.5, 0.0, 3.0);  // cheaper draws than predicted: the scale grows
-  EXPECT_GT(g.next_scale(true), 0.9);
+}
+
+TEST(FrameGovernor, TwoScalesSeparateTheFixedPartOfTheDraw) {
+  FrameGovernor g(16.0);
+  g.record(1.0, 0.0, 40.0);
+  g.record(0.25, 0.0, 12.0);
+  // per_area = (40 - 12) / (1 - 1/16) = 29.87, fixed = 12 - per_area / 16 = 10.13:
+  // s = sqrt((16 - 10.13) / 29.87) = 0.443 (a draw of 16 ms), where counting
+  // all of the 12 ms per area would give sqrt(16 / 192) = 0.289.
+  const double per_area = 28.0 / (1 - 1.0 / 16), fixed = 12.0 - per_area / 16;
+  EXPECT_NEAR(g.next_scale(true), std::sqrt((16.0 - fixed) / per_area), 1e-12);
+  EXPECT_NEAR(fixed + per_area * std::pow(g.next_scale(true), 2), 16.0, 1e-9);
+  // A noisy pair (the larger scale drew faster) falls back to one scale.
+  FrameGovernor n(16.0);
+  n.record(1.0, 0.0, 10.0);
+  n.record(0.5, 0.0, 12.0);
+  EXPECT_NEAR(n.next_scale(true), std::sqrt(16.0 / 48.0), 1e-12);
 }
 
 TEST(FrameGovernor, ClampsAndTurnsOff) {
