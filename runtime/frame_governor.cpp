@@ -6,18 +6,18 @@
 namespace wtex::runtime {
 
 namespace {
-constexpr size_t kDecodeHistory = 4;  // frames whose largest decode predicts the next one's
+constexpr size_t kDecodeHistory = 4;  // decodes of a kind whose largest predicts the next one
 }
 
 FrameGovernor::FrameGovernor(double budget_ms, double min_scale)
     : budget_ms_(budget_ms), min_scale_(std::clamp(min_scale, 0.05, 1.0)) {}
 
-double FrameGovernor::next_scale(bool moving) const {
+double FrameGovernor::next_scale(bool moving, bool new_sample) const {
   if (!enabled() || !moving) return 1.0;
   // Nothing measured yet: the first frame of a move starts at full scale.
   if (!(last_.scale > 0 && last_.ms > 0)) return 1.0;
   double decode = 0;
-  for (double d : decode_ms_) decode = std::max(decode, d);
+  for (double d : new_sample ? new_sample_ms_ : top_up_ms_) decode = std::max(decode, d);
   // draw(s) = fixed + per_area s². Two scales: solve for both (the scales
   // differ, so the denominator is not 0), each kept >= 0; one scale: all
   // of the draw counted per area (last_.scale > 0 checked above).
@@ -41,7 +41,7 @@ double FrameGovernor::next_scale(bool moving) const {
   return std::clamp(std::sqrt(pixel_budget / per_area), min_scale_, 1.0);
 }
 
-void FrameGovernor::record(double scale, double decode_ms, double draw_ms) {
+void FrameGovernor::record(double scale, double decode_ms, double draw_ms, bool new_sample) {
   if (!enabled()) return;
   // scale >= min_scale_ > 0 for frames the governor chose; a frame without
   // timestamps (draw_ms 0) measures nothing.
@@ -50,8 +50,9 @@ void FrameGovernor::record(double scale, double decode_ms, double draw_ms) {
     if (std::abs(scale - last_.scale) > 0.05) other_ = last_;
     last_ = {scale, draw_ms};
   }
-  decode_ms_.push_back(std::max(0.0, decode_ms));
-  while (decode_ms_.size() > kDecodeHistory) decode_ms_.pop_front();
+  std::deque<double>& history = new_sample ? new_sample_ms_ : top_up_ms_;
+  history.push_back(std::max(0.0, decode_ms));
+  while (history.size() > kDecodeHistory) history.pop_front();
 }
 
 }  // namespace wtex::runtime

@@ -10,8 +10,10 @@
 // third of the full one's time) plus a part that grows with the pixels:
 // draw(s) = fixed + per_area · s². Two recent frames at different scales
 // give both parts; with one scale measured so far the fixed part is taken
-// as 0. The decode is predicted by the largest decode of the last few
-// frames (a move can decode a new sample on any frame).
+// as 0. The decode is predicted by the largest of the last few decodes of
+// its kind: a new grid sample or blend (the caller knows whether the next
+// frame needs one: Viewer::would_decode_new_sample), or the small top-ups
+// of blocks that turned to face the camera.
 #pragma once
 
 #include <deque>
@@ -25,10 +27,12 @@ class FrameGovernor {
 
   bool enabled() const { return budget_ms_ > 0; }
   // The scale of the next frame, in [min_scale, 1]: 1 when input stopped
-  // (`moving` false) or the governor is off.
-  double next_scale(bool moving) const;
-  // What the last frame cost (GPU ms) at the scale it was rendered at.
-  void record(double scale, double decode_ms, double draw_ms);
+  // (`moving` false) or the governor is off. `new_sample`: the frame will
+  // decode a new grid sample or blend.
+  double next_scale(bool moving, bool new_sample = true) const;
+  // What the last frame cost (GPU ms) at the scale it was rendered at, and
+  // whether its decode was of a new sample or blend.
+  void record(double scale, double decode_ms, double draw_ms, bool new_sample = true);
 
  private:
   double budget_ms_ = 0, min_scale_ = 0.25;
@@ -36,7 +40,7 @@ class FrameGovernor {
     double scale = 0, ms = 0;
   };
   Draw last_, other_;  // the last draw, and the last one at another scale (scale 0: none)
-  std::deque<double> decode_ms_;
+  std::deque<double> new_sample_ms_, top_up_ms_;  // recent decodes of each kind
 };
 
 }  // namespace wtex::runtime

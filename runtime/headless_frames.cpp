@@ -35,7 +35,8 @@ Result<std::optional<FramePlan>> HeadlessFrames::plan_frame() {
   auto view = setup_view(viewer_.container(), req);
   if (!view) return make_error(view.error().code(), name_ + ": " + view.error().detail());
   const bool moving = frames_ > 1 && next_ < frames_;
-  return std::optional<FramePlan>(FramePlan{&viewer_, std::move(view.value()), governor_.next_scale(moving)});
+  const double scale = governor_.next_scale(moving, viewer_.would_decode_new_sample(view.value()));
+  return std::optional<FramePlan>(FramePlan{&viewer_, std::move(view.value()), scale});
 }
 
 Status HeadlessFrames::rendered(const Result<FrameTimings>& t, double) {
@@ -46,7 +47,7 @@ Status HeadlessFrames::rendered(const Result<FrameTimings>& t, double) {
     figures_.decode_ms.push_back(t->decode_ms);
     figures_.table_ms.push_back(t->table_ms);
   }
-  governor_.record(t->resolution_scale, t->decode_ms, t->draw_ms);
+  governor_.record(t->resolution_scale, t->decode_ms, t->draw_ms, t->new_samples > 0);
   figures_.resolution_scale.push_back(t->resolution_scale);
   figures_.draw_ms.push_back(t->draw_ms);
   figures_.frame_ms.push_back(t->frame_ms);

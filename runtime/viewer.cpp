@@ -144,6 +144,13 @@ std::vector<uint32_t> Viewer::visible_blocks(const ViewSetup& view) const {
   return all;
 }
 
+bool Viewer::would_decode_new_sample(const ViewSetup& view) const {
+  const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
+  if (!decoder_ || !need_residual) return false;
+  AtlasSlots trial = slots_;  // the plan changes the slots it runs on
+  return trial.plan(view.weights, visible_blocks(view)).new_samples > 0;
+}
+
 Status Viewer::run_decode(const SlotDecode& d, FrameTimings& t) {
   auto blocks = decoder_->prepare(d.slot, d.weights, d.blocks);
   if (!blocks) {

@@ -94,6 +94,10 @@ class Viewer {
   const Image* frame_target() const { return renderer_ ? &renderer_->color_target() : nullptr; }
   // The rectangle the last frame cleared and rendered (ViewerBenchOptions::clear_object_rect).
   PixelRect last_render_area() const { return renderer_ ? renderer_->render_area() : PixelRect{}; }
+  // Whether render(view) would decode a new grid sample or blend into an
+  // atlas slot (not only top up blocks that turned to face the camera): a
+  // dry run of the slot plan on a copy, for the frame-time governor.
+  bool would_decode_new_sample(const ViewSetup& view) const;
   // Decodes what the view's residual needs and the atlas slots do not hold
   // yet (runtime/atlas_slots.h), then draws.
   // `resolution_scale` in (0, 1]: render round(scale × size) pixels and

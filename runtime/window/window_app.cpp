@@ -86,9 +86,9 @@ class App : public FrameSource {
   // any, a rotation of the rig's lights about the target.
   void move_light(double d_first, double d_second);
   void set_axis(const std::string& name, double value);
-  // The scale of this frame: the governor's while the view moves, 1 when
-  // input stopped or a screenshot is pending.
-  double plan_scale();
+  // The scale of a frame of `view`: the governor's while the view moves, 1
+  // when input stopped or a screenshot is pending.
+  double plan_scale(const ViewSetup& view);
   Status update_probe();
   void note(const std::string& text, bool error);
   PanelModel panel_model() const;
@@ -429,13 +429,9 @@ void App::apply(const PanelActions& a) {
   }
 }
 
-double App::plan_scale() {
-  // A frame the governor scaled is refined at full resolution as soon as
-  // nothing moves, even if nothing else asks for a new frame.
-  if (!dirty_ && last_scale_ < 1.0 && !moved_) dirty_ = true;
+double App::plan_scale(const ViewSetup& view) {
   const bool moving = moved_ && !shot_;
-  moved_ = false;
-  return governor_.next_scale(moving);
+  return governor_.next_scale(moving, opened_.viewer->would_decode_new_sample(view));
 }
 
 Status App::write_timings() const {
@@ -500,13 +496,17 @@ Result<std::optional<FramePlan>> App::plan_frame() {
   }
   if (auto st = update_probe(); !st) return named(st.error());
   FramePlan plan;
-  const double scale = plan_scale();
+  // A frame the governor scaled is refined at full resolution as soon as
+  // nothing moves, even if nothing else asks for a new frame.
+  if (!dirty_ && last_scale_ < 1.0 && !moved_) dirty_ = true;
   if (dirty_ && mode_ != DisplayMode::Error) {
     auto setup = opened_.rig->setup(cam_, width_, height_);
     if (!setup) return named(setup.error());
     shown_positions_ = setup->axis_positions;
+    const double scale = plan_scale(setup.value());
     plan = FramePlan{opened_.viewer.get(), std::move(setup.value()), scale};
   }
+  moved_ = false;
   return std::optional<FramePlan>(std::move(plan));
 }
 
@@ -519,7 +519,7 @@ Status App::rendered(const Result<FrameTimings>& t, double wall_ms) {
     decode_ms_all_.push_back(t->decode_ms);
   }
   gpu_frame_ms_.push_back(t->frame_ms);
-  governor_.record(t->resolution_scale, t->decode_ms, t->draw_ms);
+  governor_.record(t->resolution_scale, t->decode_ms, t->draw_ms, t->new_samples > 0);
   last_scale_ = t->resolution_scale;
   scales_.push_back(t->resolution_scale);
   dirty_ = false;

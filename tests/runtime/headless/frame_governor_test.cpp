@@ -38,6 +38,16 @@ TEST(FrameGovernor, TwoScalesSeparateTheFixedPartOfTheDraw) {
   EXPECT_NEAR(n.next_scale(true), std::sqrt(16.0 / 48.0), 1e-12);
 }
 
+TEST(FrameGovernor, PredictsTheDecodeOfTheKindTheFrameNeeds) {
+  FrameGovernor g(16.0);
+  g.record(1.0, 12.0, 16.0, true);   // a new sample decoded: 12 ms
+  g.record(1.0, 0.0, 16.0, false);   // a frame between the same samples: no decode
+  // A frame that decodes a new sample has 4 ms for its draw; one that does
+  // not has all 16 ms (draw 16 s²: scale 1).
+  EXPECT_NEAR(g.next_scale(true, true), 0.5, 1e-12);
+  EXPECT_NEAR(g.next_scale(true, false), 1.0, 1e-12);
+}
+
 TEST(FrameGovernor, ClampsAndTurnsOff) {
   FrameGovernor g(8.0, 0.25);
   g.record(1.0, 10.0, 20.0);  // the decode alone is over the budget
