@@ -15,6 +15,7 @@
 #include "common/container/container_reader.h"
 #include "common/container/container_writer.h"
 #include "runtime/cpu_reference_renderer.h"
+#include "runtime/viewer_bench_options.h"
 #include "runtime_test_util.h"
 
 namespace {
@@ -107,8 +108,8 @@ fs::path container_with_axes(size_t n) {
 }
 
 // Renders at `at` (every axis named) and compares the GPU atlas with the
-// point decoder's; returns the largest difference.
-double gpu_cpu_difference(Viewer& v, const wtex::decode::AxisPositions& at, double budget) {
+// point decoder's; returns the largest difference (and the atlas's peak).
+double gpu_cpu_difference(Viewer& v, const wtex::decode::AxisPositions& at, double budget, double* peak_out = nullptr) {
   ViewRequest req{0u, {}, {}, {}, 32, 32};
   req.at = at;
   auto s = setup_view(v.container(), req);
@@ -128,6 +129,7 @@ double gpu_cpu_difference(Viewer& v, const wtex::decode::AxisPositions& at, doub
     peak = std::max(peak, double(std::abs(cpu.value()[i])));
   }
   EXPECT_GT(peak, 1e-3) << "the residual is not trivially zero";
+  if (peak_out) *peak_out = peak;
   return worst;
 }
 
@@ -152,6 +154,33 @@ TEST_P(PointDecode, GpuAgreesWithCpuPointDecoderOnAndBetweenGridPoints) {
       EXPECT_LE(gpu_cpu_difference(*v.value(), at, budget), 1e-4)
           << n << " axes at (" << p[0] << ", " << p[1] << ", " << p[2] << "), budget " << budget;
     }
+  EXPECT_EQ(ctx->validation_faults(), 0u);
+}
+
+// The 3-axis container through the decode's other paths: the grouped
+// entries split across five storage bindings (within 1e-4), and fp16
+// entries (within the half rounding: 1e-3 of the atlas peak, as
+// Fp16Decode.WithinHalfRoundingOfTheFp32Decode allows).
+TEST(PointDecodePaths, SplitBindingsAndFp16EntriesAgreeAtInBetweenPoints) {
+  auto ctx = runtime_test::test_context();
+  const fs::path path = container_with_axes(3);
+  auto c = wc::read_container(path);
+  ASSERT_TRUE(c.ok());
+  const uint64_t split_bytes = c->view().coefficients->entry_count() / 5 * 8;
+  const wtex::decode::AxisPositions at = {{"turntable_deg", 330}, {"light_zenith", 23.5}, {"light_azimuth", 315}};
+  for (bool fp16 : {false, true}) {
+    ViewerOptions o = runtime_test::test_options();
+    o.cull_back_faces = false;
+    ViewerBenchOptions b;
+    if (fp16) o.precision = DecodePrecision::Fp16;
+    else b.coefficient_binding_bytes = split_bytes;
+    auto v = Viewer::open(*ctx, path, o, b);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    if (!fp16) EXPECT_NE(v.value()->decode_path().find("bindings"), std::string::npos) << v.value()->decode_path();
+    double peak = 0;
+    const double err = gpu_cpu_difference(*v.value(), at, 1.0, &peak);
+    EXPECT_LE(err, fp16 ? 1e-3 * peak : 1e-4) << (fp16 ? "fp16" : "split");
+  }
   EXPECT_EQ(ctx->validation_faults(), 0u);
 }
 
