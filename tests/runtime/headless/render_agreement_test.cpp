@@ -6,6 +6,7 @@
 
 #include "common/image/image_io.h"
 #include "runtime/cpu_reference_renderer.h"
+#include "runtime/frame_upscale.h"
 #include "runtime_test_util.h"
 
 namespace {
@@ -66,6 +67,37 @@ void expect_render_agrees(const std::string& name, Viewer& v, const ViewRequest&
   EXPECT_GE(c.psnr, 50.0) << name;
   if (c.psnr < 50.0) save_failure(name, gpu.value(), cpu.value());
   std::printf("[ render ] %s: %.1f dB over %zu covered pixels\n", name.c_str(), c.psnr, c.both);
+}
+
+// A frame the governor renders at half resolution (runtime/frame_governor.h)
+// is the frame of the half-size view, stretched: it matches the CPU
+// reference of the 80x80 view upscaled by the same bilinear stretch.
+TEST(RenderAgreement, HalfScaleFrameIsTheHalfSizeViewUpscaled) {
+  auto ctx = runtime_test::test_context();
+  auto v = Viewer::open(*ctx, runtime_test::sphere_container(), runtime_test::test_options());
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  const ViewRequest full{std::nullopt, 47.0, 10.0, 4.5, 160, 160};
+  ViewRequest half = full;
+  half.width = half.height = 80;
+  auto s = setup_view(v.value()->container(), full);
+  auto sh = setup_view(v.value()->container(), half);
+  ASSERT_TRUE(s.ok() && sh.ok());
+  auto t = v.value()->render(s.value(), 0.5);
+  ASSERT_TRUE(t.ok()) << t.error().message();
+  EXPECT_EQ(v.value()->rendered_width(), 80u);
+  auto gpu = v.value()->read_frame(true);
+  ASSERT_TRUE(gpu.ok());
+  ASSERT_EQ(gpu->width, 160);
+  auto cpu = render_cpu_reference(v.value()->container(), sh.value(), RenderMode::Full, 1.0);
+  ASSERT_TRUE(cpu.ok()) << cpu.error().message();
+  CpuRender up;
+  up.color = upscale_bilinear(cpu->color, 80, 80, 160, 160);
+  up.coverage = upscale_bilinear(cpu->coverage, 80, 80, 160, 160);
+  const Comparison c = compare(gpu.value(), up);
+  std::printf("[ render ] half scale: %.1f dB over %zu covered pixels\n", c.psnr, c.both);
+  EXPECT_GT(c.both, 3000u);
+  EXPECT_GE(c.psnr, 50.0);
+  EXPECT_EQ(ctx->validation_faults(), 0u);
 }
 
 TEST(RenderAgreement, ViewIndexMatchesCpuReferenceFull) {
