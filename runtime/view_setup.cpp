@@ -112,6 +112,96 @@ std::array<double, 3> to_camera(const std::array<double, 16>& P, const std::arra
           P[8] * p[0] + P[9] * p[1] + P[10] * p[2] + P[11]};
 }
 
+namespace {
+
+// The mesh's bounding sphere: the orbit centre and the depth range.
+struct Sphere {
+  V3 centre{0, 0, 0};
+  double radius = 1;
+};
+
+Sphere mesh_sphere(const container::ContainerView& c) {
+  V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (size_t i = 0; i + 2 < c.mesh.positions.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(c.mesh.positions[i + k]));
+      hi[k] = std::max(hi[k], double(c.mesh.positions[i + k]));
+    }
+  Sphere sp;
+  sp.centre = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  sp.radius = std::max(1e-6, std::sqrt(dot(sub(hi, lo), sub(hi, lo))) / 2);
+  return sp;
+}
+
+// The orbit camera's pose and intrinsics in s (azimuth, elevation and
+// distance default to captured view 0's); returns the azimuth used.
+Result<double> place_orbit_camera(const decode::CapturedCamera& cam, const Sphere& sp, const ViewRequest& request,
+                                  double sx, ViewSetup& s) {
+  const V3 c0 = centre_of(cam.poses[0]);
+  const V3 d0 = sub(c0, sp.centre);
+  const double dist0 = std::sqrt(dot(d0, d0));
+  const double az0 = azimuth_of(c0, sp.centre);
+  // asin argument clamped: rounding can put |d.y/|d|| a hair above 1.
+  const double el0 = dist0 > 0 ? std::asin(std::clamp(d0[1] / dist0, -1.0, 1.0)) * 180.0 / std::numbers::pi : 0.0;
+  const double az = request.azimuth_deg.value_or(az0), el = request.elevation_deg.value_or(el0);
+  const double dist = request.distance.value_or(dist0 > 0 ? dist0 : 3 * sp.radius);
+  if (!(dist > 0)) return make_error(ErrorCode::InvalidArgument, "--distance must be positive");
+  const double ar = az * std::numbers::pi / 180, er = el * std::numbers::pi / 180;
+  const V3 target{sp.centre[0] + request.target_offset[0], sp.centre[1] + request.target_offset[1],
+                  sp.centre[2] + request.target_offset[2]};
+  const V3 eye{target[0] + dist * std::cos(er) * std::sin(ar), target[1] + dist * std::sin(er),
+               target[2] + dist * std::cos(er) * std::cos(ar)};
+  auto f = normalized(sub(target, eye), "orbit view direction");
+  if (!f) return f.error();
+  // Straight up or down: any horizontal axis does as the image x axis.
+  V3 up{0, 1, 0};
+  if (std::abs(f.value()[1]) > 0.999999) up = {0, 0, 1};
+  auto x = normalized(cross(f.value(), up), "orbit camera x axis");
+  if (!x) return x.error();
+  const V3 y = cross(f.value(), x.value());
+  const V3 z = f.value();
+  for (int k = 0; k < 3; ++k) {
+    s.pose[0 * 4 + k] = x.value()[k];
+    s.pose[1 * 4 + k] = y[k];
+    s.pose[2 * 4 + k] = z[k];
+  }
+  s.pose[3] = -dot(x.value(), eye);
+  s.pose[7] = -dot(y, eye);
+  s.pose[11] = -dot(z, eye);
+  s.pose[15] = 1;
+  s.fx = cam.fx * sx;
+  s.fy = cam.fx * sx * (cam.fy / cam.fx);  // square pixels as captured; fx > 0 checked
+  s.cx = 0.5 * s.width;
+  s.cy = 0.5 * s.height;
+  return az;
+}
+
+// The lights drawn, in object coordinates, each scaled by its share.
+Status add_frame_lights(const std::vector<LightShare>& lights_on, const std::vector<decode::RigLight>& rig,
+                        bool requested, ViewSetup& s) {
+  // The shaders hold at most WTEX_MAX_LIGHTS lights (runtime_layout.h); more
+  // would be dropped from the GPU image but not from the CPU reference.
+  if (lights_on.size() > WTEX_MAX_LIGHTS)
+    return make_error(requested ? ErrorCode::InvalidArgument : ErrorCode::LimitExceeded,
+                      std::to_string(lights_on.size()) + " lights are on; the runtime shades at most " +
+                          std::to_string(WTEX_MAX_LIGHTS));
+  for (const LightShare& on : lights_on) {
+    const uint32_t li = on.light;
+    if (li >= rig.size())
+      return make_error(requested ? ErrorCode::InvalidArgument : ErrorCode::InvalidData,
+                        "light " + std::to_string(li) + " is not one of the " + std::to_string(rig.size()) +
+                            " lights in metadata extra.lights");
+    const decode::RigLight& l = rig[li];
+    FrameLight fl;
+    fl.position = l.camera_frame ? to_object(s.pose, l.position) : l.position;
+    for (int k = 0; k < 3; ++k) fl.intensity[k] = l.intensity[k] * on.share;
+    s.lights.push_back(fl);
+  }
+  return ok_status();
+}
+
+}  // namespace
+
 Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewRequest& request) {
   auto cam_r = decode::captured_camera(c.metadata.extra);
   if (!cam_r) return cam_r.error();
@@ -119,17 +209,7 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
   if (cam.poses.empty()) return make_error(ErrorCode::InvalidData, "metadata extra.camera records no poses");
   auto lights_r = decode::rig_lights(c.metadata.extra);
   if (!lights_r) return lights_r.error();
-
-  // Mesh bounds: orbit centre and depth range.
-  V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (size_t i = 0; i + 2 < c.mesh.positions.size(); i += 3)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], double(c.mesh.positions[i + k]));
-      hi[k] = std::max(hi[k], double(c.mesh.positions[i + k]));
-    }
-  const V3 centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-  const double radius = std::max(1e-6, std::sqrt(dot(sub(hi, lo), sub(hi, lo))) / 2);
-
+  const Sphere sp = mesh_sphere(c);
   static const nlohmann::json kNone = nlohmann::json::array();
   const nlohmann::json& grid = c.metadata.extra.contains("grid_points") ? c.metadata.extra["grid_points"] : kNone;
   ViewSetup s;
@@ -152,43 +232,9 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
     s.cx = cam.cx * sx;
     s.cy = cam.cy * sy;
   } else {
-    const V3 c0 = centre_of(cam.poses[0]);
-    const V3 d0 = sub(c0, centre);
-    const double dist0 = std::sqrt(dot(d0, d0));
-    const double az0 = azimuth_of(c0, centre);
-    // asin argument clamped: rounding can put |d.y/|d|| a hair above 1.
-    const double el0 = dist0 > 0 ? std::asin(std::clamp(d0[1] / dist0, -1.0, 1.0)) * 180.0 / std::numbers::pi : 0.0;
-    const double az = request.azimuth_deg.value_or(az0), el = request.elevation_deg.value_or(el0);
-    const double dist = request.distance.value_or(dist0 > 0 ? dist0 : 3 * radius);
-    if (!(dist > 0)) return make_error(ErrorCode::InvalidArgument, "--distance must be positive");
-    const double ar = az * std::numbers::pi / 180, er = el * std::numbers::pi / 180;
-    const V3 target{centre[0] + request.target_offset[0], centre[1] + request.target_offset[1],
-                    centre[2] + request.target_offset[2]};
-    const V3 eye{target[0] + dist * std::cos(er) * std::sin(ar), target[1] + dist * std::sin(er),
-                 target[2] + dist * std::cos(er) * std::cos(ar)};
-    auto f = normalized(sub(target, eye), "orbit view direction");
-    if (!f) return f.error();
-    // Straight up or down: any horizontal axis does as the image x axis.
-    V3 up{0, 1, 0};
-    if (std::abs(f.value()[1]) > 0.999999) up = {0, 0, 1};
-    auto x = normalized(cross(f.value(), up), "orbit camera x axis");
-    if (!x) return x.error();
-    const V3 y = cross(f.value(), x.value());
-    const V3 z = f.value();
-    for (int k = 0; k < 3; ++k) {
-      s.pose[0 * 4 + k] = x.value()[k];
-      s.pose[1 * 4 + k] = y[k];
-      s.pose[2 * 4 + k] = z[k];
-    }
-    s.pose[3] = -dot(x.value(), eye);
-    s.pose[7] = -dot(y, eye);
-    s.pose[11] = -dot(z, eye);
-    s.pose[15] = 1;
-    s.fx = cam.fx * sx;
-    s.fy = cam.fx * sx * (cam.fy / cam.fx);  // square pixels as captured; fx > 0 checked
-    s.cx = 0.5 * s.width;
-    s.cy = 0.5 * s.height;
-    auto p = orbit_axis_positions(c, cam, centre, grid, az);
+    auto az = place_orbit_camera(cam, sp, request, sx, s);
+    if (!az) return az.error();
+    auto p = orbit_axis_positions(c, cam, sp.centre, grid, az.value());
     if (!p) return p.error();
     positions = std::move(p.value());
   }
@@ -201,29 +247,12 @@ Result<ViewSetup> setup_view(const container::ContainerView& c, const ViewReques
     lights_on.clear();
     for (uint32_t li : *request.lights) lights_on.push_back({li, 1.0});
   }
-  // The shaders hold at most WTEX_MAX_LIGHTS lights (runtime_layout.h); more
-  // would be dropped from the GPU image but not from the CPU reference.
-  if (lights_on.size() > WTEX_MAX_LIGHTS)
-    return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::LimitExceeded,
-                      std::to_string(lights_on.size()) + " lights are on; the runtime shades at most " +
-                          std::to_string(WTEX_MAX_LIGHTS));
-  for (const LightShare& on : lights_on) {
-    const uint32_t li = on.light;
-    if (li >= lights_r->size())
-      return make_error(request.lights ? ErrorCode::InvalidArgument : ErrorCode::InvalidData,
-                        "light " + std::to_string(li) + " is not one of the " + std::to_string(lights_r->size()) +
-                            " lights in metadata extra.lights");
-    const decode::RigLight& l = lights_r.value()[li];
-    FrameLight fl;
-    fl.position = l.camera_frame ? to_object(s.pose, l.position) : l.position;
-    for (int k = 0; k < 3; ++k) fl.intensity[k] = l.intensity[k] * on.share;
-    s.lights.push_back(fl);
-  }
+  if (auto st = add_frame_lights(lights_on, lights_r.value(), request.lights.has_value(), s); !st) return st.error();
   s.camera_position = centre_of(s.pose);
-  const V3 cc = sub(s.camera_position, centre);
+  const V3 cc = sub(s.camera_position, sp.centre);
   const double d = std::sqrt(dot(cc, cc));
-  s.near_plane = std::max(1e-4 * radius, (d - 2 * radius) * 0.5);
-  s.far_plane = d + 2 * radius;
+  s.near_plane = std::max(1e-4 * sp.radius, (d - 2 * sp.radius) * 0.5);
+  s.far_plane = d + 2 * sp.radius;
   return s;
 }
 

@@ -211,6 +211,37 @@ void record_effects_calibration(const EffectsSpec& fx, const nlohmann::json& tru
                                {"transfer", fx.exposure->transfer}};
 }
 
+// The primary rays of a view, from its pose (jittered when the scene asks:
+// the true pose goes to the calibration record).
+Status trace_view(const Run& run, const RigLayout& layout, size_t view, ImageRenderer& renderer, ViewGeometry& geometry,
+                  nlohmann::json& true_poses) {
+  auto pose = view_pose(layout.camera, view);
+  if (!pose.ok()) return pose.error();
+  glm::dmat4 true_pose = pose.value();
+  if (const auto& jitter = run.scene.effects.pose_jitter) {
+    true_pose = jitter_pose(true_pose, *jitter, run.options.seed, view);
+    true_poses.push_back(pose_json(true_pose));
+  }
+  renderer.trace_primary(true_pose, geometry);
+  return ok_status();
+}
+
+// Encoding (EXR zip / PNG deflate) and the fsync of each atomic write
+// dominate the run time, so a shot's images are written on background
+// threads while the next shot renders. At most one shot is in flight: this
+// waits for the previous one first.
+Status queue_shot_writes(SessionWriter& writer, const std::vector<ImageEntry>& entries, std::vector<ImageF> images,
+                         std::vector<std::future<Status>>& pending) {
+  WTEX_TRY(wait_for_writes(pending));
+  auto dir = writer.path_for(entries[0].file);  // creates images/ before the writers run
+  if (!dir.ok()) return dir.error();
+  auto batch = std::make_shared<std::pair<std::vector<ImageEntry>, std::vector<ImageF>>>(entries, std::move(images));
+  for (size_t p = 0; p < entries.size(); ++p)
+    pending.push_back(
+        std::async(std::launch::async, [&writer, batch, p] { return writer.add_image(batch->first[p], batch->second[p]); }));
+  return ok_status();
+}
+
 Status simulate_image_session(const Run& run) {
   const Scene& scene = run.scene;
   const SimulateOptions& options = run.options;
@@ -270,14 +301,7 @@ Status simulate_image_session(const Run& run) {
   for (size_t shot_i = 0; shot_i < layout.shots.size(); ++shot_i) {
     const Shot& shot = layout.shots[shot_i];
     if (shot.view != cached_view) {
-      auto pose = view_pose(layout.camera, shot.view);
-      if (!pose.ok()) return pose.error();
-      glm::dmat4 true_pose = pose.value();
-      if (fx.pose_jitter) {
-        true_pose = jitter_pose(true_pose, *fx.pose_jitter, options.seed, shot.view);
-        true_poses.push_back(pose_json(true_pose));
-      }
-      renderer.trace_primary(true_pose, geometry);
+      WTEX_TRY(trace_view(run, layout, shot.view, renderer, geometry, true_poses));
       cached_view = shot.view;
     }
     renderer.render_shot(geometry, shot_lights(layout, shot, geometry), shot_i, radiance);
@@ -293,19 +317,8 @@ Status simulate_image_session(const Run& run) {
       entries[p] = image_entry(scene, shot, shot_i, p);
     }
     {
-      // Encoding (EXR zip / PNG deflate) and the fsync of each atomic write
-      // dominate the run time, so a shot's images are written on background
-      // threads while the next shot renders. At most one shot is in flight;
-      // "write" counts only the time the renderer waits for it.
       StageTimer timer(stats, "write");
-      WTEX_TRY(wait_for_writes(pending));
-      auto dir = writer.path_for(entries[0].file);  // creates images/ before the writers run
-      if (!dir.ok()) return dir.error();
-      auto batch = std::make_shared<std::pair<std::vector<ImageEntry>, std::vector<ImageF>>>(entries, std::move(images));
-      for (size_t p = 0; p < n_pol; ++p)
-        pending.push_back(std::async(std::launch::async, [&writer, batch, p] {
-          return writer.add_image(batch->first[p], batch->second[p]);
-        }));
+      WTEX_TRY(queue_shot_writes(writer, entries, std::move(images), pending));
     }
     for (size_t p = 0; p < n_pol; ++p) {
       session.images.push_back(entries[p]);

@@ -176,7 +176,9 @@ TEST(PointDecodePaths, SplitBindingsAndFp16EntriesAgreeAtInBetweenPoints) {
     else b.coefficient_binding_bytes = split_bytes;
     auto v = Viewer::open(*ctx, path, o, b);
     ASSERT_TRUE(v.ok()) << v.error().message();
-    if (!fp16) EXPECT_NE(v.value()->decode_path().find("bindings"), std::string::npos) << v.value()->decode_path();
+    if (!fp16) {
+      EXPECT_NE(v.value()->decode_path().find("bindings"), std::string::npos) << v.value()->decode_path();
+    }
     double peak = 0;
     const double err = gpu_cpu_difference(*v.value(), at, 1.0, &peak);
     EXPECT_LE(err, fp16 ? 1e-3 * peak : 1e-4) << (fp16 ? "fp16" : "split");
