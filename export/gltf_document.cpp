@@ -8,18 +8,14 @@
 #include <glm/common.hpp>
 
 #include "common/image/png_io.h"
+#include "common/mesh/gltf_codes.h"
 
 namespace wtex::exporter {
 
 namespace {
 
-constexpr int kFloat = 5126;
-constexpr int kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962;
-constexpr int kElementArrayBuffer = 34963;
-constexpr int kLinear = 9729;
-constexpr int kClampToEdge = 33071;
-constexpr int kTriangles = 4;
+using namespace wtex::gltf_codes;
+
 
 // Appends bytes 4-byte aligned (accessor offsets must be multiples of the
 // component size) and returns the buffer view's index.

@@ -10,19 +10,15 @@
 #include "common/core/atomic_file.h"
 #include "common/core/base64.h"
 #include "common/image/png_io.h"
+#include "common/mesh/gltf_codes.h"
 #include "common/mesh/gltf_io.h"
 
 namespace wtex {
 
 namespace {
 
-constexpr int kFloat = 5126;
-constexpr int kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962;
-constexpr int kElementArrayBuffer = 34963;
-constexpr int kRepeat = 10497;
-constexpr int kLinear = 9729;
-constexpr int kLinearMipmapLinear = 9987;
+using namespace gltf_codes;
+
 
 // Appends raw bytes to the buffer, 4-byte aligned (glTF requires accessor
 // offsets to be multiples of the component size), and returns the view.
