@@ -21,6 +21,16 @@ def mse_of(psnr_db):
     return 255.0 ** 2 / 10 ** (psnr_db / 10)  # PSNR = 10 log10(255² / MSE)
 
 
+def refusal(parts, ratio):
+    """The first lamp's reason when some lamp's encode at this ratio failed, else None."""
+    for lamp in sorted(glob.glob(os.path.join(parts, "*", ""))):
+        if not os.path.exists(os.path.join(lamp, f"wt-{ratio}.json")):
+            err = os.path.join(lamp, f"wt-{ratio}.err")
+            text = open(err).read().strip() if os.path.exists(err) else "no output"
+            return text.splitlines()[-1] if text else "no output"
+    return None
+
+
 def per_lamp(parts, ratio):
     errors = samples = raw = stored = 0
     runs = sorted(glob.glob(os.path.join(parts, "*", f"wt-{ratio}.json")))
@@ -50,6 +60,10 @@ def main():
             print(f"| {text}:1 | unreachable | | |")
             continue
         nd = nd[0]
+        why = refusal(sys.argv[2], text)
+        if why:
+            print(f"| {text}:1 | {nd['psnr_db']:.2f} dB at {nd['ratio']:.2f}:1 | unreachable: {why} | |")
+            continue
         psnr, ratio, lamps = per_lamp(sys.argv[2], text)
         print(f"| {text}:1 | {nd['psnr_db']:.2f} dB at {nd['ratio']:.2f}:1 | {psnr:.2f} dB at {ratio:.2f}:1 "
               f"({lamps} files) | {nd['psnr_db'] - psnr:+.2f} dB |")

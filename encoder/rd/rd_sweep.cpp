@@ -83,8 +83,10 @@ Result<RdSweep> run_rd_sweep(const fs::path& session, const std::vector<MethodId
           if (!ev.ok()) return ev.error();
           p.psnr_image_db = ev->psnr_image_db;
         }
-      } else if (rep.error().code() == ErrorCode::InvalidArgument &&
-                 rep.error().detail().find("impossible budget") != std::string::npos) {
+      } else if (rep.error().code() == ErrorCode::InvalidArgument || rep.error().code() == ErrorCode::LimitExceeded) {
+        // A budget the method cannot meet, or a session beyond what its
+        // container can hold (eigen-texture's view count): this point is
+        // unreachable with the reason, the sweep goes on.
         p.note = rep.error().detail();
       } else {
         return rep.error();
