@@ -64,9 +64,9 @@ class StepGrid {
   }
 
   // When the finest step cannot fill the budget with every eigen-vector in
-  // (data of low rank: a noise-free Oren–Nayar patch is nearly rank 3), the
-  // method has nothing left to spend bytes on: that file, below the target,
-  // is its encode at this budget.
+  // (data of low rank: a noise-free Oren–Nayar patch is albedo × shading,
+  // rank 1 per channel), the method has nothing left to spend bytes on: that
+  // file, below the target, is its encode at this budget.
   Result<std::optional<Key>> saturated() {
     const Key finest{kStepLo, 0};
     auto r = at(finest);
