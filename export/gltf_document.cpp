@@ -94,7 +94,9 @@ Result<GltfDocument> make_gltf_document(const ExportModel& model, const std::str
   d.json["samplers"] = {{{"magFilter", kLinear}, {"minFilter", kLinear}, {"wrapS", kClampToEdge},
                          {"wrapT", kClampToEdge}}};
   d.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
-  d.json["materials"] = {material(model.specular)};
+  // An explicit array: a braced single json value is copied, not wrapped, by
+  // some compilers (clang), and glTF needs "materials" to be an array.
+  d.json["materials"] = nlohmann::json::array({material(model.specular)});
   while (d.buffer.size() % 4 != 0) d.buffer.push_back('\0');
   d.json["buffers"] = {{{"byteLength", d.buffer.size()}}};
   return d;
