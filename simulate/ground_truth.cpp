@@ -34,6 +34,20 @@ ImageF bake_map(int size, int channels, F value) {
   return img;
 }
 
+// Bakes a one-channel scale map (roughness, ks) at w×h texel centres.
+template <typename F>
+ImageF bake_scale(int w, int h, F value) {
+  ImageF img(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.at(x, y, 0) = value(glm::vec2((x + 0.5f) / w, (y + 0.5f) / h));
+  return img;
+}
+
+nlohmann::json scale_map_json(const ScaleMapSpec& map, const char* file, const char* meaning) {
+  return {{"pattern", pattern_name(map.pattern)}, {"min", map.min},   {"max", map.max},
+          {"scale", map.scale},                   {"file", file},     {"meaning", meaning}};
+}
+
 }  // namespace
 
 nlohmann::json pose_json(const glm::dmat4& m) {
@@ -56,14 +70,10 @@ SpecularTruth specular_truth(const Scene& scene) {
     p["alpha_x"] = s.alpha_x;
     p["alpha_y"] = s.alpha_y;
   }
-  if (s.roughness_map) {
-    p["roughness_map"] = {{"pattern", pattern_name(s.roughness_map->pattern)},
-                          {"min", s.roughness_map->min},
-                          {"max", s.roughness_map->max},
-                          {"scale", s.roughness_map->scale},
-                          {"file", kRoughnessTruthFile},
-                          {"meaning", "multiplies sigma (Torrance-Sparrow) or alpha_x and alpha_y (Ward)"}};
-  }
+  if (s.roughness_map)
+    p["roughness_map"] = scale_map_json(*s.roughness_map, kRoughnessTruthFile,
+                                        "multiplies sigma (Torrance-Sparrow) or alpha_x and alpha_y (Ward)");
+  if (s.ks_map) p["ks_map"] = scale_map_json(*s.ks_map, kKsScaleTruthFile, "multiplies ks");
   p["reflectance_convention"] =
       "pixel = light intensity x (albedo x diffuse term + ks x specular term); K_d, K_s include the light";
   t.parameters = p;
@@ -94,15 +104,16 @@ Status write_ground_truth_maps(const Scene& scene, const Mesh* mesh, SessionWrit
   }
   WTEX_TRY(writer.write_image_file(kAlbedoTruthFile, albedo));
   truth.albedo_file = kAlbedoTruthFile;
-  if (m.specular.roughness_map) {
-    const int size = texel_w > 0 ? texel_w : scene.output.albedo_map_size;
-    const int size_y = texel_w > 0 ? texel_h : size;
-    ImageF r(size, size_y, 1);
-    for (int y = 0; y < size_y; ++y)
-      for (int x = 0; x < size; ++x)
-        r.at(x, y, 0) = roughness_scale_at(m, glm::vec2((x + 0.5f) / size, (y + 0.5f) / size_y));
-    WTEX_TRY(writer.write_image_file(kRoughnessTruthFile, r));
-  }
+  const int size = texel_w > 0 ? texel_w : scene.output.albedo_map_size;
+  const int size_y = texel_w > 0 ? texel_h : size;
+  if (m.specular.roughness_map)
+    WTEX_TRY(writer.write_image_file(kRoughnessTruthFile, bake_scale(size, size_y, [&](glm::vec2 uv) {
+      return roughness_scale_at(m, uv);
+    })));
+  if (m.specular.ks_map)
+    WTEX_TRY(writer.write_image_file(kKsScaleTruthFile, bake_scale(size, size_y, [&](glm::vec2 uv) {
+      return ks_scale_at(m, uv);
+    })));
   truth.specular = specular_truth(scene);
   return ok_status();
 }

@@ -16,12 +16,13 @@ namespace wtex::sim {
 
 inline constexpr const char* kAlbedoTruthFile = "ground_truth/albedo.exr";
 inline constexpr const char* kRoughnessTruthFile = "ground_truth/roughness_scale.exr";
+inline constexpr const char* kKsScaleTruthFile = "ground_truth/ks_scale.exr";
 
 // The scene's specular model and parameters as session ground truth.
 SpecularTruth specular_truth(const Scene& scene);
 
 // Writes ground_truth/albedo.exr (and roughness_scale.exr with a roughness
-// map) and fills `truth`. The albedo is the reflectance without the light: the
+// map, ks_scale.exr with a ks map) and fills `truth`. The albedo is the reflectance without the light: the
 // glTF texture × factor (`mesh` must then have one), else the procedural
 // pattern baked at texel centres, at texel_w × texel_h when texel_w > 0 (texel
 // sessions) or output.albedo_map_size² otherwise.

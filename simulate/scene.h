@@ -136,10 +136,10 @@ struct AlbedoSpec {
   double scale = 4;                   // pattern repetitions per unit of u, v
 };
 
-// Spatially varying roughness: value(u,v) = min + (max − min) · pattern(u,v),
-// pattern in [0,1]. It scales the model's roughness: σ for Torrance–Sparrow,
-// both α for Ward.
-struct RoughnessMapSpec {
+// A parameter that varies over the surface: value(u,v) = min + (max − min) ·
+// pattern(u,v), pattern in [0,1]. As a roughness map it scales σ
+// (Torrance–Sparrow) or both α (Ward); as a ks map it scales ks.
+struct ScaleMapSpec {
   Pattern pattern = Pattern::Stripes;
   double min = 0.5;
   double max = 1.5;
@@ -153,7 +153,9 @@ struct SpecularSpec {
   double eta = 1.5;       // full Torrance–Sparrow: relative refractive index
   double alpha_x = 0.1;   // Ward, along the surface tangent (texture u)
   double alpha_y = 0.2;   // Ward, along the bitangent (texture v)
-  std::optional<RoughnessMapSpec> roughness_map;
+  std::optional<ScaleMapSpec> roughness_map;
+  // Multiplies ks: two materials (checker, stripes) or a smooth variation (noise).
+  std::optional<ScaleMapSpec> ks_map;
 };
 
 struct MaterialSpec {

@@ -72,9 +72,9 @@ LightSpec parse_light(const json& j, const std::string& path) {
   return l;
 }
 
-RoughnessMapSpec parse_roughness_map(const json& j, const std::string& path) {
+ScaleMapSpec parse_scale_map(const json& j, const std::string& path) {
   jf::check_object(j, path, {"pattern", "min", "max", "scale"});
-  RoughnessMapSpec r;
+  ScaleMapSpec r;
   r.pattern = parse_pattern(j, path);
   r.min = jf::number(j, "min", path, std::nullopt, 0, 100);
   r.max = jf::number(j, "max", path, std::nullopt, 0, 100);
@@ -124,23 +124,24 @@ MaterialSpec parse_material(const json& j) {
     return m;
   }
   if (smodel == "ward") {
-    jf::check_object(s, sp, {"model", "ks", "alpha_x", "alpha_y", "roughness_map"});
+    jf::check_object(s, sp, {"model", "ks", "alpha_x", "alpha_y", "roughness_map", "ks_map"});
     spec.model = SpecularModel::Ward;
     spec.alpha_x = jf::number(s, "alpha_x", sp, std::nullopt, 0, 10);
     spec.alpha_y = jf::number(s, "alpha_y", sp, std::nullopt, 0, 10);
   } else if (smodel == "torrance-sparrow") {
-    jf::check_object(s, sp, {"model", "ks", "sigma", "roughness_map"});
+    jf::check_object(s, sp, {"model", "ks", "sigma", "roughness_map", "ks_map"});
     spec.model = SpecularModel::TorranceSparrow;
     spec.sigma = jf::number(s, "sigma", sp, std::nullopt, 0, 10);
   } else {
-    jf::check_object(s, sp, {"model", "ks", "sigma", "eta", "roughness_map"});
+    jf::check_object(s, sp, {"model", "ks", "sigma", "eta", "roughness_map", "ks_map"});
     spec.model = SpecularModel::TorranceSparrowFull;
     spec.sigma = jf::number(s, "sigma", sp, std::nullopt, 0, 10);
     // η = 1 has no reflection at all and makes the Fresnel formula 0/0.
     spec.eta = jf::number(s, "eta", sp, 1.5, 1.001, 4.0);
   }
   spec.ks = jf::vec3(s, "ks", sp, std::nullopt, 0, 1e6);
-  if (jf::has(s, "roughness_map")) spec.roughness_map = parse_roughness_map(s.at("roughness_map"), sp + ".roughness_map");
+  if (jf::has(s, "roughness_map")) spec.roughness_map = parse_scale_map(s.at("roughness_map"), sp + ".roughness_map");
+  if (jf::has(s, "ks_map")) spec.ks_map = parse_scale_map(s.at("ks_map"), sp + ".ks_map");
   return m;
 }
 

@@ -12,7 +12,10 @@ float diffuse_term(const MaterialSpec& material, const glm::vec3& n, const glm::
   return brdf::oren_nayar(n, l, v, 1.0f, static_cast<float>(material.diffuse_sigma));
 }
 
-float specular_term(const MaterialSpec& material, const SurfacePoint& p, const glm::vec3& l, const glm::vec3& v) {
+namespace {
+
+// The lobe with K_s = 1 and the point's roughness.
+float lobe_term(const MaterialSpec& material, const SurfacePoint& p, const glm::vec3& l, const glm::vec3& v) {
   const SpecularSpec& s = material.specular;
   const float k = p.roughness_scale;
   switch (s.model) {
@@ -27,6 +30,12 @@ float specular_term(const MaterialSpec& material, const SurfacePoint& p, const g
                                     k * static_cast<float>(s.alpha_y));
   }
   return 0.0f;
+}
+
+}  // namespace
+
+float specular_term(const MaterialSpec& material, const SurfacePoint& p, const glm::vec3& l, const glm::vec3& v) {
+  return p.ks_scale * lobe_term(material, p, l, v);
 }
 
 }  // namespace wtex::sim

@@ -14,8 +14,8 @@ namespace wtex::sim {
 // Diffuse term with K_d = 1: Lambert (eq. 8) or Oren–Nayar.
 float diffuse_term(const MaterialSpec& material, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v);
 
-// Specular term with K_s = 1 for the scene's model; roughness multiplied by
-// the point's roughness scale. Must not be called for SpecularModel::None
+// Specular term with K_s = 1 for the scene's model, times the point's ks
+// scale (its ks map); roughness multiplied by the point's roughness scale. Must not be called for SpecularModel::None
 // (the renderer skips the call entirely; this returns 0 there).
 float specular_term(const MaterialSpec& material, const SurfacePoint& p, const glm::vec3& l, const glm::vec3& v);
 

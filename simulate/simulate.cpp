@@ -110,10 +110,11 @@ Result<Mesh> load_scene_mesh(const Scene& scene, SimulateStats& stats) {
                                                       ": material.albedo.source: 'texture' but mesh '" + mesh_name +
                                                       "' has no base-colour texture");
   if (!mesh.has_texcoords() && (scene.material.specular.model == SpecularModel::Ward ||
-                                scene.material.specular.roughness_map || !scene.material.albedo.from_texture))
+                                scene.material.specular.roughness_map || scene.material.specular.ks_map ||
+                                !scene.material.albedo.from_texture))
     return make_error(ErrorCode::InvalidArgument,
                       scene.file.string() + ": mesh: '" + mesh_name +
-                          "' has no texture coordinates, which procedural albedo, roughness maps and Ward tangents need");
+                          "' has no texture coordinates, which procedural albedo, roughness and ks maps and Ward tangents need");
   return mesh_r;
 }
 

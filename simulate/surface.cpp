@@ -55,12 +55,21 @@ glm::vec3 albedo_at(const MaterialSpec& material, const Mesh& mesh, glm::vec2 uv
   return glm::mix(glm::vec3(a.color_a), glm::vec3(a.color_b), w);
 }
 
-float roughness_scale_at(const MaterialSpec& material, glm::vec2 uv) {
-  const auto& map = material.specular.roughness_map;
+namespace {
+
+float scale_at(const std::optional<ScaleMapSpec>& map, glm::vec2 uv) {
   if (!map) return 1.0f;
   const float w = pattern_weight(map->pattern, static_cast<float>(map->scale), uv.x, uv.y);
   return static_cast<float>(map->min + (map->max - map->min) * w);
 }
+
+}  // namespace
+
+float roughness_scale_at(const MaterialSpec& material, glm::vec2 uv) {
+  return scale_at(material.specular.roughness_map, uv);
+}
+
+float ks_scale_at(const MaterialSpec& material, glm::vec2 uv) { return scale_at(material.specular.ks_map, uv); }
 
 SurfacePoint surface_at(const Mesh& mesh, const SurfaceTables& tables, const MaterialSpec& material,
                         const raycast::RayHit& hit, const glm::vec3& ray_origin, const glm::vec3& ray_dir) {
@@ -78,6 +87,7 @@ SurfacePoint surface_at(const Mesh& mesh, const SurfaceTables& tables, const Mat
   s.bitangent = glm::cross(s.normal, s.tangent);
   s.albedo = albedo_at(material, mesh, s.uv);
   s.roughness_scale = roughness_scale_at(material, s.uv);
+  s.ks_scale = ks_scale_at(material, s.uv);
   return s;
 }
 

@@ -22,6 +22,7 @@ struct SurfacePoint {
   glm::vec2 uv{0.0f};
   glm::vec3 albedo{0.0f};        // linear reflectance
   float roughness_scale = 1.0f;
+  float ks_scale = 1.0f;          // the ks map's factor (1 without one)
 };
 
 // Per-mesh tables computed once: unit triangle normals and per-triangle
@@ -38,6 +39,7 @@ SurfaceTables build_surface_tables(const Mesh& mesh);
 // the roughness map (1 when there is none).
 glm::vec3 albedo_at(const MaterialSpec& material, const Mesh& mesh, glm::vec2 uv);
 float roughness_scale_at(const MaterialSpec& material, glm::vec2 uv);
+float ks_scale_at(const MaterialSpec& material, glm::vec2 uv);
 
 SurfacePoint surface_at(const Mesh& mesh, const SurfaceTables& tables, const MaterialSpec& material,
                         const raycast::RayHit& hit, const glm::vec3& ray_origin, const glm::vec3& ray_dir);

@@ -52,6 +52,7 @@ Status render_texel_session(const Scene& scene, SessionWriter& writer, Session& 
                        (static_cast<float>(y) + 0.5f) / static_cast<float>(h));
       p.albedo = albedo_at(scene.material, no_mesh, p.uv);
       p.roughness_scale = roughness_scale_at(scene.material, p.uv);
+      p.ks_scale = ks_scale_at(scene.material, p.uv);
     }
   std::vector<float> transmission;
   for (double deg : scene.polarizer_deg)

@@ -62,5 +62,37 @@ TEST(AnalyticPixel, LambertSphereLitHeadOnGivesHalfAlbedoCosTheta) {
   EXPECT_GT(background, 20);
 }
 
+// A ks map scales the specular light and nothing else: with a constant
+// pattern (weight 0, so the factor is `min`) the polarizer difference
+// I(0°) − I(90°) = I_s is that factor times the same scene's without the map,
+// and the crossed image (I_d / 2) is unchanged. Ground truth records the map.
+TEST(AnalyticPixel, KsMapScalesOnlyTheSpecularLight) {
+  test::ScratchDir dir;
+  nlohmann::json j = test::small_sphere_scene();
+  j["material"]["specular"] = {{"model", "torrance-sparrow"}, {"ks", {0.4, 0.4, 0.4}}, {"sigma", 0.3}};
+  SimulateStats stats;
+  test::simulate_ok(test::write_scene(dir.path(), "plain.json", j), dir / "plain", stats);
+  j["material"]["specular"]["ks_map"] = {{"pattern", "constant"}, {"min", 0.25}, {"max", 1.0}};
+  test::simulate_ok(test::write_scene(dir.path(), "mapped.json", j), dir / "mapped", stats);
+  auto plain = load_session(dir / "plain");
+  auto mapped = load_session(dir / "mapped");
+  ASSERT_TRUE(plain.ok() && mapped.ok());
+  ASSERT_TRUE(mapped.value().ground_truth.has_value());
+  EXPECT_TRUE(std::filesystem::exists(dir / "mapped" / "ground_truth" / "ks_scale.exr"));
+  auto p0 = load_session_image(plain.value(), 0), p90 = load_session_image(plain.value(), 1);
+  auto m0 = load_session_image(mapped.value(), 0), m90 = load_session_image(mapped.value(), 1);
+  ASSERT_TRUE(p0.ok() && p90.ok() && m0.ok() && m90.ok());
+  int specular_pixels = 0;
+  for (int y = 0; y < p0.value().height; ++y)
+    for (int x = 0; x < p0.value().width; ++x) {
+      EXPECT_EQ(m90.value().at(x, y, 0), p90.value().at(x, y, 0));
+      const float plain_specular = p0.value().at(x, y, 0) - p90.value().at(x, y, 0);
+      const float mapped_specular = m0.value().at(x, y, 0) - m90.value().at(x, y, 0);
+      EXPECT_NEAR(mapped_specular, 0.25f * plain_specular, 1e-6f);
+      if (plain_specular > 1e-3f) ++specular_pixels;
+    }
+  EXPECT_GT(specular_pixels, 20);
+}
+
 }  // namespace
 }  // namespace wtex::sim
