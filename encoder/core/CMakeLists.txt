@@ -32,6 +32,7 @@ add_library(wtex_encoder_core STATIC
   decoded_model.cpp
   point_evaluation.cpp
   albedo_score.cpp
+  model_split_score.cpp
   image_space_score.cpp
   holdout.cpp
 )

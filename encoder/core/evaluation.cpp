@@ -46,6 +46,11 @@ nlohmann::json EvaluationReport::to_json() const {
     if (albedo_unmeasured_psnr_db) j["albedo"]["unmeasured_psnr_db"] = finite(*albedo_unmeasured_psnr_db);
   }
   if (holdout_every > 0) j["holdout"] = {{"every", holdout_every}};
+  if (model_split)
+    j["model_split"] = {{"model_psnr_db", finite(model_split->model_psnr_db)},
+                        {"diffuse_psnr_db", finite(model_split->diffuse_psnr_db)},
+                        {"specular_psnr_db", finite(model_split->specular_psnr_db)},
+                        {"values", model_split->values}};
   if (!ground_truth.empty()) j["ground_truth"] = ground_truth;
   return j;
 }
@@ -242,6 +247,11 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   }
   r.psnr_db = wavelet::psnr_db(total, 1.0, scored_values);
   WTEX_TRY(score_ground_truth(s, albedo, lobe, v.diffuse.has_value(), min_cos_incidence, options.albedo_csv, r));
+  if (v.diffuse) {
+    auto split = score_model_split(s, rctx, options.threads);
+    if (!split.ok()) return make_error(split.error().code(), name + ": " + split.error().detail());
+    r.model_split = split.value();
+  }
   // A texel session has no images to re-render: its texel space is the image.
   if (options.image_space && s.session.kind == SessionKind::Image) {
     auto source = [&](size_t face, uint32_t ch) -> Result<std::vector<float>> {

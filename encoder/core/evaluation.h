@@ -14,6 +14,7 @@
 
 #include "common/core/result.h"
 #include "encoder/core/holdout.h"
+#include "encoder/core/model_split_score.h"
 #include "encoder/core/session_sampling.h"
 
 namespace wtex::encoder {
@@ -51,6 +52,9 @@ struct EvaluationReport {
   uint64_t albedo_measured_texels = 0;
   uint64_t albedo_unmeasured_texels = 0;
   int holdout_every = 0;  // 0: every sample scored; K: only the held-out ones
+  // Containers with a model (wavelet-texture, model-only): the model's error
+  // by part, over every valid sample (model_split_score.h).
+  std::optional<ModelSplit> model_split;
   nlohmann::json ground_truth = nlohmann::json::object();
   nlohmann::json to_json() const;
 };

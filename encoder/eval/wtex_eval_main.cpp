@@ -134,6 +134,10 @@ static int run_tool(int argc, char** argv) {
       std::printf("  unmeasured  %.2f dB over %llu texels seen but never lit (filled from neighbours)\n",
                   *r->albedo_unmeasured_psnr_db, static_cast<unsigned long long>(r->albedo_unmeasured_texels));
   }
+  if (r->model_split)
+    std::printf("model alone   %.2f dB (diffuse part %.2f dB against the separated diffuse, lobe %.2f dB against "
+                "the separated specular)\n",
+                r->model_split->model_psnr_db, r->model_split->diffuse_psnr_db, r->model_split->specular_psnr_db);
   if (r->ground_truth.contains("specular_true"))
     std::printf("lobe          decoded %s, true %s\n", r->ground_truth["specular_decoded"].dump().c_str(),
                 r->ground_truth["specular_true"].dump().c_str());

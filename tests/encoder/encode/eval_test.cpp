@@ -54,6 +54,21 @@ TEST(Eval, IndependentDecodeAgreesWithTheEncodersMeasurement) {
     EXPECT_EQ(r.eval["valid_samples"].get<uint64_t>(), r.encode["valid_samples"].get<uint64_t>());
     EXPECT_NEAR(r.eval["ratio"].get<double>(), r.encode["ratio"].get<double>(), 1e-9);
     EXPECT_EQ(r.eval["views"].size(), 36u);
+    // The model's error by part: model-only decodes to its model, so the two
+    // PSNRs are one figure; wavelet-texture's residual improves on its model.
+    if (method == "image-based") {
+      EXPECT_FALSE(r.eval.contains("model_split"));
+    } else {
+      ASSERT_TRUE(r.eval.contains("model_split")) << method;
+      const double model_db = r.eval["model_split"]["model_psnr_db"].get<double>();
+      if (method == "model-only") {
+        EXPECT_NEAR(model_db, r.eval["psnr_db"].get<double>(), 0.01);
+      } else {
+        EXPECT_LT(model_db, r.eval["psnr_db"].get<double>() - 1.0);
+      }
+      EXPECT_GT(r.eval["model_split"]["diffuse_psnr_db"].get<double>(), 0.0);
+      EXPECT_GT(r.eval["model_split"]["specular_psnr_db"].get<double>(), 0.0);
+    }
     std::printf("%s: texel %.2f dB\n", method.c_str(), r.eval["psnr_db"].get<double>());
   }
 }
