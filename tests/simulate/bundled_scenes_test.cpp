@@ -32,7 +32,9 @@ void check_image_session(const fs::path& scene_file, size_t expected_images, con
 TEST(BundledScenes, AllParse) {
   for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "ward-sphere-16.json", "oren-nayar-4d.json",
                            "oren-nayar-4d-half.json",
-                           "duck-turntable-lights.json", "dome.json"}) {
+                           "duck-turntable-lights.json", "dome.json", "hard/varying-specular.json",
+                           "hard/anisotropic-ward.json", "hard/oren-nayar.json", "hard/interreflection.json",
+                           "hard/coloured-lights.json", "hard/leakage-response.json", "hard/all.json"}) {
     auto s = parse_scene(bundled(name));
     EXPECT_TRUE(s.ok()) << name << ": " << s.error().message();
   }
