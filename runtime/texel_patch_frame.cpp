@@ -72,7 +72,8 @@ Result<TexelView> texel_view(const container::ContainerView& c, const decode::Ax
   return v;
 }
 
-Result<ImageF> render_texel_patch(Viewer& viewer, const TexelView& view, uint32_t width, uint32_t height) {
+Result<ImageF> render_texel_patch(Viewer& viewer, const TexelView& view, uint32_t width, uint32_t height,
+                                  FrameTimings* timings) {
   const container::ContainerView& c = viewer.container();
   const uint32_t m = c.atlas.patch_size, W = c.atlas.width, H = c.atlas.height;
   if (c.atlas.face_count() != 1 || m == 0)
@@ -80,9 +81,11 @@ Result<ImageF> render_texel_patch(Viewer& viewer, const TexelView& view, uint32_
   const RenderMode mode = viewer.mode();
   const bool residual = c.coefficients && (mode == RenderMode::Full || mode == RenderMode::Residual);
   std::vector<float> atlas;
+  if (timings) *timings = FrameTimings{};
   if (residual) {
     auto t = viewer.render(decode_only_view(c, view));
     if (!t) return t.error();
+    if (timings) *timings = t.value();
     auto r = viewer.read_residual_atlas();
     if (!r) return r.error();
     atlas = std::move(r.value());

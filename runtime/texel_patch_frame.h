@@ -39,7 +39,9 @@ Result<TexelView> texel_view(const container::ContainerView& c, const decode::Ax
 
 // Decodes the residual at the point on the GPU and composes the patch
 // (mode as --mode), stretched to width × height (nearest texel: each
-// texel a block of pixels). Linear RGB.
-Result<ImageF> render_texel_patch(Viewer& viewer, const TexelView& view, uint32_t width, uint32_t height);
+// texel a block of pixels). Linear RGB. `timings` (optional) gets the
+// Viewer's GPU figures of the decode (zero when the mode needs no residual).
+Result<ImageF> render_texel_patch(Viewer& viewer, const TexelView& view, uint32_t width, uint32_t height,
+                                  FrameTimings* timings = nullptr);
 
 }  // namespace wtex::runtime

@@ -112,6 +112,9 @@ class Viewer {
   // channel-major): its atlas slots summed on the CPU with the weights the
   // draw used (zero before the first frame).
   Result<std::vector<float>> read_residual_atlas() const;
+  // Forgets what the atlas slots hold, so the next render() decodes its view
+  // afresh (the window times several decodes of one view so).
+  void forget_decoded() { slots_.forget_all(); }
   // Reconstructs every grid sample in turn (validation / benchmark); returns
   // the summed GPU decode ms and the summed CPU table ms.
   Result<std::pair<double, double>> decode_all_samples();

@@ -44,7 +44,7 @@ struct ViewArgs {
   std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
   bool headless = false, validation = false, no_vsync = false, no_cull = false;
   wtex::cli::Verbosity verbosity;
-  std::string script, at, sweep;
+  std::string script, at, sweep, session;
   std::optional<double> light_azimuth, light_zenith;
   uint32_t width = 0, height = 0, frames = 1, settle_frames = 0;
   std::optional<double> frame_budget_ms;  // headless default 0 (off), window 16
@@ -115,6 +115,9 @@ void add_options(CLI::App& app, ViewArgs& a) {
                "from the camera are skipped; exact for closed meshes)");
   app.add_flag("--no-vsync", a.no_vsync, "window: present without waiting for vertical sync");
   app.add_option("--script", a.script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
+  app.add_option("--session", a.session,
+                 "window: the capture session the container was encoded from; the overlay then shows the ratio as "
+                 "wtex-encode defines it (the session's valid samples x 3 / the file less its mesh)");
   app.footer(std::string("Without --headless a window opens (mouse: left-drag orbits, right/shift-drag pans, "
                          "ctrl-drag moves the light, wheel dollies, double-click re-centres; keys: F frames, "
                          "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay; "
@@ -151,6 +154,7 @@ int run_window(const ViewArgs& a) {
   w.precision = a.precision;
   w.frame_format = a.frame_format;
   if (!a.script.empty()) w.script = a.script;
+  if (!a.session.empty()) w.session = a.session;
   w.timings = a.timings;
   w.frame_budget_ms = a.frame_budget_ms.value_or(16.0);
   return wtex::runtime::window::run_window_app(w);
@@ -158,7 +162,8 @@ int run_window(const ViewArgs& a) {
 
 // The headless options that must hold before anything is rendered.
 std::optional<std::string> headless_option_error(const ViewArgs& a) {
-  if (!a.script.empty() || a.no_vsync) return "--script and --no-vsync are for the window (without --headless)";
+  if (!a.script.empty() || a.no_vsync || !a.session.empty())
+    return "--script, --session and --no-vsync are for the window (without --headless)";
   if (a.out.empty()) return "-o/--output FRAME.png|FRAME.exr is required";
   if (!(a.budget > 0 && a.budget <= 1)) return "--budget must be in (0, 1]";
   if (a.frames < 1) return "--frames must be at least 1";

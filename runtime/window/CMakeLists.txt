@@ -30,7 +30,8 @@ add_library(wtex_window_core STATIC
   orbit_camera.cpp
   axis_controls.cpp
   image_compare.cpp
-  container_facts.cpp)
+  container_facts.cpp
+  plot_axis.cpp)
 target_link_libraries(wtex_window_core PUBLIC wtex_runtime_cpu)
 
 add_library(wtex_window STATIC
@@ -38,7 +39,10 @@ add_library(wtex_window STATIC
   window_presenter.cpp
   reference_cache.cpp
   overlay_panel.cpp
+  texel_window.cpp
+  session_ratio.cpp
   window_app.cpp)
-target_link_libraries(wtex_window PUBLIC wtex_window_core wtex_runtime wtex_imgui_backends wtex_cli)
+# wtex_encoder_core: the session sampler, for the ratio's raw bytes (session_ratio.h).
+target_link_libraries(wtex_window PUBLIC wtex_window_core wtex_runtime wtex_imgui_backends wtex_cli wtex_encoder_core)
 
 target_link_libraries(wtex-view PRIVATE wtex_window)

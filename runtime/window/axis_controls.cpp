@@ -29,18 +29,23 @@ void set_axis(OrbitCamera& cam, const container::SamplingAxis& axis, double valu
 
 bool move_light_axes(OrbitCamera& cam, const std::vector<container::SamplingAxis>& axes,
                      const std::vector<double>& shown, double d_first, double d_second) {
-  std::vector<size_t> light;
+  return move_axes_of_role(cam, axes, container::AxisRole::Light, shown, d_first, d_second);
+}
+
+bool move_axes_of_role(OrbitCamera& cam, const std::vector<container::SamplingAxis>& axes, container::AxisRole role,
+                       const std::vector<double>& shown, double d_first, double d_second) {
+  std::vector<size_t> chosen;  // the axes of `role`, in container order
   for (size_t a = 0; a < axes.size(); ++a)
-    if (axes[a].role == container::AxisRole::Light) light.push_back(a);
-  if (light.empty()) return false;
+    if (axes[a].role == role) chosen.push_back(a);
+  if (chosen.empty()) return false;
   const double drag[2] = {d_first, d_second};
-  for (size_t k = 0; k < std::min<size_t>(light.size(), 2); ++k) {
-    const container::SamplingAxis& axis = axes[light[k]];
+  for (size_t k = 0; k < std::min<size_t>(chosen.size(), 2); ++k) {
+    const container::SamplingAxis& axis = axes[chosen[k]];
     const size_t n = axis.values.size();
     // Degrees move degrees; an index (or other unit) axis one mean step per 30°.
     const double step = n >= 2 ? (axis.values.back() - axis.values.front()) / double(n - 1) : 1.0;  // n >= 2 guarded
     const double per_degree = axis.units == "deg" ? 1.0 : step / 30.0;
-    const double from = light[k] < shown.size() ? shown[light[k]] : (n ? axis.values.front() : 0.0);
+    const double from = chosen[k] < shown.size() ? shown[chosen[k]] : (n ? axis.values.front() : 0.0);
     set_axis(cam, axis, from + drag[k] * per_degree);
   }
   return true;

@@ -31,6 +31,11 @@ void set_axis(OrbitCamera& cam, const container::SamplingAxis& axis, double valu
 bool move_light_axes(OrbitCamera& cam, const std::vector<container::SamplingAxis>& axes,
                      const std::vector<double>& shown, double d_first, double d_second);
 
+// The same along the first two axes of `role` (a texel container's orbit
+// drag moves its view axes so). False when the container has none.
+bool move_axes_of_role(OrbitCamera& cam, const std::vector<container::SamplingAxis>& axes, container::AxisRole role,
+                       const std::vector<double>& shown, double d_first, double d_second);
+
 // InvalidArgument, listing the axes, when the container has no axis `name`.
 Status set_axis_by_name(OrbitCamera& cam, const std::vector<container::SamplingAxis>& axes, const std::string& name,
                         double value);

@@ -1,5 +1,7 @@
 #include "runtime/window/container_facts.h"
 
+#include <cstdio>
+
 #include "common/container/format.h"
 #include "common/decode/block_decoder.h"
 
@@ -11,28 +13,37 @@ ContainerFacts container_facts(const container::ContainerView& c, const std::str
   f.method = c.metadata.method;
   f.file_bytes = file_bytes;
   uint64_t mesh = 0;
+  const uint64_t align = c.layout.header.alignment;
   for (const container::SectionInfo& si : c.layout.sections) {
     f.sections.emplace_back(container::section_type_name(si.record.type), si.record.size);
-    if (si.record.type == static_cast<uint32_t>(container::SectionType::Mesh)) mesh += si.record.size;
+    // As wtex-eval counts it: the mesh section with its padding (align > 0 guarded).
+    if (si.record.type == static_cast<uint32_t>(container::SectionType::Mesh))
+      mesh += align > 0 ? (si.record.size + align - 1) / align * align : si.record.size;
   }
-  uint64_t grid = 1;
-  for (const auto& a : c.metadata.sampling_axes) {
-    grid *= a.values.size();
+  for (const auto& a : c.metadata.sampling_axes)
     f.axes.push_back(a.name + ": " + std::to_string(a.values.size()) + " samples" + (a.periodic ? ", periodic" : "") +
                      (a.units.empty() ? "" : ", " + a.units));
-  }
-  uint64_t observed = 0;
-  for (uint32_t flag : c.atlas.face_flags) observed += (flag & container::kFaceUnobserved) ? 0 : 1;
-  const uint64_t m = c.atlas.patch_size;
-  const uint64_t raw = observed * m * m * grid * 3;
-  const uint64_t stored = file_bytes > mesh ? file_bytes - mesh : 0;
-  f.ratio_upper_bound = stored > 0 ? double(raw) / double(stored) : 0;  // stored > 0 checked
+  f.bytes_without_mesh = file_bytes > mesh ? file_bytes - mesh : 0;
   if (c.coefficients) {
     f.entries = c.coefficients->entry_count();
     f.entry_bytes = c.coefficients->entry_bytes().size();
     f.blocks = c.coefficients->block_count();
   }
   return f;
+}
+
+std::string ratio_text(const ContainerFacts& f) {
+  char buf[256];
+  if (f.raw_bytes > 0 && f.bytes_without_mesh > 0)  // both > 0: the division is defined
+    std::snprintf(buf, sizeof buf, "ratio %.2f:1 (raw %llu B = valid samples x 3, over %llu B without the mesh)",
+                  double(f.raw_bytes) / double(f.bytes_without_mesh), static_cast<unsigned long long>(f.raw_bytes),
+                  static_cast<unsigned long long>(f.bytes_without_mesh));
+  else
+    std::snprintf(buf, sizeof buf,
+                  "ratio: needs --session (raw = the session's valid samples x 3, not recorded in the "
+                  "container) over %llu B without the mesh",
+                  static_cast<unsigned long long>(f.bytes_without_mesh));
+  return buf;
 }
 
 BudgetFootprint budget_footprint(const container::ContainerView& c, double budget) {

@@ -13,8 +13,14 @@
 
 namespace wtex::runtime::window {
 
+// One point of the PSNR-against-decode-time plot: one budget at one
+// captured view (points of other views are not drawn with it).
 struct BudgetPoint {
-  double budget = 0, decode_ms = 0, psnr_db = 0;
+  int view = -1;
+  double budget = 0;
+  double decode_ms = 0;  // GPU: the median of `decodes` decodes of the view at this budget
+  int decodes = 0;
+  double psnr_db = 0;
 };
 
 // One sampling axis's slider: its position in the frame on screen.
@@ -36,7 +42,7 @@ struct PanelModel {
   bool reference_pending = false;
   double reference_ms = 0;
   std::string probe_error;
-  std::vector<BudgetPoint> points;  // by increasing budget
+  std::vector<BudgetPoint> points;  // of psnr_view, by increasing budget
   int captured_view = -1;
   std::string message;
   bool message_is_error = false;
@@ -44,6 +50,10 @@ struct PanelModel {
   std::vector<AxisSlider> axes;
   double resolution_scale = 1;  // the frame-time governor's scale of the frame on screen
   double frame_budget_ms = 0;   // its target (0: off)
+  bool texel = false;           // a texel-session container: no camera, no captured view to compare with
+  bool collapsed = false;       // the panel shows its title bar only (H, or the title bar's arrow)
+  bool ratio_pending = false;   // --session's samples still being counted
+  std::string ratio_error;
 };
 
 struct PanelActions {
@@ -52,7 +62,12 @@ struct PanelActions {
   bool dismiss_message = false;
   bool frame = false;
   std::optional<std::pair<std::string, double>> axis;  // a slider moved: axis name and value
+  bool collapsed = false;                               // the panel's state after this frame
 };
+
+// The panel's width in pixels: it ends before a quarter of the window's
+// width, so the middle of the frame (where the object is) stays free.
+float panel_width(uint32_t window_width, float ui_scale);
 
 // Inside an ImGui frame (between NewFrame and Render).
 PanelActions draw_panel(const PanelModel& m);

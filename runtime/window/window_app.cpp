@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 
 #define GLFW_INCLUDE_NONE
@@ -19,6 +20,7 @@
 #include "common/image/srgb.h"
 #include "runtime/frame_governor.h"
 #include "runtime/frame_loop.h"
+#include "runtime/texel_patch_frame.h"
 #include "runtime/window/axis_controls.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/glfw_window.h"
@@ -26,6 +28,8 @@
 #include "runtime/window/orbit_camera.h"
 #include "runtime/window/overlay_panel.h"
 #include "runtime/window/reference_cache.h"
+#include "runtime/window/session_ratio.h"
+#include "runtime/window/texel_window.h"
 #include "runtime/window/viewer_script.h"
 #include "runtime/window/window_presenter.h"
 
@@ -52,7 +56,8 @@ void linearize_style(ImGuiStyle& style) {
 // it whole, while the window, the Vulkan context and the presenter stay.
 struct OpenedContainer {
   std::unique_ptr<Viewer> viewer;
-  std::optional<CameraRig> rig;
+  std::optional<CameraRig> rig;  // none for a texel-session container: it has no camera
+  bool texel = false;            // runtime/window/texel_window.h
   ContainerFacts facts;
   std::filesystem::path path;
 };
@@ -86,11 +91,26 @@ class App : public FrameSource {
   // The light drag (mouse or script): along the light axes, or without
   // any, a rotation of the rig's lights about the target.
   void move_light(double d_first, double d_second);
+  // The orbit (mouse or script): the rig's, or on a texel container the
+  // view axes, as the light drag moves the light axes.
+  void orbit(double d_azimuth, double d_elevation);
+  // A camera action on a texel container: says there is no camera.
+  Status no_camera(const char* action) const;
+  Status plan_texel_frame();
   void set_axis(const std::string& name, double value);
   // The scale of a frame of `view`: the governor's while the view moves, 1
   // when input stopped or a screenshot is pending.
   double plan_scale(const ViewSetup& view);
   Status update_probe();
+  // The ratio's raw bytes from --session: started with the first container,
+  // taken into its facts when the worker is done (block: wait for it).
+  void start_session_count();
+  void collect_session_count(bool block);
+  // The GPU decode ms of `view` (at the budget, full mode), median of
+  // kProbeDecodes decodes: `first`, the probe's render, if it decoded, then
+  // fresh decodes (Viewer::forget_decoded).
+  Result<double> median_decode_ms(const ViewSetup& view, const FrameTimings& first);
+  static constexpr int kProbeDecodes = 5;
   void note(const std::string& text, bool error);
   PanelModel panel_model() const;
   void apply(const PanelActions& a);
@@ -119,7 +139,10 @@ class App : public FrameSource {
   // Live figures.
   FrameTimings last_{};
   double decode_ms_ = 0, frame_wall_ms_ = 0;
-  std::map<int, BudgetPoint> points_;  // by budget in 0.1 % steps
+  std::map<std::pair<int, int>, BudgetPoint> points_;  // by captured view and budget in 0.1 % steps
+  bool collapsed_ = false;                              // the overlay panel (H)
+  std::optional<std::future<Result<uint64_t>>> session_count_;  // session_raw_bytes of the first container
+  std::string session_error_;
   ReferenceCache refs_;
   struct Probe {
     ReferenceKey key;
@@ -136,7 +159,8 @@ class App : public FrameSource {
   std::optional<ScreenshotRequest> shot_;
   std::optional<ScreenshotRequest> shot_sent_;  // the one handed to this frame's present
   int screenshot_counter_ = 0;
-  ImageF blank_{1, 1, 3};  // shown while there is nothing else (error mode before its heat map)
+  ImageF blank_{1, 1, 3};
+  ImageF texel_frame_;  // the patch of a texel container, composed on the CPU  // shown while there is nothing else (error mode before its heat map)
   // Script.
   std::vector<ScriptAction> script_;
   size_t next_action_ = 0;
@@ -163,23 +187,43 @@ Result<OpenedContainer> App::open_container(const std::filesystem::path& path) {
   auto v = Viewer::open(*ctx_, path, vo);
   if (!v) return v.error();
   s.viewer = std::move(v.value());
-  auto rig = CameraRig::make(s.viewer->container());
-  if (!rig) return make_error(rig.error().code(), path.string() + ": " + rig.error().detail());
-  s.rig.emplace(std::move(rig.value()));
+  s.texel = is_texel_container(s.viewer->container());
+  if (!s.texel) {
+    auto rig = CameraRig::make(s.viewer->container());
+    if (!rig) return make_error(rig.error().code(), path.string() + ": " + rig.error().detail());
+    s.rig.emplace(std::move(rig.value()));
+  }
   std::error_code ec;
   const uint64_t bytes = std::filesystem::file_size(path, ec);
   s.facts = container_facts(s.viewer->container(), path.filename().string(), ec ? 0 : bytes);
   return s;
 }
 
+void App::start_session_count() {
+  if (!o_.session) return;
+  const container::ContainerView* c = &opened_.viewer->container();  // alive until collect_session_count(true)
+  session_count_.emplace(std::async(std::launch::async, [c, dir = *o_.session] { return session_raw_bytes(*c, dir); }));
+}
+
+void App::collect_session_count(bool block) {
+  if (!session_count_) return;
+  if (!block && session_count_->wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  Result<uint64_t> raw = session_count_->get();
+  session_count_.reset();
+  if (raw) opened_.facts.raw_bytes = raw.value();
+  else note("ratio: " + (session_error_ = raw.error().message()), true);
+}
+
 Status App::adopt(OpenedContainer&& opened) {
+  collect_session_count(true);  // it reads the old container
   refs_.clear();  // the references belong to the old container
   // The last window frame may still be blitting the old viewer's target.
   WTEX_TRY(presenter_->wait_idle());
   opened_ = std::move(opened);
-  cam_ = opened_.rig->initial();
+  cam_ = opened_.rig ? opened_.rig->initial() : OrbitCamera{};
   if (o_.view_index) {
-    if (auto st = opened_.rig->jump_to_view(cam_, *o_.view_index); !st) note(st.error().message(), true);
+    if (auto st = opened_.rig ? opened_.rig->jump_to_view(cam_, *o_.view_index) : no_camera("--view-index"); !st)
+      note(st.error().message(), true);
   }
   probe_ = Probe{};
   points_.clear();
@@ -198,6 +242,9 @@ Status App::open_dropped(const std::filesystem::path& path) {
     return ok_status();
   }
   o_.view_index.reset();
+  o_.session.reset();  // --session belongs to the first container
+  opened_.facts.raw_bytes = 0;
+  session_error_.clear();
   WTEX_TRY(adopt(std::move(opened.value())));  // fails only with the device
   note("opened " + path.string(), false);
   return ok_status();
@@ -210,6 +257,10 @@ void App::note(const std::string& text, bool error) {
 }
 
 void App::set_mode(DisplayMode m) {
+  if (m == DisplayMode::Error && opened_.texel) {
+    note("mode error: the heat map compares with a captured view, and a texel-session container has none", true);
+    return;
+  }
   mode_ = m;
   opened_.viewer->set_mode(shader_mode(m));
   dirty_ = true;
@@ -228,8 +279,21 @@ void App::set_budget(double b) {
 }
 
 void App::move_light(double d_first, double d_second) {
-  if (!move_light_axes(cam_, opened_.viewer->container().metadata.sampling_axes, shown_positions_, d_first, d_second))
+  if (!move_light_axes(cam_, opened_.viewer->container().metadata.sampling_axes, shown_positions_, d_first, d_second) &&
+      opened_.rig)
     opened_.rig->move_light(cam_, d_first, d_second);
+}
+
+void App::orbit(double d_azimuth, double d_elevation) {
+  if (opened_.rig) return opened_.rig->orbit(cam_, d_azimuth, d_elevation);
+  move_axes_of_role(cam_, opened_.viewer->container().metadata.sampling_axes, container::AxisRole::View,
+                    shown_positions_, d_azimuth, d_elevation);
+}
+
+Status App::no_camera(const char* action) const {
+  return make_error(ErrorCode::InvalidArgument,
+                    std::string(action) + ": a texel-session container has no camera or captured views (drag to "
+                                          "move the view axes, ctrl-drag the light axes, or use the axis sliders)");
 }
 
 void App::set_axis(const std::string& name, double value) {
@@ -241,7 +305,7 @@ void App::request_screenshot(const std::filesystem::path& path, bool overlay) { 
 
 void App::handle_input(const InputEvents& ev) {
   ImGuiIO& io = ImGui::GetIO();
-  const CameraRig& rig = *opened_.rig;
+  const CameraRig* rig = opened_.rig ? &*opened_.rig : nullptr;  // null: a texel container
   GLFWwindow* w = window_->handle();
   static double last_x = 0, last_y = 0;
   double x = 0, y = 0;
@@ -263,16 +327,16 @@ void App::handle_input(const InputEvents& ev) {
                       glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS;
     if ((dx != 0 || dy != 0) && (left || right)) {
       if (left && ctrl) move_light(dx * 0.4, dy * 0.4);
-      else if (right || shift) rig.pan(cam_, dx, dy, width_);
-      else rig.orbit(cam_, -dx * 0.3, dy * 0.3);
+      else if ((right || shift) && rig) rig->pan(cam_, dx, dy, width_);
+      else if (left) orbit(-dx * 0.3, dy * 0.3);
       dirty_ = moved_ = true;
     }
-    if (ev.scroll != 0) {
-      rig.dolly(cam_, std::pow(0.9, ev.scroll));
+    if (ev.scroll != 0 && rig) {
+      rig->dolly(cam_, std::pow(0.9, ev.scroll));
       dirty_ = moved_ = true;
     }
-    if (ev.double_click) {
-      rig.recentre(cam_);
+    if (ev.double_click && rig) {
+      rig->recentre(cam_);
       dirty_ = moved_ = true;
     }
   }
@@ -280,12 +344,16 @@ void App::handle_input(const InputEvents& ev) {
   for (size_t i = 0; i < ev.keys.size(); ++i) {
     const int k = ev.keys[i];
     Status st = ok_status();
-    if (k == GLFW_KEY_F) rig.frame(cam_, width_, height_);
+    const bool camera_key = k == GLFW_KEY_F || (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) || k == GLFW_KEY_RIGHT ||
+                            k == GLFW_KEY_LEFT || k == GLFW_KEY_UP || k == GLFW_KEY_DOWN;
+    if (k == GLFW_KEY_H) collapsed_ = !collapsed_;
     else if (k == GLFW_KEY_S)
       request_screenshot("wtex-view-" + std::to_string(screenshot_counter_++) + ".png", ev.key_mods[i] & GLFW_MOD_SHIFT);
-    else if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) st = rig.jump_to_view(cam_, uint32_t(k - GLFW_KEY_0));
-    else if (k == GLFW_KEY_RIGHT || k == GLFW_KEY_LEFT) st = rig.step_axis(cam_, 0, k == GLFW_KEY_RIGHT ? 1 : -1);
-    else if (k == GLFW_KEY_UP || k == GLFW_KEY_DOWN) st = rig.step_axis(cam_, 1, k == GLFW_KEY_UP ? 1 : -1);
+    else if (camera_key && !rig) st = no_camera("that key");
+    else if (k == GLFW_KEY_F) rig->frame(cam_, width_, height_);
+    else if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) st = rig->jump_to_view(cam_, uint32_t(k - GLFW_KEY_0));
+    else if (k == GLFW_KEY_RIGHT || k == GLFW_KEY_LEFT) st = rig->step_axis(cam_, 0, k == GLFW_KEY_RIGHT ? 1 : -1);
+    else if (k == GLFW_KEY_UP || k == GLFW_KEY_DOWN) st = rig->step_axis(cam_, 1, k == GLFW_KEY_UP ? 1 : -1);
     else continue;
     if (!st) note(st.error().message(), true);
     dirty_ = moved_ = true;
@@ -295,25 +363,25 @@ void App::handle_input(const InputEvents& ev) {
 void App::run_script() {
   if (next_action_ >= script_.size() || shot_ || quit_) return;
   if (!script_start_) script_start_ = Clock::now();
-  // A heat map or PSNR still being computed holds the script, so that a
-  // screenshot always shows the finished picture.
-  if (probe_waiting_ || refs_.busy()) return;
+  // A heat map, PSNR or ratio still being computed holds the script, so
+  // that a screenshot always shows the finished picture.
+  if (probe_waiting_ || refs_.busy() || session_count_) return;  // and the ratio's count (--session)
   const double t = ms_since(*script_start_) / 1000.0;
-  const CameraRig& rig = *opened_.rig;
+  const CameraRig* rig = opened_.rig ? &*opened_.rig : nullptr;  // null: a texel container
   // One action per frame: every action is seen (and measured) on screen
   // before the next one runs.
   if (next_action_ < script_.size() && script_[next_action_].at_seconds <= t) {
     const ScriptAction& a = script_[next_action_++];
     Status st = ok_status();
     switch (a.verb) {
-      case ScriptVerb::Orbit: rig.orbit(cam_, a.a, a.b); break;
-      case ScriptVerb::Pan: rig.pan(cam_, a.a, a.b, width_); break;
-      case ScriptVerb::Dolly: rig.dolly(cam_, a.a); break;
+      case ScriptVerb::Orbit: orbit(a.a, a.b); break;
+      case ScriptVerb::Pan: rig ? rig->pan(cam_, a.a, a.b, width_) : void(st = no_camera("pan")); break;
+      case ScriptVerb::Dolly: rig ? rig->dolly(cam_, a.a) : void(st = no_camera("dolly")); break;
       case ScriptVerb::Light: move_light(a.a, a.b); break;
       case ScriptVerb::At: set_axis(a.text, a.a); break;
-      case ScriptVerb::View: st = rig.jump_to_view(cam_, uint32_t(a.a)); break;
-      case ScriptVerb::Step: st = rig.step_axis(cam_, uint32_t(a.a), int(a.b)); break;
-      case ScriptVerb::Frame: rig.frame(cam_, width_, height_); break;
+      case ScriptVerb::View: st = rig ? rig->jump_to_view(cam_, uint32_t(a.a)) : no_camera("view"); break;
+      case ScriptVerb::Step: st = rig ? rig->step_axis(cam_, uint32_t(a.a), int(a.b)) : no_camera("step"); break;
+      case ScriptVerb::Frame: rig ? rig->frame(cam_, width_, height_) : void(st = no_camera("frame")); break;
       case ScriptVerb::Resize: glfwSetWindowSize(window_->handle(), int(a.a), int(a.b)); return;  // seen next frame
       case ScriptVerb::Budget: set_budget(a.a); break;
       case ScriptVerb::Mode: set_mode(*parse_display_mode(a.text)); break;
@@ -328,6 +396,7 @@ void App::run_script() {
 
 Status App::update_probe() {
   probe_waiting_ = false;
+  if (opened_.texel) return ok_status();  // no captured view to compare with (panel_model says so)
   // Not while dragging: the probe re-renders at the captured view.
   GLFWwindow* w = window_->handle();
   if (!script_start_ && (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
@@ -346,6 +415,14 @@ Status App::update_probe() {
   auto setup = rig.setup(pc, width_, height_);
   if (!setup) return setup.error();
   const Result<CpuRender>* ref = refs_.get(opened_.viewer->container(), key, setup.value());
+  // A script waits for the reference here rather than over idle frames, so
+  // a scripted session runs the same frames (and Vulkan calls) however
+  // fast the worker is: WindowFaults counts on it. (At most two renders:
+  // one for another view that was still running, then this one.)
+  for (int i = 0; i < 2 && !ref && !script_.empty(); ++i) {
+    refs_.wait();
+    ref = refs_.get(opened_.viewer->container(), key, setup.value());
+  }
   if (!ref) {
     probe_waiting_ = true;
     return ok_status();
@@ -365,6 +442,8 @@ Status App::update_probe() {
   if (t->new_samples > 0) decode_ms_ = t->decode_ms;
   auto img = opened_.viewer->read_frame();
   if (!img) return img.error();
+  auto decode = median_decode_ms(setup.value(), t.value());
+  if (!decode) return decode.error();
   auto cmp = compare_images(img.value(), ref->value().color, ref->value().coverage);
   if (!cmp) {
     probe_.error = cmp.error().message();
@@ -375,8 +454,26 @@ Status App::update_probe() {
   probe_.cmp = cmp.value();
   probe_.heat = std::move(heat.value());
   probe_.valid = true;
-  points_[int(std::lround(budget_ * 1000))] = BudgetPoint{budget_, decode_ms_, cmp->psnr_db};
+  points_[{int(key.view), int(std::lround(budget_ * 1000))}] =
+      BudgetPoint{int(key.view), budget_, decode.value(), kProbeDecodes, cmp->psnr_db};
   return ok_status();
+}
+
+Result<double> App::median_decode_ms(const ViewSetup& view, const FrameTimings& first) {
+  std::vector<double> ms;
+  if (first.new_samples > 0) ms.push_back(first.decode_ms);
+  opened_.viewer->set_mode(RenderMode::Full);
+  while (ms.size() < size_t(kProbeDecodes)) {
+    opened_.viewer->forget_decoded();
+    auto t = opened_.viewer->render(view);
+    if (!t) {
+      opened_.viewer->set_mode(shader_mode(mode_));
+      return t.error();
+    }
+    ms.push_back(t->decode_ms);
+  }
+  opened_.viewer->set_mode(shader_mode(mode_));
+  return median(ms);
 }
 
 PanelModel App::panel_model() const {
@@ -390,6 +487,7 @@ PanelModel App::panel_model() const {
   m.wall_frame_ms = frame_wall_ms_;
   m.device = opened_.viewer->context().device_name();
   m.decode_path = opened_.viewer->decode_path();
+  m.texel = opened_.texel;
   m.present_mode = presenter_->present_mode_name();
   m.width = width_;
   m.height = height_;
@@ -400,7 +498,8 @@ PanelModel App::panel_model() const {
   m.reference_pending = probe_waiting_ || refs_.busy();
   m.reference_ms = refs_.last_ms();
   m.probe_error = probe_.error;
-  for (const auto& [k, p] : points_) m.points.push_back(p);
+  for (const auto& [k, p] : points_)
+    if (p.view == m.psnr_view) m.points.push_back(p);  // by budget within the view
   m.captured_view = cam_.captured_view ? int(*cam_.captured_view) : -1;
   m.message = message_;
   m.message_is_error = message_is_error_;
@@ -413,6 +512,9 @@ PanelModel App::panel_model() const {
   }
   m.resolution_scale = last_scale_;
   m.frame_budget_ms = o_.frame_budget_ms;
+  m.collapsed = collapsed_;
+  m.ratio_pending = session_count_.has_value();
+  m.ratio_error = session_error_;
   return m;
 }
 
@@ -420,7 +522,8 @@ void App::apply(const PanelActions& a) {
   if (a.mode) set_mode(*a.mode);
   if (a.budget) set_budget(*a.budget);
   if (a.dismiss_message) message_.clear();
-  if (a.frame) {
+  collapsed_ = a.collapsed;
+  if (a.frame && opened_.rig) {
     opened_.rig->frame(cam_, width_, height_);
     dirty_ = true;
   }
@@ -439,7 +542,9 @@ Status App::write_timings() const {
   if (o_.timings.empty()) return ok_status();
   const Viewer* v = opened_.viewer.get();
   nlohmann::json pts = nlohmann::json::array();
-  for (const auto& [k, p] : points_) pts.push_back({{"budget", p.budget}, {"decode_ms", p.decode_ms}, {"psnr_db", p.psnr_db}});
+  for (const auto& [k, p] : points_)
+    pts.push_back({{"view", p.view}, {"budget", p.budget}, {"decode_ms", p.decode_ms}, {"decodes", p.decodes},
+                   {"psnr_db", p.psnr_db}});
   // The headless file's key names for the same figures (frame_ms_median:
   // the GPU frame), under the same schema.
   nlohmann::json j = {{"device", ctx_ ? ctx_->device_name() : ""},
@@ -456,6 +561,13 @@ Status App::write_timings() const {
                       {"present_mode", presenter_ ? presenter_->present_mode_name() : ""},
                       {"swapchain_recreations", presenter_ ? presenter_->swapchain_recreations() : 0},
                       {"budget_points", pts},
+                      {"raw_bytes", opened_.facts.raw_bytes},
+                      {"bytes_without_mesh", opened_.facts.bytes_without_mesh},
+                      // wtex-encode's ratio; null without --session
+                      {"ratio", opened_.facts.raw_bytes > 0 && opened_.facts.bytes_without_mesh > 0
+                                    ? nlohmann::json(double(opened_.facts.raw_bytes) /
+                                                     double(opened_.facts.bytes_without_mesh))  // both > 0 checked
+                                    : nlohmann::json()},
                       {"decode_path", v ? v->decode_path() : ""},
                       {"fp16_clamped", v ? v->fp16_clamped() : 0},
                       {"validation", ctx_ && ctx_->validation_enabled()},
@@ -499,10 +611,16 @@ Result<std::optional<FramePlan>> App::plan_frame() {
     return std::optional<FramePlan>{};
   }
   if (auto st = update_probe(); !st) return named(st.error());
+  collect_session_count(false);
   FramePlan plan;
   // A frame the governor scaled is refined at full resolution as soon as
   // nothing moves, even if nothing else asks for a new frame.
   if (!dirty_ && last_scale_ < 1.0 && !moved_) dirty_ = true;
+  if (opened_.texel) {
+    moved_ = false;
+    if (dirty_) WTEX_TRY(plan_texel_frame());
+    return std::optional<FramePlan>(std::move(plan));  // composed on the CPU: nothing for the loop to render
+  }
   if (dirty_ && mode_ != DisplayMode::Error) {
     auto setup = opened_.rig->setup(cam_, width_, height_);
     if (!setup) return named(setup.error());
@@ -512,6 +630,16 @@ Result<std::optional<FramePlan>> App::plan_frame() {
   }
   moved_ = false;
   return std::optional<FramePlan>(std::move(plan));
+}
+
+Status App::plan_texel_frame() {
+  const auto start = Clock::now();
+  auto f = texel_window_frame(*opened_.viewer, cam_.at, width_, height_);
+  if (!f) return named(f.error());
+  texel_frame_ = std::move(f->image);
+  shown_positions_ = std::move(f->axis_positions);
+  // The same figures as a rendered mesh frame (the timings of its decode).
+  return rendered(f->timings, ms_since(start));
 }
 
 Status App::rendered(const Result<FrameTimings>& t, double wall_ms) {
@@ -539,7 +667,8 @@ Result<Frame> App::compose_frame() {
   shot_sent_ = hold_shot ? std::nullopt : shot_;
   presenter_->set_screenshot(shot_sent_);
   Frame f;
-  if (mode_ == DisplayMode::Error && probe_.valid) f.image = &probe_.heat;
+  if (opened_.texel) f.image = &texel_frame_;
+  else if (mode_ == DisplayMode::Error && probe_.valid) f.image = &probe_.heat;
   else if (mode_ == DisplayMode::Error || !opened_.viewer->frame_target()) f.image = &blank_;
   else f.viewer = opened_.viewer.get();
   return f;
@@ -574,11 +703,16 @@ Status App::start_window() {
   {
     auto c = container::read_container(o_.container);
     if (!c) return c.error();
-    auto cam = decode::captured_camera(c->view().metadata.extra);
-    if (!cam) return make_error(cam.error().code(), o_.container.string() + ": " + cam.error().detail());
-    const double s = std::min({1.0, 1280.0 / cam->width, 960.0 / cam->height});  // sizes >= 1 (checked)
-    if (ww == 0) ww = std::max(1, int(cam->width * s));
-    if (wh == 0) wh = std::max(1, int(cam->height * s));
+    if (is_texel_container(c->view())) {  // no capture size: a square window
+      if (ww == 0) ww = kTexelWindowWidth;
+      if (wh == 0) wh = kTexelWindowHeight;
+    } else {
+      auto cam = decode::captured_camera(c->view().metadata.extra);
+      if (!cam) return make_error(cam.error().code(), o_.container.string() + ": " + cam.error().detail());
+      const double s = std::min({1.0, 1280.0 / cam->width, 960.0 / cam->height});  // sizes >= 1 (checked)
+      if (ww == 0) ww = std::max(1, int(cam->width * s));
+      if (wh == 0) wh = std::max(1, int(cam->height * s));
+    }
   }
   auto win = GlfwWindow::create("wtex-view", ww, wh);
   if (!win) return make_error(win.error().code(), win.error().detail() + "; use --headless --out FRAME.png");
@@ -610,6 +744,7 @@ Status App::start_window() {
 
 void App::end_window() {
   refs_.wait();
+  collect_session_count(true);
   end_imgui_frame();
   presenter_.reset();           // waits for the device, shuts the ImGui Vulkan backend down
   opened_ = OpenedContainer{};  // the viewer, whose target the last frame showed
@@ -636,12 +771,14 @@ int App::run() {
   if (st) {
     auto first = open_container(o_.container);
     st = first ? adopt(std::move(first.value())) : Status(first.error());
+    if (st) start_session_count();
   }
   if (!st) {
     rc = fail(st.error().message());
   } else {
     if (auto loop = run_frame_loop(*this, *presenter_); !loop) rc = fail(loop.error().message());
     refs_.wait();
+    collect_session_count(true);  // the timings hold the ratio
     if (auto t = write_timings(); !t && rc == 0) rc = fail(t.error().message());
     const uint32_t faults = ctx_->validation_faults();
     if (faults > 0 && rc == 0) rc = fail(std::to_string(faults) + " Vulkan validation warning(s)/error(s)");

@@ -27,6 +27,9 @@ struct WindowAppOptions {
   DecodePrecision precision = DecodePrecision::Fp32;  // ViewerOptions::precision (--precision)
   FrameFormat frame_format = FrameFormat::Half;       // ViewerOptions::frame_format (--frame-format)
   std::optional<std::filesystem::path> script;
+  // The first container's capture session: the ratio's raw bytes
+  // (runtime/window/session_ratio.h), counted on a worker thread.
+  std::optional<std::filesystem::path> session;
   std::string timings;  // JSON of the frame figures at exit
   // The frame-time governor's target while the view moves
   // (runtime/frame_governor.h); 0 turns it off.

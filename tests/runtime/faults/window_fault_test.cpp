@@ -19,8 +19,15 @@ namespace {
 namespace fs = std::filesystem;
 using fault_test::Fault;
 
-// Four orbit steps and a quit: a few dozen frames on lavapipe.
-constexpr const char* kOrbit = "0.0 orbit 10 0\n0.2 orbit 10 0\n0.4 orbit 10 0\n0.6 orbit 10 0\n0.8 quit\n";
+// Eight orbit steps and a quit, all at time 0: a script runs one action per
+// frame and waits for each PSNR reference inside its frame, so the session
+// is the same nine frames (and the same Vulkan calls, up to the overlay's
+// vertex buffers growing with its text) however fast the machine is. With
+// the steps 0.2 s apart, the frames in between depended on the speed (and
+// on the frame-time governor's scale): a loaded run made fewer calls than
+// half of an unloaded clean run's, and the fault never fired.
+constexpr const char* kOrbit =
+    "0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 orbit 5 0\n0 quit\n";
 
 std::string window_cmd(const fs::path& report, const std::optional<Fault>& fault, const char* script_text = kOrbit) {
   runtime_test::select_lavapipe();
@@ -45,18 +52,19 @@ TEST(WindowFaults, ErrorsMidSessionEndTheWindowCleanly) {
   ASSERT_EQ(window_test::run_xvfb(window_cmd(clean, std::nullopt), &log), 0) << log;
   auto counts = fault_test::read_counts(clean);
   ASSERT_GT(counts["vkQueueSubmit"], 20) << "the window should have rendered and presented frames";
-  ASSERT_GT(counts["vkWaitForFences"], 10);
-  // A session that quits at once: what opening and the first frame allocate.
-  // How many frames the orbit gets through depends on the machine's speed
-  // (an ASan build is slower), and so do the allocations after the first
-  // frame: the fault goes half-way between the two counts, which every run
+  ASSERT_GE(counts["vkWaitForFences"], 8) << "the presenter waits for each of the eight orbit frames";
+  // A session that quits at once: what opening allocates. The overlay's
+  // vertex buffers grow with its text, whose figures differ from run to run:
+  // the fault goes at most half-way between the two counts, which every run
   // reaches, rather than at the clean run's last allocation.
   const fs::path opened = fresh_report("opened");
   ASSERT_EQ(window_test::run_xvfb(window_cmd(opened, std::nullopt, "0.0 quit\n"), &log), 0) << log;
   const long open_allocations = fault_test::read_counts(opened)["vkAllocateMemory"];
   const long session_allocations = counts["vkAllocateMemory"];
-  std::printf("[ window ] vkAllocateMemory: %ld to open and draw once, %ld in the orbit\n", open_allocations,
-              session_allocations);
+  std::printf("[ window ] vkAllocateMemory: %ld to open, %ld with the orbit; the orbit: vkQueueSubmit %ld, "
+              "vkWaitForFences %ld, vkGetQueryPoolResults %ld\n",
+              open_allocations, session_allocations, counts["vkQueueSubmit"], counts["vkWaitForFences"],
+              counts["vkGetQueryPoolResults"]);
   ASSERT_GT(session_allocations, open_allocations) << "the orbit should allocate after the first frame";
   std::vector<Fault> faults = {
       {"vkQueueSubmit", counts["vkQueueSubmit"] / 2, "VK_ERROR_DEVICE_LOST"},      // mid-orbit

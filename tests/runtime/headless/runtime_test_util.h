@@ -39,6 +39,12 @@ struct LampContainer {
 };
 const LampContainer& turntable_lights_container();
 
+// A texel-session container: oren-nayar-4d.json (one 16x16 patch) shrunk to
+// 4 light azimuths × 3 light zeniths (10, 35, 60°) × 4 view azimuths × 3
+// view zeniths, --ratio 10. Made once per process; its session lies beside
+// it in "session".
+fs::path texel_container();
+
 // The viewer's defaults (lavapipe is selected as a side effect).
 wtex::runtime::ViewerOptions test_options();
 // Validation on, lavapipe; the tests fail on any validation fault.

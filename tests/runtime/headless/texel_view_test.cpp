@@ -18,28 +18,7 @@ using runtime_test::bin;
 using runtime_test::run;
 using runtime_test::scratch;
 
-fs::path texel_container() {
-  static const fs::path out = [] {
-    const fs::path dir = scratch() / "texel";
-    fs::create_directories(dir);
-    std::ifstream in(fs::path(WTEX_SOURCE_DIR) / "assets/scenes/oren-nayar-4d.json");
-    nlohmann::json s = nlohmann::json::parse(in);
-    for (const char* a : {"light_azimuth", "view_azimuth"}) s["rig"][a].update({{"step", 90}, {"count", 4}});
-    for (const char* a : {"light_zenith", "view_zenith"}) s["rig"][a].update({{"start", 10}, {"step", 25}, {"count", 3}});
-    std::ofstream(dir / "scene.json") << s.dump();
-    std::string log;
-    if (run(bin("wtex-simulate").string() + " " + (dir / "scene.json").string() + " -o " + (dir / "session").string() +
-                " --quiet",
-            &log) != 0)
-      throw std::runtime_error("wtex-simulate: " + log);
-    const fs::path c = dir / "texel.wtex";
-    if (run(bin("wtex-encode").string() + " " + (dir / "session").string() + " -o " + c.string() + " --ratio 10 -q",
-            &log) != 0)
-      throw std::runtime_error("wtex-encode: " + log);
-    return c;
-  }();
-  return out;
-}
+using runtime_test::texel_container;
 
 // The GPU frame of the patch at `at` against wtex-eval's decoded patch there.
 double psnr_against_eval(const std::string& at, const std::string& name) {

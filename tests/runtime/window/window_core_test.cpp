@@ -9,6 +9,7 @@
 #include "runtime/window/container_facts.h"
 #include "runtime/window/image_compare.h"
 #include "runtime/window/orbit_camera.h"
+#include "runtime/window/plot_axis.h"
 #include "runtime/window/viewer_script.h"
 
 namespace {
@@ -179,6 +180,22 @@ TEST(ImageCompare, PsnrAndHeatMap) {
   EXPECT_FALSE(compare_images(a, r, wtex::ImageF(4, 2, 1, 0.0f)).ok());
 }
 
+TEST(PlotAxis, TicksAreRoundStepsCoveringTheData) {
+  const PlotAxis a = plot_axis(3.2, 41.7, 5);
+  EXPECT_DOUBLE_EQ(a.step, 10);
+  EXPECT_DOUBLE_EQ(a.lo, 0);
+  EXPECT_DOUBLE_EQ(a.hi, 50);
+  EXPECT_EQ(a.ticks.size(), 6u);
+  const PlotAxis db = plot_axis(37.07, 58.03, 4);
+  EXPECT_DOUBLE_EQ(db.step, 10);
+  EXPECT_LE(db.lo, 37.07);
+  EXPECT_GE(db.hi, 58.03);
+  const PlotAxis one = plot_axis(0.42, 0.42, 5);  // a single point still gets a span
+  EXPECT_LT(one.lo, 0.42);
+  EXPECT_GT(one.hi, 0.42);
+  EXPECT_GE(one.ticks.size(), 2u);
+}
+
 TEST(ContainerFacts, BudgetFootprintGrowsWithTheBudget) {
   auto c = wtex::container::read_container(runtime_test::sphere_container());
   ASSERT_TRUE(c.ok());
@@ -190,6 +207,10 @@ TEST(ContainerFacts, BudgetFootprintGrowsWithTheBudget) {
   EXPECT_EQ(f.method, "wavelet-texture");
   EXPECT_EQ(f.axes.size(), 1u);
   EXPECT_FALSE(f.sections.empty());
+  EXPECT_NE(ratio_text(f).find("needs --session"), std::string::npos) << "no ratio without the session's count";
+  ContainerFacts known = f;
+  known.raw_bytes = 19740, known.bytes_without_mesh = 1000;
+  EXPECT_NE(ratio_text(known).find("ratio 19.74:1"), std::string::npos) << ratio_text(known);
 }
 
 }  // namespace

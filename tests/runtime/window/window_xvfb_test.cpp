@@ -173,14 +173,34 @@ TEST(WindowXvfb, ScriptedSessionMatchesHeadlessWithoutValidationMessages) {
 
 // --precision fp16 reaches the window's decoder: the window says it decoded
 // fp16 entries, and its frame matches --headless --precision fp16 of the
-// same view as closely as the fp32 window matches fp32 headless.
+// same view as closely as the fp32 window matches fp32 headless. With
+// --session the window's ratio is wtex-eval's (raw valid samples × 3 over
+// the file less its mesh), and its plot point is keyed by the view.
 TEST(WindowXvfb, Fp16DecodeMatchesHeadlessFp16) {
   const fs::path d = scratch();
   const fs::path shot = d / "fp16_view3.png", headless = d / "fp16_headless3.png";
+  const fs::path session = runtime_test::sphere_container().parent_path() / "session";
   const ViewerRun r = run_script("0 view 3\n0.1 screenshot " + shot.string() + "\n0.2 quit\n", "fp16",
-                                 " --precision fp16");
+                                 " --precision fp16 --session " + session.string());
   ASSERT_EQ(r.rc, 0) << r.log;
   ASSERT_TRUE(r.timings.is_object()) << r.log;
+  const fs::path eval_json = d / "fp16_eval.json";
+  std::string eval_log;
+  ASSERT_EQ(run(bin("wtex-eval").string() + " " + runtime_test::sphere_container().string() + " " + session.string() +
+                    " --json " + eval_json.string(),
+                &eval_log),
+            0)
+      << eval_log;
+  const nlohmann::json ev = nlohmann::json::parse(std::ifstream(eval_json));
+  ASSERT_TRUE(r.timings["ratio"].is_number()) << r.timings.dump();
+  EXPECT_NEAR(r.timings["ratio"].get<double>(), ev["ratio"].get<double>(), 1e-9 * ev["ratio"].get<double>());
+  // The first frame (view 0) and view 3 at the same budget: two points, one per view.
+  std::vector<int> views;
+  for (const auto& p : r.timings["budget_points"]) {
+    views.push_back(p["view"].get<int>());
+    EXPECT_EQ(p["decodes"].get<int>(), 5);
+  }
+  EXPECT_EQ(views, (std::vector<int>{0, 3}));
   EXPECT_EQ(r.timings["decode_path"].get<std::string>(), "separable (unrolled, grouped, fp16)");
   EXPECT_EQ(r.timings["fp16_clamped"].get<int>(), 0);
   EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
@@ -224,6 +244,34 @@ TEST(WindowXvfb, ScriptMovesTheLightAlongTheLightAxis) {
         << log;
     EXPECT_GE(psnr(*shot, png(ref)), 45.0) << "light_index " << value;
   }
+}
+
+// A texel-session container in the window: the script sets an axis, drags
+// the light (the light axes) and orbits (the view axes) to a point between
+// grid points; the screenshot matches --headless --at at that point, and
+// differs from the first frame (every axis at its first value).
+TEST(WindowXvfb, TexelContainerMatchesHeadlessAtThePoint) {
+  const fs::path d = scratch();
+  const fs::path texel = runtime_test::texel_container();
+  const fs::path first = d / "texel_first.png", moved = d / "texel_moved.png", ref = d / "texel_headless.png";
+  const ViewerRun r = run_script("0 screenshot " + first.string() +
+                                     "\n0.1 at light_azimuth 180\n0.2 light 20 15\n0.3 orbit 30 20\n0.4 screenshot " +
+                                     moved.string() + "\n0.5 quit\n",
+                                 "texel", "", texel);
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
+  std::string log;
+  ASSERT_EQ(run(bin("wtex-view").string() + " " + texel.string() +
+                    " --validation --headless --at light_azimuth=200,light_zenith=25,view_azimuth=30,view_zenith=30"
+                    " --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) + " --out " + ref.string(),
+                &log),
+            0)
+      << log;
+  const wtex::ImageF win = png(moved), head = png(ref);
+  ASSERT_EQ(win.width, kSize);
+  EXPECT_GE(psnr(win, head), 45.0);
+  EXPECT_LE(changed_pixels(win, head), size_t(5));
+  EXPECT_GT(changed_pixels(png(first), win), size_t(kSize * kSize / 4)) << "the light and view moved";
 }
 
 // The governor in the window: with a 1 ms budget, frames while the script
