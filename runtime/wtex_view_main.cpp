@@ -120,8 +120,10 @@ void add_options(CLI::App& app, ViewArgs& a) {
                  "wtex-encode defines it (the session's valid samples x 3 / the file less its mesh)");
   app.footer(std::string("Without --headless a window opens (mouse: left-drag orbits, right/shift-drag pans, "
                          "ctrl-drag moves the light, wheel dollies, double-click re-centres; keys: F frames, "
-                         "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay; "
-                         "--mode also takes 'error'). --width/--height size the window.\n") +
+                         "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay, "
+                         "H collapses the overlay; --mode also takes 'error'; a texel-session container shows its "
+                         "patch, drag moving the view axes and ctrl-drag the light axes). --width/--height size "
+                         "the window.\n") +
              wtex::runtime::window::script_help());
 }
 
