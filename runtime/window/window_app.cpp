@@ -371,6 +371,10 @@ void App::run_script() {
   // One action per frame: every action is seen (and measured) on screen
   // before the next one runs.
   if (next_action_ < script_.size() && script_[next_action_].at_seconds <= t) {
+    // quit waits for the governor's refinement of a scaled frame (the next
+    // frame, plan_frame), so a script ends on a full-resolution frame
+    // however late its actions ran.
+    if (script_[next_action_].verb == ScriptVerb::Quit && last_scale_ < 1.0) return;
     const ScriptAction& a = script_[next_action_++];
     Status st = ok_status();
     switch (a.verb) {

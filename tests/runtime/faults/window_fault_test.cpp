@@ -22,7 +22,9 @@ using fault_test::Fault;
 // Eight orbit steps and a quit, all at time 0: a script runs one action per
 // frame and waits for each PSNR reference inside its frame, so the session
 // is the same nine frames (and the same Vulkan calls, up to the overlay's
-// vertex buffers growing with its text) however fast the machine is. With
+// vertex buffers growing with its text, and one refining frame before the
+// quit when the governor scaled the last orbit frame) however fast the
+// machine is. With
 // the steps 0.2 s apart, the frames in between depended on the speed (and
 // on the frame-time governor's scale): a loaded run made fewer calls than
 // half of an unloaded clean run's, and the fault never fired.
