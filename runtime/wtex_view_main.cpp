@@ -117,7 +117,8 @@ void add_options(CLI::App& app, ViewArgs& a) {
   app.add_option("--script", a.script, "window: play timed actions from FILE (format below and in docs/runtime.md)");
   app.add_option("--session", a.session,
                  "window: the capture session the container was encoded from; the overlay then shows the ratio as "
-                 "wtex-encode defines it (the session's valid samples x 3 / the file less its mesh)");
+                 "wtex-encode defines it (the session's valid samples x 3 / the file less its mesh) and the PSNR "
+                 "against the captured photograph");
   app.footer(std::string("Without --headless a window opens (mouse: left-drag orbits, right/shift-drag pans, "
                          "ctrl-drag moves the light, wheel dollies, double-click re-centres; keys: F frames, "
                          "0-9 captured views, arrows step the sampling axes, S screenshot, shift+S with overlay, "

@@ -41,6 +41,7 @@ add_library(wtex_window STATIC
   overlay_panel.cpp
   texel_window.cpp
   session_ratio.cpp
+  captured_photo.cpp
   window_app.cpp)
 # wtex_encoder_core: the session sampler, for the ratio's raw bytes (session_ratio.h).
 target_link_libraries(wtex_window PUBLIC wtex_window_core wtex_runtime wtex_imgui_backends wtex_cli wtex_encoder_core)

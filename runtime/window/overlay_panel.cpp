@@ -119,6 +119,13 @@ void accuracy(const PanelModel& m) {
   if (m.psnr_db)
     ImGui::TextWrapped("PSNR %.2f dB: GPU decode at this budget vs CPU full decode, captured view %d", *m.psnr_db,
                        m.psnr_view);
+  if (m.photo_psnr_db)
+    ImGui::TextWrapped("PSNR %.2f dB: the same vs the captured photograph (I_d + I_s%s%s)", *m.photo_psnr_db,
+                       m.photo_note.empty() ? "" : ", ", m.photo_note.c_str());
+  else if (m.has_session && !m.photo_note.empty())
+    ImGui::TextColored(kRed, "photograph: %s", m.photo_note.c_str());
+  else if (!m.has_session && m.psnr_db)
+    ImGui::TextDisabled("--session DIR adds the PSNR against the photograph");
   if (m.reference_pending) ImGui::TextDisabled("computing the CPU reference...");
   else if (m.reference_ms > 0) ImGui::TextDisabled("CPU reference render: %.0f ms", m.reference_ms);
   if (!m.probe_error.empty()) ImGui::TextColored(kRed, "%s", m.probe_error.c_str());

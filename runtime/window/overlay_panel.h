@@ -20,7 +20,8 @@ struct BudgetPoint {
   double budget = 0;
   double decode_ms = 0;  // GPU: the median of `decodes` decodes of the view at this budget
   int decodes = 0;
-  double psnr_db = 0;
+  double psnr_db = 0;        // against the CPU full decode
+  double psnr_photo_db = 0;  // against the captured photograph (NaN without --session)
 };
 
 // One sampling axis's slider: its position in the frame on screen.
@@ -39,6 +40,9 @@ struct PanelModel {
   uint32_t width = 0, height = 0;
   std::optional<double> psnr_db;
   int psnr_view = -1;
+  std::optional<double> photo_psnr_db;  // the same frame against the captured photograph
+  std::string photo_note;               // "stretched from WxH", or why there is no figure
+  bool has_session = false;
   bool reference_pending = false;
   double reference_ms = 0;
   std::string probe_error;

@@ -18,10 +18,13 @@
 #include "common/core/atomic_file.h"
 #include "common/core/median.h"
 #include "common/image/srgb.h"
+#include "common/session/session_io.h"
 #include "runtime/frame_governor.h"
 #include "runtime/frame_loop.h"
+#include "runtime/frame_upscale.h"
 #include "runtime/texel_patch_frame.h"
 #include "runtime/window/axis_controls.h"
+#include "runtime/window/captured_photo.h"
 #include "runtime/window/container_facts.h"
 #include "runtime/window/glfw_window.h"
 #include "runtime/window/image_compare.h"
@@ -110,6 +113,8 @@ class App : public FrameSource {
   // kProbeDecodes decodes: `first`, the probe's render, if it decoded, then
   // fresh decodes (Viewer::forget_decoded).
   Result<double> median_decode_ms(const ViewSetup& view, const FrameTimings& first);
+  // The probe's frame against the captured photograph of its view (--session).
+  void compare_with_photograph(const ImageF& frame, const ImageF& coverage);
   static constexpr int kProbeDecodes = 5;
   void note(const std::string& text, bool error);
   PanelModel panel_model() const;
@@ -143,11 +148,15 @@ class App : public FrameSource {
   bool collapsed_ = false;                              // the overlay panel (H)
   std::optional<std::future<Result<uint64_t>>> session_count_;  // session_raw_bytes of the first container
   std::string session_error_;
+  std::optional<Session> session_;  // --session, while the first container is open
+  std::map<std::pair<uint32_t, int64_t>, Result<ImageF>> photos_;  // by view and grid point
   ReferenceCache refs_;
   struct Probe {
     ReferenceKey key;
     double budget = -1;
     Comparison cmp;
+    std::optional<Comparison> photo;  // against the captured photograph (--session)
+    std::string photo_note;           // how the photograph was compared, or why not
     ImageF heat;
     bool valid = false;
     std::string error;
@@ -201,6 +210,8 @@ Result<OpenedContainer> App::open_container(const std::filesystem::path& path) {
 
 void App::start_session_count() {
   if (!o_.session) return;
+  if (auto s = load_session(*o_.session); s) session_.emplace(std::move(s.value()));
+  else note("photograph: " + s.error().message(), true);
   const container::ContainerView* c = &opened_.viewer->container();  // alive until collect_session_count(true)
   session_count_.emplace(std::async(std::launch::async, [c, dir = *o_.session] { return session_raw_bytes(*c, dir); }));
 }
@@ -243,6 +254,8 @@ Status App::open_dropped(const std::filesystem::path& path) {
   }
   o_.view_index.reset();
   o_.session.reset();  // --session belongs to the first container
+  session_.reset();
+  photos_.clear();
   opened_.facts.raw_bytes = 0;
   session_error_.clear();
   WTEX_TRY(adopt(std::move(opened.value())));  // fails only with the device
@@ -453,14 +466,40 @@ Status App::update_probe() {
     probe_.error = cmp.error().message();
     return ok_status();
   }
+  compare_with_photograph(img.value(), ref->value().coverage);
   auto heat = error_heat_map(img.value(), ref->value().color, ref->value().coverage, 0.1f);
   if (!heat) return heat.error();
   probe_.cmp = cmp.value();
   probe_.heat = std::move(heat.value());
   probe_.valid = true;
   points_[{int(key.view), int(std::lround(budget_ * 1000))}] =
-      BudgetPoint{int(key.view), budget_, decode.value(), kProbeDecodes, cmp->psnr_db};
+      BudgetPoint{int(key.view), budget_, decode.value(), kProbeDecodes, cmp->psnr_db,
+                  probe_.photo ? probe_.photo->psnr_db : std::nan("")};
   return ok_status();
+}
+
+void App::compare_with_photograph(const ImageF& frame, const ImageF& coverage) {
+  if (!session_) return;
+  const std::pair<uint32_t, int64_t> at{probe_.key.view, probe_.key.grid_point};
+  auto it = photos_.find(at);
+  if (it == photos_.end()) it = photos_.emplace(at, captured_photograph(*session_, at.first, at.second)).first;
+  if (!it->second) {
+    probe_.photo_note = it->second.error().message();
+    return;
+  }
+  const ImageF& photo = it->second.value();
+  // The window renders the captured camera at its own size (intrinsics
+  // scaled): the photograph is stretched to it, pixel centres on centres.
+  const bool same = photo.width == frame.width && photo.height == frame.height;
+  const ImageF stretched =
+      same ? ImageF{} : upscale_bilinear(photo, photo.width, photo.height, frame.width, frame.height);
+  auto cmp = compare_images(frame, same ? photo : stretched, coverage);
+  if (!cmp) {
+    probe_.photo_note = cmp.error().message();
+    return;
+  }
+  probe_.photo = cmp.value();
+  probe_.photo_note = same ? "" : "stretched from " + std::to_string(photo.width) + "x" + std::to_string(photo.height);
 }
 
 Result<double> App::median_decode_ms(const ViewSetup& view, const FrameTimings& first) {
@@ -498,7 +537,10 @@ PanelModel App::panel_model() const {
   if (probe_.valid) {
     m.psnr_db = probe_.cmp.psnr_db;
     m.psnr_view = int(probe_.key.view);
+    if (probe_.photo) m.photo_psnr_db = probe_.photo->psnr_db;
+    m.photo_note = probe_.photo_note;
   }
+  m.has_session = session_.has_value();
   m.reference_pending = probe_waiting_ || refs_.busy();
   m.reference_ms = refs_.last_ms();
   m.probe_error = probe_.error;
@@ -548,7 +590,8 @@ Status App::write_timings() const {
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& [k, p] : points_)
     pts.push_back({{"view", p.view}, {"budget", p.budget}, {"decode_ms", p.decode_ms}, {"decodes", p.decodes},
-                   {"psnr_db", p.psnr_db}});
+                   {"psnr_db", p.psnr_db},
+                   {"psnr_photo_db", std::isfinite(p.psnr_photo_db) ? nlohmann::json(p.psnr_photo_db) : nlohmann::json()}});
   // The headless file's key names for the same figures (frame_ms_median:
   // the GPU frame), under the same schema.
   nlohmann::json j = {{"device", ctx_ ? ctx_->device_name() : ""},

@@ -21,6 +21,7 @@ using window_test::run_xvfb;
 namespace fs = std::filesystem;
 
 constexpr int kSize = 200;
+constexpr int kCaptureSize = 160;  // the sphere session's camera
 
 // Pixels of the overlay's red error text (linear 0.9, 0.05, 0.03 as sRGB codes).
 size_t red_pixels(const wtex::ImageF& a) {
@@ -69,12 +70,12 @@ struct ViewerRun {
 };
 
 ViewerRun run_script(const std::string& script_text, const std::string& tag, const std::string& extra_args = "",
-                     const fs::path& container = runtime_test::sphere_container()) {
+                     const fs::path& container = runtime_test::sphere_container(), int size = kSize) {
   runtime_test::select_lavapipe();
   const fs::path script = scratch() / (tag + "_script.txt"), timings = scratch() / (tag + "_timings.json");
   std::ofstream(script) << script_text;
   ViewerRun r;
-  r.rc = run_xvfb(bin("wtex-view").string() + " " + container.string() + " --validation --width " + std::to_string(kSize) + " --height " + std::to_string(kSize) +
+  r.rc = run_xvfb(bin("wtex-view").string() + " " + container.string() + " --validation --width " + std::to_string(size) + " --height " + std::to_string(size) +
                  " --script " + script.string() + " --timings " + timings.string() + extra_args,
              &r.log);
   if (fs::exists(timings)) r.timings = nlohmann::json::parse(std::ifstream(timings));
@@ -175,13 +176,15 @@ TEST(WindowXvfb, ScriptedSessionMatchesHeadlessWithoutValidationMessages) {
 // fp16 entries, and its frame matches --headless --precision fp16 of the
 // same view as closely as the fp32 window matches fp32 headless. With
 // --session the window's ratio is wtex-eval's (raw valid samples × 3 over
-// the file less its mesh), and its plot point is keyed by the view.
+// the file less its mesh), its PSNR against the photograph is wtex-eval's
+// image-space PSNR of the view, and its plot points are keyed by the view.
 TEST(WindowXvfb, Fp16DecodeMatchesHeadlessFp16) {
   const fs::path d = scratch();
   const fs::path shot = d / "fp16_view3.png", headless = d / "fp16_headless3.png";
   const fs::path session = runtime_test::sphere_container().parent_path() / "session";
   const ViewerRun r = run_script("0 view 3\n0.1 screenshot " + shot.string() + "\n0.2 quit\n", "fp16",
-                                 " --precision fp16 --session " + session.string());
+                                 " --precision fp16 --session " + session.string(), runtime_test::sphere_container(),
+                                 kCaptureSize);
   ASSERT_EQ(r.rc, 0) << r.log;
   ASSERT_TRUE(r.timings.is_object()) << r.log;
   const fs::path eval_json = d / "fp16_eval.json";
@@ -201,18 +204,29 @@ TEST(WindowXvfb, Fp16DecodeMatchesHeadlessFp16) {
     EXPECT_EQ(p["decodes"].get<int>(), 5);
   }
   EXPECT_EQ(views, (std::vector<int>{0, 3}));
+  // Against the captured photograph of view 3 (I_d + I_s; the window at
+  // the capture size) the window scores what wtex-eval's image-space score
+  // gives that view, within 1 dB (wtex-eval ray casts through its depth
+  // maps and leaves saturated pixels out).
+  const nlohmann::json& p3 = r.timings["budget_points"][1];
+  ASSERT_TRUE(p3["psnr_photo_db"].is_number()) << p3.dump();
+  const double eval3 = ev["views"][3]["psnr_image_db"].get<double>();
+  std::printf("view 3: window vs photograph %.2f dB, wtex-eval image-space %.2f dB\n",
+              p3["psnr_photo_db"].get<double>(), eval3);
+  EXPECT_NEAR(p3["psnr_photo_db"].get<double>(), eval3, 1.0);
+  EXPECT_LT(p3["psnr_photo_db"].get<double>(), p3["psnr_db"].get<double>()) << "the photograph adds the fit's error";
   EXPECT_EQ(r.timings["decode_path"].get<std::string>(), "separable (unrolled, grouped, fp16)");
   EXPECT_EQ(r.timings["fp16_clamped"].get<int>(), 0);
   EXPECT_EQ(r.timings["validation_messages"].get<int>(), 0);
   std::string log;
   ASSERT_EQ(run(bin("wtex-view").string() + " " + runtime_test::sphere_container().string() +
-                    " --validation --headless --precision fp16 --view-index 3 --width " + std::to_string(kSize) +
-                    " --height " + std::to_string(kSize) + " --out " + headless.string(),
+                    " --validation --headless --precision fp16 --view-index 3 --width " + std::to_string(kCaptureSize) +
+                    " --height " + std::to_string(kCaptureSize) + " --out " + headless.string(),
                 &log),
             0)
       << log;
   const wtex::ImageF win = png(shot), ref = png(headless);
-  ASSERT_EQ(win.width, kSize);
+  ASSERT_EQ(win.width, kCaptureSize);
   EXPECT_GE(psnr(win, ref), 45.0);
   EXPECT_LE(changed_pixels(win, ref), size_t(5));
 }
