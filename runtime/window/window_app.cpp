@@ -168,8 +168,8 @@ class App : public FrameSource {
   std::optional<ScreenshotRequest> shot_;
   std::optional<ScreenshotRequest> shot_sent_;  // the one handed to this frame's present
   int screenshot_counter_ = 0;
-  ImageF blank_{1, 1, 3};
-  ImageF texel_frame_;  // the patch of a texel container, composed on the CPU  // shown while there is nothing else (error mode before its heat map)
+  ImageF blank_{1, 1, 3};  // shown while there is nothing else (error mode before its heat map)
+  ImageF texel_frame_;     // the patch of a texel container, composed on the CPU
   // Script.
   std::vector<ScriptAction> script_;
   size_t next_action_ = 0;
@@ -359,8 +359,11 @@ void App::handle_input(const InputEvents& ev) {
     Status st = ok_status();
     const bool camera_key = k == GLFW_KEY_F || (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) || k == GLFW_KEY_RIGHT ||
                             k == GLFW_KEY_LEFT || k == GLFW_KEY_UP || k == GLFW_KEY_DOWN;
-    if (k == GLFW_KEY_H) collapsed_ = !collapsed_;
-    else if (k == GLFW_KEY_S)
+    if (k == GLFW_KEY_H) {  // the overlay only: the frame has not moved
+      collapsed_ = !collapsed_;
+      continue;
+    }
+    if (k == GLFW_KEY_S)
       request_screenshot("wtex-view-" + std::to_string(screenshot_counter_++) + ".png", ev.key_mods[i] & GLFW_MOD_SHIFT);
     else if (camera_key && !rig) st = no_camera("that key");
     else if (k == GLFW_KEY_F) rig->frame(cam_, width_, height_);
@@ -750,7 +753,7 @@ Status App::start_window() {
   {
     auto c = container::read_container(o_.container);
     if (!c) return c.error();
-    if (is_texel_container(c->view())) {  // no capture size: a square window
+    if (is_texel_container(c->view())) {  // no capture size to follow (texel_window.h)
       if (ww == 0) ww = kTexelWindowWidth;
       if (wh == 0) wh = kTexelWindowHeight;
     } else {
