@@ -15,4 +15,4 @@ target_link_libraries(wtex_export PUBLIC wtex_runtime_cpu wtex_container wtex_de
                                          glm::glm nlohmann_json::nlohmann_json)
 
 add_executable(wtex-export wtex_export_main.cpp)
-target_link_libraries(wtex-export PRIVATE wtex_export CLI11::CLI11)
+target_link_libraries(wtex-export PRIVATE wtex_export wtex_cli CLI11::CLI11)

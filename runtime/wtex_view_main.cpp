@@ -42,7 +42,7 @@ namespace {
 // Everything the command line says.
 struct ViewArgs {
   std::string input, out, mode_name = "full", timings, device, precision_name = "fp32", frame_format_name = "half";
-  bool headless = false, validation = false, no_vsync = false, no_cull = false;
+  bool headless = false, validation = false, no_vsync = false, no_cull = false, force = false;
   wtex::cli::Verbosity verbosity;
   std::string script, at, sweep;
   std::optional<double> light_azimuth, light_zenith;
@@ -108,6 +108,7 @@ void add_options(CLI::App& app, ViewArgs& a) {
                  "headless, with --frames: K more frames at the last view without movement (the governor returns "
                  "to full resolution)");
   app.add_option("--timings", a.timings, "write GPU timestamp medians as JSON");
+  wtex::cli::add_force(app, a.force, "replace the output images and the --timings file if they exist");
   app.add_option("--device", a.device, "Vulkan device: index or name substring (default: discrete GPU, else any, else CPU)");
   app.add_flag("--validation", a.validation, "enable the Khronos validation layer (always on in debug builds)");
   app.add_flag("--no-cull", a.no_cull,
@@ -136,7 +137,7 @@ int run_window(const ViewArgs& a) {
   if (!wmode) return fail("--mode must be one of full|model|residual|diffuse|specular|error");
   if (!(a.budget > 0 && a.budget <= 1)) return fail("--budget must be in (0, 1]");
   if (!a.timings.empty())
-    if (auto problem = wtex::cli::output_problem(a.timings)) return fail(*problem);
+    if (auto problem = wtex::cli::output_problem(a.timings, false, a.force)) return fail(*problem);
   wtex::runtime::window::WindowAppOptions w;
   w.container = a.input;
   w.context.validation = a.validation;
@@ -238,10 +239,10 @@ int run_headless(const ViewArgs& a) {
   auto presenter = HeadlessPresenter::make(a.out, a.frames + a.settle_frames);
   if (!presenter) return fail(presenter.error().message());
   // Every output path, before the device starts and anything is rendered.
-  for (uint32_t i = 0; i < a.frames; ++i)
-    if (auto problem = wtex::cli::output_problem(presenter->path_of(i).string())) return fail(*problem);
+  for (uint32_t i = 0; i < a.frames + a.settle_frames; ++i)
+    if (auto problem = wtex::cli::output_problem(presenter->path_of(i).string(), false, a.force)) return fail(*problem);
   if (!a.timings.empty())
-    if (auto problem = wtex::cli::output_problem(a.timings)) return fail(*problem);
+    if (auto problem = wtex::cli::output_problem(a.timings, false, a.force)) return fail(*problem);
   // The program owns the device; the viewer draws on it.
   ContextOptions co;
   co.validation = a.validation;

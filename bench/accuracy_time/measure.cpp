@@ -102,7 +102,10 @@ Result<Measurer::Encoded> Measurer::encoded(const fs::path& session, const std::
   if (auto it = encoded_.find(key); it != encoded_.end()) return it->second;
   const fs::path stem = next_path("encode");
   const fs::path container = stem.string() + ".wtex", timings = stem.string() + "-timings.json";
-  std::vector<std::string> a = {session.string(), "-o", container.string(), "--quiet", "--timings", timings.string()};
+  // --force here and below: a kept --work folder of an earlier run holds the
+  // same numbered names, which are this bench's own scratch.
+  std::vector<std::string> a = {session.string(), "-o", container.string(), "--quiet", "--timings", timings.string(),
+                                "--force"};
   a.insert(a.end(), args.begin(), args.end());
   if (o_.threads > 0) a.insert(a.end(), {"--threads", std::to_string(o_.threads)});
   auto run = run_program({o_.programs.encode, a, stem.string() + "-encode"});
@@ -137,7 +140,7 @@ Result<nlohmann::json> Measurer::evaluated(const fs::path& container, const fs::
   const fs::path stem = next_path("eval");
   const fs::path json = stem.string() + ".json";
   std::vector<std::string> a = {container.string(), session.string(), "--json", json.string(), "--budget",
-                                std::to_string(budget)};
+                                std::to_string(budget), "--force"};
   if (o_.threads > 0) a.insert(a.end(), {"--threads", std::to_string(o_.threads)});
   auto run = run_program({o_.programs.eval, a, stem.string() + "-eval"});
   if (!run) return run.error();
@@ -163,7 +166,7 @@ Result<Measurer::Viewed> Measurer::viewed(const fs::path& container, double budg
                                 "--width", std::to_string(o_.view_width), "--height", std::to_string(o_.view_height),
                                 "--azimuth", std::to_string(o_.view_start_azimuth),
                                 "--frames", std::to_string(o_.view_frames), "--budget", std::to_string(budget),
-                                "--timings", timings.string()};
+                                "--timings", timings.string(), "--force"};
   if (o_.validation) a.push_back("--validation");
   if (!o_.device.empty()) a.insert(a.end(), {"--device", o_.device});
   if (float16) a.insert(a.end(), o_.view_float16_args.begin(), o_.view_float16_args.end());

@@ -43,8 +43,10 @@ static int run_tool(int argc, char** argv) {
   wtex::bench::AccuracyTimeOptions o;
   std::string session, out, scene, work, bin_dir, doc, knobs;
   at->add_option("session", session, "capture session folder (holds session.json)")->required();
-  wtex::cli::add_output(*at, out, "output folder for the CSVs, tables, plots and report.md (created; files in it are replaced)", "--out")
+  wtex::cli::add_output(*at, out, "output folder for the CSVs, tables, plots and report.md (created)", "--out")
       ->required();
+  bool force = false;
+  wtex::cli::add_force(*at, force, "write into an existing output folder, replacing the files of the same names");
   at->add_option("--scene", scene,
                  "the scene the session was simulated from; enables the effects knob (variants re-simulated)");
   at->add_flag("--quick", o.quick, "smoke test: one non-default value per knob, three ratios");
@@ -78,8 +80,8 @@ static int run_tool(int argc, char** argv) {
                                "<!-- accuracy-time:begin --> and <!-- accuracy-time:end -->)");
   if (auto rc = wtex::cli::parse(app, "wtex-bench", argc, argv)) return *rc;
   wtex::cli::announce(verbosity, "wtex-bench", o.measure.threads);
-  // The output folder before the sweep: it is created or added to.
-  if (auto problem = wtex::cli::output_problem(out, true, true)) return wtex::cli::fail("wtex-bench", *problem);
+  // The output folder before the sweep: created, or with --force written into.
+  if (auto problem = wtex::cli::output_problem(out, true, force)) return wtex::cli::fail("wtex-bench", *problem);
 
   if (o.measure.view_frames < 2) {
     std::fprintf(stderr, "wtex-bench: --frames must be at least 2\n");

@@ -116,8 +116,13 @@ int fail(const std::string& tool, const std::string& message) {
 std::optional<std::string> output_problem(const std::string& path, bool is_folder, bool force) {
   if (!is_folder) {
     auto st = check_output_file(path);
-    if (st.ok()) return std::nullopt;
-    return st.error().message();
+    if (!st.ok()) return st.error().message();
+    // symlink_status: a dangling link is an existing name too, and a rename
+    // over it would replace it.
+    std::error_code ec;
+    if (!force && fs::exists(fs::symlink_status(path, ec)))
+      return "InvalidArgument: " + path + ": already exists (pass --force to replace it)";
+    return std::nullopt;
   }
   if (path.empty()) return "InvalidArgument: the output path is empty";
   std::error_code ec;

@@ -1,7 +1,7 @@
 // The command-line conventions every wavetex program follows (docs/cli.md):
 //   --version          prints "TOOL VERSION (git REV)" and exits 0;
 //   -o, --output PATH  the output, checked before any work (check_output);
-//   --force            replace an output folder that already holds a result;
+//   --force            replace an output (file or folder) that already exists;
 //   -q/--quiet, -v/--verbose  less or more on stderr (they exclude each other);
 //   --threads N        worker threads, 0 = all cores, negative refused;
 //   a parser error prints "TOOL: MESSAGE (see TOOL --help)" on one line and
@@ -52,10 +52,12 @@ void announce(const Verbosity& v, const std::string& tool, int threads = -1);
 int fail(const std::string& tool, const std::string& message);
 
 // Whether `path` can take the tool's output, before the work: not a folder,
-// in a folder that exists and is writable. With `is_folder` the output is a
-// folder to create (with any missing parents): it must not be a file,
-// without `force` must not exist already, and its nearest existing parent
-// must be a writable folder. Errors name the path and the problem.
+// in a folder that exists and is writable, and without `force` not there
+// already (docs/cli.md: nothing is replaced without --force). With
+// `is_folder` the output is a folder to create (with any missing parents):
+// it must not be a file, without `force` must not exist already, and its
+// nearest existing parent must be a writable folder. Errors name the path
+// and the problem.
 std::optional<std::string> output_problem(const std::string& path, bool is_folder = false, bool force = false);
 
 }  // namespace wtex::cli

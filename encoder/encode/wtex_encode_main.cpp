@@ -59,10 +59,11 @@ static int run_tool(int argc, char** argv) {
   wtex::encoder::EncodeOptions o;
   wtex::cli::Verbosity verbosity;
   bool no_shadow_test = false;
+  bool force = false;
   std::string holdout;
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
   wtex::cli::add_version(app, "wtex-encode");
-  wtex::cli::add_output(app, output, "output .wtex file (written atomically; an existing file is replaced)")->required();
+  wtex::cli::add_output(app, output, "output .wtex file (written atomically)")->required();
   auto* r = app.add_option("--ratio", ratio,
                            "budget: compression ratio R > 0 (raw 8-bit texel samples / container bytes without the "
                            "mesh); the default budget, 20, when no budget is given")
@@ -107,6 +108,7 @@ static int run_tool(int argc, char** argv) {
                  "--holdout every=K can score the others through interpolation");
   wtex::cli::add_threads(app, o.threads);
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
+  wtex::cli::add_force(app, force, "replace the output and --timings files if they exist");
   wtex::cli::add_verbosity(app, verbosity, "no progress output", "print every step of the budget search on stderr");
   if (auto rc = wtex::cli::parse(app, "wtex-encode", argc, argv)) return *rc;
   wtex::cli::announce(verbosity, "wtex-encode", o.threads);
@@ -115,7 +117,7 @@ static int run_tool(int argc, char** argv) {
   // The outputs' paths, before minutes of work.
   for (const std::string& out : {output, timings})
     if (!out.empty())
-      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
+      if (auto problem = wtex::cli::output_problem(out, false, force)) return fail(*problem);
   auto m = wtex::encoder::parse_method(method);
   if (!m.ok()) return fail(m.error().message());
   o.method = m.value();

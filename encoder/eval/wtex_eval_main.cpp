@@ -75,6 +75,7 @@ static int run_tool(int argc, char** argv) {
                  "per-sample albedo error, true and decoded albedo) to this file");
   bool no_image = false;
   app.add_flag("--no-image-space", no_image, "skip the image-space re-rendering");
+  bool force = false;
   std::string at, at_images;
   app.add_option("--at", at,
                  "NAME=VALUE[,NAME=VALUE...]: decode at one point of the sampling grid (values in the axis's units, "
@@ -86,6 +87,8 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--holdout", holdout,
                  "every=K: the container was encoded with wtex-encode --holdout every=K; score only the samples it "
                  "left out, which it reaches by interpolating the residual between its neighbours (periodic turntable)");
+  wtex::cli::add_force(app, force, "replace the --output and --albedo-texels files and the --images and --at-images "
+                                   "folders if they exist");
   if (auto rc = wtex::cli::parse(app, "wtex-eval", argc, argv)) return *rc;
   wtex::cli::announce(verbosity, "wtex-eval", o.threads);
   per_view = per_view || verbosity.verbose;
@@ -100,11 +103,11 @@ static int run_tool(int argc, char** argv) {
   // The output files' paths, before the decode and the scoring.
   for (const std::string& out : {json_out, albedo_csv})
     if (!out.empty())
-      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
-  // Image folders are created or added to: only their path is checked.
+      if (auto problem = wtex::cli::output_problem(out, false, force)) return fail(*problem);
+  // Image folders are created; an existing one is written into with --force.
   for (const std::string& dir : {images, at_images})
     if (!dir.empty())
-      if (auto problem = wtex::cli::output_problem(dir, true, true)) return fail(*problem);
+      if (auto problem = wtex::cli::output_problem(dir, true, force)) return fail(*problem);
 
   if (!at.empty()) return evaluate_point(container, session, at, at_images, o, json_out, verbosity.quiet);
   auto r = wtex::encoder::evaluate_container(container, session, o);

@@ -36,6 +36,8 @@ static int run_tool(int argc, char** argv) {
   wtex::cli::add_output(app, json_out, "write the sweep as JSON", "--json");
   app.add_option("--plot", plot_out, "write a PSNR-vs-ratio plot (PNG, via matplotlib)");
   app.add_option("--table", table_out, "write the Markdown table");
+  bool force = false;
+  wtex::cli::add_force(app, force, "replace the -o, --plot and --table files if they exist");
   wtex::cli::add_threads(app, base.threads);
   wtex::cli::add_verbosity(app, verbosity, "no progress lines", "also print the version and thread count");
   app.add_option("--patch-size,-m", base.sampling.patch_size, "texels per patch side m (see wtex-encode --help)")
@@ -50,7 +52,7 @@ static int run_tool(int argc, char** argv) {
   // The outputs' paths, before the sweep's many encodes.
   for (const std::string& out : {json_out, plot_out, table_out})
     if (!out.empty())
-      if (auto problem = wtex::cli::output_problem(out)) return fail(*problem);
+      if (auto problem = wtex::cli::output_problem(out, false, force)) return fail(*problem);
   wtex::cli::announce(verbosity, "wtex-rd", base.threads);
 
   auto st = wtex::encoder::parse_storage(storage);

@@ -20,16 +20,18 @@ static int run_tool(int argc, char** argv) {
   std::string path;
   std::string output;
   bool as_json = false;
+  bool force = false;
   wtex::cli::Verbosity verbosity;
   wtex::cli::add_version(app, "wtex-inspect");
   app.add_option("file", path, "the .wtex container to inspect")->required();
   app.add_flag("--json", as_json, "print the report as JSON (with its schema and the tool's version)");
   wtex::cli::add_output(app, output, "write the report to this file instead of stdout");
+  wtex::cli::add_force(app, force, "replace the --output file if it exists");
   wtex::cli::add_verbosity(app, verbosity, "print no report, only an error line: the exit status says whether the file is valid",
                            "also print the version on stderr");
   if (auto rc = wtex::cli::parse(app, "wtex-inspect", argc, argv)) return *rc;
   if (!output.empty())
-    if (auto problem = wtex::cli::output_problem(output)) return wtex::cli::fail("wtex-inspect", *problem);
+    if (auto problem = wtex::cli::output_problem(output, false, force)) return wtex::cli::fail("wtex-inspect", *problem);
   wtex::cli::announce(verbosity, "wtex-inspect");
 
   auto emit = [&](nlohmann::json report) {

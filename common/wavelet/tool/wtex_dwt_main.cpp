@@ -34,6 +34,7 @@ static int run_tool(int argc, char** argv) {
   wtex::wavelet::tool::OutputArgs out;
   std::string output_positional, keep_text = "0.01,0.05,0.25";
   wtex::cli::Verbosity verbosity;
+  bool force = false;
   wtex::cli::add_version(app, "wtex-dwt");
   wtex::cli::add_verbosity(app, verbosity, "roundtrip: print no report (the exit status only)",
                            "print the version and the seconds spent reading, transforming and writing on stderr");
@@ -44,6 +45,7 @@ static int run_tool(int argc, char** argv) {
     cmd->add_flag("--no-sync", out.no_sync,
                   "do not fsync the output before renaming it into place (faster; a power cut may then leave an "
                   "empty or old file, never a partial one at the path)");
+    wtex::cli::add_force(*cmd, force, "replace the output if it exists");
   };
   CLI::App* fwd = app.add_subcommand("forward", "IN.npy -> coefficient tensor OUT.npy (same dtype)");
   add_common(fwd, args, "input tensor (.npy)");
@@ -73,7 +75,7 @@ static int run_tool(int argc, char** argv) {
     if (out.path.empty()) out.path = output_positional;
     if (out.path.empty()) return wtex::cli::fail("wtex-dwt", "an output file is required (-o OUT.npy)");
     // Before the input is read and transformed.
-    if (auto problem = wtex::cli::output_problem(out.path)) return wtex::cli::fail("wtex-dwt", *problem);
+    if (auto problem = wtex::cli::output_problem(out.path, false, force)) return wtex::cli::fail("wtex-dwt", *problem);
     st = fwd->parsed() ? wtex::wavelet::tool::run_forward(args, out) : wtex::wavelet::tool::run_inverse(args, out);
   } else {
     std::vector<double> keeps;

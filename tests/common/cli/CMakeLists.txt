@@ -3,7 +3,7 @@
 wtex_add_test(test_cli_conventions SOURCES cli_conventions_test.cpp json_stamp_test.cpp json_outputs_test.cpp
   LIBS wtex_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_conventions PRIVATE WTEX_PROJECT_VERSION="${PROJECT_VERSION}")
-foreach(tool wtex-simulate wtex-encode wtex-eval wtex-rd wtex-dwt wtex-inspect wtex-view wtex-capture wtex-bench)
+foreach(tool wtex-simulate wtex-encode wtex-eval wtex-rd wtex-dwt wtex-inspect wtex-view wtex-capture wtex-bench wtex-export)
   if(TARGET ${tool})
     add_dependencies(test_cli_conventions ${tool})
   endif()

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct Tool {
   bool has_threads = true;
 };
 
+// The name of an existing output the tool accepts but for its existence:
+// wtex-view and wtex-export check the extension too.
+std::string existing_output_name(const Tool& t) {
+  if (t.name == "wtex-view") return "existing.png";
+  if (t.name == "wtex-export") return "existing.glb";
+  return "existing-" + t.name;
+}
+
 std::vector<Tool> tools() {
   return {
       {"wtex-simulate", {"missing-scene.json"}, true},
@@ -58,6 +67,7 @@ std::vector<Tool> tools() {
       {"wtex-view", {"missing.wtex", "--headless"}, false, {}, false},
       {"wtex-capture", {"--calibration", "missing.json", "--mesh", "missing.gltf"}, true, {}, false},
       {"wtex-bench", {"accuracy-time", "missing-session"}, true},
+      {"wtex-export", {"missing.wtex"}, false, {}, false},
   };
 }
 
@@ -108,6 +118,39 @@ TEST(CliConventions, BadOutputPathIsRefusedBeforeTheInputsAreRead) {
     EXPECT_EQ(lines(r.output), 1u) << r.output;
     // Nothing was written beside it.
     EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 0) << t.name;
+  }
+}
+
+// Nothing is replaced without --force: an existing output (a folder for the
+// folder tools, else a file) is refused before the inputs are read; with
+// --force the same run goes on to the missing input.
+TEST(CliConventions, ExistingOutputNeedsForce) {
+  for (const Tool& t : tools()) {
+    if (!built(t)) continue;
+    const fs::path existing = scratch() / existing_output_name(t);
+    if (t.writes_folder) {
+      fs::create_directories(existing);
+    } else {
+      std::ofstream(existing) << "previous\n";
+    }
+    std::vector<std::string> args = t.before_output;
+    args.insert(args.end(), {"-o", existing.string()});
+    args.insert(args.end(), t.after_output.begin(), t.after_output.end());
+    const ToolRun refused = run(t.name, args);
+    EXPECT_EQ(refused.status, 1) << t.name << ": " << refused.output;
+    EXPECT_EQ(refused.output, t.name + ": InvalidArgument: " + existing.string() +
+                                  ": already exists (pass --force to replace it)\n")
+        << t.name;
+    if (!t.writes_folder) {
+      std::ifstream in(existing);
+      EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "previous\n") << t.name;
+    }
+    // (wtex-inspect then writes its report of the missing file there, as it does of any damaged one.)
+    args.push_back("--force");
+    const ToolRun forced = run(t.name, args);
+    EXPECT_EQ(forced.status, 1) << t.name << ": " << forced.output;
+    EXPECT_EQ(forced.output.find("already exists"), std::string::npos) << t.name << ": " << forced.output;
+    EXPECT_NE(forced.output.find("missing"), std::string::npos) << t.name << ": " << forced.output;
   }
 }
 

@@ -154,7 +154,8 @@ TEST(DwtTool, OutputOptionNoSyncAndBothPaths) {
     return std::string((std::istreambuf_iterator<char>(f)), {});
   };
   for (const auto& in : {in32, in64}) {
-    const auto a = dir / "a.npy", b = dir / "b.npy", back = dir / "back.npy";
+    const std::string tag = in.stem().string();  // each input's own outputs: nothing is replaced
+    const auto a = dir / ("a_" + tag + ".npy"), b = dir / ("b_" + tag + ".npy"), back = dir / ("back_" + tag + ".npy");
     ASSERT_EQ(test::run_command(test::wtex_dwt() + " forward " + in.string() + " " + a.string() + flags).exit_code, 0);
     auto r = test::run_command(test::wtex_dwt() + " forward " + in.string() + " -o " + b.string() + " --no-sync -v" + flags);
     ASSERT_EQ(r.exit_code, 0) << r.output;

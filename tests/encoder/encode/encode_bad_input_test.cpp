@@ -107,7 +107,12 @@ TEST(EncodeBadInput, AFailedEncodeKeepsThePreviousOutput) {
   const fs::path out = s.parent_path() / "keep-previous.wtex";
   std::ofstream(out) << "previous";
   std::string log;
-  EXPECT_NE(run(bin("wtex-encode").string() + " " + s.string() + " -o " + out.string() + " -q --ratio 100000", &log), 0);
+  // --force: the encode itself must fail (an unreachable ratio), not the
+  // refusal to replace the file.
+  EXPECT_NE(run(bin("wtex-encode").string() + " " + s.string() + " -o " + out.string() + " -q --force --ratio 100000",
+                &log),
+            0);
+  EXPECT_EQ(log.find("already exists"), std::string::npos) << log;
   std::ifstream in(out);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "previous");
 }

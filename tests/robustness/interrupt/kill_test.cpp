@@ -26,8 +26,9 @@ std::string asan_options() {
   return std::string("ASAN_OPTIONS=") + (base ? std::string(base) + ":" : "") + "verify_asan_link_order=0";
 }
 
+// --force: the runs after encode_previous replace its output.
 std::vector<std::string> encode_args(const fs::path& session, const fs::path& out) {
-  return {tool("wtex-encode"), session.string(), "-o", out.string(), "--ratio", "10", "-q"};
+  return {tool("wtex-encode"), session.string(), "-o", out.string(), "--ratio", "10", "-q", "--force"};
 }
 
 void expect_valid_container(const fs::path& path) {

@@ -74,7 +74,8 @@ TEST(WtexViewGovernor, OrbitUnderBudgetScalesDownAndRefinesWhenStill) {
   const std::string common = "--width 1280 --height 960 --frames 4 --settle-frames 1 --out " + out.string();
   std::string log;
   ASSERT_EQ(run(view_cmd() + common + " --frame-budget-ms 8 --timings " + t8.string(), &log), 0) << log;
-  ASSERT_EQ(run(view_cmd() + common + " --frame-budget-ms 0 --timings " + t0.string(), &log), 0) << log;
+  // --force: the same frame files as the run before (only the timings are read).
+  ASSERT_EQ(run(view_cmd() + common + " --frame-budget-ms 0 --force --timings " + t0.string(), &log), 0) << log;
   const nlohmann::json on = read_json(t8), off = read_json(t0);
   const auto scales = on["resolution_scale"].get<std::vector<double>>();
   const auto draw = on["draw_ms"].get<std::vector<double>>();
