@@ -69,6 +69,7 @@ target_link_libraries(wtex_runtime_cpu PUBLIC wtex_decode wtex_container wtex_br
 
 add_library(wtex_runtime STATIC
   vk_context.cpp
+  vk_context_external.cpp
   vk_resources.cpp
   pipeline_util.cpp
   gpu_container.cpp
@@ -81,6 +82,7 @@ add_library(wtex_runtime STATIC
   headless_presenter.cpp
   headless_frames.cpp
   viewer.cpp
+  viewer_record.cpp
   texel_patch_frame.cpp
   texel_frames.cpp
 )

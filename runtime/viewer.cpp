@@ -187,6 +187,15 @@ Status Viewer::ensure_renderer(uint32_t width, uint32_t height) {
   return ok_status();
 }
 
+Status Viewer::set_frame_uniforms(const ViewSetup& view, const std::array<float, kResidualSlots>& weights,
+                                  double resolution_scale) {
+  gpu::FrameUniforms u = frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode);
+  static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
+  u.residual_weights = {weights[0], weights[1], 0, 0};
+  slot_weights_ = weights;
+  return renderer_->set_uniforms(u, resolution_scale);
+}
+
 Result<FrameTimings> Viewer::render(const ViewSetup& view, double resolution_scale) {
   WTEX_TRY(ensure_renderer(view.width, view.height));
   FrameTimings t;
@@ -198,11 +207,7 @@ Result<FrameTimings> Viewer::render(const ViewSetup& view, double resolution_sca
     for (const SlotDecode& d : plan.decodes) WTEX_TRY(run_decode(d, t));
     weights = plan.draw_weights;
   }
-  gpu::FrameUniforms u = frame_uniforms(view, container_.view(), gpu_->lobe, options_.mode);
-  static_assert(kResidualSlots == 2, "one weight per slot in residual_weights.xy");
-  u.residual_weights = {weights[0], weights[1], 0, 0};
-  slot_weights_ = weights;
-  WTEX_TRY(renderer_->set_uniforms(u, resolution_scale));
+  WTEX_TRY(set_frame_uniforms(view, weights, resolution_scale));
   t.resolution_scale = resolution_scale;
   auto draw = submit_timed([&](VkCommandBuffer cb) { renderer_->record(cb); });
   if (!draw) return draw.error();

@@ -103,6 +103,16 @@ class Viewer {
   // `resolution_scale` in (0, 1]: render round(scale × size) pixels and
   // upscale (the frame-time governor; read_frame returns the full size).
   Result<FrameTimings> render(const ViewSetup& view, double resolution_scale = 1.0);
+  // The same frame recorded into the application's `cb` (begun, outside a
+  // render pass) instead of submitted (runtime/viewer_record.cpp): the
+  // decode the view needs, then the draw, leaving frame_target() in GENERAL
+  // layout. The CPU side (synthesis row, uniforms) is written now, so `cb`
+  // must be submitted and have completed before the next render() or
+  // record() (one frame in flight). A blend that needs two new decodes
+  // submits the first at once: a decoder holds one prepared decode. GPU
+  // times are 0 but for such a first decode: the application times its
+  // own command buffer.
+  Result<FrameTimings> record(VkCommandBuffer cb, const ViewSetup& view);
   // The pixels the last frame rendered, the top-left corner of frame_target().
   uint32_t rendered_width() const { return renderer_ ? renderer_->rendered_width() : 0; }
   uint32_t rendered_height() const { return renderer_ ? renderer_->rendered_height() : 0; }
@@ -128,6 +138,11 @@ class Viewer {
   // them (0 without timestamps).
   Result<double> submit_timed(const std::function<void(VkCommandBuffer)>& work);
   Result<double> submit_decode_timed();
+  // Prepares `d` and records its dispatch into `cb` (record()).
+  Status record_decode(VkCommandBuffer cb, const SlotDecode& d, FrameTimings& t);
+  // The frame's uniforms for `view` with the slots' draw weights.
+  Status set_frame_uniforms(const ViewSetup& view, const std::array<float, kResidualSlots>& weights,
+                            double resolution_scale);
 
   const Context& ctx_;
   ViewerOptions options_;

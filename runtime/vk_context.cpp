@@ -211,6 +211,10 @@ Status Context::create_device(const std::vector<std::string>& extensions) {
   ci.ppEnabledExtensionNames = names.data();
   WTEX_VK(vkCreateDevice(physical_, &ci, nullptr, &device_), "vkCreateDevice");
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  return create_command_pool();
+}
+
+Status Context::create_command_pool() {
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pi.queueFamilyIndex = queue_family_;
@@ -274,6 +278,13 @@ Status Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& reco
 }
 
 Context::~Context() {
+  if (!owns_device_) {
+    // The application's device: only what the context made goes, once the
+    // queue has finished the work that used it.
+    if (queue_) vkQueueWaitIdle(queue_);
+    if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
+    return;
+  }
   if (device_) {
     vkDeviceWaitIdle(device_);
     if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);

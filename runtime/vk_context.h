@@ -42,9 +42,26 @@ int device_type_rank(VkPhysicalDeviceType type);
 // the first whose name contains the text). NotFound names what was asked.
 Result<uint32_t> choose_device(const std::vector<DeviceInfo>& devices, const std::string& request);
 
+// An application's own Vulkan objects for the runtime to work on
+// (Context::adopt): created by the application with an instance of API
+// version 1.1 or later, and a queue of a graphics + compute family.
+struct ExternalDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queue_family = 0;
+};
+
 class Context {
  public:
   static Result<std::unique_ptr<Context>> create(const ContextOptions& options);
+  // A context on the application's objects (runtime/vk_context_external.cpp):
+  // it creates only its command pool and destroys only that; the application
+  // destroys the device and instance after the context. No validation
+  // messenger of its own (validation_faults() stays 0: the application's
+  // messenger sees the runtime's calls) and no debug names.
+  static Result<std::unique_ptr<Context>> adopt(const ExternalDevice& external);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -83,8 +100,11 @@ class Context {
   Status create_device(const std::vector<std::string>& extensions);
   void name_own_objects() const;
 
+  Status create_command_pool();
+
   std::unique_ptr<MessageCounter> counter_ = std::make_unique<MessageCounter>();
   bool validation_ = false;
+  bool owns_device_ = true;  // false: adopted, the application's instance and device
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;

@@ -15,18 +15,37 @@ struct GpuRenderer::Impl {
   std::string name;  // the file, for messages
   VulkanDevice handles;
 
+  // Captured view `view` at width x height (0: captured); errors name the file.
+  wtex::runtime::ViewSetup setup(uint32_t view, uint32_t width, uint32_t height) const;
   // Decodes and draws captured view `view`; errors name the file.
   wtex::runtime::FrameTimings render(uint32_t view, uint32_t width, uint32_t height);
+  // The context, the container uploaded on it and the handles.
+  static std::unique_ptr<Impl> open(std::unique_ptr<wtex::runtime::Context> context, const std::filesystem::path& path);
 };
 
-wtex::runtime::FrameTimings GpuRenderer::Impl::render(uint32_t view, uint32_t width, uint32_t height) {
+wtex::runtime::ViewSetup GpuRenderer::Impl::setup(uint32_t view, uint32_t width, uint32_t height) const {
   wtex::runtime::ViewRequest request;
   request.view_index = view;
   request.width = width;
   request.height = height;
-  auto setup = wtex::runtime::setup_view(viewer->container(), request);
-  if (!setup.ok()) throw Error(name + ": " + setup.error().message());
-  return detail::take(viewer->render(setup.value()));
+  auto s = wtex::runtime::setup_view(viewer->container(), request);
+  if (!s.ok()) throw Error(name + ": " + s.error().message());
+  return std::move(s.value());
+}
+
+wtex::runtime::FrameTimings GpuRenderer::Impl::render(uint32_t view, uint32_t width, uint32_t height) {
+  return detail::take(viewer->render(setup(view, width, height)));
+}
+
+std::unique_ptr<GpuRenderer::Impl> GpuRenderer::Impl::open(std::unique_ptr<wtex::runtime::Context> context,
+                                                           const std::filesystem::path& path) {
+  auto impl = std::make_unique<Impl>();
+  impl->name = path.string();
+  impl->context = std::move(context);
+  impl->viewer = detail::take(wtex::runtime::Viewer::open(*impl->context, path, {}));
+  const wtex::runtime::Context& c = *impl->context;
+  impl->handles = {c.instance(), c.physical(), c.device(), c.queue(), c.queue_family()};
+  return impl;
 }
 
 GpuRenderer::GpuRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -38,15 +57,16 @@ GpuRenderer GpuRenderer::open(const std::filesystem::path& path, const GpuOption
   wtex::runtime::ContextOptions co;
   co.device = options.device;
   co.validation = options.validation;
-  auto impl = std::make_unique<Impl>();
-  impl->name = path.string();
   auto ctx = wtex::runtime::Context::create(co);
   if (!ctx.ok()) throw Error("Vulkan: " + ctx.error().message());
-  impl->context = std::move(ctx.value());
-  impl->viewer = detail::take(wtex::runtime::Viewer::open(*impl->context, path, {}));
-  const wtex::runtime::Context& c = *impl->context;
-  impl->handles = {c.instance(), c.physical(), c.device(), c.queue(), c.queue_family()};
-  return GpuRenderer(std::move(impl));
+  return GpuRenderer(Impl::open(std::move(ctx.value()), path));
+}
+
+GpuRenderer GpuRenderer::open_on(const std::filesystem::path& path, const VulkanDevice& device) {
+  auto ctx = wtex::runtime::Context::adopt(
+      {device.instance, device.physical, device.device, device.queue, device.queue_family});
+  if (!ctx.ok()) throw Error("Vulkan: " + ctx.error().message());
+  return GpuRenderer(Impl::open(std::move(ctx.value()), path));
 }
 
 const std::string& GpuRenderer::device_name() const { return impl_->context->device_name(); }
@@ -72,6 +92,15 @@ GpuTimes GpuRenderer::render_view_into(uint32_t view, const TargetImage& target)
   // format conversion the blit does).
   detail::blit_frame(*impl_->context, *impl_->viewer->frame_target(), target);
   return {t.decode_ms, t.draw_ms};
+}
+
+void GpuRenderer::record_view_into(VkCommandBuffer cb, uint32_t view, const TargetImage& target) {
+  if (cb == VK_NULL_HANDLE || target.image == VK_NULL_HANDLE || target.width == 0 || target.height == 0)
+    throw Error(impl_->name + ": record_view_into needs a command buffer, a target image and its size");
+  // Before anything is recorded: a refused target leaves `cb` as it was.
+  detail::check_blit_target(*impl_->context, target);
+  detail::take(impl_->viewer->record(cb, impl_->setup(view, target.width, target.height)));
+  detail::record_blit(cb, *impl_->viewer->frame_target(), target);
 }
 
 }  // namespace wavetex

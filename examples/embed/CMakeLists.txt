@@ -16,7 +16,8 @@ find_package(wavetex ${WTEX_EMBED_VERSION} CONFIG REQUIRED)
 add_executable(embed_cpu embed_cpu.cpp ppm.cpp)
 target_link_libraries(embed_cpu PRIVATE wavetex::container)
 
-# The GPU decode + shading, read back and into an image of its own (plain
+# The GPU decode + shading, read back, into an image of its own, and on a
+# Vulkan device of its own recorded into its own command buffer (plain
 # Vulkan: wavetex::runtime brings Vulkan::Vulkan with it).
-add_executable(embed_gpu embed_gpu.cpp ppm.cpp target_image.cpp)
+add_executable(embed_gpu embed_gpu.cpp ppm.cpp target_image.cpp app_device.cpp app_render.cpp)
 target_link_libraries(embed_gpu PRIVATE wavetex::runtime)

@@ -2,12 +2,17 @@
 // the residual and the Lambert + Torrance-Sparrow shading of a captured view,
 // read back as linear RGBA or written into an application's VkImage.
 //
-// The renderer owns its Vulkan instance and device, as a rendering engine
-// does (one per GpuRenderer: the best device that has a graphics + compute
-// queue, lavapipe included). An application that wants the frame in its own
-// image creates that image on the renderer's device (vulkan()); taking the
-// application's own VkDevice instead is not offered yet (docs/embedding.md,
-// "Limits").
+// Two ways to get a renderer (docs/embedding.md):
+//  - open(): the renderer creates and owns its Vulkan instance and device
+//    (the best device that has a graphics + compute queue, lavapipe
+//    included); an application that wants the frame in its own image
+//    creates that image on the renderer's device (vulkan()).
+//  - open_on(): the renderer works on the application's VkInstance,
+//    VkPhysicalDevice, VkDevice and queue, creating only its own resources
+//    there (a command pool, buffers, images, pipelines) and never the
+//    device; record_view_into() then records decode + shading + the copy
+//    into the application's image into the application's command buffer,
+//    to be submitted with the application's own work.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +37,14 @@ struct GpuFrame {
   double draw_ms = 0;     // GPU time of the draw
 };
 
-// The renderer's Vulkan objects, owned by it: valid while it lives.
+// The Vulkan objects a renderer works on: with open(), its own (valid while
+// it lives); with open_on(), the application's, which it is given. For
+// open_on(): an instance of API version 1.1 or later (the shaders are
+// SPIR-V for Vulkan 1.1), no device features or extensions needed, and a
+// queue of a family with graphics + compute. The renderer submits to that
+// queue itself while it opens the container, at a size change and for the
+// first decode of a two-sample blend: the application must not use the
+// queue from another thread meanwhile (Vulkan's external synchronization).
 struct VulkanDevice {
   VkInstance instance = VK_NULL_HANDLE;
   VkPhysicalDevice physical = VK_NULL_HANDLE;
@@ -63,6 +75,12 @@ class WAVETEX_API GpuRenderer {
   // Creates the device and uploads the container. Throws wavetex::Error
   // naming the file (or "Vulkan" when no device can be created).
   static GpuRenderer open(const std::filesystem::path& path, const GpuOptions& options = {});
+  // Uploads the container onto the application's device (VulkanDevice
+  // above). The application keeps the device and instance alive until the
+  // renderer is destroyed; destroying it waits for `queue` to be idle.
+  // Throws wavetex::Error naming the file, or "Vulkan: " and what the
+  // device lacks.
+  static GpuRenderer open_on(const std::filesystem::path& path, const VulkanDevice& device);
   ~GpuRenderer();
   GpuRenderer(GpuRenderer&&) noexcept;
   GpuRenderer& operator=(GpuRenderer&&) noexcept;
@@ -77,9 +95,20 @@ class WAVETEX_API GpuRenderer {
   // is done, so the application may use the image at once. Throws
   // wavetex::Error for a format the device cannot blit to.
   GpuTimes render_view_into(uint32_t view, const TargetImage& target);
+  // The same frame recorded into the application's command buffer `cb`
+  // (primary, begun, of `queue`'s family, outside a render pass) instead of
+  // submitted: the residual decode, the shading and the blit into `target`
+  // (left in target.new_layout once `cb` has run). The CPU side of the
+  // frame (the decode's synthesis row, the uniforms) is written now: submit
+  // `cb` and let it complete (a fence) before the next call of any render_*
+  // or record_* function (one frame in flight), and keep `target` alive
+  // until then. No GPU times: the application times its own work. Throws
+  // wavetex::Error as render_view_into does.
+  void record_view_into(VkCommandBuffer cb, uint32_t view, const TargetImage& target);
 
   const VulkanDevice& vulkan() const;
-  // Warnings and errors the validation layers reported (GpuOptions::validation).
+  // Warnings and errors the validation layers reported (GpuOptions::validation);
+  // always 0 after open_on(): the application's own messenger, if any, sees them.
   uint32_t validation_messages() const;
 
  private:
