@@ -112,6 +112,22 @@ Result<AccuracyTimeSummary> run_accuracy_time(AccuracyTimeOptions o,
       return make_error(ErrorCode::NotFound, p.string() + ": program not found (build it, or pass --bin-dir)");
   if (!o.doc.empty() && !fs::is_regular_file(o.doc))
     return make_error(ErrorCode::NotFound, o.doc.string() + ": --doc file not found");
+  // The plan before any folder is made: a bad --knobs leaves nothing behind.
+  PlanOptions po;
+  po.quick = o.quick;
+  po.with_effects = !m.scene.empty();
+  po.effect_variants = effect_variant_names(o.quick);
+  std::vector<Setting> plan;
+  for (const auto& s : make_plan(po))
+    if (o.knobs.empty() || std::find(o.knobs.begin(), o.knobs.end(), s.knob) != o.knobs.end()) plan.push_back(s);
+  for (const auto& k : o.knobs) {
+    bool known = false;
+    for (const auto& s : make_plan({o.quick, true, effect_variant_names(o.quick)})) known = known || s.knob == k;
+    if (!known) return make_error(ErrorCode::InvalidArgument, "--knobs: unknown knob '" + k + "'");
+    if (k == "effects" && m.scene.empty())
+      return make_error(ErrorCode::InvalidArgument, "--knobs effects needs --scene SCENE.json");
+  }
+  if (plan.empty()) return make_error(ErrorCode::InvalidArgument, "nothing to measure");
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return make_error(ErrorCode::Io, o.out.string() + ": cannot create the output folder: " + ec.message());
@@ -133,21 +149,6 @@ Result<AccuracyTimeSummary> run_accuracy_time(AccuracyTimeOptions o,
                ? "wtex-view has no float16 decode option: float16 is emulated on the CPU and not timed"
                : "wtex-view decodes float16 with: " + join(m.view_float16_args, " "));
 
-  PlanOptions po;
-  po.quick = o.quick;
-  po.with_effects = !m.scene.empty();
-  po.effect_variants = effect_variant_names(o.quick);
-  std::vector<Setting> plan;
-  for (const auto& s : make_plan(po))
-    if (o.knobs.empty() || std::find(o.knobs.begin(), o.knobs.end(), s.knob) != o.knobs.end()) plan.push_back(s);
-  for (const auto& k : o.knobs) {
-    bool known = false;
-    for (const auto& s : make_plan({o.quick, true, effect_variant_names(o.quick)})) known = known || s.knob == k;
-    if (!known) return make_error(ErrorCode::InvalidArgument, "--knobs: unknown knob '" + k + "'");
-    if (k == "effects" && m.scene.empty())
-      return make_error(ErrorCode::InvalidArgument, "--knobs effects needs --scene SCENE.json");
-  }
-  if (plan.empty()) return make_error(ErrorCode::InvalidArgument, "nothing to measure");
   if (m.scene.empty()) progress("no --scene: the effects knob is skipped");
 
   const std::string load_start = load_average();
