@@ -36,4 +36,33 @@ TEST(DeviceSelection, LavapipeContextHasNoValidationFaults) {
   EXPECT_EQ(ctx.value()->validation_faults(), 0u);
 }
 
+// Context::adopt on another context's objects (as on an application's):
+// what it cannot use is refused with the reason; what it adopts it does not
+// destroy, and the owner's validation messenger sees nothing wrong in its
+// calls (creating and destroying its command pool, a submission).
+TEST(DeviceSelection, AdoptedContextRefusesBadHandlesAndLeavesTheDeviceToItsOwner) {
+  auto owner = wtex::runtime::Context::create(runtime_test::test_context_options());
+  ASSERT_TRUE(owner.ok()) << owner.error().message();
+  const wtex::runtime::Context& o = *owner.value();
+  const wtex::runtime::ExternalDevice handles{o.instance(), o.physical(), o.device(), o.queue(), o.queue_family()};
+  wtex::runtime::ExternalDevice no_device = handles;
+  no_device.device = VK_NULL_HANDLE;
+  EXPECT_EQ(wtex::runtime::Context::adopt(no_device).error().code(), wtex::ErrorCode::InvalidArgument);
+  wtex::runtime::ExternalDevice bad_family = handles;
+  bad_family.queue_family = 99;
+  auto refused = wtex::runtime::Context::adopt(bad_family);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message().find("queue family 99"), std::string::npos) << refused.error().message();
+  {
+    auto adopted = wtex::runtime::Context::adopt(handles);
+    ASSERT_TRUE(adopted.ok()) << adopted.error().message();
+    EXPECT_EQ(adopted.value()->device(), o.device());
+    EXPECT_EQ(adopted.value()->device_name(), o.device_name());
+    EXPECT_TRUE(adopted.value()->submit_and_wait([](VkCommandBuffer) {}).ok());
+  }
+  // The device outlived the adopted context.
+  EXPECT_TRUE(o.submit_and_wait([](VkCommandBuffer) {}).ok());
+  EXPECT_EQ(o.validation_faults(), 0u);
+}
+
 }  // namespace
