@@ -2,6 +2,8 @@
 # and its atomic writer; wtex-inspect prints what a container holds.
 # zstd codes the compact coefficient and albedo encodings.
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# Imath: the float <-> binary16 conversions of float16.cpp (OpenEXR's own).
+find_package(Imath 3 REQUIRED)
 add_library(wtex_container STATIC
   format.cpp
   byte_io.cpp
@@ -25,7 +27,7 @@ add_library(wtex_container STATIC
 )
 target_link_libraries(wtex_container
   PUBLIC wtex_core nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD)
+  PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD Imath::Imath)
 
 add_executable(wtex-inspect inspect/wtex_inspect_main.cpp)
 target_link_libraries(wtex-inspect PRIVATE wtex_container wtex_cli)
