@@ -122,8 +122,10 @@ TEST(CliConventions, BadOutputPathIsRefusedBeforeTheInputsAreRead) {
 }
 
 // Nothing is replaced without --force: an existing output (a folder for the
-// folder tools, else a file) is refused before the inputs are read; with
-// --force the same run goes on to the missing input.
+// folder tools, else a file) is refused before the inputs are read, and
+// left as it was. (That every tool takes --force: VerboseNamesTheBuildFirst;
+// that it lets the work replace the output: KillEncode.*, WtexViewGovernor.*,
+// EncodeBadInput.AFailedEncodeKeepsThePreviousOutput, AccuracyTimeQuick.*.)
 TEST(CliConventions, ExistingOutputNeedsForce) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
@@ -136,21 +138,15 @@ TEST(CliConventions, ExistingOutputNeedsForce) {
     std::vector<std::string> args = t.before_output;
     args.insert(args.end(), {"-o", existing.string()});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
-    const ToolRun refused = run(t.name, args);
-    EXPECT_EQ(refused.status, 1) << t.name << ": " << refused.output;
-    EXPECT_EQ(refused.output, t.name + ": InvalidArgument: " + existing.string() +
-                                  ": already exists (pass --force to replace it)\n")
+    const ToolRun r = run(t.name, args);
+    EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
+    EXPECT_EQ(r.output, t.name + ": InvalidArgument: " + existing.string() +
+                            ": already exists (pass --force to replace it)\n")
         << t.name;
     if (!t.writes_folder) {
       std::ifstream in(existing);
       EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "previous\n") << t.name;
     }
-    // (wtex-inspect then writes its report of the missing file there, as it does of any damaged one.)
-    args.push_back("--force");
-    const ToolRun forced = run(t.name, args);
-    EXPECT_EQ(forced.status, 1) << t.name << ": " << forced.output;
-    EXPECT_EQ(forced.output.find("already exists"), std::string::npos) << t.name << ": " << forced.output;
-    EXPECT_NE(forced.output.find("missing"), std::string::npos) << t.name << ": " << forced.output;
   }
 }
 
@@ -168,12 +164,13 @@ TEST(CliConventions, NegativeThreadsAreRefused) {
 }
 
 // -v names the build before anything else; the run then fails on the
-// missing input, as it would without -v.
+// missing input, as it would without -v. --force is given too: every tool
+// takes it (a parser error would come before the version line).
 TEST(CliConventions, VerboseNamesTheBuildFirst) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
     std::vector<std::string> args = t.before_output;
-    args.insert(args.end(), {"-o", (scratch() / "verbose-out").string(), "-v"});
+    args.insert(args.end(), {"-o", (scratch() / "verbose-out").string(), "-v", "--force"});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
     const ToolRun r = run(t.name, args);
     EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
