@@ -87,7 +87,9 @@ static int run_tool(int argc, char** argv) {
                  "do not prompt: wait this many seconds at every step (motorized turntable and polarizer)");
   app.add_flag("--resume", resume, "continue the interrupted capture of --output");
   app.add_flag("--restart", restart, "discard the interrupted capture of --output and start again");
-  wtex::cli::add_force(app, job.overwrite, "replace an existing session at --output (--overwrite is the same flag)",
+  wtex::cli::add_force(app, job.overwrite,
+                       "replace an existing session at --output and write into an existing --record-raw "
+                       "folder (--overwrite is the same flag)",
                        "--overwrite");
   wtex::cli::add_verbosity(app, verbosity, "no progress lines", "also print the version on stderr");
   if (auto rc = wtex::cli::parse(app, "wtex-capture", argc, argv)) return *rc;
@@ -101,8 +103,11 @@ static int run_tool(int argc, char** argv) {
   if (output.empty()) return fail("-o/--output is required (or --list)");
   // The session folder, before the calibration, the mesh and the camera.
   // --resume and --restart continue or replace an interrupted capture there.
-  if (!resume && !restart)
+  if (!resume && !restart) {
     if (auto problem = wtex::cli::output_problem(output, true, job.overwrite)) return fail(*problem);
+    if (!record_raw.empty())
+      if (auto problem = wtex::cli::output_problem(record_raw, true, job.overwrite)) return fail(*problem);
+  }
   if (calibration_file.empty()) return fail("--calibration FILE.json is required (docs/session.md, calibration files)");
   if (mesh_file.empty()) return fail("--mesh FILE.gltf is required (the object's mesh in calibration coordinates)");
   if (resume && restart) return fail("--resume and --restart exclude each other");

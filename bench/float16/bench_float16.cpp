@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const uint64_t float_miss = compare_floats(stride), half_miss = compare_every_half();
+  // The count of compared patterns divides by stride, which is > 0 (checked above).
   std::printf("agreement: %llu of the %llu floats compared (every %llu-th bit pattern) and %llu of the 2^16 halves "
               "differ\n",
               static_cast<unsigned long long>(float_miss), static_cast<unsigned long long>((0xFFFFFFFFull / stride) + 1),
