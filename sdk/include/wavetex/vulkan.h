@@ -103,7 +103,9 @@ class WAVETEX_API GpuRenderer {
   // `cb` and let it complete (a fence) before the next call of any render_*
   // or record_* function (one frame in flight), and keep `target` alive
   // until then. No GPU times: the application times its own work. Throws
-  // wavetex::Error as render_view_into does.
+  // wavetex::Error as render_view_into does: a refused target before
+  // anything is recorded; after another error `cb` may hold part of the
+  // frame and is to be reset, not submitted.
   void record_view_into(VkCommandBuffer cb, uint32_t view, const TargetImage& target);
 
   const VulkanDevice& vulkan() const;
