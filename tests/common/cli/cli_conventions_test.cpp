@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct Tool {
   bool has_threads = true;
 };
 
+// The name of an existing output the tool accepts but for its existence:
+// wtex-view and wtex-export check the extension too.
+std::string existing_output_name(const Tool& t) {
+  if (t.name == "wtex-view") return "existing.png";
+  if (t.name == "wtex-export") return "existing.glb";
+  return "existing-" + t.name;
+}
+
 std::vector<Tool> tools() {
   return {
       {"wtex-simulate", {"missing-scene.json"}, true},
@@ -58,6 +67,7 @@ std::vector<Tool> tools() {
       {"wtex-view", {"missing.wtex", "--headless"}, false, {}, false},
       {"wtex-capture", {"--calibration", "missing.json", "--mesh", "missing.gltf"}, true, {}, false},
       {"wtex-bench", {"accuracy-time", "missing-session"}, true},
+      {"wtex-export", {"missing.wtex"}, false, {}, false},
   };
 }
 
@@ -111,6 +121,35 @@ TEST(CliConventions, BadOutputPathIsRefusedBeforeTheInputsAreRead) {
   }
 }
 
+// Nothing is replaced without --force: an existing output (a folder for the
+// folder tools, else a file) is refused before the inputs are read, and
+// left as it was. (That every tool takes --force: VerboseNamesTheBuildFirst;
+// that it lets the work replace the output: KillEncode.*, WtexViewGovernor.*,
+// EncodeBadInput.AFailedEncodeKeepsThePreviousOutput, AccuracyTimeQuick.*.)
+TEST(CliConventions, ExistingOutputNeedsForce) {
+  for (const Tool& t : tools()) {
+    if (!built(t)) continue;
+    const fs::path existing = scratch() / existing_output_name(t);
+    if (t.writes_folder) {
+      fs::create_directories(existing);
+    } else {
+      std::ofstream(existing) << "previous\n";
+    }
+    std::vector<std::string> args = t.before_output;
+    args.insert(args.end(), {"-o", existing.string()});
+    args.insert(args.end(), t.after_output.begin(), t.after_output.end());
+    const ToolRun r = run(t.name, args);
+    EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
+    EXPECT_EQ(r.output, t.name + ": InvalidArgument: " + existing.string() +
+                            ": already exists (pass --force to replace it)\n")
+        << t.name;
+    if (!t.writes_folder) {
+      std::ifstream in(existing);
+      EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "previous\n") << t.name;
+    }
+  }
+}
+
 TEST(CliConventions, NegativeThreadsAreRefused) {
   for (const Tool& t : tools()) {
     if (!built(t) || !t.has_threads) continue;
@@ -125,12 +164,13 @@ TEST(CliConventions, NegativeThreadsAreRefused) {
 }
 
 // -v names the build before anything else; the run then fails on the
-// missing input, as it would without -v.
+// missing input, as it would without -v. --force is given too: every tool
+// takes it (a parser error would come before the version line).
 TEST(CliConventions, VerboseNamesTheBuildFirst) {
   for (const Tool& t : tools()) {
     if (!built(t)) continue;
     std::vector<std::string> args = t.before_output;
-    args.insert(args.end(), {"-o", (scratch() / "verbose-out").string(), "-v"});
+    args.insert(args.end(), {"-o", (scratch() / "verbose-out").string(), "-v", "--force"});
     args.insert(args.end(), t.after_output.begin(), t.after_output.end());
     const ToolRun r = run(t.name, args);
     EXPECT_EQ(r.status, 1) << t.name << ": " << r.output;
