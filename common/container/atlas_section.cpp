@@ -1,5 +1,9 @@
 #include "common/container/atlas_section.h"
 
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
 #include "common/container/byte_io.h"
 #include "common/container/format.h"
 #include "common/container/limits.h"
@@ -31,17 +35,42 @@ Status check_dimensions(uint32_t m, uint32_t w, uint32_t h, uint64_t faces, cons
   return ok_status();
 }
 
+// Mixed sides: one class per face, each side 2^class in 2..patch_size, the
+// largest equal to patch_size, and at least two distinct sides (a uniform
+// atlas is written as major 1, so each layout has one encoding).
+Status validate_size_classes(const AtlasLayout& a, const std::string& where, ErrorCode code) {
+  if (a.size_classes.empty()) return ok_status();
+  if (a.size_classes.size() != a.origins.size()) return bad(code, where, "size classes and origins differ in count");
+  uint8_t lo = a.size_classes[0], hi = a.size_classes[0];
+  for (size_t f = 0; f < a.size_classes.size(); ++f) {
+    const uint8_t c = a.size_classes[f];
+    // c <= 10 keeps the shift below 2^10 = kMaxPatchSize.
+    if (c < 1 || c > 10 || (1u << c) > a.patch_size)
+      return bad(code, where, "face " + std::to_string(f) + " has size class " + std::to_string(c) +
+                                  ", not a patch side 2^c in 2.." + std::to_string(a.patch_size));
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  }
+  if ((1u << hi) != a.patch_size)
+    return bad(code, where, "the largest patch side is " + std::to_string(1u << hi) + " but the atlas patch size is " +
+                                std::to_string(a.patch_size));
+  if (lo == hi) return bad(code, where, "every face has the same size class: a uniform atlas has no size classes");
+  return ok_status();
+}
+
 Status validate(const AtlasLayout& a, const std::string& where, ErrorCode code) {
   WTEX_TRY(check_dimensions(a.patch_size, a.width, a.height, a.origins.size(), where, code));
   if (a.face_flags.size() != a.origins.size()) return bad(code, where, "face flags and origins differ in count");
+  WTEX_TRY(validate_size_classes(a, where, code));
   for (size_t f = 0; f < a.origins.size(); ++f) {
     // 64-bit sums: x + m cannot wrap.
-    uint64_t x_end = uint64_t{a.origins[f].x} + a.patch_size;
-    uint64_t y_end = uint64_t{a.origins[f].y} + a.patch_size;
+    const uint32_t m = a.side(f);
+    uint64_t x_end = uint64_t{a.origins[f].x} + m;
+    uint64_t y_end = uint64_t{a.origins[f].y} + m;
     if (x_end > a.width || y_end > a.height)
       return bad(ErrorCode::OutOfBounds, where,
                  "patch of face " + std::to_string(f) + " at (" + std::to_string(a.origins[f].x) + ", " +
-                     std::to_string(a.origins[f].y) + ") size " + std::to_string(a.patch_size) +
+                     std::to_string(a.origins[f].y) + ") size " + std::to_string(m) +
                      " lies outside the " + std::to_string(a.width) + "x" + std::to_string(a.height) + " atlas");
     if ((a.face_flags[f] & ~kKnownFaceFlags) != 0)
       return bad(ErrorCode::Unsupported, where, "face " + std::to_string(f) + " has unknown flags " +
@@ -63,11 +92,37 @@ Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& a) {
   PayloadBuilder b(sizeof(AtlasHeader));
   h.origins_offset = b.append_array(a.origins);
   h.face_flags_offset = b.append_array(a.face_flags);
+  if (a.mixed_sizes()) h.size_classes_offset = b.append_array(a.size_classes);
   b.set_header(h);
   return b.take();
 }
 
-Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where) {
+uint16_t atlas_payload_major(const AtlasLayout& a) {
+  return a.mixed_sizes() ? kAtlasMixedPayloadMajor : kAtlasPayloadMajor;
+}
+
+Result<AtlasLayout> atlas_with_sides(AtlasLayout a, const std::vector<uint32_t>& sides) {
+  if (sides.size() != a.origins.size())
+    return make_error(ErrorCode::InvalidArgument, "atlas: " + std::to_string(sides.size()) + " patch sides for " +
+                                                      std::to_string(a.origins.size()) + " faces");
+  a.size_classes.clear();
+  uint32_t largest = 0;
+  for (uint32_t s : sides) {
+    if (s < 2 || s > limits::kMaxPatchSize || !std::has_single_bit(s))
+      return make_error(ErrorCode::InvalidArgument,
+                        "atlas: patch side " + std::to_string(s) + " is not a power of two in 2.." +
+                            std::to_string(limits::kMaxPatchSize));
+    largest = std::max(largest, s);
+  }
+  a.patch_size = largest;
+  const bool uniform = std::all_of(sides.begin(), sides.end(), [&](uint32_t s) { return s == largest; });
+  if (!uniform)
+    for (uint32_t s : sides) a.size_classes.push_back(static_cast<uint8_t>(std::countr_zero(s)));
+  WTEX_TRY(validate(a, "atlas", ErrorCode::InvalidArgument));
+  return a;
+}
+
+Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where, uint16_t payload_major) {
   auto hr = load_payload_header<AtlasHeader>(payload, where);
   if (!hr) return hr.error();
   const AtlasHeader& h = *hr;
@@ -82,6 +137,11 @@ Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::str
   a.face_flags.resize(h.face_count);
   std::memcpy(a.origins.data(), payload.data() + h.origins_offset, uint64_t{h.face_count} * 8);
   std::memcpy(a.face_flags.data(), payload.data() + h.face_flags_offset, uint64_t{h.face_count} * 4);
+  if (payload_major == kAtlasMixedPayloadMajor) {
+    WTEX_TRY(check_array(payload, h.header_bytes, h.size_classes_offset, h.face_count, 1, where, "size classes"));
+    a.size_classes.resize(h.face_count);
+    std::memcpy(a.size_classes.data(), payload.data() + h.size_classes_offset, h.face_count);
+  }
   WTEX_TRY(validate(a, where, ErrorCode::InvalidData));
   return a;
 }

@@ -19,17 +19,33 @@ struct PatchOrigin {
   bool operator==(const PatchOrigin&) const = default;
 };
 
+// Faces may own patches of different sides (payload major 2, written only
+// then): `size_classes` holds one class per face, side = 2^class, and
+// patch_size is the largest side. Empty size_classes: every patch is
+// patch_size (major 1, the layout of uniform files).
 struct AtlasLayout {
-  uint32_t patch_size = 0;  // m
+  uint32_t patch_size = 0;  // m, the largest side when sizes are mixed
   uint32_t width = 0;       // atlas texels
   uint32_t height = 0;
   std::vector<PatchOrigin> origins;  // one per face
   std::vector<uint32_t> face_flags;  // one per face: kFaceUnobserved, kFaceSquarePatch, others 0
+  std::vector<uint8_t> size_classes;  // empty, or one per face with at least two distinct values
   uint32_t face_count() const { return static_cast<uint32_t>(origins.size()); }
+  bool mixed_sizes() const { return !size_classes.empty(); }
+  // The side of face f's patch; f < face_count().
+  uint32_t side(size_t f) const { return size_classes.empty() ? patch_size : 1u << size_classes[f]; }
   bool operator==(const AtlasLayout&) const = default;
 };
 
 Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& atlas);
-Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where);
+// payload_major is the section record's: 1 (uniform) or 2 (mixed sizes).
+Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where,
+                                uint16_t payload_major = 1);
+// The payload major serialize_atlas's bytes need.
+uint16_t atlas_payload_major(const AtlasLayout& atlas);
+// A layout with per-face sides: uniform (size_classes empty, patch_size the
+// side) when all sides are equal, else mixed. InvalidArgument unless every
+// side is a power of two in 2..kMaxPatchSize and there is one per face.
+Result<AtlasLayout> atlas_with_sides(AtlasLayout base, const std::vector<uint32_t>& sides);
 
 }  // namespace wtex::container

@@ -53,7 +53,9 @@ Result<Located> locate(const ContainerLayout& layout, const std::string& name, S
                                                  section_type_name(static_cast<uint32_t>(type)) + " is missing");
     return l;
   }
-  if (l.info->record.payload_major != expected_payload_major(type))
+  const uint16_t major = l.info->record.payload_major;
+  const bool mixed_atlas = type == SectionType::AtlasLayout && major == kAtlasMixedPayloadMajor;
+  if (major != expected_payload_major(type) && !mixed_atlas)
     return fail(ErrorCode::UnsupportedVersion, l.where,
                 "payload version " + std::to_string(l.info->record.payload_major) + "." +
                     std::to_string(l.info->record.payload_minor) + " is not readable (major " +
@@ -69,6 +71,8 @@ Status cross_check_baselines(const ContainerView& c, const std::string& name) {
   // sections hold at most 65536 views anyway.
   for (const SamplingAxis& a : c.metadata.sampling_axes)
     grid_points = std::min<uint64_t>(grid_points * a.values.size(), uint64_t{1} << 32);
+  if ((c.eigen_texture || c.jpeg2000) && c.atlas.mixed_sizes())
+    return fail(ErrorCode::Unsupported, name, "the eigen-texture and jpeg2000 sections need one patch size for all faces");
   if (c.eigen_texture) {
     const EigenTextureParams& e = *c.eigen_texture;
     if (e.face_count != c.mesh.face_count() || e.patch_size != c.atlas.patch_size || e.views != grid_points ||
@@ -83,6 +87,29 @@ Status cross_check_baselines(const ContainerView& c, const std::string& name) {
       return fail(ErrorCode::InvalidData, name, "jpeg2000 section (" + std::to_string(j.codestreams.size()) + " views of " +
                                                     std::to_string(j.width) + "x" + std::to_string(j.height) +
                                                     ") does not match the atlas and sampling grid");
+  }
+  return ok_status();
+}
+
+// Mixed sides: a face's block is its own side's transform inside the
+// section's largest-side index layout, so its entries must lie in the
+// face's m x m corner, and a padded spatial axis could not shrink with m.
+Status cross_check_mixed_blocks(const ContainerView& c, const std::string& name) {
+  const CoefficientsView& k = *c.coefficients;
+  if (k.axes()[0].length != c.atlas.patch_size || k.axes()[1].length != c.atlas.patch_size)
+    return fail(ErrorCode::InvalidData, name, "mixed patch sizes need unpadded spatial coefficient axes");
+  for (size_t b = 0; b < k.block_count(); ++b) {
+    const BlockInfo info = k.block(b);
+    const uint32_t m = c.atlas.side(info.face);  // face < faces: checked above
+    for (uint64_t e = info.first_entry; e < info.first_entry + info.entry_count; ++e) {
+      const UnpackedIndex u = unpack_index(k.index_layout(), k.entry_index(e));
+      if (u.x >= m || u.y >= m)
+        return fail(ErrorCode::OutOfBounds, name, "coefficient block " + std::to_string(b) + " of face " +
+                                                      std::to_string(info.face) + " has an entry at (" +
+                                                      std::to_string(u.x) + ", " + std::to_string(u.y) +
+                                                      "), outside its " + std::to_string(m) + "x" +
+                                                      std::to_string(m) + " patch");
+    }
   }
   return ok_status();
 }
@@ -126,7 +153,7 @@ Status cross_check(const ContainerView& c, const std::string& name) {
                                                     std::to_string(k.block(b).face) + ", not below the " +
                                                     std::to_string(faces) + " faces of the mesh");
   }
-  return ok_status();
+  return c.atlas.mixed_sizes() ? cross_check_mixed_blocks(c, name) : ok_status();
 }
 
 template <typename T, typename Parse>
@@ -136,6 +163,16 @@ Status parse_into(const ContainerLayout& layout, const std::string& name, Sectio
   if (!loc) return loc.error();
   if (!loc->info) return ok_status();
   auto r = parse(loc->info->payload, loc->where);
+  if (!r) return r.error();
+  out = std::move(r).value();
+  return ok_status();
+}
+
+// The atlas parser also needs the payload major: 2 adds the size classes.
+Status parse_atlas_into(const ContainerLayout& layout, const std::string& name, AtlasLayout& out) {
+  auto loc = locate(layout, name, SectionType::AtlasLayout, true);
+  if (!loc) return loc.error();
+  auto r = parse_atlas(loc->info->payload, loc->where, loc->info->record.payload_major);
   if (!r) return r.error();
   out = std::move(r).value();
   return ok_status();
@@ -155,7 +192,7 @@ Result<ContainerView> parse_container(std::span<const uint8_t> bytes, const std:
   c.layout = std::move(layout).value();
   WTEX_TRY(parse_into(c.layout, name, SectionType::Metadata, true, parse_metadata, c.metadata));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Mesh, true, parse_mesh, c.mesh));
-  WTEX_TRY(parse_into(c.layout, name, SectionType::AtlasLayout, true, parse_atlas, c.atlas));
+  WTEX_TRY(parse_atlas_into(c.layout, name, c.atlas));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Diffuse, false, parse_diffuse, c.diffuse));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Specular, false, parse_specular, c.specular));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Coefficients, false, parse_coefficients, c.coefficients));

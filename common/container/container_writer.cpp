@@ -31,7 +31,7 @@ Status ContainerWriter::add_mesh(const MeshData& m) {
   return add_typed(sections_, SectionType::Mesh, kMeshPayloadMajor, m, serialize_mesh);
 }
 Status ContainerWriter::add_atlas(const AtlasLayout& a) {
-  return add_typed(sections_, SectionType::AtlasLayout, kAtlasPayloadMajor, a, serialize_atlas);
+  return add_typed(sections_, SectionType::AtlasLayout, atlas_payload_major(a), a, serialize_atlas);
 }
 Status ContainerWriter::add_diffuse(const DiffuseParams& d) {
   return add_typed(sections_, SectionType::Diffuse, kDiffusePayloadMajor, d, serialize_diffuse);

@@ -114,6 +114,12 @@ static_assert(offsetof(MeshHeader, indices_offset) == 40);
 // ----------------------------------------------------- atlas layout payload
 
 inline constexpr uint16_t kAtlasPayloadMajor = 1;
+// Atlas payload major 2: faces of different patch sides. The header is the
+// same; patch_size is the largest side and reserved1[0] locates one u8 size
+// class per face (side = 2^class). Written only when the sides differ, so
+// uniform files stay major 1 byte for byte, and a major-1 reader refuses a
+// mixed file (UnsupportedVersion) instead of misreading its patches.
+inline constexpr uint16_t kAtlasMixedPayloadMajor = 2;
 // Per-face flag: the encoder saw no valid sample of this face and filled its
 // patch from neighbours.
 inline constexpr uint32_t kFaceUnobserved = 1u;
@@ -132,9 +138,11 @@ struct AtlasHeader {
   uint32_t reserved0;
   uint64_t origins_offset;     // face_count * {uint32 x, uint32 y}
   uint64_t face_flags_offset;  // face_count * uint32
-  uint64_t reserved1[3];
+  uint64_t size_classes_offset;  // major 2: face_count * uint8; major 1: reserved, 0
+  uint64_t reserved1[2];
 };
 static_assert(sizeof(AtlasHeader) == 64);
+static_assert(offsetof(AtlasHeader, size_classes_offset) == 40);
 static_assert(offsetof(AtlasHeader, origins_offset) == 24);
 
 // ---------------------------------------------------------- diffuse payload

@@ -1,6 +1,7 @@
 #include "common/decode/block_decoder.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 
@@ -13,6 +14,13 @@ uint32_t budget_entry_count(uint32_t count, double fraction) {
   if (fraction >= 1.0) return count;
   const double n = std::ceil(fraction * static_cast<double>(count));
   return static_cast<uint32_t>(std::clamp(n, 1.0, static_cast<double>(count)));
+}
+
+Result<int> patch_side_levels(int section_levels, uint32_t section_side, uint32_t m) {
+  if (m < 2 || m > section_side || !std::has_single_bit(m))
+    return make_error(ErrorCode::InvalidArgument, "patch side " + std::to_string(m) + " is not a power of two in 2.." +
+                                                      std::to_string(section_side));
+  return std::min(section_levels, wavelet::max_periodic_levels(m));
 }
 
 Result<BlockDecoder> BlockDecoder::make(const container::CoefficientsView& view) {
@@ -44,6 +52,18 @@ Result<BlockDecoder> BlockDecoder::make(const container::CoefficientsView& view)
       return make_error(ErrorCode::InvalidData, "coefficient axis " + std::to_string(a) + " has length " +
                                                     std::to_string(view.axes()[a].length) + " but its levels and padding give " +
                                                     std::to_string(d.padded_[a]));
+  return d;
+}
+
+Result<BlockDecoder> BlockDecoder::with_patch_side(uint32_t m) const {
+  auto levels = patch_side_levels(spec_.levels[0], static_cast<uint32_t>(padded_[0]), m);
+  if (!levels) return levels.error();
+  if (padded_[0] != spec_.shape[0] || padded_[1] != spec_.shape[1] || spec_.shape[0] != spec_.shape[1])
+    return make_error(ErrorCode::InvalidArgument, "coefficient blocks with padded or non-square spatial axes have one patch side");
+  BlockDecoder d = *this;
+  d.spec_.shape[0] = d.spec_.shape[1] = m;
+  d.spec_.levels[0] = d.spec_.levels[1] = *levels;
+  d.padded_[0] = d.padded_[1] = m;
   return d;
 }
 

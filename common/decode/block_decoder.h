@@ -19,6 +19,11 @@ class BlockDecoder {
   // decomposition (Mallat or separable).
   // Unsupported when the axes mix wavelets or name one this build lacks.
   static Result<BlockDecoder> make(const container::CoefficientsView& view);
+  // The decoder of a face whose patch side m is below the section's (an
+  // atlas with mixed sizes, docs/container.md §2.3): spatial shape m x m,
+  // spatial levels min(section levels, log2 m). InvalidArgument unless m is
+  // a power of two in 2..the section's side and the spatial axes are unpadded.
+  Result<BlockDecoder> with_patch_side(uint32_t m) const;
 
   const wavelet::TransformSpec& spec() const { return spec_; }
   const Shape& padded_shape() const { return padded_; }
@@ -38,6 +43,12 @@ class BlockDecoder {
   wavelet::Wavelet wavelet_ = wavelet::Wavelet::Db2;
   Shape padded_;
 };
+
+// Spatial levels of a patch of side m in a section of side section_side
+// whose spatial axes have section_levels: min(section_levels, log2 m), the
+// encoder's rule (encoder/core/block_transform.h). InvalidArgument unless m
+// is a power of two in 2..section_side.
+Result<int> patch_side_levels(int section_levels, uint32_t section_side, uint32_t m);
 
 // Entries a budget fraction keeps of a block with `count` entries: at least
 // one when fraction > 0 and count > 0, never more than count.

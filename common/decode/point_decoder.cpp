@@ -51,6 +51,17 @@ Result<PointDecoder> PointDecoder::make(const container::CoefficientsView& view)
   return d;
 }
 
+Result<PointDecoder> PointDecoder::with_patch_side(uint32_t m) const {
+  auto levels = patch_side_levels(levels_x_, mx_, m);
+  if (!levels) return levels.error();
+  if (mx_ != my_ || levels_x_ != levels_y_)
+    return make_error(ErrorCode::InvalidArgument, "coefficient blocks with non-square spatial axes have one patch side");
+  PointDecoder d = *this;
+  d.mx_ = d.my_ = m;
+  d.levels_x_ = d.levels_y_ = *levels;
+  return d;
+}
+
 const std::vector<float>& PointDecoder::row(size_t axis, uint32_t index) const { return rows_[axis][index]; }
 
 Result<PointRows> PointDecoder::rows_at_grid(const std::vector<uint32_t>& indices) const {

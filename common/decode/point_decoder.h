@@ -34,6 +34,8 @@ class PointDecoder {
   // InvalidArgument unless the section uses the separable decomposition;
   // Unsupported for mixed or unknown wavelets (as BlockDecoder).
   static Result<PointDecoder> make(const container::CoefficientsView& view);
+  // As BlockDecoder::with_patch_side: the decoder of a face of side m.
+  Result<PointDecoder> with_patch_side(uint32_t m) const;
 
   size_t sampling_axes() const { return padded_.size(); }
   uint32_t patch_x() const { return mx_; }

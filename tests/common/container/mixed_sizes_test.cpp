@@ -1,0 +1,115 @@
+// An atlas whose faces own patches of different sides (payload major 2,
+// docs/container.md §2.3): it round-trips with its coefficient blocks, a
+// uniform layout keeps the major-1 bytes, and the reader refuses size
+// classes and block entries that do not fit.
+#include <gtest/gtest.h>
+
+#include "common/container/container_reader.h"
+#include "sample_container.h"
+
+namespace wc = wtex::container;
+
+namespace {
+
+// The sample container with faces 1 and 2 shrunk to 2x2 patches: every
+// block entry of those faces is moved into their 2x2 corner.
+wc::ContainerContents mixed_contents() {
+  wc::ContainerContents c = wtex_test::make_sample_contents();
+  auto atlas = wc::atlas_with_sides(c.atlas, {4, 2, 2, 4});
+  EXPECT_TRUE(atlas.ok()) << atlas.error().message();
+  c.atlas = *atlas;
+  c.atlas.origins = {{0, 0}, {4, 0}, {6, 0}, {4, 4}};
+  auto layout = wc::make_index_layout(c.coefficients->axes).value();
+  for (wc::CoefficientBlock& b : c.coefficients->blocks) {
+    if (c.atlas.side(b.face) == 4) continue;
+    std::vector<uint32_t> kept;
+    std::vector<float> values;
+    for (size_t e = 0; e < b.indices.size(); ++e) {
+      const wc::UnpackedIndex u = wc::unpack_index(layout, b.indices[e]);
+      const uint32_t moved = wc::pack_index(layout, u.x % 2, u.y % 2, u.sample);
+      if (std::find(kept.begin(), kept.end(), moved) != kept.end()) continue;  // the writer refuses duplicates
+      kept.push_back(moved);
+      values.push_back(b.values[e]);
+    }
+    b.indices = kept;
+    b.values = values;
+  }
+  return c;
+}
+
+uint16_t atlas_major(const std::vector<uint8_t>& file) {
+  const size_t i = wtex_test::section_index(file, wc::SectionType::AtlasLayout);
+  return wtex_test::get<uint16_t>(file, wtex_test::record_offset(file, i) + 4);
+}
+
+TEST(MixedPatchSizes, RoundTripAtlasAndBlocks) {
+  const wc::ContainerContents c = mixed_contents();
+  const std::vector<uint8_t> file = wtex_test::build_bytes(c);
+  EXPECT_EQ(atlas_major(file), wc::kAtlasMixedPayloadMajor);
+  auto v = wc::parse_container(file, "mixed.wtex");
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_EQ(v->atlas, c.atlas);
+  EXPECT_EQ(v->atlas.patch_size, 4u);
+  EXPECT_EQ(v->atlas.side(1), 2u);
+  EXPECT_EQ(v->atlas.side(3), 4u);
+  ASSERT_TRUE(v->coefficients.has_value());
+  EXPECT_EQ(v->coefficients->block_count(), c.coefficients->blocks.size());
+  EXPECT_EQ(v->coefficients->entry_count(), [&] {
+    uint64_t n = 0;
+    for (const auto& b : c.coefficients->blocks) n += b.indices.size();
+    return n;
+  }());
+}
+
+TEST(MixedPatchSizes, EqualSidesKeepTheUniformBytes) {
+  const wc::ContainerContents sample = wtex_test::make_sample_contents();
+  wc::ContainerContents c = sample;
+  auto atlas = wc::atlas_with_sides(c.atlas, {4, 4, 4, 4});
+  ASSERT_TRUE(atlas.ok()) << atlas.error().message();
+  EXPECT_FALSE(atlas->mixed_sizes());
+  c.atlas = *atlas;
+  const std::vector<uint8_t> file = wtex_test::build_bytes(c);
+  EXPECT_EQ(atlas_major(file), wc::kAtlasPayloadMajor);
+  EXPECT_EQ(file, wtex_test::build_bytes(sample));
+}
+
+TEST(MixedPatchSizes, WriterRefusesSidesThatAreNotPowersOfTwo) {
+  const wc::AtlasLayout base = wtex_test::make_sample_contents().atlas;
+  EXPECT_EQ(wc::atlas_with_sides(base, {4, 3, 2, 4}).error().code(), wtex::ErrorCode::InvalidArgument);
+  EXPECT_EQ(wc::atlas_with_sides(base, {4, 2, 4}).error().code(), wtex::ErrorCode::InvalidArgument);
+}
+
+TEST(MixedPatchSizes, ReaderRefusesAnEntryOutsideItsFacesPatch) {
+  wc::ContainerContents c = mixed_contents();
+  auto layout = wc::make_index_layout(c.coefficients->axes).value();
+  for (wc::CoefficientBlock& b : c.coefficients->blocks)
+    if (b.face == 1) b.indices[0] = wc::pack_index(layout, 3, 0, wc::unpack_index(layout, b.indices[0]).sample);
+  auto w = wc::make_writer(c);
+  ASSERT_TRUE(w.ok());
+  auto bytes = w->build();
+  ASSERT_TRUE(bytes.ok());
+  auto v = wc::parse_container(*bytes, "mixed.wtex");
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.error().code(), wtex::ErrorCode::OutOfBounds);
+  EXPECT_NE(v.error().message().find("outside its 2x2 patch"), std::string::npos) << v.error().message();
+}
+
+TEST(MixedPatchSizes, ReaderRefusesBadSizeClasses) {
+  const wc::ContainerContents c = mixed_contents();
+  const uint64_t classes = wtex_test::get<uint64_t>(wtex_test::section_payload(c, wc::SectionType::AtlasLayout), 40);
+  auto with_classes = [&](std::vector<uint8_t> values) {
+    std::vector<uint8_t> file =
+        wtex_test::build_with_patched_payload(c, wc::SectionType::AtlasLayout, [&](std::vector<uint8_t>& p) {
+          std::copy(values.begin(), values.end(), p.begin() + static_cast<ptrdiff_t>(classes));
+        });
+    auto v = wc::parse_container(file, "mixed.wtex");
+    return v.ok() ? std::string() : v.error().message();
+  };
+  EXPECT_NE(with_classes({2, 2, 2, 2}).find("same size class"), std::string::npos);
+  EXPECT_NE(with_classes({2, 3, 1, 2}).find("size class 3"), std::string::npos);
+  EXPECT_NE(with_classes({1, 1, 1, 0}).find("size class 0"), std::string::npos);
+  // Valid classes, but face 0's 4x4 blocks no longer fit its 2x2 patch.
+  EXPECT_NE(with_classes({1, 2, 1, 2}).find("of face 0 has an entry"), std::string::npos);
+}
+
+}  // namespace
