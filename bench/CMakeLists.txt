@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-foreach(part wavelet container accuracy_time)
+foreach(part wavelet container accuracy_time texel_density)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 # assembly, and the Method interface the methods implement.
 add_library(wtex_encoder_core STATIC
   atlas.cpp
+  texel_density.cpp
   texel_geometry.cpp
   separation.cpp
   lambert_fit.cpp

@@ -1,0 +1,2 @@
+add_executable(bench_texel_density bench_texel_density.cpp)
+target_link_libraries(bench_texel_density PRIVATE wtex_encoder_core wtex_session)

@@ -1,0 +1,137 @@
+#include "encoder/core/texel_density.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace wtex::encoder {
+
+namespace {
+
+// Twice the signed area of the 2-D polygon (shoelace).
+double polygon_area2(const std::vector<glm::dvec2>& p) {
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const glm::dvec2& u = p[i];
+    const glm::dvec2& v = p[(i + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return a;
+}
+
+// Sutherland–Hodgman clip of a polygon to one half plane n·p <= d.
+std::vector<glm::dvec2> clip_half_plane(const std::vector<glm::dvec2>& in, glm::dvec2 n, double d) {
+  std::vector<glm::dvec2> out;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const glm::dvec2& a = in[i];
+    const glm::dvec2& b = in[(i + 1) % in.size()];
+    const double da = glm::dot(n, a) - d, db = glm::dot(n, b) - d;
+    if (da <= 0) out.push_back(a);
+    // da and db have opposite signs here, so da − db is not zero.
+    if ((da <= 0) != (db <= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+// Area in pixels of a projected triangle inside the w × h image.
+double clipped_area_px(std::vector<glm::dvec2> tri, double w, double h) {
+  tri = clip_half_plane(tri, {-1, 0}, 0);
+  tri = clip_half_plane(tri, {1, 0}, w);
+  tri = clip_half_plane(tri, {0, -1}, 0);
+  tri = clip_half_plane(tri, {0, 1}, h);
+  return tri.size() < 3 ? 0.0 : 0.5 * std::fabs(polygon_area2(tri));
+}
+
+// The face's area in pixels in one view, 0 when it is behind the camera or
+// turned away (camera looks down +z; counter-clockwise triangles are front).
+double view_footprint(const Mesh& mesh, size_t f, const Intrinsics& k, const glm::dmat4& pose) {
+  std::array<glm::dvec3, 3> c;
+  std::vector<glm::dvec2> px(3);
+  for (int i = 0; i < 3; ++i) {
+    c[i] = glm::dvec3(pose * glm::dvec4(glm::dvec3(mesh.positions[mesh.indices[3 * f + i]]), 1.0));
+    if (!(c[i].z > 1e-9)) return 0.0;  // behind the camera: the projection below would divide by ~0
+    px[i] = {k.fx * c[i].x / c[i].z + k.cx, k.fy * c[i].y / c[i].z + k.cy};
+  }
+  const glm::dvec3 normal = glm::cross(c[1] - c[0], c[2] - c[0]);
+  if (glm::dot(normal, c[0]) >= 0) return 0.0;  // back-facing: the camera sees its other side
+  return clipped_area_px(px, k.width, k.height);
+}
+
+}  // namespace
+
+std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& k, const std::vector<glm::dmat4>& poses) {
+  std::vector<double> best(mesh.triangle_count(), 0.0);
+  for (const glm::dmat4& pose : poses)
+    for (size_t f = 0; f < best.size(); ++f) best[f] = std::max(best[f], view_footprint(mesh, f, k, pose));
+  return best;
+}
+
+int auto_patch_side(double pixels) {
+  if (!(pixels > 0)) return kMinAutoSide;
+  int best = kMinAutoSide;
+  double best_gap = INFINITY;
+  for (int m = kMinAutoSide; m <= kMaxAutoSide; m *= 2) {
+    // pixels > 0 and m(m+1)/2 >= 3, so the log is finite.
+    const double gap = std::fabs(std::log(pixels / (0.5 * m * (m + 1))));
+    if (gap < best_gap) best_gap = gap, best = m;
+  }
+  return best;
+}
+
+std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px) {
+  std::vector<uint32_t> sides;
+  sides.reserve(footprints_px.size());
+  for (double p : footprints_px) sides.push_back(static_cast<uint32_t>(auto_patch_side(p)));
+  return sides;
+}
+
+Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides) {
+  if (sides.empty()) return make_error(ErrorCode::InvalidArgument, "atlas for a mesh with no faces");
+  MixedAtlas a;
+  uint64_t area = 0;
+  for (uint32_t s : sides) {
+    if (s < 2 || !std::has_single_bit(s))
+      return make_error(ErrorCode::InvalidArgument, "patch side " + std::to_string(s) + " is not a power of two >= 2");
+    a.largest = std::max(a.largest, s);
+    area += uint64_t{s} * s;
+  }
+  const uint64_t cell = uint64_t{a.largest} * a.largest;
+  // cell >= 4; the sides are powers of two, so the patches tile whole cells
+  // except the last one.
+  const uint64_t cells = (area + cell - 1) / cell;
+  const uint64_t columns = static_cast<uint64_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
+  const uint64_t rows = (cells + columns - 1) / columns;  // columns >= 1
+  a.width = static_cast<uint32_t>(columns * a.largest);
+  a.height = static_cast<uint32_t>(rows * a.largest);
+  std::vector<size_t> order(sides.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return sides[x] > sides[y]; });
+  // Largest first: the running offset `used` (in texels of area) is always a
+  // multiple of the current side², so a Morton (Z-order) position inside the
+  // cell keeps every patch aligned to its own side and disjoint from the rest.
+  a.origins.resize(sides.size());
+  uint64_t used = 0;
+  for (size_t f : order) {
+    const uint64_t c = used / cell, inside = (used % cell);
+    uint32_t x = 0, y = 0;
+    // De-interleave the Morton index of the texel at `inside`.
+    for (int bit = 0; bit < 32; ++bit) {
+      x |= static_cast<uint32_t>((inside >> (2 * bit)) & 1u) << bit;
+      y |= static_cast<uint32_t>((inside >> (2 * bit + 1)) & 1u) << bit;
+    }
+    a.origins[f] = {static_cast<uint32_t>((c % columns) * a.largest) + x, static_cast<uint32_t>((c / columns) * a.largest) + y};
+    used += uint64_t{sides[f]} * sides[f];
+  }
+  return a;
+}
+
+uint64_t used_texel_count(const std::vector<uint32_t>& sides) {
+  uint64_t n = 0;
+  for (uint32_t s : sides) n += uint64_t{s} * (s + 1) / 2;
+  return n;
+}
+
+}  // namespace wtex::encoder

@@ -1,0 +1,53 @@
+// Texel density that follows the images (`--texel-density auto`, issue 22):
+// each face's patch side is chosen from the largest footprint, in pixels,
+// that the face has in any view, so that its used texels (m(m+1)/2, the
+// triangle's half of the patch) are about the pixels of its best view.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "common/core/result.h"
+#include "common/mesh/mesh.h"
+#include "common/session/session.h"
+
+namespace wtex::encoder {
+
+// The patch sides `auto` chooses from: powers of two in [kMinAutoSide, kMaxAutoSide].
+inline constexpr int kMinAutoSide = 2;
+inline constexpr int kMaxAutoSide = 32;
+
+// Per face, the largest area in pixels of its projection over the views
+// (object → camera poses) where it lies in front of the camera and faces it,
+// clipped to the image rectangle. 0 for a face that no view sees. Occlusion
+// is not tested: a hidden face keeps the footprint it would have.
+std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& intrinsics,
+                                       const std::vector<glm::dmat4>& poses);
+
+// The power of two m in [kMinAutoSide, kMaxAutoSide] whose used texels
+// m(m+1)/2 are nearest to `pixels` on a log scale; a face no view sees
+// (pixels <= 0) gets the minimum.
+int auto_patch_side(double pixels);
+
+std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px);
+
+// A mixed-size atlas: patches of power-of-two sides packed without overlap.
+// Cells of the largest side M form a near-square grid; a cell is split into
+// four quarters as often as smaller patches need (faces placed largest
+// first, so every cell fills completely before the next starts). Width and
+// height are multiples of M.
+struct MixedAtlas {
+  uint32_t largest = 0;  // M
+  uint32_t width = 0, height = 0;
+  std::vector<glm::uvec2> origins;  // per face
+};
+// InvalidArgument for no faces or a side that is not a power of two >= 2.
+Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides);
+
+// Texel samples (faces × used texels) of a layout: the work and the storage
+// the residual tensor scales with.
+uint64_t used_texel_count(const std::vector<uint32_t>& sides);
+
+}  // namespace wtex::encoder
