@@ -11,6 +11,7 @@
 #include "common/decode/point_decoder.h"
 #include "common/decode/decoded_parameters.h"
 #include "common/decode/patch_lookup.h"
+#include "common/decode/patch_sides.h"
 #include "common/decode/point_light_shading.h"
 
 namespace wtex::runtime {
@@ -26,17 +27,22 @@ Result<RenderMode> parse_render_mode(const std::string& name) {
 
 Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerView& c,
                                                      const std::vector<decode::GridWeight>& weights, double budget) {
-  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  const uint32_t W = c.atlas.width, H = c.atlas.height;
   std::vector<float> atlas(size_t(3) * W * H, 0.0f);
   if (!c.coefficients) return atlas;
   const container::CoefficientsView& cv = *c.coefficients;
-  auto dec = decode::BlockDecoder::make(cv);
-  if (!dec) return dec.error();
-  const size_t samples = dec->original_elements() / (size_t(m) * m);  // m >= 1 (reader-checked)
+  auto section = decode::BlockDecoder::make(cv);
+  if (!section) return section.error();
+  // Faces of mixed sides each decode with their own side's transform.
+  auto per_side = decode::PatchSideDecoders<decode::BlockDecoder>::make(*section, c.atlas);
+  if (!per_side) return per_side.error();
   for (size_t b = 0; b < cv.block_count(); ++b) {
     const container::BlockInfo info = cv.block(b);
     if (info.channel >= 3 || info.face >= c.atlas.face_count()) continue;
-    auto t = dec->decode(cv, b, budget);
+    const decode::BlockDecoder& dec = per_side->for_face(info.face);
+    const uint32_t m = c.atlas.side(info.face);
+    const size_t samples = dec.original_elements() / (size_t(m) * m);  // m >= 1 (reader-checked)
+    auto t = dec.decode(cv, b, budget);
     if (!t) return t.error();
     const container::PatchOrigin o = c.atlas.origins[info.face];
     for (uint32_t x = 0; x < m; ++x)
@@ -51,22 +57,26 @@ Result<std::vector<float>> decode_residual_atlas_cpu(const container::ContainerV
 
 Result<std::vector<float>> decode_residual_atlas_at_point_cpu(const container::ContainerView& c,
                                                               const std::vector<double>& positions, double budget) {
-  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  const uint32_t W = c.atlas.width, H = c.atlas.height, M = c.atlas.patch_size;
   std::vector<float> atlas(size_t(3) * W * H, 0.0f);
   if (!c.coefficients) return atlas;
   const container::CoefficientsView& cv = *c.coefficients;
-  auto dec = decode::PointDecoder::make(cv);
-  if (!dec) return dec.error();
-  if (dec->patch_x() != m || dec->patch_y() != m)
-    return make_error(ErrorCode::InvalidData, "coefficient blocks are not the atlas's " + std::to_string(m) + "x" +
-                                                  std::to_string(m) + " patches");
-  auto rows = dec->rows_at(c.metadata.sampling_axes, positions);
+  auto section = decode::PointDecoder::make(cv);
+  if (!section) return section.error();
+  if (section->patch_x() != M || section->patch_y() != M)
+    return make_error(ErrorCode::InvalidData, "coefficient blocks are not the atlas's " + std::to_string(M) + "x" +
+                                                  std::to_string(M) + " patches");
+  auto per_side = decode::PatchSideDecoders<decode::PointDecoder>::make(*section, c.atlas);
+  if (!per_side) return per_side.error();
+  // The rows of the sampling axes do not depend on the patch side.
+  auto rows = section->rows_at(c.metadata.sampling_axes, positions);
   if (!rows) return rows.error();
   for (size_t b = 0; b < cv.block_count(); ++b) {
     const container::BlockInfo info = cv.block(b);
     if (info.channel >= 3 || info.face >= c.atlas.face_count()) continue;
-    auto t = dec->decode(cv, b, rows.value(), budget);
+    auto t = per_side->for_face(info.face).decode(cv, b, rows.value(), budget);
     if (!t) return t.error();
+    const uint32_t m = c.atlas.side(info.face);
     const container::PatchOrigin o = c.atlas.origins[info.face];
     for (uint32_t x = 0; x < m; ++x)
       for (uint32_t y = 0; y < m; ++y)
@@ -192,7 +202,7 @@ Result<ShadingData> shading_data(const container::ContainerView& c, const ViewSe
 glm::vec3 shade_hit(const container::ContainerView& c, const ShadingData& d, const RayHit& hit, const glm::dvec3& eye,
                     RenderMode mode) {
   const container::MeshData& mesh = c.mesh;
-  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.patch_size;
+  const uint32_t W = c.atlas.width, H = c.atlas.height, m = c.atlas.side(hit.face);
   const uint32_t i0 = mesh.indices[3 * hit.face], i1 = mesh.indices[3 * hit.face + 1], i2 = mesh.indices[3 * hit.face + 2];
   const double hs = hit.s, ht = hit.t, w0 = 1 - hs - ht;
   const glm::vec3 pos(w0 * vertex(mesh, i0) + hs * vertex(mesh, i1) + ht * vertex(mesh, i2));

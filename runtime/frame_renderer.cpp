@@ -40,6 +40,10 @@ const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
                                                              uint32_t width, uint32_t height,
                                                              const FrameRendererOptions& options) {
+  if (gpu.mixed_patch_sides)
+    return make_error(ErrorCode::Unsupported, "the container's faces have patches of different sides; the renderer "
+                                              "draws atlases of one patch side (the residual decode and the CPU "
+                                              "reference render handle mixed sides)");
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
   r->options_ = options;
   r->color_format_ =

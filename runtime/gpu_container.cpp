@@ -122,6 +122,7 @@ Status upload_storage(const Context& ctx, Buffer& dst, std::span<const uint8_t> 
 Status upload_mesh(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {
   const container::MeshData& mesh = c.mesh;
   g.face_count = mesh.face_count();
+  g.mixed_patch_sides = c.atlas.mixed_sizes();
   WTEX_TRY(upload_storage(ctx, g.positions, as_bytes(mesh.positions), name, "positions"));
   // The reader checks that positions are finite.
   if (mesh.positions.size() >= 3) g.bounds_lo = g.bounds_hi = {mesh.positions[0], mesh.positions[1], mesh.positions[2]};

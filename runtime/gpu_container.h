@@ -27,6 +27,10 @@ struct GpuContainer {
   // grouped separable decode binds its own copy of each chunk's records,
   // and the other paths refuse the container.
   bool block_table_bound = true;
+  // Faces of different patch sides (docs/container.md §2.3): the separable
+  // decode handles them; the draw (mesh.vert, shade.frag) clamps lookups to
+  // one frame-wide side, so FrameRenderer refuses such a container.
+  bool mixed_patch_sides = false;
   // Whether the raw entries and block table were uploaded at all
   // (UploadOptions::raw_coefficients); when not, both are placeholders.
   bool raw_coefficients = true;

@@ -16,6 +16,9 @@ std::vector<BindingSpec> mallat_bindings() {
 
 Result<std::unique_ptr<MallatDecoder>> MallatDecoder::create(const Context& ctx, const GpuContainer& gpu,
                                                              const container::ContainerView& c) {
+  if (c.atlas.mixed_sizes())
+    return make_error(ErrorCode::Unsupported, "Mallat blocks of mixed patch sizes have no GPU decode; encode with "
+                                              "the separable decomposition");
   std::unique_ptr<MallatDecoder> d(new MallatDecoder(ctx, gpu));
   d->view_ = &*c.coefficients;
   auto lb = create_decode_buffer(ctx, uint64_t(gpu.block_count) * 4, "budget limits");

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "common/container/format.h"
+#include "common/decode/block_decoder.h"
 #include "runtime/decode_resources.h"
 #include "runtime/grouped_entries.h"
 #include "shaders/decode_layout.h"
@@ -70,7 +71,7 @@ Result<std::unique_ptr<SeparableDecoder>> SeparableDecoder::create(const Context
                                                   std::to_string(c.atlas.patch_size) + " needs more; use fp32");
   WTEX_TRY(d->create_buffers());
   if (d->grouped_) WTEX_TRY(d->create_chunks());
-  WTEX_TRY(d->create_pipeline(c));
+  WTEX_TRY(d->create_pipelines(c));
   WTEX_TRY(d->create_sets());
   WTEX_TRY(d->set_decode_list(std::nullopt));
   WTEX_TRY(d->set_budget(1.0));
@@ -126,24 +127,60 @@ Status SeparableDecoder::create_chunks() {
   return ok_status();
 }
 
-Status SeparableDecoder::create_pipeline(const container::ContainerView& c) {
+// One pass per patch side present, largest first; each block joins the
+// pass of its face's side.
+Status SeparableDecoder::create_pipelines(const container::ContainerView& c) {
+  std::vector<uint32_t> sides{c.atlas.patch_size};
+  if (c.atlas.mixed_sizes()) {
+    sides.clear();
+    for (uint32_t m = c.atlas.patch_size; m >= 2; m /= 2)
+      for (uint32_t f = 0; f < c.atlas.face_count(); ++f)
+        if (c.atlas.side(f) == m) {
+          sides.push_back(m);
+          break;
+        }
+    block_pass_.resize(gpu_.block_count);
+    for (uint32_t b = 0; b < gpu_.block_count; ++b) {
+      const uint32_t m = c.atlas.side(view_->block(b).face);  // the reader checked face < face_count
+      block_pass_[b] = static_cast<uint8_t>(std::find(sides.begin(), sides.end(), m) - sides.begin());
+    }
+  }
+  unrolled_ = true;
+  for (uint32_t m : sides) WTEX_TRY(create_pipeline(c, m));
+  return ok_status();
+}
+
+Status SeparableDecoder::create_pipeline(const container::ContainerView& c, uint32_t side) {
   const wavelet::FilterBank& bank = wavelet::filter_bank(row_->wavelet());
   if (bank.length > 8) return make_error(ErrorCode::Unsupported, "filters longer than 8 taps");
+  uint32_t levels_x = uint32_t(row_->levels_x()), levels_y = uint32_t(row_->levels_y());
+  if (c.atlas.mixed_sizes()) {
+    // A smaller side has min(section levels, log2 m) (BlockDecoder::with_patch_side).
+    auto spatial = decode::patch_side_levels(row_->levels_x(), c.atlas.patch_size, side);
+    if (!spatial) return spatial.error();
+    if (row_->levels_x() != row_->levels_y())
+      return make_error(ErrorCode::Unsupported, "mixed patch sides need the same levels on x and y");
+    levels_x = levels_y = uint32_t(*spatial);
+  }
   const bool fp16 = precision_ == DecodePrecision::Fp16;
-  const uint32_t spec[8] = {c.atlas.patch_size, uint32_t(row_->levels_x()), uint32_t(row_->levels_y()),
-                            uint32_t(bank.length),
+  const uint32_t spec[8] = {side, levels_x, levels_y, uint32_t(bank.length),
                             c.coefficients->encoding() != container::EntryEncoding::Float32 ? 1u : 0u,
                             grouped_ ? 1u : 0u, fp16 ? 1u : 0u, gpu_.residual_aliased ? 1u : 0u};
   std::span<const uint32_t> spirv = patch_decode_comp;
+  bool unrolled = false;
   for (const PatchVariant& v : kPatchVariants)
     if (v.m == spec[0] && v.levels_x == spec[1] && v.levels_y == spec[2] && v.taps == spec[3]) {
       spirv = v.spirv;
-      unrolled_ = true;
+      unrolled = true;
     }
+  unrolled_ = unrolled_ && unrolled;
   const std::vector<BindingSpec> bindings = separable_bindings();
   auto p = create_compute_pipeline(ctx_, bindings, spirv, spec, sizeof(gpu::PatchDecodePush), "separable decode");
   if (!p) return p.error();
-  pipeline_ = std::move(p.value());
+  SidePass pass;
+  pass.side = side;
+  pass.pipeline = std::move(p.value());
+  passes_.push_back(std::move(pass));
   const container::IndexLayout& il = c.coefficients->index_layout();
   push_.x_bits = il.x_bits;
   push_.y_bits = il.y_bits;
@@ -176,7 +213,9 @@ Status SeparableDecoder::create_sets() {
 
 Result<DescriptorSet> SeparableDecoder::make_set(const Chunk* chunk) const {
   const std::vector<BindingSpec> bindings = separable_bindings();
-  auto set = allocate_set(ctx_, pipeline_.set_layout, bindings,
+  // Every pass's pipeline has the same set layout (the same bindings), so
+  // one set serves them all.
+  auto set = allocate_set(ctx_, passes_.front().pipeline.set_layout, bindings,
                           chunk ? "separable decode chunk" : "separable decode (raw entries)");
   if (!set) return set.error();
   VkDescriptorSet ds = set->set;
@@ -246,6 +285,29 @@ Result<uint64_t> SeparableDecoder::prepare(uint32_t slot, const std::vector<deco
   return uint64_t(decode_count_);
 }
 
+std::vector<uint32_t> SeparableDecoder::order_for_passes(std::vector<uint32_t> list) {
+  // Each pass's blocks are contiguous in the list, and within a pass (when
+  // grouped) each chunk's: one dispatch per (pass, chunk).
+  std::vector<uint32_t> ordered;
+  ordered.reserve(list.size());
+  for (size_t p = 0; p < passes_.size(); ++p) {
+    std::vector<uint32_t> mine;
+    for (uint32_t b : list)
+      if (block_pass_.empty() || block_pass_[b] == p) mine.push_back(b);
+    SidePass& pass = passes_[p];
+    pass.list_begin = static_cast<uint32_t>(ordered.size());
+    pass.chunk_begin.clear();
+    if (grouped_) {
+      ChunkedList split = split_by_chunk(chunk_plan_, mine);
+      mine = std::move(split.list);
+      for (uint32_t k : split.begin) pass.chunk_begin.push_back(pass.list_begin + k);
+    }
+    ordered.insert(ordered.end(), mine.begin(), mine.end());
+    pass.list_end = static_cast<uint32_t>(ordered.size());
+  }
+  return ordered;
+}
+
 Status SeparableDecoder::set_decode_list(const std::optional<std::vector<uint32_t>>& blocks) {
   list_uploaded_ = false;
   std::vector<uint32_t> list;
@@ -260,13 +322,7 @@ Status SeparableDecoder::set_decode_list(const std::optional<std::vector<uint32_
     std::iota(list.begin(), list.end(), 0u);
   }
   decode_count_ = static_cast<uint32_t>(list.size());
-  push_.block_count = decode_count_;  // the ungrouped dispatch; record() sets it per chunk when grouped
-  if (grouped_) {
-    // One dispatch per chunk: its blocks must be contiguous in the list.
-    ChunkedList split = split_by_chunk(chunk_plan_, list);
-    list = std::move(split.list);
-    list_begin_ = std::move(split.begin);
-  }
+  list = order_for_passes(std::move(list));
   if (!list.empty()) WTEX_TRY(update_buffer(ctx_, decode_list_, as_bytes(list), "decode list"));
   uploaded_list_ = blocks;
   list_uploaded_ = true;
@@ -303,32 +359,39 @@ void SeparableDecoder::record(VkCommandBuffer cb) const {
     memory_barrier(cb, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline);
   // The dynamic atlas-texels binding: the packed atlas's slot window
   // (alias_residual_texels checked that the layer pitch is a storage-buffer
   // offset the device allows and fits 32 bits with the window).
   const uint32_t window = gpu_.residual_aliased ? uint32_t(slot_ * gpu_.residual_layer_bytes) : 0u;
   // Workgroups for n blocks, rounded up (the group size is a nonzero constant).
   const auto groups = [](uint32_t n) { return (n + WTEX_PATCH_DECODE_GROUP_SIZE - 1) / WTEX_PATCH_DECODE_GROUP_SIZE; };
-  if (grouped_) {
-    // One dispatch per chunk of blocks, with that chunk's entries bound; the
-    // chunks write disjoint patches, so no barrier between them.
+  // One pass per patch side, each with its own pipeline; the passes and
+  // the chunks write disjoint patches, so no barrier between them.
+  for (const SidePass& pass : passes_) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipeline.pipeline);
     gpu::PatchDecodePush push = push_;
-    for (size_t k = 0; k < chunks_.size(); ++k) {
-      const uint32_t n = list_begin_[k + 1] - list_begin_[k];
+    if (grouped_) {
+      // One dispatch per chunk of blocks, with that chunk's entries bound.
+      for (size_t k = 0; k < chunks_.size(); ++k) {
+        const uint32_t n = pass.chunk_begin[k + 1] - pass.chunk_begin[k];
+        if (n == 0) continue;
+        push.block_count = n;
+        push.list_base = pass.chunk_begin[k];
+        push.block_base = chunk_plan_[k].first_block;
+        vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipeline.layout, 0, 1, &chunks_[k].set.set, 1,
+                                &window);
+        vkCmdPushConstants(cb, pass.pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+        vkCmdDispatch(cb, groups(n), 1, 1);
+      }
+    } else {
+      const uint32_t n = pass.list_end - pass.list_begin;
       if (n == 0) continue;
       push.block_count = n;
-      push.list_base = list_begin_[k];
-      push.block_base = chunk_plan_[k].first_block;
-      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout, 0, 1, &chunks_[k].set.set, 1,
-                              &window);
-      vkCmdPushConstants(cb, pipeline_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+      push.list_base = pass.list_begin;
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipeline.layout, 0, 1, &set_.set, 1, &window);
+      vkCmdPushConstants(cb, pass.pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
       vkCmdDispatch(cb, groups(n), 1, 1);
     }
-  } else {
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout, 0, 1, &set_.set, 1, &window);
-    vkCmdPushConstants(cb, pipeline_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push_), &push_);
-    if (decode_count_ > 0) vkCmdDispatch(cb, groups(decode_count_), 1, 1);
   }
   barrier_after_decode(cb, gpu_);
 }

@@ -7,6 +7,9 @@
 // regrouped by sample once per budget (runtime/grouped_entries.h) unless
 // grouping is off, and split into chunks of blocks that each fit one
 // storage binding (runtime/entry_chunks.h), one dispatch per chunk.
+// An atlas with mixed patch sides (docs/container.md §2.3) gets one
+// pipeline per side (its own m and spatial levels; unrolled where a build
+// exists) and one pass of dispatches per side over that side's blocks.
 #pragma once
 
 #include "runtime/residual_decoder.h"
@@ -37,20 +40,24 @@ class SeparableDecoder : public ResidualDecoder {
   SeparableDecoder(const Context& ctx, const GpuContainer& gpu) : ctx_(ctx), gpu_(gpu) {}
   Status create_buffers();
   Status create_chunks();
-  Status create_pipeline(const container::ContainerView& c);
+  Status create_pipelines(const container::ContainerView& c);
+  Status create_pipeline(const container::ContainerView& c, uint32_t side);
   Status create_sets();
   // A descriptor set over `chunk`'s buffers, or over the raw entries
   // (ungrouped; null chunk).
   struct Chunk;
   Result<DescriptorSet> make_set(const Chunk* chunk) const;
   Status set_decode_list(const std::optional<std::vector<uint32_t>>& blocks);
+  // The decode list in pass order (and chunk order within a pass); sets
+  // each pass's ranges.
+  std::vector<uint32_t> order_for_passes(std::vector<uint32_t> list);
   Status set_view(const std::vector<decode::GridWeight>& weights);
   Status group_entries(const std::vector<uint32_t>& limits);
 
   const Context& ctx_;
   const GpuContainer& gpu_;
   const container::CoefficientsView* view_ = nullptr;
-  bool unrolled_ = false;  // the patch shape has a build-time unrolled shader
+  bool unrolled_ = false;  // every patch side has a build-time unrolled shader
   bool grouped_ = false;   // entries regrouped by sample (patch_decode.comp GROUPED)
   DecodePrecision precision_ = DecodePrecision::Fp32;
   uint64_t binding_bytes_ = 0;
@@ -65,13 +72,22 @@ class SeparableDecoder : public ResidualDecoder {
   };
   std::vector<Chunk> chunks_;
   std::vector<EntryChunk> chunk_plan_;
-  std::vector<uint32_t> list_begin_;  // chunk k decodes decode_list[list_begin_[k] .. list_begin_[k + 1])
+  // One pass per patch side: its pipeline and its range of the decode list
+  // (blocks of faces of that side), split by chunk when grouped: chunk k
+  // decodes decode_list[list_begin[k] .. list_begin[k + 1]).
+  struct SidePass {
+    uint32_t side = 0;
+    ComputePipeline pipeline;
+    uint32_t list_begin = 0, list_end = 0;
+    std::vector<uint32_t> chunk_begin;
+  };
+  std::vector<SidePass> passes_;
+  std::vector<uint8_t> block_pass_;  // per block: the pass of its face's side
   Buffer row_buffer_, limits_, decode_list_;
   std::optional<std::vector<uint32_t>> uploaded_list_;  // what decode_list_ holds (nullopt: every block)
   bool list_uploaded_ = false;
   uint32_t decode_count_ = 0;
   uint32_t slot_ = 0;  // the atlas slot record() writes
-  ComputePipeline pipeline_;
   DescriptorSet set_;  // ungrouped: the one set
   gpu::PatchDecodePush push_{};
   double table_ms_ = 0;
