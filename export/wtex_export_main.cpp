@@ -32,6 +32,8 @@ int export_object(const Args& a) {
   if (auto st = wtex::check_output_file(a.output); !st) return fail(st.error().message());
   auto c = wtex::container::read_container(a.input);
   if (!c) return fail(c.error().message());
+  if (auto one = wtex::container::require_one_patch_side(c->view().atlas, a.input, "wtex-export"); !one)
+    return fail(one.error().message());
   wtex::exporter::ExportOptions options;
   options.bake_view = a.view;
   options.budget = a.budget;

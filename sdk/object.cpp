@@ -75,6 +75,8 @@ Object& Object::operator=(Object&&) noexcept = default;
 Object Object::open(const std::filesystem::path& path) {
   auto impl = std::make_unique<Impl>();
   impl->container = detail::take(wtex::container::read_container(path));
+  if (auto one = wtex::container::require_one_patch_side(impl->container->atlas, path.string(), "the SDK"); !one)
+    throw Error(one.error().message());
   impl->info = describe(impl->container.view());
   return Object(std::move(impl));
 }

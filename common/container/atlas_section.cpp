@@ -122,6 +122,13 @@ Result<AtlasLayout> atlas_with_sides(AtlasLayout a, const std::vector<uint32_t>&
   return a;
 }
 
+Status require_one_patch_side(const AtlasLayout& a, const std::string& name, const std::string& tool) {
+  if (!a.mixed_sizes()) return ok_status();
+  return make_error(ErrorCode::Unsupported, name + ": its faces have patches of different sides (up to " +
+                                                std::to_string(a.patch_size) + "); " + tool +
+                                                " handles atlases of one patch side only");
+}
+
 Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where, uint16_t payload_major) {
   auto hr = load_payload_header<AtlasHeader>(payload, where);
   if (!hr) return hr.error();

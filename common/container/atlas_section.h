@@ -47,5 +47,8 @@ uint16_t atlas_payload_major(const AtlasLayout& atlas);
 // side) when all sides are equal, else mixed. InvalidArgument unless every
 // side is a power of two in 2..kMaxPatchSize and there is one per face.
 Result<AtlasLayout> atlas_with_sides(AtlasLayout base, const std::vector<uint32_t>& sides);
+// For the readers that handle one patch side only: Unsupported, naming the
+// file and the tool, when the atlas mixes sides.
+Status require_one_patch_side(const AtlasLayout& atlas, const std::string& name, const std::string& tool);
 
 }  // namespace wtex::container

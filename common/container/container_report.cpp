@@ -1,5 +1,7 @@
 #include "common/container/container_report.h"
 
+#include <map>
+
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -71,6 +73,13 @@ json describe_summary(const ContainerView& v) {
                 {"height", v.atlas.height},
                 {"faces", v.atlas.face_count()},
                 {"unobserved_faces", unobserved}};
+  if (v.atlas.mixed_sizes()) {  // §2.3.1: [{side, faces}] by ascending side
+    std::map<uint32_t, uint64_t> count;
+    for (size_t f = 0; f < v.atlas.face_count(); ++f) ++count[v.atlas.side(f)];
+    json per_side = json::array();
+    for (const auto& [side, n] : count) per_side.push_back({{"side", side}, {"faces", n}});
+    s["atlas"]["faces_per_side"] = per_side;
+  }
   if (v.diffuse)
     s["diffuse"] = {{"codec", diffuse_codec_name(v.diffuse->codec)},
                     {"width", v.diffuse->width},
@@ -162,6 +171,11 @@ std::string format_report_text(const json& r) {
     const json& a = s["atlas"];
     o << "atlas: " << a["width"] << "x" << a["height"] << " texels, patch " << a["patch_size"] << ", " << a["faces"]
       << " faces (" << a["unobserved_faces"] << " unobserved)\n";
+    if (a.contains("faces_per_side")) {
+      o << "atlas patch sides (largest " << a["patch_size"] << "):";
+      for (const json& e : a["faces_per_side"]) o << " " << e["side"] << ": " << e["faces"] << " faces;";
+      o << "\n";
+    }
     if (s.contains("diffuse")) {
       const json& d = s["diffuse"];
       o << "diffuse: " << d["codec"].get<std::string>() << ", " << d["width"] << "x" << d["height"] << "x"

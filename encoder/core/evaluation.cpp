@@ -87,6 +87,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   if (!c.ok()) return c.error();
   const container::ContainerView& v = c->view();
   const std::string name = container_path.string();
+  WTEX_TRY(container::require_one_patch_side(v.atlas, name, "wtex-eval"));
 
   float min_cos_incidence = FitOptions{}.min_cos_incidence;
   SamplingOptions so = container_sampling(v, &min_cos_incidence);

@@ -160,6 +160,7 @@ Result<PointEvaluation> evaluate_at_point(const fs::path& container_path, const 
   if (!c.ok()) return c.error();
   const container::ContainerView& v = c->view();
   const std::string what = container_path.string();
+  WTEX_TRY(container::require_one_patch_side(v.atlas, what, "wtex-eval --at"));
   auto sampled = sample_session(session_dir, container_sampling(v), request.threads);
   if (!sampled.ok()) return sampled.error();
   const SampledSession& s = *sampled.value();

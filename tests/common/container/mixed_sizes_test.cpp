@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/container/container_reader.h"
+#include "common/container/container_report.h"
 #include "sample_container.h"
 
 namespace wc = wtex::container;
@@ -110,6 +111,37 @@ TEST(MixedPatchSizes, ReaderRefusesBadSizeClasses) {
   EXPECT_NE(with_classes({1, 1, 1, 0}).find("size class 0"), std::string::npos);
   // Valid classes, but face 0's 4x4 blocks no longer fit its 2x2 patch.
   EXPECT_NE(with_classes({1, 2, 1, 2}).find("of face 0 has an entry"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MixedPatchSizes, InspectReportCountsFacesPerSide) {
+  const std::vector<uint8_t> file = wtex_test::build_bytes(mixed_contents());
+  auto v = wc::parse_container(file, "mixed.wtex");
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  const nlohmann::json report = wc::describe_container("mixed.wtex", &v->layout, &*v, nullptr);
+  const std::string text = wc::format_report_text(report);
+  EXPECT_NE(text.find("atlas patch sides (largest 4): 2: 2 faces; 4: 2 faces;"), std::string::npos) << text;
+  // A uniform file's report has no such line.
+  auto u = wc::parse_container(wtex_test::build_bytes(wtex_test::make_sample_contents()), "uniform.wtex");
+  ASSERT_TRUE(u.ok());
+  EXPECT_EQ(wc::format_report_text(wc::describe_container("uniform.wtex", &u->layout, &*u, nullptr)).find("patch sides"),
+            std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MixedPatchSizes, OneSideReadersRefuseThemByName) {
+  EXPECT_TRUE(wc::require_one_patch_side(wtex_test::make_sample_contents().atlas, "u.wtex", "wtex-eval").ok());
+  const wtex::Status st = wc::require_one_patch_side(mixed_contents().atlas, "m.wtex", "wtex-eval");
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().code(), wtex::ErrorCode::Unsupported);
+  EXPECT_EQ(st.error().detail(),
+            "m.wtex: its faces have patches of different sides (up to 4); wtex-eval handles atlases of one patch side only");
 }
 
 }  // namespace
