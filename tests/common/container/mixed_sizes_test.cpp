@@ -12,31 +12,7 @@ namespace wc = wtex::container;
 
 namespace {
 
-// The sample container with faces 1 and 2 shrunk to 2x2 patches: every
-// block entry of those faces is moved into their 2x2 corner.
-wc::ContainerContents mixed_contents() {
-  wc::ContainerContents c = wtex_test::make_sample_contents();
-  auto atlas = wc::atlas_with_sides(c.atlas, {4, 2, 2, 4});
-  EXPECT_TRUE(atlas.ok()) << atlas.error().message();
-  c.atlas = *atlas;
-  c.atlas.origins = {{0, 0}, {4, 0}, {6, 0}, {4, 4}};
-  auto layout = wc::make_index_layout(c.coefficients->axes).value();
-  for (wc::CoefficientBlock& b : c.coefficients->blocks) {
-    if (c.atlas.side(b.face) == 4) continue;
-    std::vector<uint32_t> kept;
-    std::vector<float> values;
-    for (size_t e = 0; e < b.indices.size(); ++e) {
-      const wc::UnpackedIndex u = wc::unpack_index(layout, b.indices[e]);
-      const uint32_t moved = wc::pack_index(layout, u.x % 2, u.y % 2, u.sample);
-      if (std::find(kept.begin(), kept.end(), moved) != kept.end()) continue;  // the writer refuses duplicates
-      kept.push_back(moved);
-      values.push_back(b.values[e]);
-    }
-    b.indices = kept;
-    b.values = values;
-  }
-  return c;
-}
+wc::ContainerContents mixed_contents() { return wtex_test::make_mixed_sample_contents(); }
 
 uint16_t atlas_major(const std::vector<uint8_t>& file) {
   const size_t i = wtex_test::section_index(file, wc::SectionType::AtlasLayout);

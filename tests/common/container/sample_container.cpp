@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "common/container/checksum.h"
@@ -90,6 +91,30 @@ wc::ContainerContents make_sample_contents(Storage storage) {
     }
   }
   c.coefficients = std::move(k);
+  return c;
+}
+
+wc::ContainerContents make_mixed_sample_contents() {
+  wc::ContainerContents c = make_sample_contents();
+  auto atlas = wc::atlas_with_sides(c.atlas, {4, 2, 2, 4});
+  EXPECT_TRUE(atlas.ok()) << atlas.error().message();
+  c.atlas = *atlas;
+  c.atlas.origins = {{0, 0}, {4, 0}, {6, 0}, {4, 4}};
+  auto layout = wc::make_index_layout(c.coefficients->axes).value();
+  for (wc::CoefficientBlock& b : c.coefficients->blocks) {
+    if (c.atlas.side(b.face) == 4) continue;
+    std::vector<uint32_t> kept;
+    std::vector<float> values;
+    for (size_t e = 0; e < b.indices.size(); ++e) {
+      const wc::UnpackedIndex u = wc::unpack_index(layout, b.indices[e]);
+      const uint32_t moved = wc::pack_index(layout, u.x % 2, u.y % 2, u.sample);
+      if (std::find(kept.begin(), kept.end(), moved) != kept.end()) continue;  // the writer refuses duplicates
+      kept.push_back(moved);
+      values.push_back(b.values[e]);
+    }
+    b.indices = kept;
+    b.values = values;
+  }
   return c;
 }
 

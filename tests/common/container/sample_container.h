@@ -22,6 +22,11 @@ enum class Storage { Float, Paper };
 // (x, y, 8 periodic turntable views, 6 light positions padded to 8).
 wc::ContainerContents make_sample_contents(Storage storage = Storage::Float);
 
+// The sample with faces 1 and 2 shrunk to 2x2 patches at (4, 0) and (6, 0)
+// (an atlas of mixed sides, docs/container.md §2.3.1): their blocks' entries
+// are moved into the 2x2 corner.
+wc::ContainerContents make_mixed_sample_contents();
+
 // The serialized file of `contents` (asserts success).
 std::vector<uint8_t> build_bytes(const wc::ContainerContents& contents);
 

@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
     const auto bytes = wtex_test::build_bytes(wtex_test::make_sample_contents(storage));
     put(root / "container" / ("seed-sample-" + std::string(name) + ".wtex"), std::string(bytes.begin(), bytes.end()));
   }
+  // An atlas of mixed patch sides (atlas payload major 2).
+  const auto mixed = wtex_test::build_bytes(wtex_test::make_mixed_sample_contents());
+  put(root / "container" / "seed-sample-mixed.wtex", std::string(mixed.begin(), mixed.end()));
 
   // npy: both dtypes, ranks 0..3, an empty extent, a version 2.0 header.
   const fs::path tmp = fs::temp_directory_path() / ("wtex_make_seeds_" + std::to_string(::getpid()));
