@@ -35,6 +35,8 @@ int export_object(const Args& a) {
     if (auto problem = wtex::cli::output_problem(a.textures, true, a.force)) return fail(*problem);
   auto c = wtex::container::read_container(a.input);
   if (!c) return fail(c.error().message());
+  if (auto one = wtex::container::require_one_patch_side(c->view().atlas, a.input, "wtex-export"); !one)
+    return fail(one.error().message());
   wtex::exporter::ExportOptions options;
   options.bake_view = a.view;
   options.budget = a.budget;
