@@ -7,6 +7,7 @@ add_library(wtex_simulate STATIC
   rig_parse.cpp
   dome.cpp
   primitives.cpp
+  mesh_subdivision.cpp
   patterns.cpp
   surface.cpp
   shading.cpp

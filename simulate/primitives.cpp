@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "common/mesh/gltf_io.h"
+#include "simulate/mesh_subdivision.h"
 
 namespace wtex::sim {
 
@@ -57,6 +58,22 @@ Mesh make_plane(const glm::dvec3& centre, const glm::dvec2& size, int segments) 
   return m;
 }
 
+namespace {
+
+// The same cap as the largest sphere (2·2048·1024 triangles).
+constexpr uint64_t kMaxSubdividedTriangles = uint64_t{4} << 20;
+
+Status check_subdivided_size(const Mesh& mesh, int levels, const std::string& what) {
+  uint64_t triangles = mesh.triangle_count();
+  for (int i = 0; i < levels; ++i) triangles *= 4;
+  if (triangles <= kMaxSubdividedTriangles) return ok_status();
+  return make_error(ErrorCode::LimitExceeded, what + ": mesh.subdivide " + std::to_string(levels) + " would make " +
+                                                  std::to_string(triangles) + " triangles (at most " +
+                                                  std::to_string(kMaxSubdividedTriangles) + ")");
+}
+
+}  // namespace
+
 Result<Mesh> build_scene_mesh(const MeshSpec& spec, bool load_texture) {
   Mesh mesh;
   std::string what;
@@ -68,6 +85,8 @@ Result<Mesh> build_scene_mesh(const MeshSpec& spec, bool load_texture) {
       if (!loaded.ok()) return loaded.error();
       mesh = std::move(loaded.value());
       what = spec.gltf.string();
+      WTEX_TRY(check_subdivided_size(mesh, spec.subdivide, what));
+      mesh = subdivide_midpoint(mesh, spec.subdivide);
       break;
     }
     case MeshKind::Sphere:

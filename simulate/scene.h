@@ -22,6 +22,7 @@ enum class MeshKind { Gltf, Sphere, Plane };
 struct MeshSpec {
   MeshKind kind = MeshKind::Gltf;
   std::filesystem::path gltf;    // Gltf: absolute (resolved against the scene file)
+  int subdivide = 0;             // Gltf: midpoint subdivision levels (mesh_subdivision.h), faces ×4 each
   double radius = 1.0;           // Sphere
   int rings = 64;                // Sphere: latitude bands (UV sphere, poles on ±y)
   int segments = 128;            // Sphere: longitude segments; Plane: quads per side

@@ -32,10 +32,12 @@ MeshSpec parse_mesh(const json& j, const std::filesystem::path& scene_file) {
   const std::string path = "mesh";
   MeshSpec m;
   if (jf::has(j, "gltf")) {
-    jf::check_object(j, path, {"gltf"});
+    jf::check_object(j, path, {"gltf", "subdivide"});
     const std::string rel = jf::string(j, "gltf", path, std::nullopt);
     if (rel.empty()) jf::fail("mesh.gltf", "empty path");
     m.kind = MeshKind::Gltf;
+    // The face cap (kMaxSubdividedTriangles) is checked once the mesh is loaded.
+    m.subdivide = jf::integer(j, "subdivide", path, 0, 0, 8);
     m.gltf = (scene_file.parent_path() / rel).lexically_normal();
     return m;
   }

@@ -2,6 +2,7 @@ wtex_add_test(test_simulate
   SOURCES
     scene_parse_test.cpp
     geometry_test.cpp
+    mesh_subdivision_test.cpp
     sensor_test.cpp
     session_roundtrip_test.cpp
     effect_counters_test.cpp

@@ -32,7 +32,7 @@ void check_image_session(const fs::path& scene_file, size_t expected_images, con
 TEST(BundledScenes, AllParse) {
   for (const char* name : {"fish.json", "cloth.json", "ward-sphere.json", "ward-sphere-16.json", "oren-nayar-4d.json",
                            "oren-nayar-4d-half.json",
-                           "duck-turntable-lights.json", "dome.json"}) {
+                           "duck-turntable-lights.json", "dome.json", "duck-70k.json", "duck-270k.json", "duck-1m.json"}) {
     auto s = parse_scene(bundled(name));
     EXPECT_TRUE(s.ok()) << name << ": " << s.error().message();
   }
