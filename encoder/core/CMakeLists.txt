@@ -15,6 +15,7 @@ add_library(wtex_encoder_core STATIC
   depth_map.cpp
   shadow_masks.cpp
   sample_cache.cpp
+  disk_sample_store.cpp
   session_sampling.cpp
   texel_stream.cpp
   texel_session.cpp

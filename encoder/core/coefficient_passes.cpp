@@ -34,14 +34,14 @@ Status transform_channel(const PassContext& ctx, size_t f, uint32_t c, std::vect
   return body(f, c, block, present, r.value());
 }
 
-Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block) {
+// The faces [first, last) of the pass; `progress` counts them as they finish.
+Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block, size_t first,
+                              size_t last, ProgressCounter& progress) {
   const SampleStore& samples = *ctx.samples;
-  const size_t faces = samples.face_count();
-  // Faces counted as they finish, so a long pass shows its progress.
-  ProgressCounter progress(faces, ctx.progress);
   if (ctx.direct) {
     const std::vector<float> no_block;  // the body learns from the empty mask that there is none
     const std::vector<uint8_t> no_mask;
+    if (first > 0 || last == 0) return ok_status();  // its one face is face 0
     for (uint32_t c = 0; c < 3; ++c) {
       auto t = ctx.direct->coefficients(c, *ctx.residual);
       if (!t.ok()) return t.error();
@@ -50,7 +50,7 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
   } else if (samples.streams()) {
     std::vector<float> blocks[3];
     std::vector<uint8_t> present;
-    for (size_t f = 0; f < faces; ++f)
+    for (size_t f = first; f < last; ++f)
       for (uint32_t c = 0; c < 3; ++c) {
         std::array<bool, 3> which{};
         which[c] = true;
@@ -61,11 +61,11 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
       }
   } else {
     WTEX_TRY(wtex::parallel_for_status(
-        faces,
+        last - first,
         [&](size_t begin, size_t end) -> Status {
           std::vector<float> blocks[3];
           std::vector<uint8_t> present;
-          for (size_t f = begin; f < end; ++f) {
+          for (size_t f = first + begin; f < first + end; ++f) {
             WTEX_TRY(build_face_blocks(*ctx.residual, samples, f, blocks, present));
             for (uint32_t c = 0; c < 3; ++c)
               WTEX_TRY(transform_channel(ctx, f, c, blocks[c], present, 1, body_reads_block, body));
@@ -75,22 +75,39 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
         },
         ctx.threads));
   }
+  return ok_status();
+}
+
+// Every face of the pass.
+Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block) {
+  ProgressCounter progress(ctx.samples->face_count(), ctx.progress);
+  WTEX_TRY(for_each_channel_block(ctx, body, body_reads_block, 0, ctx.samples->face_count(), progress));
   progress.finish();
   return ok_status();
 }
+
+// Faces whose histograms (64 KB each: 4096 bins of count and energy) are
+// held at a time: 64 MB, instead of 4.5 GB for all of a 69k-face object.
+constexpr size_t kHistogramChunkFaces = 1024;
 
 }  // namespace
 
 Result<wavelet::MagnitudeHistogram> histogram_pass(const PassContext& ctx) {
   wavelet::MagnitudeHistogram total;
-  std::vector<wavelet::MagnitudeHistogram> per_face(ctx.samples->face_count());
-  Status st = for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
-                                              Tensor<float>& coeffs) -> Status {
-    return per_face[f].add(std::span<const float>(coeffs.data(), coeffs.size()));
-  }, false);
-  if (!st.ok()) return st.error();
-  // Merge in face order so the sums do not depend on thread scheduling.
-  for (const auto& h : per_face) total.merge(h);
+  const size_t faces = ctx.samples->face_count();
+  ProgressCounter progress(faces, ctx.progress);
+  for (size_t first = 0; first < faces; first += kHistogramChunkFaces) {
+    const size_t last = std::min(faces, first + kHistogramChunkFaces);
+    std::vector<wavelet::MagnitudeHistogram> per_face(last - first);
+    WTEX_TRY(for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
+                                             Tensor<float>& coeffs) -> Status {
+      return per_face[f - first].add(std::span<const float>(coeffs.data(), coeffs.size()));
+    }, false, first, last, progress));
+    // Merged in face order, chunk after chunk: the same sums as one merge
+    // of every face, independent of thread scheduling.
+    for (const auto& h : per_face) total.merge(h);
+  }
+  progress.finish();
   return total;
 }
 

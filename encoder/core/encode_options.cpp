@@ -30,4 +30,11 @@ Result<Storage> parse_storage(const std::string& name) {
   return make_error(ErrorCode::InvalidArgument, "unknown storage '" + name + "' (expected paper or compact)");
 }
 
+Result<SampleStorage> parse_sample_storage(const std::string& name) {
+  if (name == "auto") return SampleStorage::Auto;
+  if (name == "memory") return SampleStorage::Memory;
+  if (name == "disk") return SampleStorage::Disk;
+  return make_error(ErrorCode::InvalidArgument, "unknown sample store '" + name + "' (expected auto, memory or disk)");
+}
+
 }  // namespace wtex::encoder

@@ -32,6 +32,9 @@ enum class Storage {
 const char* storage_name(Storage s);
 Result<Storage> parse_storage(const std::string& name);
 
+// auto | memory | disk (sampling_options.h).
+Result<SampleStorage> parse_sample_storage(const std::string& name);
+
 struct Budget {
   enum class Kind { Ratio, Coefficients, Psnr };
   Kind kind = Kind::Ratio;

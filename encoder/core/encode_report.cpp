@@ -17,6 +17,8 @@ nlohmann::json EncodeReport::to_json() const {
   j["stages"] = st;
   j["total_seconds"] = total;
   j["faces"] = faces;
+  j["sample_store"] = sample_store;
+  j["sample_file_bytes"] = sample_file_bytes;
   j["grid_points"] = grid_points;
   j["valid_samples"] = valid_samples;
   j["raw_bytes"] = raw_bytes;

@@ -24,6 +24,10 @@ struct EncodeReport {
   std::string method, storage;
   std::vector<StageTiming> stages;
   size_t faces = 0, grid_points = 0;
+  // Where the valid samples waited between the passes: memory, disk (with
+  // the temporary file's bytes) or texel tensor.
+  std::string sample_store;
+  uint64_t sample_file_bytes = 0;
   uint64_t valid_samples = 0;     // texel samples that were seen
   uint64_t raw_bytes = 0;         // valid samples × 3 channels × 1 byte
   uint64_t container_bytes = 0;   // file bytes excluding the mesh section

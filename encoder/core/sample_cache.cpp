@@ -24,6 +24,11 @@ Status SampleCache::scatter(const ResidualContext& ctx, size_t face, const Chann
 void cache_face_samples(const FaceSamples& s, std::vector<CachedSample>& slot) {
   slot.clear();
   const size_t texels = static_cast<size_t>(s.m) * s.m;
+  // Sized exactly: growth by doubling would leave up to half of each face's
+  // slot unused, which for the whole cache is hundreds of MB.
+  size_t valid = 0;
+  for (size_t i = 0; i < texels * s.grid; ++i) valid += (s.flags[i] & kSampleValid) ? 1 : 0;
+  slot.reserve(valid);
   for (size_t t = 0; t < texels; ++t)
     for (size_t g = 0; g < s.grid; ++g) {
       const size_t i = s.at(t, g);

@@ -2,9 +2,21 @@
 // images are reduced before sampling (holdout.h).
 #pragma once
 
+#include <cstdint>
+
 #include "encoder/core/holdout.h"
 
 namespace wtex::encoder {
+
+// Where an image session's valid samples are kept between the passes
+// (disk_sample_store.h): auto picks the disk when the cache could exceed
+// kSampleMemoryLimit.
+enum class SampleStorage { Auto, Memory, Disk };
+
+// The largest sample cache `auto` keeps in memory, bounded from above by
+// faces · m² · grid points · sizeof(CachedSample) (every texel seen from every
+// grid point): fish at -m 16 (1.4 GB bound, 0.25 GB real) stays in memory.
+constexpr uint64_t kSampleMemoryLimit = uint64_t{2} << 30;
 
 struct SamplingOptions {
   int patch_size = 16;             // m: texels per patch side
@@ -14,6 +26,7 @@ struct SamplingOptions {
   // Encode-side hold-out: sample only the kept images (holdout.h). The
   // evaluator samples the full session and interpolates instead.
   HoldoutSpec holdout;
+  SampleStorage sample_store = SampleStorage::Auto;
 };
 
 }  // namespace wtex::encoder

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <mutex>
 #include <optional>
 
 #include <glm/geometric.hpp>
@@ -9,6 +10,7 @@
 #include "common/core/parallel.h"
 #include "common/core/progress_bar.h"
 #include "common/session/session_io.h"
+#include "encoder/core/disk_sample_store.h"
 #include "encoder/core/shadow_masks.h"
 #include "encoder/core/texel_session.h"
 #include "common/raycast/raycaster.h"
@@ -48,6 +50,75 @@ Status load_images(SampledSession& s, int threads, const StageProgress& progress
       },
       threads));
   counter.finish();
+  return ok_status();
+}
+
+
+// Whether the samples go to a file: forced, or (auto) when the cache's upper
+// bound (every texel seen from every grid point) exceeds the limit.
+bool samples_on_disk(const SampledSession& s, const SamplingOptions& o) {
+  if (o.sample_store != SampleStorage::Auto) return o.sample_store == SampleStorage::Disk;
+  const uint64_t m = static_cast<uint64_t>(o.patch_size);
+  const uint64_t bound = static_cast<uint64_t>(s.geometry.atlas.faces) * m * m * s.grid.size() * sizeof(CachedSample);
+  return bound > kSampleMemoryLimit;
+}
+
+// Samples every face into the cache or the disk store; returns the number of
+// valid samples per grid point.
+Result<std::vector<uint64_t>> sample_faces(SampledSession& s, const SamplingOptions& o, int threads,
+                                           const StageProgress& progress) {
+  const size_t faces = s.geometry.atlas.faces;
+  DiskSampleStore* disk = nullptr;
+  if (samples_on_disk(s, o)) {
+    auto store = DiskSampleStore::create(fs::temp_directory_path(), faces);
+    if (!store.ok()) return store.error();
+    disk = store.value().get();
+    s.sample_file = std::move(store.value());
+  } else {
+    s.cache.faces.assign(faces, {});
+  }
+  SamplerCounters counters;
+  std::mutex merge;
+  std::vector<uint64_t> per_point(s.grid.size(), 0);
+  ProgressCounter sampled(faces, stage_reporter(progress, "sample+separate"));
+  WTEX_TRY(wtex::parallel_for_status(
+      faces,
+      [&](size_t b, size_t e) -> Status {
+        FaceSamples fs;
+        std::vector<CachedSample> slot;
+        std::vector<uint64_t> seen(s.grid.size(), 0);
+        for (size_t f = b; f < e; ++f) {
+          sample_face(s.setup, f, o.shadow_test, fs, counters);
+          std::vector<CachedSample>& out = disk ? slot : s.cache.faces[f];
+          cache_face_samples(fs, out);
+          for (const CachedSample& c : out) ++seen[c.grid];
+          if (disk) WTEX_TRY(disk->write_face(f, slot));
+          sampled.add();
+        }
+        const std::lock_guard<std::mutex> lock(merge);
+        for (size_t g = 0; g < seen.size(); ++g) per_point[g] += seen[g];
+        return ok_status();
+      },
+      threads));
+  sampled.finish();
+  s.stats.shadow_rays += counters.shadow_rays;
+  s.stats.saturated_samples = counters.saturated_samples;
+  s.stats.depth_edge_samples = counters.depth_edge_samples;
+  return per_point;
+}
+
+Status check_every_point_sees(const SampledSession& s, const fs::path& dir, const std::vector<uint64_t>& per_point) {
+  if (s.samples().valid_samples() == 0)
+    return make_error(ErrorCode::InvalidData, dir.string() + ": no texel of the mesh is visible in any image");
+  // A grid point that sees nothing means a wrong pose or an empty image:
+  // refuse it rather than silently filling the whole view from neighbours.
+  for (size_t g = 0; g < per_point.size(); ++g)
+    if (per_point[g] == 0) {
+      const std::string file = s.session.images[s.grid.points[g].images.front()].file;
+      return make_error(ErrorCode::InvalidData, (dir / file).string() + " (grid point " + std::to_string(g) + ", view " +
+                                                    std::to_string(s.grid.points[g].view) +
+                                                    "): no texel of the mesh is visible; check the camera pose");
+    }
   return ok_status();
 }
 
@@ -125,41 +196,10 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   if (progress) progress("depth+shadow maps", 1, 1);
 
   t0 = std::chrono::steady_clock::now();
-  const size_t faces = s.geometry.atlas.faces;
-  s.cache.faces.assign(faces, {});
-  SamplerCounters counters;
-  ProgressCounter sampled(faces, stage_reporter(progress, "sample+separate"));
-  wtex::parallel_for(
-      faces,
-      [&](size_t b, size_t e) {
-        FaceSamples fs;
-        for (size_t f = b; f < e; ++f) {
-          sample_face(s.setup, f, o.shadow_test, fs, counters);
-          cache_face_samples(fs, s.cache.faces[f]);
-          sampled.add();
-        }
-      },
-      threads);
-  sampled.finish();
-  s.stats.shadow_rays += counters.shadow_rays;
-  s.stats.saturated_samples = counters.saturated_samples;
-  s.stats.depth_edge_samples = counters.depth_edge_samples;
+  auto per_point = sample_faces(s, o, threads, progress);
+  if (!per_point.ok()) return per_point.error();
   s.stats.sample_seconds = seconds_since(t0);
-
-  if (s.cache.valid_samples() == 0)
-    return make_error(ErrorCode::InvalidData, dir.string() + ": no texel of the mesh is visible in any image");
-  // A grid point that sees nothing means a wrong pose or an empty image:
-  // refuse it rather than silently filling the whole view from neighbours.
-  std::vector<uint64_t> per_point(s.grid.size(), 0);
-  for (const auto& face : s.cache.faces)
-    for (const CachedSample& c : face) ++per_point[c.grid];
-  for (size_t g = 0; g < per_point.size(); ++g)
-    if (per_point[g] == 0) {
-      const std::string file = s.session.images[s.grid.points[g].images.front()].file;
-      return make_error(ErrorCode::InvalidData, (dir / file).string() + " (grid point " + std::to_string(g) + ", view " +
-                                                    std::to_string(s.grid.points[g].view) +
-                                                    "): no texel of the mesh is visible; check the camera pose");
-    }
+  WTEX_TRY(check_every_point_sees(s, dir, per_point.value()));
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "common/session/session.h"
 #include "encoder/core/capture_grid.h"
 #include "encoder/core/depth_map.h"
+#include "encoder/core/disk_sample_store.h"
 #include "encoder/core/holdout.h"
 #include "encoder/core/sampling_options.h"
 #include "encoder/core/sample_cache.h"
@@ -46,11 +47,13 @@ struct SampledSession {
   std::vector<DepthMap> depth;
   std::unique_ptr<ShadowMasks> shadow_masks;  // with the shadow test: per-pixel shadow state
   SamplerSetup setup;
-  SampleCache cache;                          // image sessions: every valid sample in memory
+  SampleCache cache;                          // image sessions: every valid sample in memory…
+  std::unique_ptr<DiskSampleStore> sample_file;  // …or in a temporary file
   std::unique_ptr<SampleStore> texel_stream;  // texel sessions: the tensor file, streamed
   // Where the stages read the samples from.
   const SampleStore& samples() const {
     if (texel_stream) return *texel_stream;
+    if (sample_file) return *sample_file;
     return cache;
   }
   SamplingStats stats;

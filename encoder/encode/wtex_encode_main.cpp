@@ -22,6 +22,8 @@ void print_report(const wtex::encoder::EncodeReport& r) {
   std::printf("method            %s (storage %s)\n", r.method.c_str(), r.storage.c_str());
   std::printf("faces             %zu, grid points %zu, valid texel samples %llu\n", r.faces, r.grid_points,
               static_cast<unsigned long long>(r.valid_samples));
+  if (r.sample_store == "disk")
+    std::printf("sample store      disk (%.1f MB temporary file, deleted)\n", static_cast<double>(r.sample_file_bytes) / 1e6);
   if (r.masked_samples > 0)
     std::printf("masked samples    %llu (not finite in the texel tensor: filled, not scored)\n",
                 static_cast<unsigned long long>(r.masked_samples));
@@ -60,6 +62,7 @@ static int run_tool(int argc, char** argv) {
   wtex::cli::Verbosity verbosity;
   bool no_shadow_test = false;
   std::string holdout;
+  std::string sample_store = "auto";
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
   wtex::cli::add_version(app, "wtex-encode");
   wtex::cli::add_output(app, output, "output .wtex file (written atomically; an existing file is replaced)")->required();
@@ -105,6 +108,11 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--holdout", holdout,
                  "every=K: encode only every K-th sample of the first sampling axis (the turntable), so that wtex-eval "
                  "--holdout every=K can score the others through interpolation");
+  app.add_option("--sample-store", sample_store,
+                 "where the valid samples wait between the passes: memory | disk (a temporary file in $TMPDIR, "
+                 "deleted on any exit; the same output, for objects whose samples do not fit in memory) | auto (disk "
+                 "when faces x m^2 x grid points x 36 bytes exceeds 2 GiB)")
+      ->capture_default_str();
   wtex::cli::add_threads(app, o.threads);
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
   wtex::cli::add_verbosity(app, verbosity, "no progress output", "print every step of the budget search on stderr");
@@ -134,6 +142,9 @@ static int run_tool(int argc, char** argv) {
   auto sp = wtex::encoder::parse_specular_model(specular);
   if (!sp.ok()) return fail(sp.error().message());
   o.fit.specular = sp.value();
+  auto ss = wtex::encoder::parse_sample_storage(sample_store);
+  if (!ss.ok()) return fail(ss.error().message());
+  o.sampling.sample_store = ss.value();
   o.sampling.shadow_test = !no_shadow_test;
   if (!holdout.empty()) {
     auto h = wtex::encoder::parse_holdout(holdout);

@@ -18,6 +18,8 @@ EncodeReport sampling_report(const SampledSession& in, const EncodeOptions& o) {
   r.stages.push_back({"depth maps", in.stats.depth_seconds});
   r.stages.push_back({"sample+separate", in.stats.sample_seconds});
   r.faces = in.geometry.atlas.faces;
+  r.sample_store = in.texel_stream ? "texel tensor" : in.sample_file ? "disk" : "memory";
+  if (in.sample_file) r.sample_file_bytes = in.sample_file->file_bytes();
   r.grid_points = in.grid.size();
   r.valid_samples = in.samples().valid_samples();
   r.raw_bytes = r.valid_samples * 3;

@@ -140,4 +140,24 @@ TEST(ContainerIdentity, EveryMethodWritesTheGoldenBytes) {
   }
 }
 
+// The on-disk sample store (--sample-store disk) must give the in-memory
+// cache's bytes: the same golden digests, on the cheap cloth scene with a
+// residual method and a baseline, and the timings must say the disk was used.
+TEST(ContainerIdentity, DiskSampleStoreWritesTheGoldenBytes) {
+  const std::string cloth = session("cloth", open_sweep_cloth());
+  ASSERT_TRUE(fs::exists(golden_path())) << golden_path();
+  const nlohmann::json golden = read_json(golden_path());
+  for (const Case& c : cases()) {
+    if (c.scene != "cloth" || c.name == "cloth-open-axis-smooth-paper") continue;
+    const std::string out = c.name + "-disk.wtex", timings = c.name + "-disk.json";
+    std::string log;
+    const std::string cmd = "cd " + scratch().string() + " && " + wtex_test::program("wtex-encode").string() + " " +
+                            cloth + " -o " + out + " -q --threads 2 --sample-store disk --timings " + timings + " " +
+                            c.flags;
+    ASSERT_EQ(wtex_test::run_program(cmd, scratch(), &log), 0) << c.name << ": " << log;
+    EXPECT_EQ(read_json(scratch() / timings)["sample_store"], "disk") << c.name;
+    EXPECT_EQ(digest_of(scratch() / out), golden[c.name]) << c.name << ": the disk store changed the bytes";
+  }
+}
+
 }  // namespace
