@@ -1,6 +1,7 @@
 #include "encoder/pipeline/encoder.h"
 
 #include "common/core/atomic_file.h"
+#include "encoder/core/shadow_masks.h"
 #include "encoder/methods/make_method.h"
 
 namespace wtex::encoder {
@@ -72,9 +73,15 @@ Result<EncodeReport> encode_session(const fs::path& session_dir, const fs::path&
   WTEX_TRY(check_output_file(output));
   auto sampled = sample_session(session_dir, sampling_options(o), o.threads, observer.progress);
   if (!sampled.ok()) return sampled.error();
-  // The images are not needed after sampling.
-  sampled.value()->images.clear();
-  sampled.value()->images.shrink_to_fit();
+  // The images, depth maps and shadow masks are not needed after sampling
+  // (only wtex-eval's image-space score reads the depth maps again): 1.4 GB
+  // at 36 views of 1280×960.
+  SampledSession& s = *sampled.value();
+  s.images = {};
+  s.depth = {};
+  s.shadow_masks.reset();
+  s.setup.depth = nullptr;
+  s.setup.shadow_masks = nullptr;
   return encode_sampled(*sampled.value(), output, o, observer);
 }
 
