@@ -55,7 +55,7 @@ for scene in "${scenes[@]}"; do
 import json, sys
 r = json.load(open(sys.argv[1]))
 print(r["faces"], r["valid_samples"], "%.2f" % r["ratio"], "%.2f" % r["psnr_texel_db"], r["sample_store"])' "$out/$tag.json")"
-  us=$(awk -v s="$enc_s" -v n="$samples" 'BEGIN { printf "%.2f", n > 0 ? 1e6 * s / n : 0 }')
+  us=$(awk -v s="$enc_s" -v n="$samples" 'BEGIN { printf "%.2f", (n > 0 ? 1e6 * s / n : 0) }')
   read -r sim_s sim_gb <<< "$sim"
   echo "| $scene | $faces | $sim_s | $sim_gb | $enc_s | $enc_gb | $used | $samples | $us | $ratio_got | $psnr |"
 done

@@ -56,27 +56,36 @@ Status load_images(SampledSession& s, int threads, const StageProgress& progress
 
 // Whether the samples go to a file: forced, or (auto) when the cache's upper
 // bound (every texel seen from every grid point) exceeds the limit.
-bool samples_on_disk(const SampledSession& s, const SamplingOptions& o) {
+bool samples_on_disk(size_t faces, size_t grid_points, const SamplingOptions& o) {
   if (o.sample_store != SampleStorage::Auto) return o.sample_store == SampleStorage::Disk;
   const uint64_t m = static_cast<uint64_t>(o.patch_size);
-  const uint64_t bound = static_cast<uint64_t>(s.geometry.atlas.faces) * m * m * s.grid.size() * sizeof(CachedSample);
+  const uint64_t bound = static_cast<uint64_t>(faces) * m * m * grid_points * sizeof(CachedSample);
   return bound > kSampleMemoryLimit;
 }
 
-// Samples every face into the cache or the disk store; returns the number of
-// valid samples per grid point.
+// Creates the disk store when it is the one to use: before the images load,
+// so that an unusable temporary folder fails at once.
+Status open_sample_store(SampledSession& s, const SamplingOptions& o) {
+  const size_t faces = s.mesh.triangle_count();
+  if (!samples_on_disk(faces, s.grid.size(), o)) return ok_status();
+  std::error_code ec;
+  const fs::path tmp = fs::temp_directory_path(ec);
+  if (ec)
+    return make_error(ErrorCode::Io, "the temporary folder for the sample store ($TMPDIR, else /tmp): " +
+                                         ec.message() + " (set TMPDIR to a writable folder, or --sample-store memory)");
+  auto store = DiskSampleStore::create(tmp, faces);
+  if (!store.ok()) return store.error();
+  s.sample_file = std::move(store.value());
+  return ok_status();
+}
+
+// Samples every face into the disk store when there is one, else the cache;
+// returns the number of valid samples per grid point.
 Result<std::vector<uint64_t>> sample_faces(SampledSession& s, const SamplingOptions& o, int threads,
                                            const StageProgress& progress) {
   const size_t faces = s.geometry.atlas.faces;
-  DiskSampleStore* disk = nullptr;
-  if (samples_on_disk(s, o)) {
-    auto store = DiskSampleStore::create(fs::temp_directory_path(), faces);
-    if (!store.ok()) return store.error();
-    disk = store.value().get();
-    s.sample_file = std::move(store.value());
-  } else {
-    s.cache.faces.assign(faces, {});
-  }
+  DiskSampleStore* disk = s.sample_file.get();
+  if (!disk) s.cache.faces.assign(faces, {});
   SamplerCounters counters;
   std::mutex merge;
   std::vector<uint64_t> per_point(s.grid.size(), 0);
@@ -150,6 +159,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   auto grid = build_capture_grid(s.session, json_path);
   if (!grid.ok()) return grid.error();
   s.grid = std::move(grid.value());
+  WTEX_TRY(open_sample_store(s, o));
   WTEX_TRY(load_images(s, threads, progress));
   s.stats.load_seconds = seconds_since(t0);
 
