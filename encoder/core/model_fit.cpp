@@ -20,7 +20,7 @@ uint32_t mix_hash(uint64_t a) {
 }
 
 struct FitData {
-  std::vector<LambertAccumulator> lambert;  // faces·m·m
+  std::vector<LambertTexel> texels;  // faces·m·m, solved
   SpecularProblem specular;
 };
 
@@ -49,45 +49,71 @@ SpecularProblem concatenate(std::vector<SpecularProblem>& per_face) {
   return all;
 }
 
-// Accumulates the Lambert normal equations of every texel and a
+// Faces whose Lambert accumulators (56 bytes per texel) are held at a time:
+// 58 MB at m = 16, instead of 3.9 GB for all texels of a 1M-face object at
+// m = 8. Each texel's sums come from its own face only, in the face's fixed
+// sample order, so the chunks change nothing in the result.
+constexpr size_t kFitChunkFaces = 4096;
+
+struct FitPass {
+  const SampledSession& s;
+  const FitOptions& o;
+  size_t per = 0;            // texels per patch
+  uint32_t keep_below = 0;   // lobe subsample threshold on mix_hash
+  std::vector<SpecularProblem>& per_face;
+};
+
+// Adds the shadow-free samples of `face` to its texels' accumulators
+// (`lambert` starts at the face's first texel) and its lobe subsample.
+Status gather_face(const FitPass& p, size_t f, LambertAccumulator* lambert, ObservationGeometry& geo) {
+  const bool want_specular = p.o.specular != SpecularModel::None;
+  return p.s.samples().visit(f, [&](const CachedSample& c) {
+    if (!c.shadow_free) return;
+    const size_t gi = f * p.per + c.texel;
+    const GridPoint& gp = p.s.grid.points[c.grid];
+    observation_geometry(p.s.geometry.position[gi], p.s.geometry.normal[gi], p.s.setup.view_centres[gp.view],
+                         p.s.setup.lights[c.grid], nullptr, p.o.specular, p.o.fresnel_ior, geo);
+    if (geo.max_cos_incidence > p.o.min_cos_incidence) lambert[c.texel].add(c.diffuse, geo.diffuse_shading);
+    if (!want_specular || geo.specular_terms.empty()) return;
+    if (mix_hash((static_cast<uint64_t>(f) << 32) ^ (static_cast<uint64_t>(c.texel) << 20) ^ c.grid) > p.keep_below)
+      return;
+    add_specular_sample(c, geo, p.per_face[f]);
+  });
+}
+
+// Solves the Lambert normal equations of every texel and gathers a
 // deterministic subsample of lobe observations, from shadow-free samples.
 Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, int threads,
                                 const ProgressFn& progress) {
   FitData fit;
   const size_t faces = s.geometry.atlas.faces;
   const size_t per = s.geometry.atlas.texels_per_patch();
-  fit.lambert.assign(faces * per, {});
-  const SampleStore& samples = s.samples();
-  const double valid = static_cast<double>(std::max<uint64_t>(1, samples.valid_samples()));
+  fit.texels.resize(faces * per);
+  // max(1, n): no division by zero for a store without valid samples.
+  const double valid = static_cast<double>(std::max<uint64_t>(1, s.samples().valid_samples()));
   const double keep_fraction = std::min(1.0, static_cast<double>(o.specular_samples) / valid);
-  const uint32_t keep_below = static_cast<uint32_t>(keep_fraction * 4294967295.0);
   std::vector<SpecularProblem> per_face(faces);
-  const bool want_specular = o.specular != SpecularModel::None;
+  const FitPass pass{s, o, per, static_cast<uint32_t>(keep_fraction * 4294967295.0), per_face};
   ProgressCounter counter(faces, [&progress](size_t d, size_t t) {
     if (progress) progress("fit samples", d, t);
   });
-  WTEX_TRY(wtex::parallel_for_status(
-      faces,
-      [&](size_t b, size_t e) -> Status {
-        ObservationGeometry geo;
-        for (size_t f = b; f < e; ++f) {
-          WTEX_TRY(samples.visit(f, [&](const CachedSample& c) {
-            if (!c.shadow_free) return;
-            const size_t gi = f * per + c.texel;
-            const GridPoint& gp = s.grid.points[c.grid];
-            observation_geometry(s.geometry.position[gi], s.geometry.normal[gi], s.setup.view_centres[gp.view],
-                                 s.setup.lights[c.grid], nullptr, o.specular, o.fresnel_ior, geo);
-            if (geo.max_cos_incidence > o.min_cos_incidence) fit.lambert[gi].add(c.diffuse, geo.diffuse_shading);
-            if (!want_specular || geo.specular_terms.empty()) return;
-            if (mix_hash((static_cast<uint64_t>(f) << 32) ^ (static_cast<uint64_t>(c.texel) << 20) ^ c.grid) > keep_below)
-              return;
-            add_specular_sample(c, geo, per_face[f]);
-          }));
-          counter.add();
-        }
-        return ok_status();
-      },
-      threads));
+  std::vector<LambertAccumulator> lambert;
+  for (size_t first = 0; first < faces; first += kFitChunkFaces) {
+    const size_t last = std::min(faces, first + kFitChunkFaces);
+    lambert.assign((last - first) * per, {});
+    WTEX_TRY(wtex::parallel_for_status(
+        last - first,
+        [&](size_t b, size_t e) -> Status {
+          ObservationGeometry geo;
+          for (size_t f = first + b; f < first + e; ++f) {
+            WTEX_TRY(gather_face(pass, f, lambert.data() + (f - first) * per, geo));
+            counter.add();
+          }
+          return ok_status();
+        },
+        threads));
+    for (size_t i = 0; i < lambert.size(); ++i) fit.texels[first * per + i] = solve_lambert(lambert[i]);
+  }
   counter.finish();
   fit.specular = concatenate(per_face);
   return fit;
@@ -109,13 +135,10 @@ Result<FittedModel> fit_reflection_model(const SampledSession& in, const FitOpti
   model.lobe.eta = o.fresnel_ior;
   auto gathered = gather_fit_data(in, o, threads, progress);
   if (!gathered.ok()) return gathered.error();
-  const FitData& fit = gathered.value();
-  std::vector<LambertTexel> texels(in.geometry.position.size());
+  FitData& fit = gathered.value();
+  std::vector<LambertTexel> texels = std::move(fit.texels);
   std::vector<bool> usable(texels.size());
-  for (size_t i = 0; i < texels.size(); ++i) {
-    texels[i] = solve_lambert(fit.lambert[i]);
-    usable[i] = in.geometry.usable(i);
-  }
+  for (size_t i = 0; i < texels.size(); ++i) usable[i] = in.geometry.usable(i);
   report.albedo_texels_filled = fill_unmeasured_texels(texels, usable, in.geometry.atlas.patch_size);
   model.albedo.resize(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) model.albedo[i] = texels[i].kd;
