@@ -21,5 +21,5 @@ while kill -0 "$pid" 2> /dev/null; do
   sleep 2
 done
 wait "$pid" || { echo "stage_rss.sh: wtex-encode failed:" >&2; tail -3 "$log" >&2; exit 1; }
-awk -F'|' '{ if (!($2 in peak)) order[++n] = $2; if ($1 > peak[$2]) peak[$2] = $1 }
+awk -F'|' '{ s = $2 == "" ? "(start)" : $2; if (!(s in peak)) order[++n] = s; if ($1 > peak[s]) peak[s] = $1 }
            END { for (i = 1; i <= n; ++i) printf "%-28s %.2f GiB\n", order[i], peak[order[i]] / 1048576 }' "$samples"
