@@ -49,7 +49,7 @@ for scene in "${scenes[@]}"; do
   [ -f "$out/$scene-simulate.time" ] && sim=$(time_figures "$out/$scene-simulate.time")
   tag=$scene-m$m-r$ratio-$store
   nice /usr/bin/time -v "$bin/wtex-encode" "$session" -o "$out/$tag.wtex" -m "$m" --ratio "$ratio" \
-    --sample-store "$store" -q --timings "$out/$tag.json" > "$out/$tag.log" 2> "$out/$tag.time"
+    --sample-store "$store" -q --timings "$out/$tag.json" --force > "$out/$tag.log" 2> "$out/$tag.time"
   read -r enc_s enc_gb <<< "$(time_figures "$out/$tag.time")"
   read -r faces samples ratio_got psnr used <<< "$(python3 -c '
 import json, sys

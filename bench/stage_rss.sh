@@ -12,7 +12,7 @@ session=$1 out=$2
 shift 2
 log=$(mktemp) samples=$(mktemp)
 trap 'rm -f "$log" "$samples"' EXIT
-nice "$bin/wtex-encode" "$session" -o "$out" "$@" 2> "$log" > /dev/null &
+nice "$bin/wtex-encode" "$session" -o "$out" --force "$@" 2> "$log" > /dev/null &
 pid=$!
 while kill -0 "$pid" 2> /dev/null; do
   rss=$(awk '/VmRSS/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
