@@ -120,7 +120,10 @@ Result<ByteSplit> solve_byte_split(const ByteSplitProblem& p, int& iterations) {
 std::vector<float> albedo_step_candidates(float fixed_step) {
   if (fixed_step > 0) return {fixed_step};
   std::vector<float> steps;
-  for (float s : {1.f, 2.f, 4.f, 8.f, 16.f, 32.f, 64.f, 128.f}) steps.push_back(s / 255.0f);
+  // Up to about 2 (512/255): at a tight budget a noisy albedo (interreflection,
+  // Monte Carlo noise) still took more than the whole file at 128/255, where
+  // model-only's bisection (steps up to 1) fitted.
+  for (float s : {1.f, 2.f, 4.f, 8.f, 16.f, 32.f, 64.f, 128.f, 256.f, 512.f}) steps.push_back(s / 255.0f);
   return steps;
 }
 

@@ -39,7 +39,7 @@ struct ByteSplit {
 // "impossible budget" (InvalidArgument) when no albedo step fits.
 Result<ByteSplit> solve_byte_split(const ByteSplitProblem& problem, int& iterations);
 
-// The albedo steps the byte split tries, finest first (1/255 … 128/255), or
+// The albedo steps the byte split tries, finest first (1/255 … 512/255), or
 // `fixed_step` alone when it is set (> 0).
 std::vector<float> albedo_step_candidates(float fixed_step);
 
