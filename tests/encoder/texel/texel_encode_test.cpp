@@ -51,7 +51,7 @@ Encoded encode(const fs::path& session, const std::string& name, const std::stri
   Encoded r;
   const fs::path json = scratch() / (name + ".json");
   r.rc = run(wtex_test::program("wtex-encode").string() + " " + session.string() + " -o " +
-                 (scratch() / (name + ".wtex")).string() + " --timings " + json.string() + " -q " + flags,
+                 (scratch() / (name + ".wtex")).string() + " --timings " + json.string() + " -q --force " + flags,
              &r.log);
   if (r.rc == 0) r.report = read_json(json);
   return r;
@@ -61,7 +61,7 @@ nlohmann::json eval(const std::string& name, const fs::path& session, const std:
   const fs::path json = scratch() / (name + ".eval.json");
   std::string log;
   const int rc = run(wtex_test::program("wtex-eval").string() + " " + (scratch() / (name + ".wtex")).string() + " " +
-                         session.string() + " --json " + json.string() + " " + flags,
+                         session.string() + " --json " + json.string() + " --force " + flags,
                      &log);
   EXPECT_EQ(rc, 0) << log;
   return rc == 0 ? read_json(json) : nlohmann::json();
