@@ -91,6 +91,7 @@ class App : public FrameSource {
   void set_mode(DisplayMode m);
   void set_budget(double b);
   void request_screenshot(const std::filesystem::path& path, bool overlay);
+  std::filesystem::path next_free_screenshot_name();
   // The light drag (mouse or script): along the light axes, or without
   // any, a rotation of the rig's lights about the target.
   void move_light(double d_first, double d_second);
@@ -316,6 +317,15 @@ void App::set_axis(const std::string& name, double value) {
 
 void App::request_screenshot(const std::filesystem::path& path, bool overlay) { shot_ = ScreenshotRequest{path, overlay}; }
 
+// The S key never replaces a file (an earlier session's wtex-view-0.png):
+// it takes the next name that does not exist yet.
+std::filesystem::path App::next_free_screenshot_name() {
+  std::filesystem::path p;
+  do p = "wtex-view-" + std::to_string(screenshot_counter_++) + ".png";
+  while (std::filesystem::exists(p));
+  return p;
+}
+
 void App::handle_input(const InputEvents& ev) {
   ImGuiIO& io = ImGui::GetIO();
   const CameraRig* rig = opened_.rig ? &*opened_.rig : nullptr;  // null: a texel container
@@ -364,7 +374,7 @@ void App::handle_input(const InputEvents& ev) {
       continue;
     }
     if (k == GLFW_KEY_S)
-      request_screenshot("wtex-view-" + std::to_string(screenshot_counter_++) + ".png", ev.key_mods[i] & GLFW_MOD_SHIFT);
+      request_screenshot(next_free_screenshot_name(), ev.key_mods[i] & GLFW_MOD_SHIFT);
     else if (camera_key && !rig) st = no_camera("that key");
     else if (k == GLFW_KEY_F) rig->frame(cam_, width_, height_);
     else if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9) st = rig->jump_to_view(cam_, uint32_t(k - GLFW_KEY_0));
