@@ -196,16 +196,21 @@ Status Viewer::set_frame_uniforms(const ViewSetup& view, const std::array<float,
   return renderer_->set_uniforms(u, resolution_scale);
 }
 
+std::optional<SlotPlan> Viewer::residual_plan(const ViewSetup& view, FrameTimings& t) {
+  const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
+  if (!decoder_ || !need_residual) return std::nullopt;
+  SlotPlan plan = slots_.plan(view.weights, visible_blocks(view));
+  t.new_samples = plan.new_samples;
+  return plan;
+}
+
 Result<FrameTimings> Viewer::render(const ViewSetup& view, double resolution_scale) {
   WTEX_TRY(ensure_renderer(view.width, view.height));
   FrameTimings t;
   std::array<float, kResidualSlots> weights{};
-  const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
-  if (decoder_ && need_residual) {
-    const SlotPlan plan = slots_.plan(view.weights, visible_blocks(view));
-    t.new_samples = plan.new_samples;
-    for (const SlotDecode& d : plan.decodes) WTEX_TRY(run_decode(d, t));
-    weights = plan.draw_weights;
+  if (const auto plan = residual_plan(view, t)) {
+    for (const SlotDecode& d : plan->decodes) WTEX_TRY(run_decode(d, t));
+    weights = plan->draw_weights;
   }
   WTEX_TRY(set_frame_uniforms(view, weights, resolution_scale));
   t.resolution_scale = resolution_scale;

@@ -143,6 +143,10 @@ class Viewer {
   Result<double> submit_decode_timed();
   // Prepares `d` and records its dispatch into `cb` (record()).
   Status record_decode(VkCommandBuffer cb, const SlotDecode& d, FrameTimings& t);
+  // The atlas slots' plan for `view` (which samples to decode, the draw
+  // weights), counting its new samples in `t`; none when the frame draws no
+  // residual (no coefficients, or a model-only mode).
+  std::optional<SlotPlan> residual_plan(const ViewSetup& view, FrameTimings& t);
   // The frame's uniforms for `view` with the slots' draw weights.
   Status set_frame_uniforms(const ViewSetup& view, const std::array<float, kResidualSlots>& weights,
                             double resolution_scale);

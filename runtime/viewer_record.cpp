@@ -27,15 +27,12 @@ Result<FrameTimings> Viewer::record(VkCommandBuffer cb, const ViewSetup& view) {
   WTEX_TRY(ensure_renderer(view.width, view.height));
   FrameTimings t;
   std::array<float, kResidualSlots> weights{};
-  const bool need_residual = options_.mode == RenderMode::Full || options_.mode == RenderMode::Residual;
-  if (decoder_ && need_residual) {
-    const SlotPlan plan = slots_.plan(view.weights, visible_blocks(view));
-    t.new_samples = plan.new_samples;
+  if (const auto plan = residual_plan(view, t)) {
     // All but the last decode now, on the queue: the decoder's prepared
     // state (its synthesis row) holds one decode at a time.
-    for (size_t i = 0; i + 1 < plan.decodes.size(); ++i) WTEX_TRY(run_decode(plan.decodes[i], t));
-    if (!plan.decodes.empty()) WTEX_TRY(record_decode(cb, plan.decodes.back(), t));
-    weights = plan.draw_weights;
+    for (size_t i = 0; i + 1 < plan->decodes.size(); ++i) WTEX_TRY(run_decode(plan->decodes[i], t));
+    if (!plan->decodes.empty()) WTEX_TRY(record_decode(cb, plan->decodes.back(), t));
+    weights = plan->draw_weights;
   }
   WTEX_TRY(set_frame_uniforms(view, weights, 1.0));
   renderer_->record(cb);

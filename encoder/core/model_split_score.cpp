@@ -18,19 +18,12 @@ double squared(const glm::vec3& d) {
 }
 
 Status face_errors(const SampledSession& s, const ResidualContext& ctx, size_t face, FaceErrors& out) {
-  const SamplerSetup& su = *ctx.setup;
-  const size_t base = face * su.geometry->atlas.texels_per_patch();
   ObservationGeometry g;
   return s.samples().visit(face, [&](const CachedSample& cs) {
-    const size_t gi = base + cs.texel;
-    const GridPoint& gp = su.grid->points[cs.grid];
-    observation_geometry(su.geometry->position[gi], su.geometry->normal[gi], su.view_centres[gp.view],
-                         su.lights[cs.grid], nullptr, ctx.lobe.model, ctx.lobe.eta, g);
-    const glm::vec3 diffuse = (*ctx.albedo)[gi] * g.diffuse_shading;
-    const glm::vec3 specular = evaluate_specular(ctx.lobe, g);
-    out[0] += squared(diffuse + specular - cs.total());
-    out[1] += squared(diffuse - cs.diffuse);
-    out[2] += squared(specular - cs.specular);
+    const ModelParts m = model_parts_at(ctx, face, cs, g);
+    out[0] += squared(m.diffuse + m.specular - cs.total());
+    out[1] += squared(m.diffuse - cs.diffuse);
+    out[2] += squared(m.specular - cs.specular);
   });
 }
 

@@ -6,13 +6,18 @@
 
 namespace wtex::encoder {
 
-glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
+ModelParts model_parts_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
   const SamplerSetup& su = *ctx.setup;
   const size_t gi = face * su.geometry->atlas.texels_per_patch() + s.texel;
   const GridPoint& gp = su.grid->points[s.grid];
   observation_geometry(su.geometry->position[gi], su.geometry->normal[gi], su.view_centres[gp.view],
                        su.lights[s.grid], nullptr, ctx.lobe.model, ctx.lobe.eta, g);
-  return evaluate_reflection((*ctx.albedo)[gi], ctx.lobe, g);
+  return {(*ctx.albedo)[gi] * g.diffuse_shading, evaluate_specular(ctx.lobe, g)};
+}
+
+glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
+  const ModelParts p = model_parts_at(ctx, face, s, g);
+  return p.diffuse + p.specular;  // evaluate_reflection's sum
 }
 
 void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,

@@ -39,6 +39,13 @@ Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples,
 void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
                      const ChannelBlocks& blocks, std::vector<uint8_t>& present);
 
+// The model's two terms at one cached sample: K_d ⊙ S and the lobe.
+struct ModelParts {
+  glm::vec3 diffuse{0.0f};
+  glm::vec3 specular{0.0f};
+};
+ModelParts model_parts_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& scratch);
+
 // The model prediction I_reflect at one cached sample (for evaluation).
 glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& scratch);
 

@@ -1,7 +1,7 @@
 // The captured photograph a window frame at a captured view can be compared
 // with (--session): as wtex-eval's image-space score sees the input, the
 // diffuse plus specular light separated from the grid point's polarizer
-// images (encoder::PolarizerSeparator, I_d + I_s), linear RGB at the
+// images (encoder::CaptureGrid's point and separator, I_d + I_s), linear RGB at the
 // capture size. (wtex-eval also leaves saturated pixels out; this does not.)
 #pragma once
 
