@@ -94,6 +94,10 @@ static int run_tool(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--size-tolerance", o.search.size_tolerance, "compact --ratio: allowed relative miss of raw / R")
       ->capture_default_str();
+  app.add_option("--compact-step", o.search.compact_step_factor,
+                 "compact: residual quantization step as a multiple of the selection threshold, in (0, 2] "
+                 "(docs/results.md, \"Quantization step\")")
+      ->capture_default_str();
   app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m")->capture_default_str();
   app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
   app.add_option("--levels", o.transform.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();

@@ -36,7 +36,7 @@ Status check_common(const EncodeOptions& o) {
   if (!(o.search.psnr_tolerance_db > 0 && o.search.psnr_tolerance_db < 100))
     return invalid("--psnr-tolerance must be in (0, 100) dB");
   if (!(o.search.compact_step_factor > 0 && o.search.compact_step_factor <= 2))
-    return invalid("the compact step factor must be in (0, 2]");
+    return invalid("--compact-step must be in (0, 2]");
   if (o.fit.iterations < 0) return invalid("--fit-iterations must be >= 0");
   if (o.threads < 0) return invalid("--threads must be >= 0 (0: all cores)");
   return ok_status();

@@ -38,6 +38,8 @@ TEST(Validate, RefusesEveryInvalidCombinationByName) {
       {"--albedo-step", [](EncodeOptions& o) { o.search.albedo_step = -0.1f; }},
       {"--size-tolerance", [](EncodeOptions& o) { o.search.size_tolerance = 0; }},
       {"--psnr-tolerance", [](EncodeOptions& o) { o.search.psnr_tolerance_db = 0; }},
+      {"--compact-step must be in (0, 2]", [](EncodeOptions& o) { o.search.compact_step_factor = 0; }},
+      {"--compact-step must be in (0, 2]", [](EncodeOptions& o) { o.search.compact_step_factor = 2.5; }},
       {"--threads", [](EncodeOptions& o) { o.threads = -1; }},
       {"model-only stores no coefficients",
        [](EncodeOptions& o) {
