@@ -11,7 +11,7 @@ namespace wtex::encoder {
 
 struct CoefficientCoding {
   Quantization quantization = Quantization::Compact;
-  double step_factor = 1.0;  // compact step = factor × selection threshold
+  double step_factor = 1.5;  // compact step = factor × selection threshold (BudgetSearchOptions)
 
   // A fixed multiple of the threshold, so that a kept coefficient never
   // rounds to zero for factors <= 2. A zero threshold (keep all) or an

@@ -71,9 +71,13 @@ struct BudgetSearchOptions {
   double size_tolerance = 0.03;    // --ratio: container bytes within this share of raw / R
   // Compact storage: albedo quantization step (albedo units; 0 = chosen by
   // the byte split for --ratio, kDefaultAlbedoStep otherwise), and the
-  // residual quantization step as a multiple of the selection threshold.
+  // residual quantization step as a multiple of the selection threshold:
+  // 1.5 reconstructs the smallest kept magnitudes (the threshold t up to
+  // 2.25 t) at 1.5 t, inside their range instead of at its edge, and its
+  // larger step costs fewer bits per value (docs/results.md, "Quantization
+  // step": +0.3 dB on fish at 20:1 against 1.0 at matched bytes).
   float albedo_step = 0.0f;
-  double compact_step_factor = 1.0;
+  double compact_step_factor = 1.5;
 };
 
 struct EncodeOptions {
