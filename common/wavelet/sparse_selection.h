@@ -32,6 +32,12 @@ class MagnitudeHistogram {
   template <typename T>
   Status add(std::span<const T> coeffs);
   void merge(const MagnitudeHistogram& other);
+  // Adds one bin's figures, as merge() adds another histogram's (a histogram
+  // rebuilt from its nonzero bins, sent between processes).
+  void add_bin(int bin, uint64_t count, double energy) {
+    counts_[static_cast<size_t>(bin)] += count;
+    energy_[static_cast<size_t>(bin)] += energy;
+  }
 
   uint64_t count(int bin) const { return counts_[static_cast<size_t>(bin)]; }
   double energy(int bin) const { return energy_[static_cast<size_t>(bin)]; }

@@ -25,6 +25,8 @@ add_library(wtex_encoder_core STATIC
   residual_blocks.cpp
   block_transform.cpp
   coefficient_passes.cpp
+  pass_gathering.cpp
+  cluster.cpp
   container_assembly.cpp
   encode_options.cpp
   encode_report.cpp

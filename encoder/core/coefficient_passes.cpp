@@ -9,6 +9,7 @@
 
 #include "common/core/parallel.h"
 #include "common/core/progress_bar.h"
+#include "encoder/core/pass_gathering.h"
 #include "encoder/core/texel_coefficients.h"
 
 namespace wtex::encoder {
@@ -78,10 +79,16 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
   return ok_status();
 }
 
-// Every face of the pass.
+// The faces this process passes over: its share, or every face.
+FaceShare own_faces(const PassContext& ctx) {
+  return ctx.cluster ? ctx.share : FaceShare{0, ctx.samples->face_count()};
+}
+
+// Every face of the pass (of this process's share).
 Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, bool body_reads_block) {
-  ProgressCounter progress(ctx.samples->face_count(), ctx.progress);
-  WTEX_TRY(for_each_channel_block(ctx, body, body_reads_block, 0, ctx.samples->face_count(), progress));
+  const FaceShare share = own_faces(ctx);
+  ProgressCounter progress(share.count(), ctx.progress);
+  WTEX_TRY(for_each_channel_block(ctx, body, body_reads_block, share.first, share.last, progress));
   progress.finish();
   return ok_status();
 }
@@ -93,34 +100,46 @@ constexpr size_t kHistogramChunkFaces = 1024;
 }  // namespace
 
 Result<wavelet::MagnitudeHistogram> histogram_pass(const PassContext& ctx) {
-  wavelet::MagnitudeHistogram total;
-  const size_t faces = ctx.samples->face_count();
-  ProgressCounter progress(faces, ctx.progress);
-  for (size_t first = 0; first < faces; first += kHistogramChunkFaces) {
-    const size_t last = std::min(faces, first + kHistogramChunkFaces);
+  const FaceShare share = own_faces(ctx);
+  // One histogram per group of kShareGroupFaces faces (shares start at group
+  // boundaries), each the merge of its faces in face order; the total is the
+  // merge of the groups in order. The same sums for any thread and process
+  // count.
+  const size_t first_group = share.first / kShareGroupFaces;
+  std::vector<wavelet::MagnitudeHistogram> groups((share.count() + kShareGroupFaces - 1) / kShareGroupFaces);
+  ProgressCounter progress(share.count(), ctx.progress);
+  for (size_t first = share.first; first < share.last; first += kHistogramChunkFaces) {
+    const size_t last = std::min(share.last, first + kHistogramChunkFaces);
     std::vector<wavelet::MagnitudeHistogram> per_face(last - first);
     WTEX_TRY(for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
                                              Tensor<float>& coeffs) -> Status {
       return per_face[f - first].add(std::span<const float>(coeffs.data(), coeffs.size()));
     }, false, first, last, progress));
-    // Merged in face order, chunk after chunk: the same sums as one merge
-    // of every face, independent of thread scheduling.
-    for (const auto& h : per_face) total.merge(h);
+    for (size_t f = first; f < last; ++f) groups[f / kShareGroupFaces - first_group].merge(per_face[f - first]);
   }
   progress.finish();
+  if (ctx.cluster) {
+    auto all = gather_histograms(*ctx.cluster, groups);
+    if (!all.ok()) return all.error();
+    groups = std::move(all.value());
+  }
+  wavelet::MagnitudeHistogram total;
+  for (const auto& g : groups) total.merge(g);
   return total;
 }
 
 Result<std::vector<double>> collect_bin_pass(const PassContext& ctx, int bin) {
-  std::vector<std::vector<double>> per_face(ctx.samples->face_count());
+  const FaceShare share = own_faces(ctx);
+  std::vector<std::vector<double>> per_face(share.count());
   Status st = for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
                                               Tensor<float>& coeffs) -> Status {
-    wavelet::collect_bin(std::span<const float>(coeffs.data(), coeffs.size()), bin, per_face[f]);
+    wavelet::collect_bin(std::span<const float>(coeffs.data(), coeffs.size()), bin, per_face[f - share.first]);
     return ok_status();
   }, false);
   if (!st.ok()) return st.error();
   std::vector<double> all;
   for (auto& v : per_face) all.insert(all.end(), v.begin(), v.end());
+  if (ctx.cluster) return allgather_values(*ctx.cluster, all, "bin magnitudes");
   return all;
 }
 
@@ -175,13 +194,6 @@ void store_entries(Tensor<float>& t, Quantization q, double step, const containe
   }
 }
 
-// Per-face sums of one apply pass, merged in face order at the end.
-struct FaceErrors {
-  wavelet::SelectionStats stats;
-  double squared_error = 0, energy = 0;
-  uint64_t values = 0;
-};
-
 }  // namespace
 
 Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantization q, double step) {
@@ -193,6 +205,7 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
   ApplyResult out;
   out.blocks.resize(faces * 3);
   std::vector<FaceErrors> per_face(faces);
+  const FaceShare share = own_faces(ctx);
   Status st = for_each_channel_block(ctx, [&](size_t f, uint32_t c, const std::vector<float>& block,
                                               const std::vector<uint8_t>& present, Tensor<float>& t) -> Status {
     FaceErrors& fe = per_face[f];
@@ -229,6 +242,7 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
     return ok_status();
   }, true);
   if (!st.ok()) return st.error();
+  if (ctx.cluster) WTEX_TRY(gather_applied(*ctx.cluster, share, per_face, out.blocks));
   for (const FaceErrors& fe : per_face) {
     out.stats.merge(fe.stats);
     out.valid_squared_error += fe.squared_error;

@@ -12,6 +12,7 @@
 #include "common/container/coefficients_section.h"
 #include "common/wavelet/sparse_selection.h"
 #include "encoder/core/block_transform.h"
+#include "encoder/core/cluster.h"
 #include "encoder/core/residual_blocks.h"
 
 namespace wtex::encoder {
@@ -26,6 +27,10 @@ struct PassContext {
   // and the apply pass's error follows from Parseval.
   const TexelCoefficients* direct = nullptr;
   const BlockTransform* transform = nullptr;
+  // With several processes (cluster.h): each passes over its share of the
+  // faces and the per-face results are gathered to every process.
+  const Cluster* cluster = nullptr;
+  FaceShare share;
   int threads = 0;
   std::function<void(size_t done, size_t total)> progress;  // from any thread, one call at a time
 };

@@ -49,6 +49,39 @@ SpecularProblem concatenate(std::vector<SpecularProblem>& per_face) {
   return all;
 }
 
+// With several processes: every process's solved texels and lobe samples,
+// in face order, on every process (cluster.h), so that the fill and the lobe
+// fit see what one process would.
+Status gather_fit_shares(const Cluster& cluster, const FaceShare& share, size_t per, FitData& fit) {
+  const std::vector<LambertTexel> mine(fit.texels.begin() + static_cast<std::ptrdiff_t>(share.first * per),
+                                       fit.texels.begin() + static_cast<std::ptrdiff_t>(share.last * per));
+  auto texels = allgather_values(cluster, mine, "albedo texels");
+  if (!texels.ok()) return texels.error();
+  if (texels->size() != fit.texels.size())
+    return make_error(ErrorCode::InvalidData, "the processes' shares do not cover the texels");
+  fit.texels = std::move(texels.value());
+  auto samples = allgather_values(cluster, fit.specular.samples, "lobe samples");
+  if (!samples.ok()) return samples.error();
+  auto terms = allgather_values(cluster, fit.specular.terms, "lobe terms");
+  if (!terms.ok()) return terms.error();
+  const std::vector<uint64_t> mine_counts{fit.specular.samples.size(), fit.specular.terms.size()};
+  auto counts = allgather_values(cluster, mine_counts, "lobe counts");
+  if (!counts.ok()) return counts.error();
+  // Each process numbered its terms from 0: shift them past the earlier
+  // processes' terms, as concatenate() does per face.
+  uint64_t base = 0;
+  size_t at = 0;
+  for (size_t r = 0; r + 1 < counts->size(); r += 2) {
+    const uint64_t n = (*counts)[r];
+    for (size_t i = at; i < at + n; ++i) (*samples)[i].first_term += static_cast<uint32_t>(base);
+    base += (*counts)[r + 1];
+    at += n;
+  }
+  fit.specular.samples = std::move(samples.value());
+  fit.specular.terms = std::move(terms.value());
+  return ok_status();
+}
+
 // Faces whose Lambert accumulators (56 bytes per texel) are held at a time:
 // 58 MB at m = 16, instead of 3.9 GB for all texels of a 1M-face object at
 // m = 8. Each texel's sums come from its own face only, in the face's fixed
@@ -94,12 +127,13 @@ Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, in
   const double keep_fraction = std::min(1.0, static_cast<double>(o.specular_samples) / valid);
   std::vector<SpecularProblem> per_face(faces);
   const FitPass pass{s, o, per, static_cast<uint32_t>(keep_fraction * 4294967295.0), per_face};
-  ProgressCounter counter(faces, [&progress](size_t d, size_t t) {
+  const FaceShare share = s.own_faces();
+  ProgressCounter counter(share.count(), [&progress](size_t d, size_t t) {
     if (progress) progress("fit samples", d, t);
   });
   std::vector<LambertAccumulator> lambert;
-  for (size_t first = 0; first < faces; first += kFitChunkFaces) {
-    const size_t last = std::min(faces, first + kFitChunkFaces);
+  for (size_t first = share.first; first < share.last; first += kFitChunkFaces) {
+    const size_t last = std::min(share.last, first + kFitChunkFaces);
     lambert.assign((last - first) * per, {});
     WTEX_TRY(wtex::parallel_for_status(
         last - first,
@@ -116,6 +150,7 @@ Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, in
   }
   counter.finish();
   fit.specular = concatenate(per_face);
+  if (s.cluster) WTEX_TRY(gather_fit_shares(*s.cluster, share, per, fit));
   return fit;
 }
 

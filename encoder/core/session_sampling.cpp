@@ -12,6 +12,7 @@
 #include "common/session/session_io.h"
 #include "encoder/core/disk_sample_store.h"
 #include "encoder/core/shadow_masks.h"
+#include "encoder/core/shard_sample_store.h"
 #include "encoder/core/texel_session.h"
 #include "common/raycast/raycaster.h"
 
@@ -79,8 +80,8 @@ Status open_sample_store(SampledSession& s, const SamplingOptions& o) {
   return ok_status();
 }
 
-// Samples every face into the disk store when there is one, else the cache;
-// returns the number of valid samples per grid point.
+// Samples the faces of this process's share into the disk store when there
+// is one, else the cache; returns the number of valid samples per grid point.
 Result<std::vector<uint64_t>> sample_faces(SampledSession& s, const SamplingOptions& o, int threads,
                                            const StageProgress& progress) {
   const size_t faces = s.geometry.atlas.faces;
@@ -89,14 +90,15 @@ Result<std::vector<uint64_t>> sample_faces(SampledSession& s, const SamplingOpti
   SamplerCounters counters;
   std::mutex merge;
   std::vector<uint64_t> per_point(s.grid.size(), 0);
-  ProgressCounter sampled(faces, stage_reporter(progress, "sample+separate"));
+  const FaceShare share = s.share;
+  ProgressCounter sampled(share.count(), stage_reporter(progress, "sample+separate"));
   WTEX_TRY(wtex::parallel_for_status(
-      faces,
+      share.count(),
       [&](size_t b, size_t e) -> Status {
         FaceSamples fs;
         std::vector<CachedSample> slot;
         std::vector<uint64_t> seen(s.grid.size(), 0);
-        for (size_t f = b; f < e; ++f) {
+        for (size_t f = share.first + b; f < share.first + e; ++f) {
           sample_face(s.setup, f, o.shadow_test, fs, counters);
           std::vector<CachedSample>& out = disk ? slot : s.cache.faces[f];
           cache_face_samples(fs, out);
@@ -114,6 +116,44 @@ Result<std::vector<uint64_t>> sample_faces(SampledSession& s, const SamplingOpti
   s.stats.saturated_samples = counters.saturated_samples;
   s.stats.depth_edge_samples = counters.depth_edge_samples;
   return per_point;
+}
+
+// How many grid points each face is turned towards: the share's estimate
+// of its valid samples, before any is taken.
+std::vector<uint64_t> face_weights(const SampledSession& s) {
+  std::vector<uint64_t> points_per_view(s.setup.view_centres.size(), 0);
+  for (const GridPoint& g : s.grid.points) ++points_per_view[g.view];
+  std::vector<uint64_t> w(s.geometry.atlas.faces, 0);
+  for (size_t f = 0; f < w.size(); ++f) {
+    const glm::vec3 c = (s.mesh.positions[s.mesh.indices[3 * f]] + s.mesh.positions[s.mesh.indices[3 * f + 1]] +
+                         s.mesh.positions[s.mesh.indices[3 * f + 2]]) / 3.0f;
+    for (size_t v = 0; v < points_per_view.size(); ++v)
+      if (glm::dot(s.geometry.face_normal[f], s.setup.view_centres[v] - c) > 0) w[f] += points_per_view[v];
+  }
+  return w;
+}
+
+// After sampling with several processes: every process's face flags, valid
+// samples and counters, and the per-point counts summed over them.
+Status gather_shares(SampledSession& s, std::vector<uint64_t>& per_point) {
+  const Cluster& cluster = *s.cluster;
+  const SampleStore& local = s.samples();
+  std::vector<uint8_t> mine(s.share.count());
+  for (size_t f = s.share.first; f < s.share.last; ++f) mine[f - s.share.first] = local.face_observed(f) ? 1 : 0;
+  auto observed = allgather_values(cluster, mine, "observed faces");
+  if (!observed.ok()) return observed.error();
+  if (observed->size() != s.geometry.atlas.faces)
+    return make_error(ErrorCode::InvalidData, "the processes' shares do not cover the faces");
+  auto points = allreduce_sum(cluster, per_point, "samples per grid point");
+  if (!points.ok()) return points.error();
+  per_point = std::move(points.value());
+  auto sums = allreduce_sum(cluster, {local.valid_samples(), s.stats.saturated_samples, s.stats.depth_edge_samples},
+                            "sample counts");
+  if (!sums.ok()) return sums.error();
+  s.stats.saturated_samples = (*sums)[1];
+  s.stats.depth_edge_samples = (*sums)[2];
+  s.shard = std::make_unique<ShardSampleStore>(local, std::move(observed.value()), (*sums)[0]);
+  return ok_status();
 }
 
 Status check_every_point_sees(const SampledSession& s, const fs::path& dir, const std::vector<uint64_t>& per_point) {
@@ -134,9 +174,10 @@ Status check_every_point_sees(const SampledSession& s, const fs::path& dir, cons
 }  // namespace
 
 Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, const SamplingOptions& o, int threads,
-                                                       const StageProgress& progress) {
+                                                       const StageProgress& progress, const Cluster* cluster) {
   auto out = std::make_unique<SampledSession>();
   SampledSession& s = *out;
+  if (cluster && cluster->size() > 1) s.cluster = cluster;
   auto t0 = std::chrono::steady_clock::now();
   auto loaded = load_session(dir);
   if (!loaded.ok()) return loaded.error();
@@ -148,6 +189,9 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
     s.session = std::move(kept.value());
   }
   if (s.session.kind == SessionKind::Texel) {
+    if (s.cluster)
+      return make_error(ErrorCode::Unsupported, json_path + ": a texel session is encoded by one process, not " +
+                                                    std::to_string(s.cluster->size()) + " (run it without mpirun)");
     WTEX_TRY(prepare_texel_session(s, o, threads));
     s.stats.load_seconds = seconds_since(t0);
     if (progress) progress("sample+separate", 1, 1);
@@ -206,8 +250,11 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   if (progress) progress("depth+shadow maps", 1, 1);
 
   t0 = std::chrono::steady_clock::now();
+  s.share = {0, s.geometry.atlas.faces};
+  if (s.cluster) s.share = share_faces(face_weights(s), s.cluster->size())[static_cast<size_t>(s.cluster->rank())];
   auto per_point = sample_faces(s, o, threads, progress);
   if (!per_point.ok()) return per_point.error();
+  if (s.cluster) WTEX_TRY(gather_shares(s, per_point.value()));
   s.stats.sample_seconds = seconds_since(t0);
   WTEX_TRY(check_every_point_sees(s, dir, per_point.value()));
   return out;

@@ -14,6 +14,7 @@
 #include "common/mesh/mesh.h"
 #include "common/session/session.h"
 #include "encoder/core/capture_grid.h"
+#include "encoder/core/cluster.h"
 #include "encoder/core/depth_map.h"
 #include "encoder/core/disk_sample_store.h"
 #include "encoder/core/holdout.h"
@@ -50,8 +51,16 @@ struct SampledSession {
   SampleCache cache;                          // image sessions: every valid sample in memory…
   std::unique_ptr<DiskSampleStore> sample_file;  // …or in a temporary file
   std::unique_ptr<SampleStore> texel_stream;  // texel sessions: the tensor file, streamed
+  // With more than one process (cluster.h): this process's faces, and its
+  // samples seen with every process's face flags and sample count.
+  const Cluster* cluster = nullptr;  // null: one process
+  FaceShare share;                   // every face with one process
+  std::unique_ptr<SampleStore> shard;
+  // The faces whose samples this process holds.
+  FaceShare own_faces() const { return cluster ? share : FaceShare{0, samples().face_count()}; }
   // Where the stages read the samples from.
   const SampleStore& samples() const {
+    if (shard) return *shard;
     if (texel_stream) return *texel_stream;
     if (sample_file) return *sample_file;
     return cache;
@@ -70,7 +79,10 @@ using StageProgress = std::function<void(const std::string& stage, size_t done, 
 // or damaged image, a size that does not match the camera, a view that sees
 // no texel, a session that is not an image session.
 // `threads`: worker threads (0: all cores).
+// With a `cluster` of more than one process, each samples only its share
+// of the faces (balanced by the grid points each face is turned towards).
 Result<std::unique_ptr<SampledSession>> sample_session(const std::filesystem::path& dir, const SamplingOptions& options,
-                                                       int threads, const StageProgress& progress = {});
+                                                       int threads, const StageProgress& progress = {},
+                                                       const Cluster* cluster = nullptr);
 
 }  // namespace wtex::encoder

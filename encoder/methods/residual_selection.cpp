@@ -85,6 +85,8 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   passes.residual = &rctx;
   passes.samples = &in.samples();
   passes.transform = job.transform;
+  passes.cluster = in.cluster;
+  passes.share = in.own_faces();
   passes.threads = job.options->threads;
   // Each pass over the faces is one progress line, named by the stage it
   // serves; the budget search of select+quantize runs several, numbered.

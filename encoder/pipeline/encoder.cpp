@@ -62,16 +62,36 @@ Result<EncodeReport> encode_sampled(const SampledSession& in, const fs::path& ou
   auto file = method->select_residual(ctx, model.value(), std::move(parameters.value()));
   if (!file.ok()) return file.error();
   WTEX_TRY(method->write(ctx, file.value(), output));
+  // The others wait for rank 0's write: its failure is theirs.
+  if (in.cluster) {
+    auto written = in.cluster->allgather({}, "the written file");
+    if (!written.ok()) return written.error();
+  }
   return report;
 }
 
+namespace {
+
+// What several processes can encode: the wavelet-texture method, whose
+// passes gather their per-face results (cluster.h).
+Status check_distributable(const EncodeOptions& o, const Cluster* cluster) {
+  if (!cluster || cluster->size() == 1 || o.method == MethodId::WaveletTexture) return ok_status();
+  return make_error(ErrorCode::Unsupported, std::string("--method ") + method_name(o.method) +
+                                                " runs in one process; under mpirun (" +
+                                                std::to_string(cluster->size()) +
+                                                " processes) only wavelet-texture is distributed");
+}
+
+}  // namespace
+
 Result<EncodeReport> encode_session(const fs::path& session_dir, const fs::path& output, const EncodeOptions& o,
-                                    const EncodeObserver& observer) {
+                                    const EncodeObserver& observer, const Cluster* cluster) {
   // What can be checked without the session, before loading it: a wrong
   // option or output path then fails at once, not after the sampling.
   WTEX_TRY(validate(o));
+  WTEX_TRY(check_distributable(o, cluster));
   WTEX_TRY(check_output_file(output));
-  auto sampled = sample_session(session_dir, sampling_options(o), o.threads, observer.progress);
+  auto sampled = sample_session(session_dir, sampling_options(o), o.threads, observer.progress, cluster);
   if (!sampled.ok()) return sampled.error();
   // The images, depth maps and shadow masks are not needed after sampling
   // (only wtex-eval's image-space score reads the depth maps again): 1.4 GB

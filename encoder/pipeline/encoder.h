@@ -25,8 +25,12 @@ Result<EncodeReport> encode_sampled(const SampledSession& session, const std::fi
                                     const EncodeOptions& options, const EncodeObserver& observer = {});
 
 // Validates the options and the output path, samples the session folder and
-// encodes it into `output` (atomically, as encode_sampled).
+// encodes it into `output` (atomically, as encode_sampled). With a `cluster`
+// of several processes (cluster.h, docs/scale.md) each samples and passes
+// over its share of the faces, rank 0 writes the file, and every process
+// returns only once it is written (or the error every process agreed on).
 Result<EncodeReport> encode_session(const std::filesystem::path& session_dir, const std::filesystem::path& output,
-                                    const EncodeOptions& options, const EncodeObserver& observer = {});
+                                    const EncodeOptions& options, const EncodeObserver& observer = {},
+                                    const Cluster* cluster = nullptr);
 
 }  // namespace wtex::encoder
