@@ -15,11 +15,15 @@
 #include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
 #include "encoder/pipeline/encoder.h"
+#ifdef WTEX_HAVE_MPI
+#include "encoder/encode/mpi_cluster.h"
+#endif
 
 namespace {
 
-void print_report(const wtex::encoder::EncodeReport& r) {
+void print_report(const wtex::encoder::EncodeReport& r, int processes) {
   std::printf("method            %s (storage %s)\n", r.method.c_str(), r.storage.c_str());
+  if (processes > 1) std::printf("processes         %d (MPI; each sampled its share of the faces)\n", processes);
   std::printf("faces             %zu, grid points %zu, valid texel samples %llu\n", r.faces, r.grid_points,
               static_cast<unsigned long long>(r.valid_samples));
   if (r.sample_store == "disk")
@@ -49,9 +53,42 @@ void print_report(const wtex::encoder::EncodeReport& r) {
   std::printf("  %-26s %8.3f s\n", "total", total);
 }
 
+// Rank 0's collectives against the encode's own wall time.
+void print_collectives(const wtex::encoder::CollectiveStats& cs, const wtex::encoder::EncodeReport& r) {
+  double total = 0;
+  for (const auto& s : r.stages) total += s.seconds;
+  // total > 0 for any encode that ran its stages; the guard keeps 0 / 0 out.
+  const double share = total > 0 ? 100.0 * cs.seconds / total : 0.0;
+  std::printf("collectives       %llu on rank 0: %.2f MB sent, %.2f MB received, %.3f s (%.1f%% of the stages, "
+              "waiting for slower processes included)\n",
+              static_cast<unsigned long long>(cs.calls), static_cast<double>(cs.bytes_sent) / 1e6,
+              static_cast<double>(cs.bytes_received) / 1e6, cs.seconds, share);
+}
+
 }  // namespace
 
+// Under mpirun or srun: the launch's processes, else none (one process).
+static wtex::Result<std::unique_ptr<wtex::encoder::Cluster>> start_cluster(int* argc, char*** argv) {
+#ifdef WTEX_HAVE_MPI
+  if (wtex::encoder::launched_by_mpi()) {
+    auto c = wtex::encoder::MpiCluster::start(argc, argv);
+    if (!c.ok()) return c.error();
+    return std::unique_ptr<wtex::encoder::Cluster>(std::move(c.value()));
+  }
+#else
+  (void)argc;
+  (void)argv;
+#endif
+  return std::unique_ptr<wtex::encoder::Cluster>();
+}
+
 static int run_tool(int argc, char** argv) {
+  auto started = start_cluster(&argc, &argv);
+  if (!started.ok()) return wtex::cli::fail("wtex-encode", started.error().message());
+  const std::unique_ptr<wtex::encoder::Cluster> cluster = std::move(started.value());
+  // Rank 0 alone prints progress, the report and errors, and writes files.
+  const bool lead = !cluster || cluster->rank() == 0;
+  const int processes = cluster ? cluster->size() : 1;
   CLI::App app{"wtex-encode: compress a capture session into a .wtex container (Wavelet-Texture method)."};
   std::string session_dir, output, timings, method = "wavelet-texture", storage = "compact", wavelet = "db2",
                                             padding = "zero", specular = "torrance-sparrow",
@@ -123,9 +160,9 @@ static int run_tool(int argc, char** argv) {
   wtex::cli::add_force(app, force, "replace the output and --timings files if they exist");
   wtex::cli::add_verbosity(app, verbosity, "no progress output", "print every step of the budget search on stderr");
   if (auto rc = wtex::cli::parse(app, "wtex-encode", argc, argv)) return *rc;
-  wtex::cli::announce(verbosity, "wtex-encode", o.threads);
+  if (lead) wtex::cli::announce(verbosity, "wtex-encode", o.threads);
 
-  auto fail = [](const std::string& msg) { return wtex::cli::fail("wtex-encode", msg); };
+  auto fail = [lead](const std::string& msg) { return lead ? wtex::cli::fail("wtex-encode", msg) : 1; };
   // The outputs' paths, before minutes of work.
   for (const std::string& out : {output, timings})
     if (!out.empty())
@@ -163,16 +200,32 @@ static int run_tool(int argc, char** argv) {
 
   // Ctrl-C or a kill during the encode: the staged container is removed.
   wtex::cli::install_interrupt_cleanup("wtex-encode");
-  wtex::ProgressBar bar(stderr, !verbosity.quiet);
+  wtex::ProgressBar bar(stderr, !verbosity.quiet && lead);
   wtex::encoder::EncodeObserver observer;
   observer.progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
-  if (verbosity.verbose) observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  auto report = wtex::encoder::encode_session(session_dir, output, o, observer);
+  if (verbosity.verbose && lead)
+    observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  auto report = wtex::encoder::encode_session(session_dir, output, o, observer, cluster.get());
   bar.finish();
-  if (!report.ok()) return fail(report.error().message());
-  print_report(report.value());
+  if (!report.ok()) {
+    wtex::Error e = report.error();
+    // A failure of this process alone: the others learn of it in their
+    // next collective, and every process returns the same error.
+    if (cluster && !cluster->agreed(e)) e = cluster->fail(e);
+    return fail(e.message());
+  }
+  if (!lead) return 0;
+  print_report(report.value(), processes);
+  const wtex::encoder::CollectiveStats cs = cluster ? cluster->stats() : wtex::encoder::CollectiveStats{};
+  if (processes > 1) print_collectives(cs, report.value());
   if (!timings.empty()) {
     nlohmann::json j = report->to_json();
+    if (processes > 1)
+      j["mpi"] = {{"processes", processes},
+                  {"collectives", cs.calls},
+                  {"bytes_sent", cs.bytes_sent},
+                  {"bytes_received", cs.bytes_received},
+                  {"collective_seconds", cs.seconds}};
     wtex::cli::stamp_json(j, "wtex-encode-timings", 1, "wtex-encode");
     auto s = wtex::write_file_atomic(timings, j.dump(2) + "\n");
     if (!s.ok()) return fail(s.error().message());
