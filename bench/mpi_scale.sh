@@ -26,7 +26,9 @@ for run in $runs; do
     launch=()
   else
     threads=$(( cores / run > 0 ? cores / run : 1 ))
-    launch=(mpirun -np "$run" --oversubscribe --mca btl self,vader)
+    # --bind-to none: OpenMPI binds each of up to 2 processes to one core by
+    # default, which would put all of a process's threads on that core.
+    launch=(mpirun -np "$run" --bind-to none --oversubscribe --mca btl self,vader)
   fi
   start=$(date +%s.%N)
   "${launch[@]}" sh -c '/usr/bin/time -v -o "$0.${OMPI_COMM_WORLD_RANK:-0}" "$@"' "$tmp/$run.time" \
