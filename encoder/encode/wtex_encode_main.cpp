@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -66,6 +67,23 @@ void print_collectives(const wtex::encoder::CollectiveStats& cs, const wtex::enc
 }
 
 }  // namespace
+
+// encode_session, with host memory running out in one process of several
+// an error like any other: it must reach the others through a collective
+// (an exception would unwind into MPI_Finalize while they wait). One
+// process leaves std::bad_alloc to guarded_main, which adds its hint.
+static wtex::Result<wtex::encoder::EncodeReport> encode_guarded(const std::string& session_dir,
+                                                                const std::string& output,
+                                                                const wtex::encoder::EncodeOptions& o,
+                                                                const wtex::encoder::EncodeObserver& observer,
+                                                                const wtex::encoder::Cluster* cluster) {
+  if (!cluster) return wtex::encoder::encode_session(session_dir, output, o, observer);
+  try {
+    return wtex::encoder::encode_session(session_dir, output, o, observer, cluster);
+  } catch (const std::bad_alloc&) {
+    return wtex::make_error(wtex::ErrorCode::OutOfMemory, "out of host memory (std::bad_alloc) in this process");
+  }
+}
 
 // Under mpirun or srun: the launch's processes, else none (one process).
 static wtex::Result<std::unique_ptr<wtex::encoder::Cluster>> start_cluster(int* argc, char*** argv) {
@@ -205,7 +223,7 @@ static int run_tool(int argc, char** argv) {
   observer.progress = [&](const std::string& stage, size_t done, size_t total) { bar.update(stage, done, total); };
   if (verbosity.verbose && lead)
     observer.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  auto report = wtex::encoder::encode_session(session_dir, output, o, observer, cluster.get());
+  auto report = encode_guarded(session_dir, output, o, observer, cluster.get());
   bar.finish();
   if (!report.ok()) {
     wtex::Error e = report.error();

@@ -45,8 +45,17 @@ const fs::path& small_fish() {
 }
 
 std::string encode_args(const std::string& output, const std::string& flags, int patch = 8) {
-  return " " + small_fish().string() + " -o " + (scratch() / output).string() + " -m " + std::to_string(patch) +
-         " --threads 1 -q " + flags;
+  // Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on
+  // the same chain of operator+.
+  std::string a = " ";
+  a += small_fish().string();
+  a += " -o ";
+  a += (scratch() / output).string();
+  a += " -m ";
+  a += std::to_string(patch);
+  a += " --threads 1 -q ";
+  a += flags;
+  return a;
 }
 
 // OpenMPI's own allocations are not this project's to fix: leak checking is
@@ -113,6 +122,47 @@ TEST_F(MpiEncode, AFailureInOneProcessIsPrintedOnceAndWritesNothing) {
   EXPECT_EQ(log.find(line, at + 1), std::string::npos) << "printed more than once:\n" << log;
   EXPECT_FALSE(fs::exists(scratch() / "failed.wtex"));
   EXPECT_FALSE(leftovers(scratch()));
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// Rank 1 runs under an address-space limit and runs out of host memory: an
+// error in a collective like any other (not an exception unwinding into
+// MPI_Finalize while rank 0 waits), printed once by rank 0, no file. The
+// limit at which that happens depends on the libraries, so a few are tried,
+// each run under `timeout` (a hang fails the test instead of blocking it).
+TEST_F(MpiEncode, OutOfMemoryInOneProcessIsPrintedOnceAndWritesNothing) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ASan reserves more address space than any limit leaves";
+  const std::string encode = wtex_test::program("wtex-encode").string();
+  const std::string args = encode_args("oom.wtex", "");
+  bool seen = false;
+  for (int kb : {450000, 400000, 360000, 320000}) {
+    std::string log;
+    const std::string cmd = std::string(kMpiEnv) + "timeout 120 mpirun --oversubscribe --mca btl self,vader -np 1 " +
+                            encode + args + " : -np 1 sh -c 'ulimit -v " + std::to_string(kb) + "; exec " + encode +
+                            args + "'";
+    const int rc = wtex_test::run_program(cmd, scratch(), &log);
+    ASSERT_NE(rc, 124) << "timed out at " << kb << " KB:\n" << log;
+    if (rc == 0) continue;  // the limit still left enough
+    const std::string line = "OutOfMemory: rank 1: ";
+    const size_t at = log.find(line);
+    ASSERT_NE(at, std::string::npos) << kb << " KB:\n" << log;
+    EXPECT_EQ(log.find(line, at + 1), std::string::npos) << "printed more than once:\n" << log;
+    EXPECT_FALSE(fs::exists(scratch() / "oom.wtex"));
+    seen = true;
+    break;
+  }
+  EXPECT_TRUE(seen) << "no limit made rank 1 run out of memory";
 }
 
 // One of two processes is killed mid-encode: mpirun ends the job, the
