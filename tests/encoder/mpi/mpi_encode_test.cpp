@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/program_runner.h"
+#include "tests/support/address_sanitizer.h"
 
 namespace {
 
@@ -124,17 +125,7 @@ TEST_F(MpiEncode, AFailureInOneProcessIsPrintedOnceAndWritesNothing) {
   EXPECT_FALSE(leftovers(scratch()));
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
+using wtex_test::kAddressSanitizer;
 
 // Rank 1 runs under an address-space limit and runs out of host memory: an
 // error in a collective like any other (not an exception unwinding into

@@ -14,22 +14,13 @@
 #include "common/container/container_reader.h"
 #include "tests/robustness/support/child_process.h"
 #include "tests/robustness/support/small_session.h"
+#include "tests/support/address_sanitizer.h"
 
 using namespace wtex_robust;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
+using wtex_test::kAddressSanitizer;
 
 // Encodes under each address-space limit in turn, from one the encode fits
 // in down to ones it does not, and returns the output of the first run that
