@@ -375,6 +375,20 @@ bool append_int_entries(const CoefficientBlock& b, std::vector<EntryRecord>& ent
   return true;
 }
 
+// A compact block's entries in ascending index, the only order its stream
+// uses (compact_raw_stream): the encoder's blocks arrive in it, so the sort
+// runs only for a block that does not. False when two entries share a position.
+bool append_compact_entries(const CoefficientBlock& b, std::vector<EntryRecord>& entries) {
+  const size_t first = entries.size();
+  for (size_t i = 0; i < b.indices.size(); ++i)
+    entries.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.quantized[i])});
+  const std::span<EntryRecord> block(entries.data() + first, b.indices.size());
+  if (!strictly_ascending_index(block)) order_by_index(block);
+  for (size_t i = 1; i < block.size(); ++i)
+    if (block[i].index == block[i - 1].index) return false;
+  return true;
+}
+
 }  // namespace
 
 Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
@@ -411,7 +425,9 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
           return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) +
                                                             " has a value that is not finite");
     records.push_back(BlockRecord{b.face, b.channel, entries.size(), static_cast<uint32_t>(n), b.scale, 0});
-    const bool unique = f32 ? append_float_entries(b, entries) : append_int_entries(b, entries);
+    const bool unique = f32       ? append_float_entries(b, entries)
+                        : compact ? append_compact_entries(b, entries)
+                                  : append_int_entries(b, entries);
     // Duplicate positions would be summed by a decoder; refuse them here, where
     // the sort is done anyway, rather than in the reader.
     if (!unique)

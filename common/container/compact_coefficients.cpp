@@ -45,9 +45,11 @@ std::vector<uint8_t> compact_raw_stream(std::span<const BlockRecord> blocks, std
     uint8_t scale[4];
     std::memcpy(scale, &b.scale, 4);
     head.insert(head.end(), scale, scale + 4);
-    const std::vector<EntryRecord> sorted = by_index(entries.subspan(b.first_entry, b.entry_count));
+    const std::span<const EntryRecord> block = entries.subspan(b.first_entry, b.entry_count);
+    std::vector<EntryRecord> sorted;  // only for a block not already in index order
+    if (!strictly_ascending_index(block)) sorted = by_index(block);
     uint64_t next = 0;  // smallest index the next entry may have
-    for (const EntryRecord& e : sorted) {
+    for (const EntryRecord& e : sorted.empty() ? block : std::span<const EntryRecord>(sorted)) {
       put_varint(positions, e.index - next);
       next = uint64_t{e.index} + 1;
       put_varint(values, zigzag(std::bit_cast<int32_t>(e.value_bits)));

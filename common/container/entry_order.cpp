@@ -73,4 +73,10 @@ void order_by_index(std::span<EntryRecord> entries) {
   // Two passes: the result is back in `entries`.
 }
 
+bool strictly_ascending_index(std::span<const EntryRecord> entries) {
+  return std::adjacent_find(entries.begin(), entries.end(), [](const EntryRecord& a, const EntryRecord& b) {
+           return a.index >= b.index;
+         }) == entries.end();
+}
+
 }  // namespace wtex::container

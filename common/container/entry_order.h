@@ -20,4 +20,8 @@ void order_by_magnitude(std::span<EntryRecord> entries);
 // Ascending index, by a two-pass radix sort.
 void order_by_index(std::span<EntryRecord> entries);
 
+// True when every index is above the one before it (the order
+// order_by_index gives, with no position repeated).
+bool strictly_ascending_index(std::span<const EntryRecord> entries);
+
 }  // namespace wtex::container
