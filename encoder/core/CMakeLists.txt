@@ -23,6 +23,7 @@ add_library(wtex_encoder_core STATIC
   texel_coefficients.cpp
   residual_fill.cpp
   residual_blocks.cpp
+  model_terms.cpp
   block_transform.cpp
   coefficient_passes.cpp
   pass_gathering.cpp

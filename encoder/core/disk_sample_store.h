@@ -41,6 +41,8 @@ class DiskSampleStore final : public SampleStore {
   Status scatter(const ResidualContext& ctx, size_t face, const ChannelBlocks& blocks,
                  std::vector<uint8_t>& present) const override;
 
+  bool in_memory() const override { return false; }
+
   uint64_t file_bytes() const { return end_.load(); }
   static constexpr size_t kRecordBytes = 32;
 

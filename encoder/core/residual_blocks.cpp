@@ -6,13 +6,32 @@
 
 namespace wtex::encoder {
 
-ModelParts model_parts_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
+namespace {
+
+size_t texel_index(const ResidualContext& ctx, size_t face, const CachedSample& s) {
+  return face * ctx.setup->geometry->atlas.texels_per_patch() + s.texel;
+}
+
+// The model's sum at a sample from its terms: the same float operations as
+// model_at, so a held term gives the bits a computed one gives.
+glm::vec3 model_from_terms(const ResidualContext& ctx, size_t face, const CachedSample& s, const SampleTerms& t) {
+  return (*ctx.albedo)[texel_index(ctx, face, s)] * t.shading + t.specular;
+}
+
+}  // namespace
+
+SampleTerms sample_terms_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
   const SamplerSetup& su = *ctx.setup;
-  const size_t gi = face * su.geometry->atlas.texels_per_patch() + s.texel;
+  const size_t gi = texel_index(ctx, face, s);
   const GridPoint& gp = su.grid->points[s.grid];
   observation_geometry(su.geometry->position[gi], su.geometry->normal[gi], su.view_centres[gp.view],
                        su.lights[s.grid], nullptr, ctx.lobe.model, ctx.lobe.eta, g);
-  return {(*ctx.albedo)[gi] * g.diffuse_shading, evaluate_specular(ctx.lobe, g)};
+  return {g.diffuse_shading, evaluate_specular(ctx.lobe, g)};
+}
+
+ModelParts model_parts_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
+  const SampleTerms t = sample_terms_at(ctx, face, s, g);
+  return {(*ctx.albedo)[texel_index(ctx, face, s)] * t.shading, t.specular};
 }
 
 glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& s, ObservationGeometry& g) {
@@ -26,12 +45,18 @@ void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<
   const int m = su.geometry->atlas.patch_size;
   const size_t G = su.grid->size();
   ObservationGeometry geo;
-  for (const CachedSample& s : samples) {
+  // Terms held for this face are in the order of its samples.
+  const std::vector<SampleTerms>* terms =
+      ctx.terms && ctx.terms->held() && ctx.terms->face(face).size() == samples.size() ? &ctx.terms->face(face)
+                                                                                       : nullptr;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const CachedSample& s = samples[i];
     const int x = static_cast<int>(s.texel % static_cast<uint32_t>(m));
     const int y = static_cast<int>(s.texel / static_cast<uint32_t>(m));
     const size_t o = (static_cast<size_t>(x) * m + y) * G + s.grid;
     glm::vec3 v = s.total();
-    if (ctx.content == BlockContent::Residual) v -= model_at(ctx, face, s, geo);
+    if (ctx.content == BlockContent::Residual)
+      v -= terms ? model_from_terms(ctx, face, s, (*terms)[i]) : model_at(ctx, face, s, geo);
     for (int c = 0; c < 3; ++c)
       if (blocks[c]) (*blocks[c])[o] = v[c];
     present[o] = 1;

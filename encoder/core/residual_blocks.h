@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "encoder/core/model_terms.h"
 #include "encoder/core/reflection_model.h"
 #include "encoder/core/sample_store.h"
 #include "encoder/core/texel_sampler.h"
@@ -24,6 +25,9 @@ struct ResidualContext {
   const std::vector<glm::vec3>* albedo = nullptr;  // faces·m·m, the *decoded* K_d
   SpecularLobe lobe;
   BlockContent content = BlockContent::Residual;
+  // When held, the albedo-free terms of this lobe at every sample of the
+  // faces it covers (model_terms.h); other faces evaluate the model.
+  const ModelTerms* terms = nullptr;
 };
 
 // Writes the 3 blocks of m·m·grid floats of `face` into out[0..2] (each
@@ -38,6 +42,10 @@ Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples,
 // samples' values (or residuals) at [x][y][grid].
 void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
                      const ChannelBlocks& blocks, std::vector<uint8_t>& present);
+
+// The albedo-free terms at one cached sample: S and the lobe.
+SampleTerms sample_terms_at(const ResidualContext& ctx, size_t face, const CachedSample& s,
+                            ObservationGeometry& scratch);
 
 // The model's two terms at one cached sample: K_d ⊙ S and the lobe.
 struct ModelParts {

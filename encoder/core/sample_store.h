@@ -48,6 +48,8 @@ class SampleStore {
   // True when visiting a face reads it from a file: callers then build one
   // colour channel per visit and parallelize inside the face.
   virtual bool streams() const { return false; }
+  // False for a store that keeps its samples in a file (the disk store).
+  virtual bool in_memory() const { return true; }
 };
 
 }  // namespace wtex::encoder

@@ -27,6 +27,7 @@ class ShardSampleStore final : public SampleStore {
     return local_.scatter(ctx, face, blocks, present);
   }
   bool streams() const override { return local_.streams(); }
+  bool in_memory() const override { return local_.in_memory(); }
 
  private:
   const SampleStore& local_;

@@ -99,6 +99,7 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   };
   std::optional<TexelCoefficients> direct;
   std::optional<wavelet::MagnitudeHistogram> hist;
+  ModelTerms terms;
   {
     StageClock clock(report, "residual+dwt statistics");
     if (TexelCoefficients::applies(in, *job.transform)) {
@@ -106,6 +107,15 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
       if (!built.ok()) return built.error();
       direct = std::move(built.value());
       passes.direct = &*direct;
+    } else {
+      // Every pass below rebuilds the residual under this one lobe.
+      auto t = ModelTerms::build(rctx, in.samples(), passes.share, job.options->threads);
+      if (!t.ok()) return t.error();
+      terms = std::move(t.value());
+      rctx.terms = &terms;
+      if (ctx.observer.trace)
+        ctx.observer.trace(terms.held() ? "model terms held: " + std::to_string(terms.bytes() >> 20) + " MiB"
+                                        : std::string("model terms not held: evaluated in every pass"));
     }
     auto h = histogram_pass(passes);
     if (!h.ok()) return h.error();
