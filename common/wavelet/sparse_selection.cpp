@@ -28,6 +28,11 @@ Status MagnitudeHistogram::add(std::span<const T> coeffs) {
   return ok_status();
 }
 
+void MagnitudeHistogram::reset() {
+  std::fill(counts_.begin(), counts_.end(), 0);
+  std::fill(energy_.begin(), energy_.end(), 0.0);
+}
+
 void MagnitudeHistogram::merge(const MagnitudeHistogram& other) {
   for (size_t b = 0; b < counts_.size(); ++b) {
     counts_[b] += other.counts_[b];

@@ -32,6 +32,8 @@ class MagnitudeHistogram {
   template <typename T>
   Status add(std::span<const T> coeffs);
   void merge(const MagnitudeHistogram& other);
+  // Every bin back to zero, keeping the memory (a scratch reused per face).
+  void reset();
   // Adds one bin's figures, as merge() adds another histogram's (a histogram
   // rebuilt from its nonzero bins, sent between processes).
   void add_bin(int bin, uint64_t count, double energy) {

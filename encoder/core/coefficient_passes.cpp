@@ -93,9 +93,32 @@ Status for_each_channel_block(const PassContext& ctx, const ChannelBody& body, b
   return ok_status();
 }
 
-// Faces whose histograms (64 KB each: 4096 bins of count and energy) are
-// held at a time: 64 MB, instead of 4.5 GB for all of a 69k-face object.
+// Faces whose histograms are held at a time before they are merged.
 constexpr size_t kHistogramChunkFaces = 1024;
+
+// One face's histogram as its nonzero bins, in bin order. A dense histogram
+// is 64 KB (4096 bins of count and energy) and a face fills a few hundred
+// bins: building and zeroing a dense one per face cost more than the pass's
+// transforms.
+struct FaceBins {
+  std::vector<uint16_t> bin;
+  std::vector<uint64_t> count;
+  std::vector<double> energy;
+
+  FaceBins() = default;
+  explicit FaceBins(const wavelet::MagnitudeHistogram& h) {
+    for (int b = 0; b < wavelet::MagnitudeHistogram::kBins; ++b)
+      if (h.count(b) > 0 || h.energy(b) != 0) {
+        bin.push_back(static_cast<uint16_t>(b));
+        count.push_back(h.count(b));
+        energy.push_back(h.energy(b));
+      }
+  }
+  // As merging the dense histogram: its zero bins add nothing.
+  void merge_into(wavelet::MagnitudeHistogram& h) const {
+    for (size_t i = 0; i < bin.size(); ++i) h.add_bin(bin[i], count[i], energy[i]);
+  }
+};
 
 }  // namespace
 
@@ -110,12 +133,18 @@ Result<wavelet::MagnitudeHistogram> histogram_pass(const PassContext& ctx) {
   ProgressCounter progress(share.count(), ctx.progress);
   for (size_t first = share.first; first < share.last; first += kHistogramChunkFaces) {
     const size_t last = std::min(share.last, first + kHistogramChunkFaces);
-    std::vector<wavelet::MagnitudeHistogram> per_face(last - first);
-    WTEX_TRY(for_each_channel_block(ctx, [&](size_t f, uint32_t, const std::vector<float>&, const std::vector<uint8_t>&,
+    std::vector<FaceBins> per_face(last - first);
+    WTEX_TRY(for_each_channel_block(ctx, [&](size_t f, uint32_t c, const std::vector<float>&, const std::vector<uint8_t>&,
                                              Tensor<float>& coeffs) -> Status {
-      return per_face[f - first].add(std::span<const float>(coeffs.data(), coeffs.size()));
+      // A face's three channels come in order on one thread, into one
+      // histogram: the sums of the dense per-face histogram this replaces.
+      thread_local wavelet::MagnitudeHistogram face;
+      if (c == 0) face.reset();
+      WTEX_TRY(face.add(std::span<const float>(coeffs.data(), coeffs.size())));
+      if (c == 2) per_face[f - first] = FaceBins(face);
+      return ok_status();
     }, false, first, last, progress));
-    for (size_t f = first; f < last; ++f) groups[f / kShareGroupFaces - first_group].merge(per_face[f - first]);
+    for (size_t f = first; f < last; ++f) per_face[f - first].merge_into(groups[f / kShareGroupFaces - first_group]);
   }
   progress.finish();
   if (ctx.cluster) {
