@@ -9,9 +9,23 @@ namespace {
 constexpr uint64_t kMaxZstdExpansion = 32768;
 }  // namespace
 
+namespace {
+
+// One compression context per thread, kept: a new one per call allocates and
+// faults in its tables each time (at level 15, most of a size search's
+// compression time). ZSTD_compressCCtx gives ZSTD_compress's bytes.
+struct CompressionContext {
+  ZSTD_CCtx* cctx = ZSTD_createCCtx();
+  ~CompressionContext() { ZSTD_freeCCtx(cctx); }
+};
+
+}  // namespace
+
 Result<std::vector<uint8_t>> zstd_compress(std::span<const uint8_t> raw, int level) {
+  thread_local CompressionContext context;
+  if (!context.cctx) return make_error(ErrorCode::OutOfMemory, "zstd compression: no memory for a context");
   std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
-  const size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
+  const size_t n = ZSTD_compressCCtx(context.cctx, out.data(), out.size(), raw.data(), raw.size(), level);
   if (ZSTD_isError(n)) return make_error(ErrorCode::InvalidArgument, std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
   out.resize(n);
   return out;
