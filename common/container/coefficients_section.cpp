@@ -469,8 +469,10 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   builder.set_header(h);
   std::vector<uint8_t> out = builder.take();
   // The writer never emits what the reader would refuse.
-  auto check = parse_coefficients(out, where);
-  if (!check) return check.error();
+  if (set.check_by_reading) {
+    auto check = parse_coefficients(out, where);
+    if (!check) return check.error();
+  }
   return out;
 }
 

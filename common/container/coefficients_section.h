@@ -98,10 +98,14 @@ struct CoefficientSet {
   std::vector<CoefficientAxis> axes;  // rank 2..8
   std::vector<CoefficientBlock> blocks;
   int zstd_level = 15;  // EntryEncoding::Compact only
+  // Whether serializing reads the result back as the reader would. Only a
+  // size-search trial whose bytes are measured and never written turns it off.
+  bool check_by_reading = true;
 };
 
 // Sorts blocks by (face, channel) and entries by descending magnitude (ties by
-// index), then validates the result exactly as the reader would.
+// index; compact entries by index), then validates the result exactly as the
+// reader would (unless check_by_reading is off).
 Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set);
 
 // ----- reading: a view into the payload bytes, nothing copied

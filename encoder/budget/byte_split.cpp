@@ -29,8 +29,13 @@ class StepWalk {
     *p_.residual_albedo = cand->decoded_albedo;
     // The histogram of the first albedo step only seeds the size search,
     // which measures and corrects: no new pass per step.
+    // A step after the first has the best fit so far to beat: when it is
+    // clearly estimated to lose, its search stops after one build.
+    std::optional<SizeRival> rival;
+    if (best_.applied && best_.psnr_per_log_bytes > 0)
+      rival = SizeRival{best_.psnr_db, static_cast<double>(best_.container_bytes), best_.psnr_per_log_bytes};
     auto f = fit_to_size(*p_.passes, *p_.histogram, std::move(cand.value()), p_.size, iterations_,
-                         &bytes_per_coefficient_, &calibration_);
+                         &bytes_per_coefficient_, &calibration_, rival ? &*rival : nullptr);
     if (!f.ok()) {
       // A step that cannot meet the size is just not a candidate.
       if (f.error().code() != ErrorCode::LimitExceeded) return f.error();
@@ -38,8 +43,8 @@ class StepWalk {
       why_none_ = f.error().message();
       return ok_status();
     }
-    psnr_[i] = f->psnr_db;
-    if (!best_.applied || f->psnr_db > best_.psnr_db) best_ = std::move(f.value());
+    psnr_[i] = f->psnr_db;  // an outranked step's is the estimate, below the best
+    if (!f->outranked && (!best_.applied || f->psnr_db > best_.psnr_db)) best_ = std::move(f.value());
     return ok_status();
   }
 
@@ -86,9 +91,13 @@ constexpr double kNegligibleAlbedoShare = 0.01;
 
 Result<std::optional<size_t>> negligible_albedo_step(const ByteSplitProblem& p) {
   if (!p.has_albedo || p.albedo_steps.size() < 2) return std::optional<size_t>();
-  auto finest = p.code_parameters(p.albedo_steps.front());
-  if (!finest.ok()) return finest.error();
-  if (static_cast<double>(finest->albedo_bytes) > kNegligibleAlbedoShare * p.size.target_bytes)
+  uint64_t albedo_bytes = p.finest_albedo_bytes;
+  if (albedo_bytes == 0) {
+    auto finest = p.code_parameters(p.albedo_steps.front());
+    if (!finest.ok()) return finest.error();
+    albedo_bytes = finest->albedo_bytes;
+  }
+  if (static_cast<double>(albedo_bytes) > kNegligibleAlbedoShare * p.size.target_bytes)
     return std::optional<size_t>();
   return std::optional<size_t>(0);
 }

@@ -29,6 +29,9 @@ struct ByteSplitProblem {
   bool has_albedo = true;
   // The parameter sections coded at an albedo step.
   std::function<Result<ContainerParts>(float albedo_step)> code_parameters;
+  // The coded albedo's bytes at the finest step when the caller has them
+  // (the parameters coded before the search are that step's); 0: coded here.
+  uint64_t finest_albedo_bytes = 0;
 };
 
 struct ByteSplit {

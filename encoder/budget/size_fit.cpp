@@ -36,9 +36,22 @@ Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch
 
 }  // namespace
 
+namespace {
+
+// The PSNR a build at `coef_bytes` would have at the rival's container bytes
+// (same fixed part as this build), along the rival's slope. −inf when the
+// fixed part alone fills the rival's bytes.
+double estimate_at_rival(const SizeRival& rival, double psnr, double coef_bytes, double fixed) {
+  const double rival_coef_bytes = rival.container_bytes - fixed;
+  if (!(rival_coef_bytes > 0) || !(coef_bytes > 0)) return -std::numeric_limits<double>::infinity();
+  return psnr + rival.psnr_per_log_bytes * std::log(rival_coef_bytes / coef_bytes);  // both > 0
+}
+
+}  // namespace
+
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                const SizeSearch& search, int& iterations, double* bytes_per_coefficient,
-                               SizeSearchCalibration* calibration) {
+                               SizeSearchCalibration* calibration, const SizeRival* rival) {
   double target_bytes = search.target_bytes;
   const double fixed = static_cast<double>(parts.fixed_bytes_without_entries);
   // With a calibration the search builds at kSearchZstdLevel and aims at the
@@ -64,6 +77,8 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   // threshold, and zstd's gain varies), so a secant step may leave this
   // bracket; it then bisects it geometrically instead of oscillating.
   double under = 0, over = std::numeric_limits<double>::infinity();
+  // The last two builds' (coefficient bytes, PSNR), for the slope.
+  double last_coef_bytes = 0, last_psnr = 0, slope = 0;
   CompactFit best;
   std::string tries;
   for (int it = 0; it < 12; ++it) {
@@ -74,6 +89,8 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     ContainerParts trial = parts;
     // The entries move into the trial: the fit keeps only their statistics.
     WTEX_TRY(attach_coefficients(*ctx.transform, std::move(ap->blocks), trial));
+    // Only its size counts; the winner is read back when built at the file's level.
+    trial.contents.coefficients->check_by_reading = false;
     if (calibration) {
       if (!(calibration->file_over_search > 0)) {
         // First build of the encode: measure the level factor on it.
@@ -114,7 +131,32 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       best.psnr_db = psnr;
       best.container_bytes = bytes;
     }
-    if ((inside && std::fabs(rel) <= search.size_tolerance / 2) || all_kept) break;
+    // Inside and not below half the tolerance is where the search stops: a
+    // further try aims at the target from above, so it would be smaller than
+    // this one and lose the best-PSNR pick (PSNR grows with the bytes).
+    const double built_coef_bytes = static_cast<double>(bytes) - fixed;
+    if (last_coef_bytes > 0 && built_coef_bytes > 0 && built_coef_bytes != last_coef_bytes) {
+      const double s_now = (psnr - last_psnr) / std::log(built_coef_bytes / last_coef_bytes);  // ratio > 0, != 1
+      slope = std::isfinite(s_now) && s_now > 0 ? s_now : 0;
+    }
+    last_coef_bytes = built_coef_bytes;
+    last_psnr = psnr;
+    if ((inside && rel >= -search.size_tolerance / 2) || all_kept) break;
+    if (rival && !inside && rival->psnr_per_log_bytes > 0) {
+      const double estimate = estimate_at_rival(*rival, psnr, built_coef_bytes, fixed);
+      if (estimate < rival->psnr_db - kRivalMarginDb) {
+        if (search.trace) {
+          char line[128];
+          std::snprintf(line, sizeof line, "size fit: outranked: %.3f dB estimated at the rival's bytes, rival %.3f dB",
+                        estimate, rival->psnr_db);
+          search.trace(line);
+        }
+        CompactFit out;
+        out.outranked = true;
+        out.psnr_db = estimate;
+        return out;
+      }
+    }
     // Correct the request by the measured cost per kept coefficient, and by
     // how far the histogram's count was from the count actually kept.
     if (kept == 0 || !(bytes > fixed)) {
@@ -138,6 +180,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     prev_bytes = coef_bytes;
     request = std::min(next, static_cast<double>(total));
   }
+  best.psnr_per_log_bytes = slope;
   if (!best.applied)
     return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
                                                     std::to_string(search.size_tolerance * 100) + "% of " +
@@ -155,6 +198,7 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
       return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");
     const uint64_t search_bytes = fit.container_bytes;
     fit.parts.contents.coefficients->zstd_level = calibration.file_level;
+    fit.parts.contents.coefficients->check_by_reading = true;  // these bytes are written
     auto built = build_shown(fit.parts, search);
     if (!built.ok()) return built.error();
     const uint64_t bytes = built->file.size() - built->mesh_bytes;

@@ -19,9 +19,29 @@ namespace wtex::encoder {
 struct CompactFit {
   ContainerParts parts;                // with the chosen coefficients attached
   std::optional<ApplyResult> applied;  // empty until a fit succeeded; its blocks are in `parts`
-  double psnr_db = 0;                  // measured after quantization
+  double psnr_db = 0;                  // measured after quantization (estimated when `outranked`)
   uint64_t container_bytes = 0;        // serialized, mesh excluded (at the zstd level of `parts`)
+  // dPSNR / d ln(coefficient bytes) between the search's last two builds; 0
+  // when it built once (or the PSNR did not grow with the bytes).
+  double psnr_per_log_bytes = 0;
+  // The search stopped early because a rival (SizeRival) was estimated to be
+  // better: no fit, `psnr_db` is the estimate at the rival's bytes.
+  bool outranked = false;
 };
+
+// A fit already made at another albedo step, which a new search has to beat.
+// After each build outside the tolerance the search estimates its PSNR at
+// the rival's bytes along the rival's slope; when that is below the rival by
+// more than kRivalMarginDb, the search stops (CompactFit::outranked) instead
+// of spending more passes on a step that would lose.
+struct SizeRival {
+  double psnr_db = 0;
+  double container_bytes = 0;
+  double psnr_per_log_bytes = 0;  // > 0
+};
+// The estimate's allowance: below the rival by less than this, the search
+// goes on and measures.
+inline constexpr double kRivalMarginDb = 0.05;
 
 // zstd level of the size search. The file's level (CoefficientSet::zstd_level,
 // 15) costs about 3 s per build of fish at 20:1 and level 6 about 0.15 s,
@@ -58,7 +78,7 @@ struct SizeSearch {
 };
 Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeHistogram& hist, ContainerParts parts,
                                const SizeSearch& search, int& iterations, double* bytes_per_coefficient = nullptr,
-                               SizeSearchCalibration* calibration = nullptr);
+                               SizeSearchCalibration* calibration = nullptr, const SizeRival* rival = nullptr);
 
 // Rebuilds a fit made at kSearchZstdLevel at the file's zstd level. When the
 // file-level size misses the tolerance (the calibration was off), it refines

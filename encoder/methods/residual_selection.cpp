@@ -44,6 +44,9 @@ Result<Selected> solve_budget(const StageContext& ctx, const ResidualJob& job, c
     p.first_step = first_albedo_step(p.albedo_steps);
     p.has_albedo = job.has_albedo;
     p.code_parameters = job.code_parameters;
+    // `parts` were coded at --albedo-step or, without one, at the finest step.
+    if (job.has_albedo && !(o.search.albedo_step > 0) && p.albedo_steps.front() == kDefaultAlbedoStep)
+      p.finest_albedo_bytes = parts.albedo_bytes;
     auto split = solve_byte_split(p, report.budget_iterations);
     if (!split.ok()) return split.error();
     parts = std::move(split->fit.parts);

@@ -111,5 +111,38 @@ TEST(ByteSplit, ABudgetBelowTheCodedAlbedoIsAnImpossibleBudget) {
   EXPECT_NE(r.error().detail().find("the coded albedo alone takes"), std::string::npos) << r.error().detail();
 }
 
+// The size search against a rival fit (SizeRival): one estimated clearly
+// better ends the search after its first build outside the tolerance; one
+// clearly worse changes nothing, and the search measures its own slope.
+TEST(SizeFit, ARivalEstimatedBetterEndsTheSearchAfterOneBuild) {
+  const Sphere& s = sphere();
+  Split split(s, 4.0, {16.0f / 255.0f});
+  const SizeSearch& search = split.problem.size;
+  // 20 bytes per coefficient: the first request is far too small to land.
+  double seed = 20.0;
+  const SizeRival better{200.0, search.target_bytes, 5.0};
+  int iterations = 0;
+  auto stopped = fit_to_size(split.passes, split.histogram, split.problem.code_parameters(16.0f / 255.0f).value(),
+                             search, iterations, &seed, nullptr, &better);
+  ASSERT_TRUE(stopped.ok()) << stopped.error().message();
+  EXPECT_TRUE(stopped->outranked);
+  EXPECT_FALSE(stopped->applied.has_value());
+  EXPECT_EQ(iterations, 1);
+  EXPECT_LT(stopped->psnr_db, better.psnr_db - kRivalMarginDb);
+
+  seed = 20.0;
+  const SizeRival worse{-100.0, search.target_bytes, 5.0};
+  iterations = 0;
+  auto landed = fit_to_size(split.passes, split.histogram, split.problem.code_parameters(16.0f / 255.0f).value(),
+                            search, iterations, &seed, nullptr, &worse);
+  ASSERT_TRUE(landed.ok()) << landed.error().message();
+  EXPECT_FALSE(landed->outranked);
+  ASSERT_TRUE(landed->applied.has_value());
+  EXPECT_GT(iterations, 1);
+  EXPECT_NEAR(static_cast<double>(landed->container_bytes), search.target_bytes,
+              search.size_tolerance * search.target_bytes);
+  EXPECT_GT(landed->psnr_per_log_bytes, 0.0);  // PSNR grew with the bytes between its builds
+}
+
 }  // namespace
 }  // namespace wtex::encoder
