@@ -11,7 +11,10 @@ namespace {
 // Fills the gaps of one line (n samples, stride s) in place. Returns false
 // when the line has no present sample at all.
 bool fill_line(float* v, uint8_t* present, size_t n, size_t stride, bool periodic) {
-  std::vector<size_t> known;
+  // Kept per thread: a line is filled per texel, channel and pass, millions
+  // of times per encode, and an allocation each time cost more than the fill.
+  thread_local std::vector<size_t> known;
+  known.clear();
   for (size_t i = 0; i < n; ++i)
     if (present[i * stride]) known.push_back(i);
   if (known.empty()) return false;
