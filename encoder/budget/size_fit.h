@@ -43,12 +43,12 @@ struct SizeRival {
 // goes on and measures.
 inline constexpr double kRivalMarginDb = 0.05;
 
-// zstd level of the size search. The file's level (CoefficientSet::zstd_level,
-// 15) costs about 3 s per build of fish at 20:1 and level 6 about 0.15 s,
-// while their sizes differ by a nearly constant factor. The search therefore
-// builds at this level against a target scaled by that factor, measured on
-// the first build; only the winner is rebuilt at the file's level
-// (finish_at_file_level).
+// zstd level of the size search. A build at the file's level
+// (CoefficientSet::zstd_level, 15) takes about 0.7 s on fish at 20:1 and one
+// at level 6 0.15-0.2 s, while their sizes differ by a nearly constant factor.
+// The search therefore builds at this level against a target scaled by that
+// factor, measured on the first build; only the winner is rebuilt at the
+// file's level (finish_at_file_level).
 inline constexpr int kSearchZstdLevel = 6;
 
 struct SizeSearchCalibration {
