@@ -137,14 +137,17 @@ TEST_F(MpiEncode, OutOfMemoryInOneProcessIsPrintedOnceAndWritesNothing) {
   const std::string encode = wtex_test::program("wtex-encode").string();
   const std::string args = encode_args("oom.wtex", "");
   bool seen = false;
-  for (int kb : {450000, 400000, 360000, 320000}) {
+  for (int kb : {450000, 400000, 360000, 320000, 280000, 240000, 200000}) {
     std::string log;
     const std::string cmd = std::string(kMpiEnv) + "timeout 120 mpirun --oversubscribe --mca btl self,vader -np 1 " +
                             encode + args + " : -np 1 sh -c 'ulimit -v " + std::to_string(kb) + "; exec " + encode +
                             args + "'";
     const int rc = wtex_test::run_program(cmd, scratch(), &log);
     ASSERT_NE(rc, 124) << "timed out at " << kb << " KB:\n" << log;
-    if (rc == 0) continue;  // the limit still left enough
+    if (rc == 0) {  // the limit still left enough: try a lower one
+      fs::remove(scratch() / "oom.wtex");
+      continue;
+    }
     const std::string line = "OutOfMemory: rank 1: ";
     const size_t at = log.find(line);
     ASSERT_NE(at, std::string::npos) << kb << " KB:\n" << log;
