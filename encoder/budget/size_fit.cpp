@@ -80,14 +80,17 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   // The last two builds' (coefficient bytes, PSNR), for the slope.
   double last_coef_bytes = 0, last_psnr = 0, slope = 0;
   CompactFit best;
+  std::optional<container::CoefficientSet> best_entries;
   std::string tries;
   for (int it = 0; it < 12; ++it) {
     ++iterations;
     const double thr = threshold_from_histogram(hist, static_cast<uint64_t>(std::max(1.0, request)));
     auto ap = apply_pass(ctx, thr, Quantization::Compact, search.coding.step_for(thr));
     if (!ap.ok()) return ap.error();
-    ContainerParts trial = parts;
-    // The entries move into the trial: the fit keeps only their statistics.
+    // The trial is `parts` with this build's entries (no copy of the parts:
+    // their decoded albedo alone is 12 B per texel); the best build's
+    // entries are moved out to `best_entries`, the fit keeps their statistics.
+    ContainerParts& trial = parts;
     WTEX_TRY(attach_coefficients(*ctx.transform, std::move(ap->blocks), trial));
     // Only its size counts; the winner is read back when built at the file's level.
     trial.contents.coefficients->check_by_reading = false;
@@ -126,7 +129,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     // Below the target with everything kept is as good as the budget gets.
     const bool all_kept = kept >= total && rel < 0;
     if ((inside || all_kept) && (!best.applied || psnr > best.psnr_db)) {
-      best.parts = std::move(trial);
+      best_entries = std::move(trial.contents.coefficients);
       best.applied = std::move(ap.value());
       best.psnr_db = psnr;
       best.container_bytes = bytes;
@@ -181,6 +184,10 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     request = std::min(next, static_cast<double>(total));
   }
   best.psnr_per_log_bytes = slope;
+  if (best.applied) {
+    parts.contents.coefficients = std::move(best_entries);
+    best.parts = std::move(parts);
+  }
   if (!best.applied)
     return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
                                                     std::to_string(search.size_tolerance * 100) + "% of " +
