@@ -77,6 +77,9 @@ Status code_albedo_compact(const TexelGeometry& geometry, float albedo_step, con
   auto decoded = decode::decode_coded_albedo(d, "coded albedo (writing)");
   if (!decoded.ok()) return decoded.error();
   const std::vector<float>& rgb = decoded.value();
+  // Sized only now: while the atlas was coded it would have been a third
+  // texel array held at once (12 B per texel each; GBs at a million faces).
+  parts.decoded_albedo.resize(albedo.size());
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 org = atlas.patch_origin(f);
     for (int y = 0; y < m; ++y)
@@ -233,7 +236,9 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   c.mesh = mesh_data(session_.mesh, session_.geometry.atlas);
   c.atlas = atlas_section(session_.geometry.atlas, session_.samples());
 
-  parts.decoded_albedo = model.albedo;
+  // Compact coding writes every texel of the decoded albedo itself.
+  const bool compact_albedo = with_model_ && options_.storage == Storage::Compact;
+  if (!compact_albedo) parts.decoded_albedo = model.albedo;
   parts.decoded_lobe = model.lobe;
   parts.entry_encoding = options_.storage == Storage::Compact ? container::EntryEncoding::Compact
                                                               : container::EntryEncoding::QuantizedInt32;

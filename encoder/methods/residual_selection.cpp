@@ -77,8 +77,9 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   const SampledSession& in = ctx.session;
   EncodeReport& report = ctx.report;
   // The residual is taken against the parameters as decoded; the byte split
-  // changes this albedo for each candidate.
-  std::vector<glm::vec3> albedo = parts.decoded_albedo;
+  // changes this albedo for each candidate. Moved, not copied: only the
+  // residual reads it from here on (12 B per texel).
+  std::vector<glm::vec3> albedo = std::move(parts.decoded_albedo);
   ResidualContext rctx;
   rctx.setup = &in.setup;
   rctx.albedo = &albedo;
