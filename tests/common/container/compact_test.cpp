@@ -97,6 +97,42 @@ TEST(CompactCoefficients, RoundTripRestoresPositionsValuesAndMagnitudeOrder) {
   }
 }
 
+// The writer sorts a compact block only when it is not in index order (the
+// encoder's are): both orders, and serializing without the reader's check,
+// give the same bytes; a repeated position is refused either way.
+TEST(CompactCoefficients, EntryOrderAndTheReadBackCheckDoNotChangeTheBytes) {
+  const wc::CoefficientSet shuffled = random_compact_set(4, 90, 11);
+  wc::CoefficientSet in_order = shuffled;
+  for (wc::CoefficientBlock& b : in_order.blocks) {
+    std::vector<size_t> perm(b.indices.size());
+    for (size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    std::sort(perm.begin(), perm.end(), [&](size_t x, size_t y) { return b.indices[x] < b.indices[y]; });
+    wc::CoefficientBlock sorted = b;
+    for (size_t i = 0; i < perm.size(); ++i) {
+      sorted.indices[i] = b.indices[perm[i]];
+      sorted.quantized[i] = b.quantized[perm[i]];
+    }
+    b = std::move(sorted);
+  }
+  auto from_shuffled = wc::serialize_coefficients(shuffled);
+  auto from_sorted = wc::serialize_coefficients(in_order);
+  ASSERT_TRUE(from_shuffled.ok() && from_sorted.ok());
+  EXPECT_EQ(*from_shuffled, *from_sorted);
+  in_order.check_by_reading = false;
+  auto unchecked = wc::serialize_coefficients(in_order);
+  ASSERT_TRUE(unchecked.ok());
+  EXPECT_EQ(*unchecked, *from_sorted);
+
+  for (const bool sorted : {true, false}) {
+    wc::CoefficientSet repeated = sorted ? in_order : shuffled;
+    wc::CoefficientBlock& b = repeated.blocks[2];
+    b.indices[1] = b.indices[0];  // in index order the repeat is adjacent; shuffled it is not
+    auto r = wc::serialize_coefficients(repeated);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message().find("repeats a position"), std::string::npos) << r.error().message();
+  }
+}
+
 TEST(CompactCoefficients, ViewCopiesKeepTheExpandedArraysAlive) {
   std::optional<wc::CoefficientsView> copy;
   uint32_t first_index = 0;
