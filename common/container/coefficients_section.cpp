@@ -375,17 +375,19 @@ bool append_int_entries(const CoefficientBlock& b, std::vector<EntryRecord>& ent
   return true;
 }
 
-// A compact block's entries in ascending index, the only order its stream
-// uses (compact_raw_stream): the encoder's blocks arrive in it, so the sort
-// runs only for a block that does not. False when two entries share a position.
-bool append_compact_entries(const CoefficientBlock& b, std::vector<EntryRecord>& entries) {
-  const size_t first = entries.size();
+// A compact block onto the stream, its entries in ascending index, the only
+// order the stream uses: the encoder's blocks arrive in it, so the sort runs
+// only for a block that does not. `scratch` holds one block's entries, never
+// all of them. False when two entries share a position.
+bool append_compact_block(const CoefficientBlock& b, const BlockRecord& record, std::vector<EntryRecord>& scratch,
+                          CompactStreamWriter& stream) {
+  scratch.clear();
   for (size_t i = 0; i < b.indices.size(); ++i)
-    entries.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.quantized[i])});
-  const std::span<EntryRecord> block(entries.data() + first, b.indices.size());
-  if (!strictly_ascending_index(block)) order_by_index(block);
-  for (size_t i = 1; i < block.size(); ++i)
-    if (block[i].index == block[i - 1].index) return false;
+    scratch.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.quantized[i])});
+  if (!strictly_ascending_index(scratch)) order_by_index(scratch);
+  for (size_t i = 1; i < scratch.size(); ++i)
+    if (scratch[i].index == scratch[i - 1].index) return false;
+  stream.add_block(record, scratch);
   return true;
 }
 
@@ -409,7 +411,10 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   });
 
   std::vector<BlockRecord> records;
-  std::vector<EntryRecord> entries;
+  std::vector<EntryRecord> entries;  // the stored arrays; compact streams instead
+  CompactStreamWriter stream;
+  std::vector<EntryRecord> block_scratch;
+  uint64_t entry_count = 0;
   records.reserve(set.blocks.size());
   for (size_t bi : order) {
     const CoefficientBlock& b = set.blocks[bi];
@@ -424,9 +429,10 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
         if (!std::isfinite(x))
           return bad(ErrorCode::InvalidArgument, where, "block of face " + std::to_string(b.face) +
                                                             " has a value that is not finite");
-    records.push_back(BlockRecord{b.face, b.channel, entries.size(), static_cast<uint32_t>(n), b.scale, 0});
+    records.push_back(BlockRecord{b.face, b.channel, entry_count, static_cast<uint32_t>(n), b.scale, 0});
+    entry_count += n;
     const bool unique = f32       ? append_float_entries(b, entries)
-                        : compact ? append_compact_entries(b, entries)
+                        : compact ? append_compact_block(b, records.back(), block_scratch, stream)
                                   : append_int_entries(b, entries);
     // Duplicate positions would be summed by a decoder; refuse them here, where
     // the sort is done anyway, rather than in the reader.
@@ -444,7 +450,7 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   if (records.size() > limits::kMaxBlocks)
     return bad(ErrorCode::LimitExceeded, where, "too many blocks");
   h.block_count = static_cast<uint32_t>(records.size());
-  h.entry_count = entries.size();
+  h.entry_count = entry_count;
   for (size_t i = 0; i < set.axes.size(); ++i) {
     const CoefficientAxis& a = set.axes[i];
     h.axes[i] = CoefficientAxisRecord{a.length, a.original_length, a.levels, static_cast<uint8_t>(a.wavelet),
@@ -453,7 +459,7 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
   }
   PayloadBuilder builder(sizeof(CoefficientsHeader));
   if (compact) {
-    const std::vector<uint8_t> raw = compact_raw_stream(records, entries);
+    const std::vector<uint8_t> raw = stream.finish();
     auto frame = zstd_compress(raw, set.zstd_level);
     if (!frame) return bad(frame.error().code(), where, frame.error().detail());
     h.block_table_offset = builder.append_array(*frame);

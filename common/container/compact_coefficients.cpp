@@ -34,32 +34,41 @@ uint64_t min_compact_raw_bytes(uint32_t block_count, uint64_t entry_count) {
   return uint64_t{block_count} * 7 + entry_count * 2;
 }
 
+void CompactStreamWriter::add_block(const BlockRecord& b, std::span<const EntryRecord> entries_by_index) {
+  put_varint(head_, b.face - previous_face_);  // blocks are sorted by face: no wrap for valid input
+  previous_face_ = b.face;
+  put_varint(head_, b.channel);
+  put_varint(head_, b.entry_count);
+  uint8_t scale[4];
+  std::memcpy(scale, &b.scale, 4);
+  head_.insert(head_.end(), scale, scale + 4);
+  uint64_t next = 0;  // smallest index the next entry may have
+  for (const EntryRecord& e : entries_by_index) {
+    put_varint(positions_, e.index - next);
+    next = uint64_t{e.index} + 1;
+    put_varint(values_, zigzag(std::bit_cast<int32_t>(e.value_bits)));
+  }
+}
+
+std::vector<uint8_t> CompactStreamWriter::finish() {
+  std::vector<uint8_t> out;
+  out.reserve(head_.size() + positions_.size() + values_.size());
+  out.insert(out.end(), head_.begin(), head_.end());
+  out.insert(out.end(), positions_.begin(), positions_.end());
+  out.insert(out.end(), values_.begin(), values_.end());
+  head_ = {}, positions_ = {}, values_ = {};
+  return out;
+}
+
 std::vector<uint8_t> compact_raw_stream(std::span<const BlockRecord> blocks, std::span<const EntryRecord> entries) {
-  std::vector<uint8_t> head, positions, values;
-  uint32_t previous_face = 0;
+  CompactStreamWriter writer;
   for (const BlockRecord& b : blocks) {
-    put_varint(head, b.face - previous_face);  // blocks are sorted by face: no wrap for valid input
-    previous_face = b.face;
-    put_varint(head, b.channel);
-    put_varint(head, b.entry_count);
-    uint8_t scale[4];
-    std::memcpy(scale, &b.scale, 4);
-    head.insert(head.end(), scale, scale + 4);
     const std::span<const EntryRecord> block = entries.subspan(b.first_entry, b.entry_count);
     std::vector<EntryRecord> sorted;  // only for a block not already in index order
     if (!strictly_ascending_index(block)) sorted = by_index(block);
-    uint64_t next = 0;  // smallest index the next entry may have
-    for (const EntryRecord& e : sorted.empty() ? block : std::span<const EntryRecord>(sorted)) {
-      put_varint(positions, e.index - next);
-      next = uint64_t{e.index} + 1;
-      put_varint(values, zigzag(std::bit_cast<int32_t>(e.value_bits)));
-    }
+    writer.add_block(b, sorted.empty() ? block : std::span<const EntryRecord>(sorted));
   }
-  // Three runs of alike symbols (block heads, position gaps, values) let
-  // zstd model each on its own.
-  head.insert(head.end(), positions.begin(), positions.end());
-  head.insert(head.end(), values.begin(), values.end());
-  return head;
+  return writer.finish();
 }
 
 Result<ExpandedCoefficients> expand_compact_stream(std::span<const uint8_t> raw, uint32_t block_count,

@@ -21,6 +21,21 @@ namespace wtex::container {
 // and tests use this to build corrupt streams.
 std::vector<uint8_t> compact_raw_stream(std::span<const BlockRecord> blocks, std::span<const EntryRecord> entries);
 
+// The same stream built one block at a time, so that a writer never holds
+// every entry as a record: blocks in (face, channel) order, each block's
+// entries in ascending index.
+class CompactStreamWriter {
+ public:
+  void add_block(const BlockRecord& block, std::span<const EntryRecord> entries_by_index);
+  std::vector<uint8_t> finish();
+
+ private:
+  // Three runs of alike symbols (block heads, position gaps, values) let
+  // zstd model each on its own.
+  std::vector<uint8_t> head_, positions_, values_;
+  uint32_t previous_face_ = 0;
+};
+
 // The expanded arrays: block_count BlockRecords at offset 0, then entry_count
 // EntryRecords at entries_offset (a multiple of kArrayAlignment), entries of
 // each block by descending |value|, ties by ascending index.
