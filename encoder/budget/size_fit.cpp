@@ -34,10 +34,6 @@ Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch
   return built;
 }
 
-}  // namespace
-
-namespace {
-
 // The PSNR a build at `coef_bytes` would have at the rival's container bytes
 // (same fixed part as this build), along the rival's slope. −inf when the
 // fixed part alone fills the rival's bytes.
@@ -134,9 +130,6 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       best.psnr_db = psnr;
       best.container_bytes = bytes;
     }
-    // Inside and not below half the tolerance is where the search stops: a
-    // further try aims at the target from above, so it would be smaller than
-    // this one and lose the best-PSNR pick (PSNR grows with the bytes).
     const double built_coef_bytes = static_cast<double>(bytes) - fixed;
     if (last_coef_bytes > 0 && built_coef_bytes > 0 && built_coef_bytes != last_coef_bytes) {
       const double s_now = (psnr - last_psnr) / std::log(built_coef_bytes / last_coef_bytes);  // ratio > 0, != 1
@@ -144,6 +137,9 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     }
     last_coef_bytes = built_coef_bytes;
     last_psnr = psnr;
+    // Inside and not below half the tolerance is where the search stops: a
+    // further try aims at the target from above, so it would be smaller than
+    // this one and lose the best-PSNR pick (PSNR grows with the bytes).
     if ((inside && rel >= -search.size_tolerance / 2) || all_kept) break;
     if (rival && !inside && rival->psnr_per_log_bytes > 0) {
       const double estimate = estimate_at_rival(*rival, psnr, built_coef_bytes, fixed);
@@ -183,16 +179,14 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     prev_bytes = coef_bytes;
     request = std::min(next, static_cast<double>(total));
   }
-  best.psnr_per_log_bytes = slope;
-  if (best.applied) {
-    parts.contents.coefficients = std::move(best_entries);
-    best.parts = std::move(parts);
-  }
   if (!best.applied)
     return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
                                                     std::to_string(search.size_tolerance * 100) + "% of " +
                                                     std::to_string(static_cast<uint64_t>(target_bytes)) +
                                                     " bytes (tried " + tries + ")");
+  parts.contents.coefficients = std::move(best_entries);
+  best.parts = std::move(parts);
+  best.psnr_per_log_bytes = slope;
   return best;
 }
 
