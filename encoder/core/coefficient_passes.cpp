@@ -201,6 +201,12 @@ void store_entries(Tensor<float>& t, Quantization q, double step, const containe
   float max_abs = 0;
   for (size_t i = 0; i < t.size(); ++i) max_abs = std::max(max_abs, std::fabs(t[i]));
   b.scale = block_scale(q, step, max_abs);
+  // Sized once: grown by doubling, the entry vectors of millions of blocks
+  // held up to twice their entries (GBs at a million faces).
+  const size_t nonzero = static_cast<size_t>(std::count_if(t.data(), t.data() + t.size(), [](float v) { return v != 0.0f; }));
+  b.indices.reserve(nonzero);
+  if (q == Quantization::Float32) b.values.reserve(nonzero);
+  else b.quantized.reserve(nonzero);
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i] == 0.0f) continue;
     if (q == Quantization::Compact && std::lround(t[i] / b.scale) == 0) {  // scale > 0 (block_scale)
