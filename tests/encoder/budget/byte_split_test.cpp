@@ -7,8 +7,7 @@
 
 #include "encoder/budget/byte_split.h"
 #include "encoder/core/model_fit.h"
-#include "tests/support/program_runner.h"
-#include "tests/support/sphere_scene.h"
+#include "tests/support/fitted_sphere.h"
 
 namespace wtex::encoder {
 namespace {
@@ -25,23 +24,9 @@ struct Sphere {
 
 const Sphere& sphere() {
   static Sphere s = [] {
-    Sphere out;
-    const fs::path dir = wtex_test::process_scratch("wtex_byte_split_test");
-    wtex_test::SphereSceneSize size;
-    size.pixels = 96;
-    size.views = 8;
-    size.step_deg = 45;
-    std::ofstream(dir / "scene.json") << wtex_test::sphere_scene_json(size).dump();
-    std::string log;
-    const std::string cmd = wtex_test::program("wtex-simulate").string() + " " + (dir / "scene.json").string() +
-                            " -o " + (dir / "session").string() + " --quiet";
-    if (wtex_test::run_program(cmd, dir, &log) != 0) throw std::runtime_error("wtex-simulate: " + log);
-    out.options.sampling.patch_size = 8;
-    auto sampled = sample_session(dir / "session", out.options.sampling, 2);
-    if (!sampled.ok()) throw std::runtime_error(sampled.error().message());
-    out.session = std::move(sampled.value());
-    EncodeReport report;
-    out.model = fit_reflection_model(*out.session, out.options.fit, 2, report).value();
+    wtex_test::FittedSphere fitted = wtex_test::simulate_fitted_sphere(
+        "wtex_byte_split_test", wtex_test::SphereSceneSize{.pixels = 96, .views = 8, .step_deg = 45}, 8);
+    Sphere out{std::move(fitted.session), std::move(fitted.model), {}, fitted.options};
     out.transform = make_block_transform(8, out.session->grid, out.options.transform).value();
     return out;
   }();

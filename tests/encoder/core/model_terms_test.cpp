@@ -4,45 +4,23 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <fstream>
 
 #include "encoder/core/disk_sample_store.h"
 #include "encoder/core/model_fit.h"
 #include "encoder/core/model_terms.h"
 #include "encoder/core/residual_blocks.h"
-#include "tests/support/program_runner.h"
-#include "tests/support/sphere_scene.h"
+#include "tests/support/fitted_sphere.h"
 
 namespace wtex::encoder {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct FittedSphere {
-  std::unique_ptr<SampledSession> session;
-  FittedModel model;
-};
+using wtex_test::FittedSphere;
 
 // A 64-pixel sphere on a 6-step turntable, m = 4, fitted once.
 const FittedSphere& sphere() {
   static FittedSphere s = [] {
-    FittedSphere out;
-    const fs::path dir = wtex_test::process_scratch("wtex_model_terms_test");
-    wtex_test::SphereSceneSize size;
-    size.pixels = 64;
-    size.views = 6;
-    size.step_deg = 60;
-    std::ofstream(dir / "scene.json") << wtex_test::sphere_scene_json(size).dump();
-    std::string log;
-    const std::string cmd = wtex_test::program("wtex-simulate").string() + " " + (dir / "scene.json").string() +
-                            " -o " + (dir / "session").string() + " --quiet";
-    if (wtex_test::run_program(cmd, dir, &log) != 0) throw std::runtime_error("wtex-simulate: " + log);
-    EncodeOptions options;
-    options.sampling.patch_size = 4;
-    out.session = sample_session(dir / "session", options.sampling, 2).value();
-    EncodeReport report;
-    out.model = fit_reflection_model(*out.session, options.fit, 2, report).value();
-    return out;
+    return wtex_test::simulate_fitted_sphere(
+        "wtex_model_terms_test", wtex_test::SphereSceneSize{.pixels = 64, .views = 6, .step_deg = 60}, 4);
   }();
   return s;
 }
