@@ -90,25 +90,27 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     WTEX_TRY(attach_coefficients(*ctx.transform, std::move(ap->blocks), trial));
     // Only its size counts; the winner is read back when built at the file's level.
     trial.contents.coefficients->check_by_reading = false;
-    if (calibration) {
-      if (!(calibration->file_over_search > 0)) {
-        // First build of the encode: measure the level factor on it.
-        auto at_file = build_shown(trial, search);
-        if (!at_file.ok()) return at_file.error();
-        trial.contents.coefficients->zstd_level = kSearchZstdLevel;
-        auto at_search = build_shown(trial, search);
-        if (!at_search.ok()) return at_search.error();
-        const double search_bytes = static_cast<double>(at_search->file.size() - at_search->mesh_bytes);
-        // search_bytes > 0: the container has a header and sections.
-        calibration->file_over_search =
-            static_cast<double>(at_file->file.size() - at_file->mesh_bytes) / std::max(1.0, search_bytes);
-        target_bytes = search_target();
-      }
+    // The trial's size at the search's level; the first build of an encode
+    // measures it while calibrating, and is not built a second time.
+    uint64_t bytes = 0;
+    if (calibration && !(calibration->file_over_search > 0)) {
+      // First build of the encode: measure the level factor on it.
+      auto at_file = build_shown(trial, search);
+      if (!at_file.ok()) return at_file.error();
       trial.contents.coefficients->zstd_level = kSearchZstdLevel;
+      auto at_search = build_shown(trial, search);
+      if (!at_search.ok()) return at_search.error();
+      bytes = at_search->file.size() - at_search->mesh_bytes;
+      // bytes > 0: the container has a header and sections.
+      calibration->file_over_search = static_cast<double>(at_file->file.size() - at_file->mesh_bytes) /
+                                      std::max(1.0, static_cast<double>(bytes));
+      target_bytes = search_target();
+    } else {
+      if (calibration) trial.contents.coefficients->zstd_level = kSearchZstdLevel;
+      auto built = build_shown(trial, search);
+      if (!built.ok()) return built.error();
+      bytes = built->file.size() - built->mesh_bytes;
     }
-    auto built = build_shown(trial, search);
-    if (!built.ok()) return built.error();
-    const uint64_t bytes = built->file.size() - built->mesh_bytes;
     room = target_bytes - fixed;
     const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > fixed > 0
     tries += (tries.empty() ? "" : ", ") + std::to_string(bytes);
