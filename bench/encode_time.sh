@@ -14,7 +14,7 @@ repeats=${WTEX_REPEATS:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# One encode: "wall_s rss_gib builds psnr ratio" on stdout.
+# One encode: "wall_s rss_gib passes psnr ratio" on stdout (passes: the budget iterations).
 run_one() {
   local exe=$1 tag=$2
   shift 2
@@ -44,7 +44,7 @@ for ((i = 0; i < repeats; ++i)); do
 done
 [[ -n $baseline ]] && cmp -s "$tmp/old.wtex" "$tmp/new.wtex" && same=yes || same=no
 
-echo "| build | wall s (median of $repeats) | peak RSS GiB | size-search builds | PSNR dB | ratio |"
+echo "| build | wall s (median of $repeats) | peak RSS GiB | budget passes | PSNR dB | ratio |"
 echo "|---|---|---|---|---|---|"
 row() {
   local name=$1 rows=$2
