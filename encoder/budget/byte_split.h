@@ -4,7 +4,8 @@
 // threshold that fills the rest of the budget is found on the serialized
 // file (size_fit.h); PSNR over the steps is taken as unimodal, so the walk
 // goes from the middle candidate towards the better neighbour until it
-// stops improving.
+// stops improving. A step after the first searches against the best fit so
+// far (SizeRival) and stops after one build when estimated to lose.
 #pragma once
 
 #include <functional>

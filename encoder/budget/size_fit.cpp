@@ -73,8 +73,9 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   // threshold, and zstd's gain varies), so a secant step may leave this
   // bracket; it then bisects it geometrically instead of oscillating.
   double under = 0, over = std::numeric_limits<double>::infinity();
-  // The last two builds' (coefficient bytes, PSNR), for the slope.
-  double last_coef_bytes = 0, last_psnr = 0, slope = 0;
+  // The last build's (coefficient bytes, PSNR), for the PSNR slope over
+  // ln(coefficient bytes) between the last two builds.
+  double last_coef_bytes = 0, last_psnr = 0, psnr_slope = 0;
   CompactFit best;
   std::optional<container::CoefficientSet> best_entries;
   std::string tries;
@@ -112,6 +113,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       bytes = built->file.size() - built->mesh_bytes;
     }
     room = target_bytes - fixed;
+    const double coef_bytes = static_cast<double>(bytes) - fixed;
     const double rel = static_cast<double>(bytes) / target_bytes - 1.0;  // target_bytes > fixed > 0
     tries += (tries.empty() ? "" : ", ") + std::to_string(bytes);
     const double psnr = wavelet::psnr_db(ap->valid_squared_error, 1.0, ap->valid_values);
@@ -132,19 +134,18 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       best.psnr_db = psnr;
       best.container_bytes = bytes;
     }
-    const double built_coef_bytes = static_cast<double>(bytes) - fixed;
-    if (last_coef_bytes > 0 && built_coef_bytes > 0 && built_coef_bytes != last_coef_bytes) {
-      const double s_now = (psnr - last_psnr) / std::log(built_coef_bytes / last_coef_bytes);  // ratio > 0, != 1
-      slope = std::isfinite(s_now) && s_now > 0 ? s_now : 0;
+    if (last_coef_bytes > 0 && coef_bytes > 0 && coef_bytes != last_coef_bytes) {
+      const double s = (psnr - last_psnr) / std::log(coef_bytes / last_coef_bytes);  // ratio > 0, != 1
+      psnr_slope = std::isfinite(s) && s > 0 ? s : 0;
     }
-    last_coef_bytes = built_coef_bytes;
+    last_coef_bytes = coef_bytes;
     last_psnr = psnr;
     // Inside and not below half the tolerance is where the search stops: a
     // further try aims at the target from above, so it would be smaller than
     // this one and lose the best-PSNR pick (PSNR grows with the bytes).
     if ((inside && rel >= -search.size_tolerance / 2) || all_kept) break;
     if (rival && !inside && rival->psnr_per_log_bytes > 0) {
-      const double estimate = estimate_at_rival(*rival, psnr, built_coef_bytes, fixed);
+      const double estimate = estimate_at_rival(*rival, psnr, coef_bytes, fixed);
       if (estimate < rival->psnr_db - kRivalMarginDb) {
         if (search.trace) {
           char line[128];
@@ -164,8 +165,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       request = std::min(request * 4.0, static_cast<double>(total));
       continue;
     }
-    const double coef_bytes = static_cast<double>(bytes) - fixed;  // > 0 here
-    const double per_coefficient = coef_bytes / static_cast<double>(kept);
+    const double per_coefficient = coef_bytes / static_cast<double>(kept);  // kept > 0, coef_bytes > 0 here
     if (bytes_per_coefficient) *bytes_per_coefficient = per_coefficient;
     double next = request * (room / per_coefficient) / static_cast<double>(kept);
     // Bytes per coefficient fall as more are kept, so the proportional step
@@ -188,7 +188,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
                                                     " bytes (tried " + tries + ")");
   parts.contents.coefficients = std::move(best_entries);
   best.parts = std::move(parts);
-  best.psnr_per_log_bytes = slope;
+  best.psnr_per_log_bytes = psnr_slope;
   return best;
 }
 

@@ -61,12 +61,15 @@ struct SizeSearchCalibration {
 double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_t keep);
 
 // Iterates apply_pass (Quantization::Compact, step = coding.step_for(threshold))
-// until container bytes are within `size_tolerance` of target_bytes.
+// until container bytes are within `size_tolerance` of target_bytes and not
+// below half of it, and returns the best-PSNR build inside the tolerance.
 // `hist` only seeds the requests, so a histogram of a slightly different
 // residual (another albedo step) still converges. LimitExceeded when it does
-// not land in the tolerance. Adds the passes it ran to `iterations`.
+// not land in the tolerance; with a `rival` it may instead stop early
+// (CompactFit::outranked, see SizeRival). Adds the passes it ran to `iterations`.
 // `bytes_per_coefficient`, when given and > 0, seeds the first request and
-// receives the cost measured on the last try (for the next albedo step).
+// receives the cost measured on the last try that corrected the request
+// (for the next albedo step).
 // `trace` gets one line per build; `progress` sees each build as one step
 // ("container build (zstd N)"): a build at the file's level takes seconds.
 struct SizeSearch {
