@@ -88,7 +88,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     // their decoded albedo alone is 12 B per texel); the best build's
     // entries are moved out to `best_entries`, the fit keeps their statistics.
     ContainerParts& trial = parts;
-    WTEX_TRY(attach_coefficients(*ctx.transform, std::move(ap->blocks), trial));
+    WTEX_TRY(attach_coefficients(ctx.transforms->section(), std::move(ap->blocks), trial));
     // Only its size counts; the winner is read back when built at the file's level.
     trial.contents.coefficients->check_by_reading = false;
     // The trial's size at the search's level; the first build of an encode

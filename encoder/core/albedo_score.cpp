@@ -33,8 +33,7 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
                                  float min_cos_incidence, const std::filesystem::path& csv) {
   auto truth = load_session_albedo(s.session);
   if (!truth.ok()) return truth.error();
-  const int m = s.geometry.atlas.patch_size;
-  const size_t per = s.geometry.atlas.texels_per_patch();
+  const AtlasLayout& atlas = s.geometry.atlas;
   ErrorSum seen, measured, unmeasured;
   AlbedoScore out;
   std::string rows;
@@ -49,12 +48,15 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
     double sample_err = 0;  // Σ over lit samples and channels of ((I_d − K_true·S)/S)²
     int sample_values = 0;
   };
-  std::vector<TexelStats> st(per);
-  std::vector<glm::vec3> true_albedo(per);
+  std::vector<TexelStats> st;
+  std::vector<glm::vec3> true_albedo;
   ObservationGeometry geo;
-  for (size_t f = 0; f < s.geometry.atlas.faces; ++f) {
+  for (size_t f = 0; f < atlas.faces; ++f) {
     if (!s.samples().face_observed(f)) continue;
-    std::fill(st.begin(), st.end(), TexelStats{});
+    const int m = atlas.side(f);
+    const size_t per = atlas.patch_texels(f), first = atlas.first_texel(f);
+    st.assign(per, TexelStats{});
+    true_albedo.resize(per);
     const glm::vec2 t0 = s.mesh.texcoords[s.mesh.indices[3 * f]], t1 = s.mesh.texcoords[s.mesh.indices[3 * f + 1]],
                     t2 = s.mesh.texcoords[s.mesh.indices[3 * f + 2]];
     for (size_t t = 0; t < per; ++t) {
@@ -71,7 +73,7 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
         ++ts.shadowed;
         return;
       }
-      const size_t gi = f * per + c.texel;
+      const size_t gi = first + c.texel;
       const GridPoint& gp = s.grid.points[c.grid];
       const glm::vec3 p = s.geometry.position[gi], n = s.geometry.normal[gi];
       observation_geometry(p, n, s.setup.view_centres[gp.view], s.setup.lights[c.grid], nullptr, SpecularModel::None,
@@ -94,7 +96,7 @@ Result<AlbedoScore> score_albedo(const SampledSession& s, const std::vector<glm:
     for (size_t t = 0; t < per; ++t) {
       const TexelStats& ts = st[t];
       if (ts.seen == 0) continue;
-      const glm::vec3 a = albedo[f * per + t];
+      const glm::vec3 a = albedo[first + t];
       double e = 0;
       for (int ch = 0; ch < 3; ++ch) {
         const double d = static_cast<double>(a[ch]) - true_albedo[t][ch];

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -18,26 +19,46 @@
 namespace wtex::encoder {
 
 struct AtlasLayout {
-  int patch_size = 16;  // m
+  int patch_size = 16;  // m; with mixed sides, the largest
   size_t faces = 0;
-  int columns = 0;  // patches per atlas row
+  int columns = 0;  // patches per atlas row (one side)
   int rows = 0;
   bool square_patches = false;  // texel sessions: the whole m×m patch is used
+  // Mixed sides (`--texel-density auto`, docs/container.md §2.3.1): per face
+  // its side, its patch's origin, and where its m² texels start in the
+  // per-texel arrays (faces + 1 entries). All empty when every face has
+  // patch_size.
+  std::vector<uint16_t> sides;
+  std::vector<glm::ivec2> origins;
+  std::vector<size_t> first_texels;
+  int mixed_width = 0, mixed_height = 0;
 
-  int width() const { return columns * patch_size; }
-  int height() const { return rows * patch_size; }
-  // Top-left atlas texel of a face's patch (row-major packing).
+  bool mixed() const { return !sides.empty(); }
+  int side(size_t face) const { return mixed() ? sides[face] : patch_size; }
+  int width() const { return mixed() ? mixed_width : columns * patch_size; }
+  int height() const { return mixed() ? mixed_height : rows * patch_size; }
+  // Top-left atlas texel of a face's patch (row-major packing for one side).
   glm::ivec2 patch_origin(size_t face) const;
-  size_t texels_per_patch() const { return static_cast<size_t>(patch_size) * patch_size; }
-  // Whether texel (x, y) of a patch carries data (else it mirrors one that does).
-  bool texel_used(int x, int y) const;
+  // Face f's texels are [first_texel(f), first_texel(f) + side(f)²) of the
+  // per-texel arrays, row-major within the patch.
+  size_t first_texel(size_t face) const {
+    return mixed() ? first_texels[face] : face * static_cast<size_t>(patch_size) * patch_size;
+  }
+  size_t texel_count() const { return first_texel(faces); }
+  size_t patch_texels(size_t face) const { return static_cast<size_t>(side(face)) * side(face); }
+  // Whether texel (x, y) of a patch of side m carries data (else it mirrors one that does).
+  bool texel_used(int x, int y, int m) const;
   // The used texel that (x, y) takes its value from (itself when used).
-  glm::ivec2 source_texel(int x, int y) const;
-  size_t used_texels() const;
+  glm::ivec2 source_texel(int x, int y, int m) const;
+  // Used texels of one patch of side m.
+  size_t used_texels(int m) const;
 };
 
 // A near-square grid of patches. InvalidArgument for m < 2 or no faces.
 Result<AtlasLayout> make_atlas_layout(size_t faces, int patch_size);
+// One side per face, each a power of two in 2..256: the layout of one side
+// when they are all equal, else a mixed one packed by pack_mixed_atlas.
+Result<AtlasLayout> make_atlas_layout(const std::vector<uint32_t>& sides);
 
 // True for texels in the triangle's half of the patch.
 inline bool texel_in_triangle(int x, int y, int m) { return x + y <= m - 1; }

@@ -58,6 +58,33 @@ Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, cons
   return t;
 }
 
+Result<PatchTransforms> PatchTransforms::make(const AtlasLayout& atlas, const CaptureGrid& grid,
+                                              const TransformOptions& options) {
+  std::vector<int> sides{atlas.patch_size};
+  if (atlas.mixed()) {
+    sides.assign(atlas.sides.begin(), atlas.sides.end());
+    std::sort(sides.begin(), sides.end());
+    sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
+  }
+  PatchTransforms p;
+  p.atlas_ = &atlas;
+  for (int m : sides) {
+    auto t = make_block_transform(m, grid, options);
+    if (!t.ok()) return t.error();
+    p.sides_.push_back(std::move(t.value()));
+  }
+  return p;
+}
+
+const BlockTransform& PatchTransforms::for_face(size_t f) const {
+  if (sides_.size() == 1) return sides_.front();
+  const size_t m = static_cast<size_t>(atlas_->side(f));
+  // At most a handful of sides (2..32): a scan beats a map.
+  for (const BlockTransform& t : sides_)
+    if (t.spec.shape[0] == m) return t;
+  return sides_.back();  // unreachable: make() built one per side the atlas has
+}
+
 Result<Tensor<float>> forward_block(const BlockTransform& t, const std::vector<float>& block, int threads) {
   Tensor<float> x(t.spec.shape, block);
   return wavelet::forward(x, t.spec, t.wavelet, wavelet::Implementation::Fast, threads);

@@ -8,6 +8,7 @@
 #include "common/container/coefficients_section.h"
 #include "common/tensor/tensor.h"
 #include "common/wavelet/transform_spec.h"
+#include "encoder/core/atlas.h"
 #include "encoder/core/capture_grid.h"
 #include "encoder/core/encode_options.h"
 
@@ -28,6 +29,24 @@ struct BlockTransform {
 // an open sampling axis gets min(levels, floor(log2 n)) and is padded to a
 // multiple of 2^L with the chosen policy.
 Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, const TransformOptions& options);
+
+// One transform per patch side of an atlas (docs/container.md §2.3.1). The
+// largest side's describes the coefficients section; a face of a smaller
+// side m transforms its own m × m × samples block, with the spatial levels
+// min(levels, log2 m) that make_block_transform gives it, and its entries
+// keep the section's index layout (x, y < m).
+class PatchTransforms {
+ public:
+  static Result<PatchTransforms> make(const AtlasLayout& atlas, const CaptureGrid& grid,
+                                      const TransformOptions& options);
+  const BlockTransform& section() const { return sides_.back(); }
+  // The transform of face f's side.
+  const BlockTransform& for_face(size_t f) const;
+
+ private:
+  const AtlasLayout* atlas_ = nullptr;
+  std::vector<BlockTransform> sides_;  // ascending side; one for an atlas of one side
+};
 
 // Forward transform of one block (values in [x][y][g] order, original
 // shape). One thread by default: callers run many blocks in parallel; a

@@ -29,8 +29,8 @@ using ChannelBody = std::function<Status(size_t face, uint32_t channel, const st
 Status transform_channel(const PassContext& ctx, size_t f, uint32_t c, std::vector<float>& block,
                          const std::vector<uint8_t>& present, int threads, bool body_reads_block,
                          const ChannelBody& body) {
-  auto r = body_reads_block ? forward_block(*ctx.transform, block, threads)
-                            : forward_block(*ctx.transform, std::move(block), threads);
+  const BlockTransform& t = ctx.transforms->for_face(f);
+  auto r = body_reads_block ? forward_block(t, block, threads) : forward_block(t, std::move(block), threads);
   if (!r.ok()) return r.error();
   return body(f, c, block, present, r.value());
 }
@@ -235,7 +235,8 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
   if (q == Quantization::Compact && !(step > 0 && std::isfinite(step)))
     return make_error(ErrorCode::InvalidArgument, "compact quantization needs a positive step");
   const size_t faces = ctx.samples->face_count();
-  auto layout = container::make_index_layout(ctx.transform->axes);
+  // Every face's entries use the section's index layout (its largest side).
+  auto layout = container::make_index_layout(ctx.transforms->section().axes);
   if (!layout.ok()) return layout.error();
   ApplyResult out;
   out.blocks.resize(faces * 3);
@@ -253,7 +254,8 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
     container::CoefficientBlock& b = out.blocks[f * 3 + c];
     b.face = static_cast<uint32_t>(f);
     b.channel = c;
-    store_entries(t, q, step, layout.value(), ctx.transform->padded, b);
+    const BlockTransform& transform = ctx.transforms->for_face(f);
+    store_entries(t, q, step, layout.value(), transform.padded, b);
     if (parseval) {
       for (size_t i = 0; i < t.size(); ++i) {
         const double d = static_cast<double>(original[i]) - t[i];
@@ -264,7 +266,7 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
       return ok_status();
     }
     // The exact error at the measured samples, after quantization.
-    auto rec = inverse_block(*ctx.transform, std::move(t), ctx.samples->streams() ? ctx.threads : 1);
+    auto rec = inverse_block(transform, std::move(t), ctx.samples->streams() ? ctx.threads : 1);
     if (!rec.ok()) return rec.error();
     const Tensor<float>& r = rec.value();
     for (size_t i = 0; i < present.size(); ++i) {

@@ -26,7 +26,7 @@ struct PassContext {
   // coefficients from it instead of building and transforming the blocks,
   // and the apply pass's error follows from Parseval.
   const TexelCoefficients* direct = nullptr;
-  const BlockTransform* transform = nullptr;
+  const PatchTransforms* transforms = nullptr;  // one per patch side
   // With several processes (cluster.h): each passes over its share of the
   // faces and the per-face results are gathered to every process.
   const Cluster* cluster = nullptr;

@@ -32,9 +32,9 @@ container::MeshData mesh_data(const Mesh& mesh, const AtlasLayout& atlas) {
   for (const glm::vec3& n : mesh.normals) d.normals.insert(d.normals.end(), {n.x, n.y, n.z});
   d.indices = mesh.indices;
   const float w = static_cast<float>(atlas.width()), h = static_cast<float>(atlas.height());  // > 0: faces >= 1
-  const float m = static_cast<float>(atlas.patch_size);
   for (size_t f = 0; f < mesh.triangle_count(); ++f) {
     const glm::ivec2 o = atlas.patch_origin(f);
+    const float m = static_cast<float>(atlas.side(f));
     // Corner 0 at the patch origin, corner 1 at +x, corner 2 at +y (atlas_section.h).
     d.corner_uvs.insert(d.corner_uvs.end(), {o.x / w, o.y / h, (o.x + m) / w, o.y / h, o.x / w, (o.y + m) / h});
   }
@@ -45,14 +45,14 @@ container::MeshData mesh_data(const Mesh& mesh, const AtlasLayout& atlas) {
 // paper's byte array and the residual do), so each patch is smooth for the DWT.
 std::vector<float> albedo_atlas_rgb(const TexelGeometry& geometry, const std::vector<glm::vec3>& albedo) {
   const AtlasLayout& atlas = geometry.atlas;
-  const int m = atlas.patch_size;
   const size_t w = static_cast<size_t>(atlas.width());
   std::vector<float> rgb(w * static_cast<size_t>(atlas.height()) * 3, 0.0f);
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 org = atlas.patch_origin(f);
+    const int m = atlas.side(f);
     for (int y = 0; y < m; ++y)
       for (int x = 0; x < m; ++x) {
-        const glm::ivec2 src = atlas.source_texel(x, y);
+        const glm::ivec2 src = atlas.source_texel(x, y, m);
         const glm::vec3& k = albedo[geometry.index(f, src.x, src.y)];
         const size_t ai = (static_cast<size_t>(org.y + y) * w + static_cast<size_t>(org.x + x)) * 3;
         for (int ch = 0; ch < 3; ++ch) rgb[ai + ch] = k[ch];
@@ -67,9 +67,10 @@ std::vector<float> albedo_atlas_rgb(const TexelGeometry& geometry, const std::ve
 Status code_albedo_compact(const TexelGeometry& geometry, float albedo_step, const std::vector<glm::vec3>& albedo,
                            container::DiffuseParams& d, ContainerParts& parts) {
   const AtlasLayout& atlas = geometry.atlas;
-  const int m = atlas.patch_size;
   decode::AlbedoCodingOptions co;
-  co.tile = static_cast<uint32_t>(m);
+  // The largest side: with mixed sides a tile holds whole smaller patches
+  // (pack_mixed_atlas aligns every patch inside cells of that side).
+  co.tile = static_cast<uint32_t>(atlas.patch_size);
   co.step = albedo_step > 0 ? albedo_step : kDefaultAlbedoStep;
   auto coded = decode::encode_albedo(albedo_atlas_rgb(geometry, albedo), d.width, d.height, co);
   if (!coded.ok()) return coded.error();
@@ -82,6 +83,7 @@ Status code_albedo_compact(const TexelGeometry& geometry, float albedo_step, con
   parts.decoded_albedo.resize(albedo.size());
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 org = atlas.patch_origin(f);
+    const int m = atlas.side(f);
     for (int y = 0; y < m; ++y)
       for (int x = 0; x < m; ++x) {
         const size_t ai = (static_cast<size_t>(org.y + y) * d.width + static_cast<size_t>(org.x + x)) * 3;
@@ -107,6 +109,11 @@ nlohmann::json encoder_metadata(const EncodeOptions& o, SpecularModel model) {
                       {"sampling", {{"min_cos_view", o.sampling.min_cos_view},
                                     {"depth_tolerance_px", o.sampling.depth_tolerance_px},
                                     {"min_cos_incidence", o.fit.min_cos_incidence}}}};
+  // Per-face sides are in the atlas section; -m does not apply.
+  if (o.sampling.texel_density == TexelDensity::Auto) {
+    e.erase("patch_size");
+    e["texel_density"] = texel_density_name(o.sampling.texel_density);
+  }
   // Held-out encodes record which axis-0 samples they kept (holdout.h).
   if (o.sampling.holdout.enabled()) e["holdout"] = {{"every", o.sampling.holdout.every}, {"axis", 0}};
   return e;
@@ -143,7 +150,7 @@ nlohmann::json session_extra(const Session& session, const CaptureGrid& grid) {
   return {{"lights", lights}, {"camera", camera}, {"grid_points", points}};
 }
 
-container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleStore& samples) {
+Result<container::AtlasLayout> atlas_section(const AtlasLayout& atlas, const SampleStore& samples) {
   container::AtlasLayout a;
   a.patch_size = static_cast<uint32_t>(atlas.patch_size);
   a.width = static_cast<uint32_t>(atlas.width());
@@ -155,14 +162,14 @@ container::AtlasLayout atlas_section(const AtlasLayout& atlas, const SampleStore
     if (atlas.square_patches) flags |= container::kFaceSquarePatch;
     a.face_flags.push_back(flags);
   }
-  return a;
+  if (!atlas.mixed()) return a;
+  return container::atlas_with_sides(std::move(a), std::vector<uint32_t>(atlas.sides.begin(), atlas.sides.end()));
 }
 
 // Paper storage: 1 byte per albedo value with one scale (paper §3.3).
 void code_albedo_paper(const TexelGeometry& geometry, const std::vector<glm::vec3>& albedo, container::DiffuseParams& d,
                        ContainerParts& parts) {
   const AtlasLayout& atlas = geometry.atlas;
-  const int m = atlas.patch_size;
   float max_kd = 0;
   for (const glm::vec3& k : albedo) max_kd = std::max({max_kd, k.r, k.g, k.b});
   d.codec = container::DiffuseCodec::UInt8Scaled;
@@ -170,9 +177,10 @@ void code_albedo_paper(const TexelGeometry& geometry, const std::vector<glm::vec
   d.quantized.assign(static_cast<size_t>(d.width) * d.height * 3, 0);
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 org = atlas.patch_origin(f);
+    const int m = atlas.side(f);
     for (int y = 0; y < m; ++y)
       for (int x = 0; x < m; ++x) {
-        const glm::ivec2 src = atlas.source_texel(x, y);
+        const glm::ivec2 src = atlas.source_texel(x, y, m);
         const size_t gi = geometry.index(f, src.x, src.y);
         const size_t ai = (static_cast<size_t>(org.y + y) * d.width + static_cast<size_t>(org.x + x)) * 3;
         for (int ch = 0; ch < 3; ++ch) {
@@ -234,7 +242,9 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   c.metadata.provenance = {{"tool", "wtex-encode"}, {"session", session_.session.dir.string()}};
   c.metadata.extra = session_extra(session_.session, session_.grid);
   c.mesh = mesh_data(session_.mesh, session_.geometry.atlas);
-  c.atlas = atlas_section(session_.geometry.atlas, session_.samples());
+  auto atlas = atlas_section(session_.geometry.atlas, session_.samples());
+  if (!atlas.ok()) return atlas.error();
+  c.atlas = std::move(atlas.value());
 
   // Compact coding writes every texel of the decoded albedo itself.
   const bool compact_albedo = with_model_ && options_.storage == Storage::Compact;

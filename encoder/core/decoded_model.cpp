@@ -20,6 +20,8 @@ SpecularModel model_from_container(container::SpecularModel m) {
 SamplingOptions container_sampling(const container::ContainerView& v, float* min_cos_incidence) {
   SamplingOptions so;
   so.patch_size = static_cast<int>(v.atlas.patch_size);
+  if (v.atlas.mixed_sizes())
+    for (size_t f = 0; f < v.atlas.face_count(); ++f) so.patch_sides.push_back(v.atlas.side(f));
   so.shadow_test = false;  // only the fits use shadow tests
   const nlohmann::json& sampling = v.metadata.encoder.contains("sampling") ? v.metadata.encoder["sampling"] : nlohmann::json();
   if (!sampling.is_object()) return so;
@@ -33,12 +35,12 @@ Result<FittedModel> decode_model(const container::ContainerView& v, const Sample
   FittedModel model;
   model.albedo.assign(s.geometry.position.size(), glm::vec3(0.0f));
   model.lobe.model = SpecularModel::None;
-  const int m = s.geometry.atlas.patch_size;
   if (v.diffuse) {
     auto a = decode::decode_albedo(*v.diffuse);
     if (!a.ok()) return make_error(a.error().code(), what + ": " + a.error().detail());
     for (size_t f = 0; f < v.atlas.face_count(); ++f) {
       const container::PatchOrigin o = v.atlas.origins[f];
+      const int m = s.geometry.atlas.side(f);
       for (int y = 0; y < m; ++y)
         for (int x = 0; x < m; ++x)
           for (uint32_t ch = 0; ch < 3; ++ch)

@@ -30,6 +30,14 @@ Result<Storage> parse_storage(const std::string& name) {
   return make_error(ErrorCode::InvalidArgument, "unknown storage '" + name + "' (expected paper or compact)");
 }
 
+Result<TexelDensity> parse_texel_density(const std::string& name) {
+  if (name == "fixed") return TexelDensity::Fixed;
+  if (name == "auto") return TexelDensity::Auto;
+  return make_error(ErrorCode::InvalidArgument, "unknown texel density '" + name + "' (expected fixed or auto)");
+}
+
+const char* texel_density_name(TexelDensity d) { return d == TexelDensity::Auto ? "auto" : "fixed"; }
+
 Result<SampleStorage> parse_sample_storage(const std::string& name) {
   if (name == "auto") return SampleStorage::Auto;
   if (name == "memory") return SampleStorage::Memory;

@@ -34,6 +34,8 @@ Result<Storage> parse_storage(const std::string& name);
 
 // auto | memory | disk (sampling_options.h).
 Result<SampleStorage> parse_sample_storage(const std::string& name);
+Result<TexelDensity> parse_texel_density(const std::string& name);
+const char* texel_density_name(TexelDensity d);
 
 struct Budget {
   enum class Kind { Ratio, Coefficients, Psnr };

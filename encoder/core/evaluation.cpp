@@ -10,6 +10,7 @@
 #include "common/core/parallel.h"
 #include "common/decode/block_decoder.h"
 #include "common/decode/decoded_parameters.h"
+#include "common/decode/patch_sides.h"
 #include "common/image/sample.h"
 #include "common/session/session_io.h"
 #include "common/wavelet/sparse_selection.h"
@@ -92,7 +93,6 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   if (!c.ok()) return c.error();
   const container::ContainerView& v = c->view();
   const std::string name = container_path.string();
-  WTEX_TRY(container::require_one_patch_side(v.atlas, name, "wtex-eval"));
 
   float min_cos_incidence = FitOptions{}.min_cos_incidence;
   SamplingOptions so = container_sampling(v, &min_cos_incidence);
@@ -110,7 +110,6 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
                                                   std::to_string(s.geometry.atlas.faces) + ": not the same object");
 
   // Decoded reflection parameters, per face texel.
-  const int m = so.patch_size;
   auto decoded = decode_model(v, s, name);
   if (!decoded.ok()) return decoded.error();
   std::vector<glm::vec3>& albedo = decoded->albedo;
@@ -120,11 +119,12 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
   rctx.albedo = &albedo;
   rctx.lobe = lobe;
 
-  std::optional<decode::BlockDecoder> decoder;
+  std::optional<decode::PatchSideDecoders<decode::BlockDecoder>> decoder;
   if (v.coefficients) {
     auto d = decode::BlockDecoder::make(*v.coefficients);
     if (!d.ok()) return make_error(d.error().code(), name + ": " + d.error().detail());
-    if (d->spec().shape.size() != 2 + s.grid.axis_sizes.size() || d->spec().shape[0] != static_cast<size_t>(m))
+    if (d->spec().shape.size() != 2 + s.grid.axis_sizes.size() ||
+        d->spec().shape[0] != static_cast<size_t>(s.geometry.atlas.patch_size))
       return make_error(ErrorCode::InvalidData, name + ": coefficient blocks do not match the session's sampling grid");
     for (size_t a = 0; a < s.grid.axis_sizes.size(); ++a)
       if (d->spec().shape[2 + a] != v.metadata.sampling_axes[a].values.size())
@@ -132,7 +132,9 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
                                                       " has length " + std::to_string(d->spec().shape[2 + a]) +
                                                       " but the container's sampling axis has " +
                                                       std::to_string(v.metadata.sampling_axes[a].values.size()));
-    decoder = std::move(d.value());
+    auto sides = decode::PatchSideDecoders<decode::BlockDecoder>::make(d.value(), v.atlas);
+    if (!sides.ok()) return make_error(sides.error().code(), name + ": " + sides.error().detail());
+    decoder = std::move(sides.value());
   }
   // Baseline containers (eigen-texture, jpeg2000) hold no model: their
   // decoded blocks are the reconstructed input, scored in place of the residual.
@@ -182,7 +184,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
             if (!decoder) continue;
             auto blk = v.coefficients->find_block(static_cast<uint32_t>(f), ch);
             if (!blk) continue;  // no block: a zero residual
-            auto r = decoder->decode(*v.coefficients, *blk, options.budget);
+            auto r = decoder->for_face(f).decode(*v.coefficients, *blk, options.budget);
             if (!r.ok()) return r.error();
             residual[ch] = std::move(r.value().storage());
           }
@@ -190,6 +192,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
           WTEX_TRY(s.samples().visit(f, [&](const CachedSample& cs) {
             if (!scored_point(cs.grid)) return;
             const glm::vec3 pred_model = model_at(rctx, f, cs, geo);
+            const uint32_t m = static_cast<uint32_t>(s.geometry.atlas.side(f));
             const uint32_t x = cs.texel % static_cast<uint32_t>(m), y = cs.texel / static_cast<uint32_t>(m);
             const size_t o = (static_cast<size_t>(x) * m + y) * G + cs.grid;
             const glm::vec3 truth = cs.total();
@@ -265,7 +268,7 @@ Result<EvaluationReport> evaluate_container(const fs::path& container_path, cons
       if (!decoder) return std::vector<float>{};
       auto blk = v.coefficients->find_block(static_cast<uint32_t>(face), ch);
       if (!blk) return std::vector<float>{};
-      auto t = decoder->decode(*v.coefficients, *blk, options.budget);
+      auto t = decoder->for_face(face).decode(*v.coefficients, *blk, options.budget);
       if (!t.ok()) return t.error();
       std::vector<float> block = std::move(t.value().storage());
       to_session_grid(block);

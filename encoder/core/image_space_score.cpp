@@ -40,7 +40,6 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
   const CaptureGrid& grid = s.grid;
   const size_t G = grid.size();
   const size_t faces = s.geometry.atlas.faces;
-  const int m = s.geometry.atlas.patch_size;
   const Intrinsics& k = s.setup.intrinsics;
   if (s.images.size() != s.session.images.size())
     return make_error(ErrorCode::InvalidArgument, "image-space scoring needs the session images in memory");
@@ -69,6 +68,7 @@ Result<std::vector<ImageScore>> score_image_space(const SampledSession& s, const
             if (!r.ok()) return r.error();
             res[c] = std::move(r.value());
           }
+          const int m = s.geometry.atlas.side(f);
           const uint32_t i0 = s.mesh.indices[3 * f], i1 = s.mesh.indices[3 * f + 1], i2 = s.mesh.indices[3 * f + 2];
           const glm::vec3 a = s.mesh.positions[i0], bb = s.mesh.positions[i1], cc = s.mesh.positions[i2];
           for (const PixelHit& h : hits[f]) {

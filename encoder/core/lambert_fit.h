@@ -6,6 +6,8 @@
 // normal and calibration errors.
 #pragma once
 
+#include "encoder/core/atlas.h"
+
 #include <cstddef>
 #include <vector>
 
@@ -42,5 +44,8 @@ LambertTexel solve_lambert(const LambertAccumulator& acc);
 // patch-major order, `usable` marks texels that belong to a triangle.
 // Returns the number of texels that were filled.
 size_t fill_unmeasured_texels(std::vector<LambertTexel>& texels, const std::vector<bool>& usable, int m);
+// The same over an atlas's patches, each of its own side (AtlasLayout::first_texel).
+size_t fill_unmeasured_texels(std::vector<LambertTexel>& texels, const std::vector<bool>& usable,
+                              const AtlasLayout& atlas);
 
 }  // namespace wtex::encoder

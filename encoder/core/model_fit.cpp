@@ -52,9 +52,9 @@ SpecularProblem concatenate(std::vector<SpecularProblem>& per_face) {
 // With several processes: every process's solved texels and lobe samples,
 // in face order, on every process (cluster.h), so that the fill and the lobe
 // fit see what one process would.
-Status gather_fit_shares(const Cluster& cluster, const FaceShare& share, size_t per, FitData& fit) {
-  const std::vector<LambertTexel> mine(fit.texels.begin() + static_cast<std::ptrdiff_t>(share.first * per),
-                                       fit.texels.begin() + static_cast<std::ptrdiff_t>(share.last * per));
+Status gather_fit_shares(const Cluster& cluster, const FaceShare& share, const AtlasLayout& atlas, FitData& fit) {
+  const std::vector<LambertTexel> mine(fit.texels.begin() + static_cast<std::ptrdiff_t>(atlas.first_texel(share.first)),
+                                       fit.texels.begin() + static_cast<std::ptrdiff_t>(atlas.first_texel(share.last)));
   auto texels = allgather_values(cluster, mine, "albedo texels");
   if (!texels.ok()) return texels.error();
   if (texels->size() != fit.texels.size())
@@ -91,7 +91,6 @@ constexpr size_t kFitChunkFaces = 4096;
 struct FitPass {
   const SampledSession& s;
   const FitOptions& o;
-  size_t per = 0;            // texels per patch
   uint32_t keep_below = 0;   // lobe subsample threshold on mix_hash
   std::vector<SpecularProblem>& per_face;
 };
@@ -102,7 +101,7 @@ Status gather_face(const FitPass& p, size_t f, LambertAccumulator* lambert, Obse
   const bool want_specular = p.o.specular != SpecularModel::None;
   return p.s.samples().visit(f, [&](const CachedSample& c) {
     if (!c.shadow_free) return;
-    const size_t gi = f * p.per + c.texel;
+    const size_t gi = p.s.geometry.atlas.first_texel(f) + c.texel;
     const GridPoint& gp = p.s.grid.points[c.grid];
     observation_geometry(p.s.geometry.position[gi], p.s.geometry.normal[gi], p.s.setup.view_centres[gp.view],
                          p.s.setup.lights[c.grid], nullptr, p.o.specular, p.o.fresnel_ior, geo);
@@ -119,14 +118,14 @@ Status gather_face(const FitPass& p, size_t f, LambertAccumulator* lambert, Obse
 Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, int threads,
                                 const ProgressFn& progress) {
   FitData fit;
-  const size_t faces = s.geometry.atlas.faces;
-  const size_t per = s.geometry.atlas.texels_per_patch();
-  fit.texels.resize(faces * per);
+  const AtlasLayout& atlas = s.geometry.atlas;
+  const size_t faces = atlas.faces;
+  fit.texels.resize(atlas.texel_count());
   // max(1, n): no division by zero for a store without valid samples.
   const double valid = static_cast<double>(std::max<uint64_t>(1, s.samples().valid_samples()));
   const double keep_fraction = std::min(1.0, static_cast<double>(o.specular_samples) / valid);
   std::vector<SpecularProblem> per_face(faces);
-  const FitPass pass{s, o, per, static_cast<uint32_t>(keep_fraction * 4294967295.0), per_face};
+  const FitPass pass{s, o, static_cast<uint32_t>(keep_fraction * 4294967295.0), per_face};
   const FaceShare share = s.own_faces();
   ProgressCounter counter(share.count(), [&progress](size_t d, size_t t) {
     if (progress) progress("fit samples", d, t);
@@ -134,23 +133,24 @@ Result<FitData> gather_fit_data(const SampledSession& s, const FitOptions& o, in
   std::vector<LambertAccumulator> lambert;
   for (size_t first = share.first; first < share.last; first += kFitChunkFaces) {
     const size_t last = std::min(share.last, first + kFitChunkFaces);
-    lambert.assign((last - first) * per, {});
+    const size_t chunk_first = atlas.first_texel(first);
+    lambert.assign(atlas.first_texel(last) - chunk_first, {});
     WTEX_TRY(wtex::parallel_for_status(
         last - first,
         [&](size_t b, size_t e) -> Status {
           ObservationGeometry geo;
           for (size_t f = first + b; f < first + e; ++f) {
-            WTEX_TRY(gather_face(pass, f, lambert.data() + (f - first) * per, geo));
+            WTEX_TRY(gather_face(pass, f, lambert.data() + (atlas.first_texel(f) - chunk_first), geo));
             counter.add();
           }
           return ok_status();
         },
         threads));
-    for (size_t i = 0; i < lambert.size(); ++i) fit.texels[first * per + i] = solve_lambert(lambert[i]);
+    for (size_t i = 0; i < lambert.size(); ++i) fit.texels[chunk_first + i] = solve_lambert(lambert[i]);
   }
   counter.finish();
   fit.specular = concatenate(per_face);
-  if (s.cluster) WTEX_TRY(gather_fit_shares(*s.cluster, share, per, fit));
+  if (s.cluster) WTEX_TRY(gather_fit_shares(*s.cluster, share, atlas, fit));
   return fit;
 }
 
@@ -174,7 +174,7 @@ Result<FittedModel> fit_reflection_model(const SampledSession& in, const FitOpti
   std::vector<LambertTexel> texels = std::move(fit.texels);
   std::vector<bool> usable(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) usable[i] = in.geometry.usable(i);
-  report.albedo_texels_filled = fill_unmeasured_texels(texels, usable, in.geometry.atlas.patch_size);
+  report.albedo_texels_filled = fill_unmeasured_texels(texels, usable, in.geometry.atlas);
   model.albedo.resize(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) model.albedo[i] = texels[i].kd;
   if (model.lobe.model != SpecularModel::None) {

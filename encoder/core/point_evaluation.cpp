@@ -122,9 +122,10 @@ ImageF atlas_image(const SampledSession& s, const std::function<glm::vec3(size_t
   ImageF img(atlas.width(), atlas.height(), 3);
   for (size_t f = 0; f < atlas.faces; ++f) {
     const glm::ivec2 o = atlas.patch_origin(f);
-    for (int y = 0; y < atlas.patch_size; ++y)
-      for (int x = 0; x < atlas.patch_size; ++x) {
-        const glm::ivec2 src = atlas.source_texel(x, y);
+    const int m = atlas.side(f);
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) {
+        const glm::ivec2 src = atlas.source_texel(x, y, m);
         const glm::vec3 c = colour(f, src.x, src.y);
         for (int ch = 0; ch < 3; ++ch) img.at(o.x + x, o.y + y, ch) = c[ch];
       }
@@ -184,8 +185,9 @@ Result<PointEvaluation> evaluate_at_point(const fs::path& container_path, const 
     if (!mp.ok()) return mp.error();
     shaded = std::move(mp.value());
   }
-  const int m = s.geometry.atlas.patch_size;
+  const AtlasLayout& atlas = s.geometry.atlas;
   auto residual_of = [&](size_t f, int x, int y) {
+    const int m = atlas.side(f);
     glm::vec3 out(0.0f);
     for (int ch = 0; ch < 3; ++ch)
       if (!(*residual)[f][ch].empty()) out[ch] = (*residual)[f][ch][static_cast<size_t>(x) * m + y];
@@ -201,7 +203,8 @@ Result<PointEvaluation> evaluate_at_point(const fs::path& container_path, const 
     for (size_t f = 0; f < s.samples().face_count(); ++f)
       WTEX_TRY(s.samples().visit(f, [&](const CachedSample& cs) {
         if (cs.grid != g) return;
-        input[f * s.geometry.atlas.texels_per_patch() + cs.texel] = cs.total();
+        input[atlas.first_texel(f) + cs.texel] = cs.total();
+        const uint32_t m = static_cast<uint32_t>(atlas.side(f));
         const glm::vec3 d = decoded(f, static_cast<int>(cs.texel % m), static_cast<int>(cs.texel / m)) - cs.total();
         err += glm::dot(glm::dvec3(d), glm::dvec3(d));
         r.values += 3;

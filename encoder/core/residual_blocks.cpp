@@ -9,7 +9,7 @@ namespace wtex::encoder {
 namespace {
 
 size_t texel_index(const ResidualContext& ctx, size_t face, const CachedSample& s) {
-  return face * ctx.setup->geometry->atlas.texels_per_patch() + s.texel;
+  return ctx.setup->geometry->atlas.first_texel(face) + s.texel;
 }
 
 // The model's sum at a sample from its terms: the same float operations as
@@ -42,7 +42,7 @@ glm::vec3 model_at(const ResidualContext& ctx, size_t face, const CachedSample& 
 void scatter_samples(const ResidualContext& ctx, size_t face, const std::vector<CachedSample>& samples,
                      const ChannelBlocks& blocks, std::vector<uint8_t>& present) {
   const SamplerSetup& su = *ctx.setup;
-  const int m = su.geometry->atlas.patch_size;
+  const int m = su.geometry->atlas.side(face);
   const size_t G = su.grid->size();
   ObservationGeometry geo;
   // Terms held for this face are in the order of its samples.
@@ -67,7 +67,7 @@ Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples,
                          std::vector<float> (&out)[3], std::vector<uint8_t>& present, std::array<bool, 3> which) {
   const SamplerSetup& su = *ctx.setup;
   const AtlasLayout& atlas = su.geometry->atlas;
-  const int m = atlas.patch_size;
+  const int m = atlas.side(face);
   const size_t G = su.grid->size();
   const size_t n = static_cast<size_t>(m) * m * G;
   ChannelBlocks blocks{};
@@ -84,7 +84,7 @@ Status build_face_blocks(const ResidualContext& ctx, const SampleStore& samples,
   std::vector<uint8_t> mask(G);
   for (int x = 0; x < m; ++x)
     for (int y = 0; y < m; ++y) {
-      if (!atlas.texel_used(x, y)) continue;
+      if (!atlas.texel_used(x, y, m)) continue;
       const size_t base = (static_cast<size_t>(x) * m + y) * G;
       for (int c = 0; c < 3; ++c) {
         if (!blocks[c]) continue;

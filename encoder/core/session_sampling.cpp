@@ -13,6 +13,7 @@
 #include "encoder/core/disk_sample_store.h"
 #include "encoder/core/shadow_masks.h"
 #include "encoder/core/shard_sample_store.h"
+#include "encoder/core/texel_density.h"
 #include "encoder/core/texel_session.h"
 #include "common/raycast/raycaster.h"
 
@@ -57,18 +58,33 @@ Status load_images(SampledSession& s, int threads, const StageProgress& progress
 
 // Whether the samples go to a file: forced, or (auto) when the cache's upper
 // bound (every texel seen from every grid point) exceeds the limit.
-bool samples_on_disk(size_t faces, size_t grid_points, const SamplingOptions& o) {
+bool samples_on_disk(size_t texels, size_t grid_points, const SamplingOptions& o) {
   if (o.sample_store != SampleStorage::Auto) return o.sample_store == SampleStorage::Disk;
-  const uint64_t m = static_cast<uint64_t>(o.patch_size);
-  const uint64_t bound = static_cast<uint64_t>(faces) * m * m * grid_points * sizeof(CachedSample);
+  const uint64_t bound = static_cast<uint64_t>(texels) * grid_points * sizeof(CachedSample);
   return bound > kSampleMemoryLimit;
+}
+
+// One side for every face, or (auto) each face's from its largest footprint
+// in the session's views.
+Result<AtlasLayout> session_atlas(const SampledSession& s, const SamplingOptions& o) {
+  if (!o.patch_sides.empty()) {
+    if (o.patch_sides.size() != s.mesh.triangle_count())
+      return make_error(ErrorCode::InvalidData, s.session.dir.string() + ": the mesh has " +
+                                                    std::to_string(s.mesh.triangle_count()) + " faces, not the " +
+                                                    std::to_string(o.patch_sides.size()) + " given patch sides");
+    return make_atlas_layout(o.patch_sides);
+  }
+  if (o.texel_density == TexelDensity::Fixed) return make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
+  const std::vector<double> footprints =
+      face_footprints_px(s.mesh, s.session.camera->intrinsics, all_view_poses(*s.session.camera));
+  return make_atlas_layout(auto_patch_sides(footprints));
 }
 
 // Creates the disk store when it is the one to use: before the images load,
 // so that an unusable temporary folder fails at once.
 Status open_sample_store(SampledSession& s, const SamplingOptions& o) {
   const size_t faces = s.mesh.triangle_count();
-  if (!samples_on_disk(faces, s.grid.size(), o)) return ok_status();
+  if (!samples_on_disk(s.geometry.atlas.texel_count(), s.grid.size(), o)) return ok_status();
   std::error_code ec;
   const fs::path tmp = fs::temp_directory_path(ec);
   if (ec)
@@ -189,6 +205,9 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
     s.session = std::move(kept.value());
   }
   if (s.session.kind == SessionKind::Texel) {
+    if (o.texel_density == TexelDensity::Auto)
+      return make_error(ErrorCode::Unsupported, json_path + ": a texel session is one square patch; "
+                                                            "--texel-density auto needs camera views (use -m)");
     if (s.cluster)
       return make_error(ErrorCode::Unsupported, json_path + ": a texel session is encoded by one process, not " +
                                                     std::to_string(s.cluster->size()) + " (run it without mpirun)");
@@ -203,6 +222,10 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   auto grid = build_capture_grid(s.session, json_path);
   if (!grid.ok()) return grid.error();
   s.grid = std::move(grid.value());
+  auto atlas = session_atlas(s, o);
+  if (!atlas.ok()) return atlas.error();
+  s.geometry = compute_texel_geometry(s.mesh, atlas.value());
+  s.density = s.geometry.atlas.mixed() ? TexelDensity::Auto : o.texel_density;
   WTEX_TRY(open_sample_store(s, o));
   WTEX_TRY(load_images(s, threads, progress));
   s.stats.load_seconds = seconds_since(t0);
@@ -211,9 +234,6 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   // One step: the depth and shadow maps report no finer progress, but the
   // stage's line shows that they run and how long they took.
   if (progress) progress("depth+shadow maps", 0, 1);
-  auto atlas = make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
-  if (!atlas.ok()) return atlas.error();
-  s.geometry = compute_texel_geometry(s.mesh, atlas.value());
   auto rc = raycast::Raycaster::build(s.mesh);
   if (!rc.ok()) return rc.error();
   s.raycaster = std::make_unique<raycast::Raycaster>(std::move(rc.value()));

@@ -44,6 +44,7 @@ struct SampledSession {
   std::vector<ImageF> images;
   CaptureGrid grid;
   TexelGeometry geometry;
+  TexelDensity density = TexelDensity::Fixed;  // how geometry.atlas chose its sides
   std::unique_ptr<raycast::Raycaster> raycaster;
   std::vector<DepthMap> depth;
   std::unique_ptr<ShadowMasks> shadow_masks;  // with the shadow test: per-pixel shadow state

@@ -40,11 +40,10 @@ glm::vec3 face_normal_or_zero(const glm::vec3& e1, const glm::vec3& e2) {
 TexelGeometry compute_texel_geometry(const Mesh& mesh, const AtlasLayout& atlas) {
   TexelGeometry g;
   g.atlas = atlas;
-  const int m = atlas.patch_size;
-  const size_t per = atlas.texels_per_patch();
-  g.position.assign(atlas.faces * per, glm::vec3(0.0f));
-  g.normal.assign(atlas.faces * per, glm::vec3(0.0f));
-  g.flags.assign(atlas.faces * per, 0);
+  const size_t texels = atlas.texel_count();
+  g.position.assign(texels, glm::vec3(0.0f));
+  g.normal.assign(texels, glm::vec3(0.0f));
+  g.flags.assign(texels, 0);
   g.face_normal.assign(atlas.faces, glm::vec3(0.0f));
 
   for (size_t f = 0; f < atlas.faces && f < mesh.triangle_count(); ++f) {
@@ -54,6 +53,7 @@ TexelGeometry compute_texel_geometry(const Mesh& mesh, const AtlasLayout& atlas)
     const glm::vec3 fn = face_normal_or_zero(e1, e2);
     g.face_normal[f] = fn;
     const bool face_degenerate = fn == glm::vec3(0.0f);
+    const int m = atlas.side(f);
     for (int y = 0; y < m; ++y) {
       for (int x = 0; x < m; ++x) {
         const glm::ivec2 src = mirror_texel(x, y, m);

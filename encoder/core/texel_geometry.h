@@ -19,7 +19,8 @@ enum TexelFlags : uint8_t {
 
 struct TexelGeometry {
   AtlasLayout atlas;
-  // faces × m × m, row-major within a patch (index y·m + x). Unused texels
+  // Every face's m × m texels (atlas.first_texel), row-major within a patch
+  // (index y·m + x, m the face's side). Unused texels
   // hold their mirror partner's point and normal, so code that walks the
   // whole patch still sees finite values.
   std::vector<glm::vec3> position;
@@ -28,7 +29,7 @@ struct TexelGeometry {
   std::vector<uint8_t> flags;              // TexelFlags per texel
 
   size_t index(size_t face, int x, int y) const {
-    return face * atlas.texels_per_patch() + static_cast<size_t>(y) * atlas.patch_size + x;
+    return atlas.first_texel(face) + static_cast<size_t>(y) * atlas.side(face) + x;
   }
   bool usable(size_t i) const { return (flags[i] & kTexelUsed) && !(flags[i] & kTexelDegenerate); }
 };

@@ -172,10 +172,11 @@ bool shadow_free_sample(const SamplerSetup& s, size_t g, const glm::vec3& p, con
 void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSamples& out, SamplerCounters& counters) {
   const TexelGeometry& geo = *s.geometry;
   const CaptureGrid& grid = *s.grid;
-  const size_t texels = geo.atlas.texels_per_patch();
+  const size_t texels = geo.atlas.patch_texels(face);
+  const size_t first = geo.atlas.first_texel(face);
   const size_t G = grid.size();
   out.face = face;
-  out.m = geo.atlas.patch_size;
+  out.m = geo.atlas.side(face);
   out.grid = G;
   out.flags.assign(texels * G, 0);
   out.diffuse.assign(texels * G, glm::vec3(0.0f));
@@ -185,7 +186,7 @@ void sample_face(const SamplerSetup& s, size_t face, bool shadow_test, FaceSampl
   std::vector<float> pol_values;
   std::vector<glm::vec3> pol_rgb;
   for (size_t t = 0; t < texels; ++t) {
-    const size_t gi = face * texels + t;
+    const size_t gi = first + t;
     if (!geo.usable(gi)) continue;
     const glm::vec3 p = geo.position[gi];
     const glm::vec3 n = geo.normal[gi];

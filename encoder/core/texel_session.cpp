@@ -45,7 +45,7 @@ CaptureGrid texel_grid(const Session& session) {
 TexelGeometry patch_geometry(const AtlasLayout& atlas) {
   TexelGeometry g;
   g.atlas = atlas;
-  const size_t n = atlas.texels_per_patch();
+  const size_t n = atlas.texel_count();
   g.position.assign(n, glm::vec3(0.0f));
   g.normal.assign(n, glm::vec3(0, 0, 1));
   g.face_normal = {glm::vec3(0, 0, 1)};

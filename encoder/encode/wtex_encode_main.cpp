@@ -119,6 +119,7 @@ static int run_tool(int argc, char** argv) {
   bool force = false;
   std::string holdout;
   std::string sample_store = "auto";
+  std::string texel_density = "fixed";
   app.add_option("session", session_dir, "capture session folder (holds session.json)")->required();
   wtex::cli::add_version(app, "wtex-encode");
   wtex::cli::add_output(app, output, "output .wtex file (written atomically)")->required();
@@ -153,7 +154,14 @@ static int run_tool(int argc, char** argv) {
                  "compact: residual quantization step as a multiple of the selection threshold, in (0, 2] "
                  "(docs/results.md, \"Quantization step\")")
       ->capture_default_str();
-  app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m")->capture_default_str();
+  auto* patch_size = app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m (--texel-density fixed)")
+                ->capture_default_str();
+  app.add_option("--texel-density", texel_density,
+                 "fixed (every face an m x m patch, -m) | auto (each face's side a power of two in 2..32 from the "
+                 "pixels it covers in its best view: about one used texel per pixel; wavelet-texture, image-based "
+                 "and model-only)")
+      ->capture_default_str()
+      ->excludes(patch_size);
   app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
   app.add_option("--levels", o.transform.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
   app.add_option("--padding", padding, "padding of non-periodic sampling axes: zero | smooth")->capture_default_str();
@@ -171,7 +179,7 @@ static int run_tool(int argc, char** argv) {
   app.add_option("--sample-store", sample_store,
                  "where the valid samples wait between the passes: memory | disk (a temporary file in $TMPDIR, "
                  "deleted on any exit; the same output, for objects whose samples do not fit in memory) | auto (disk "
-                 "when faces x m^2 x grid points x 36 bytes exceeds 2 GiB)")
+                 "when texels x grid points x 36 bytes exceeds 2 GiB)")
       ->capture_default_str();
   wtex::cli::add_threads(app, o.threads);
   app.add_option("--timings", timings, "write per-stage timings and the report as JSON");
@@ -203,6 +211,9 @@ static int run_tool(int argc, char** argv) {
   auto sp = wtex::encoder::parse_specular_model(specular);
   if (!sp.ok()) return fail(sp.error().message());
   o.fit.specular = sp.value();
+  auto td = wtex::encoder::parse_texel_density(texel_density);
+  if (!td.ok()) return fail(td.error().message());
+  o.sampling.texel_density = td.value();
   auto ss = wtex::encoder::parse_sample_storage(sample_store);
   if (!ss.ok()) return fail(ss.error().message());
   o.sampling.sample_store = ss.value();

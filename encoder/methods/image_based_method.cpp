@@ -13,19 +13,19 @@ std::unique_ptr<Method> ImageBasedMethod::create(const EncodeOptions& options) {
 Result<FittedModel> ImageBasedMethod::fit(const StageContext& ctx) { return empty_model(ctx.session); }
 
 Result<ContainerParts> ImageBasedMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {
-  auto t = make_block_transform(options_.sampling.patch_size, ctx.session.grid, options_.transform);
+  auto t = PatchTransforms::make(ctx.session.geometry.atlas, ctx.session.grid, options_.transform);
   if (!t.ok()) return t.error();
   transform_ = std::move(t.value());
   StageClock clock(ctx.report, "code parameters");
   const ProgressStep step(ctx.observer, "code parameters");
-  return ParameterCoder(ctx.session, options_, false, &*transform_).code(model, options_.search.albedo_step);
+  return ParameterCoder(ctx.session, options_, false, &transform_->section()).code(model, options_.search.albedo_step);
 }
 
 Result<BuiltContainer> ImageBasedMethod::select_residual(const StageContext& ctx, const FittedModel&,
                                                          ContainerParts parts) {
   ResidualJob job;
   job.options = &options_;
-  job.transform = &*transform_;
+  job.transforms = &*transform_;
   job.content = BlockContent::Input;
   job.has_albedo = false;
   job.fixed_sections = "block table";

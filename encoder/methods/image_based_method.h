@@ -25,7 +25,7 @@ class ImageBasedMethod final : public Method {
   explicit ImageBasedMethod(const EncodeOptions& options) : options_(options) {}
 
   EncodeOptions options_;
-  std::optional<BlockTransform> transform_;
+  std::optional<PatchTransforms> transform_;
 };
 
 }  // namespace wtex::encoder

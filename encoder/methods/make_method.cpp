@@ -38,6 +38,11 @@ Status check_common(const EncodeOptions& o) {
   if (!(o.search.compact_step_factor > 0 && o.search.compact_step_factor <= 2))
     return invalid("--compact-step must be in (0, 2]");
   if (o.fit.iterations < 0) return invalid("--fit-iterations must be >= 0");
+  // Their sections store one patch side (docs/container.md §2.3.1).
+  if (o.sampling.texel_density == TexelDensity::Auto &&
+      (o.method == MethodId::EigenTexture || o.method == MethodId::Jpeg2000))
+    return invalid(std::string("--texel-density auto: the ") + method_name(o.method) +
+                   " baseline codes atlases of one patch side (use -m)");
   if (o.threads < 0) return invalid("--threads must be >= 0 (0: all cores)");
   return ok_status();
 }

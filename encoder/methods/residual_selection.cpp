@@ -88,7 +88,7 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   PassContext passes;
   passes.residual = &rctx;
   passes.samples = &in.samples();
-  passes.transform = job.transform;
+  passes.transforms = job.transforms;
   passes.cluster = in.cluster;
   passes.share = in.own_faces();
   passes.threads = job.options->threads;
@@ -106,8 +106,8 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   ModelTerms terms;
   {
     StageClock clock(report, "residual+dwt statistics");
-    if (TexelCoefficients::applies(in, *job.transform)) {
-      auto built = TexelCoefficients::build(in, *job.transform, job.options->threads);
+    if (TexelCoefficients::applies(in, job.transforms->section())) {
+      auto built = TexelCoefficients::build(in, job.transforms->section(), job.options->threads);
       if (!built.ok()) return built.error();
       direct = std::move(built.value());
       passes.direct = &*direct;
@@ -140,7 +140,7 @@ Result<BuiltContainer> select_residual_coefficients(const StageContext& ctx, con
   report.dropped_energy = applied.stats.dropped_energy;
   report.psnr_texel_db = wavelet::psnr_db(applied.valid_squared_error, 1.0, applied.valid_values);
   if (selected->file) return std::move(*selected->file);
-  WTEX_TRY(attach_coefficients(*job.transform, std::move(selected->applied.blocks), parts));
+  WTEX_TRY(attach_coefficients(job.transforms->section(), std::move(selected->applied.blocks), parts));
   return build_container_bytes(parts);
 }
 

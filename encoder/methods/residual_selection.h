@@ -16,7 +16,7 @@ namespace wtex::encoder {
 
 struct ResidualJob {
   const EncodeOptions* options = nullptr;
-  const BlockTransform* transform = nullptr;
+  const PatchTransforms* transforms = nullptr;
   BlockContent content = BlockContent::Residual;
   // Whether the compact byte split may re-code the albedo at other steps
   // (false: one candidate, the parameters as given).

@@ -16,12 +16,12 @@ Result<FittedModel> WaveletTextureMethod::fit(const StageContext& ctx) {
 }
 
 Result<ContainerParts> WaveletTextureMethod::code_parameters(const StageContext& ctx, const FittedModel& model) {
-  auto t = make_block_transform(options_.sampling.patch_size, ctx.session.grid, options_.transform);
+  auto t = PatchTransforms::make(ctx.session.geometry.atlas, ctx.session.grid, options_.transform);
   if (!t.ok()) return t.error();
   transform_ = std::move(t.value());
   StageClock clock(ctx.report, "code parameters");
   const ProgressStep step(ctx.observer, "code parameters");
-  coder_.emplace(ctx.session, options_, true, &*transform_);
+  coder_.emplace(ctx.session, options_, true, &transform_->section());
   return coder_->code(model, options_.search.albedo_step);
 }
 
@@ -29,7 +29,7 @@ Result<BuiltContainer> WaveletTextureMethod::select_residual(const StageContext&
                                                              ContainerParts parts) {
   ResidualJob job;
   job.options = &options_;
-  job.transform = &*transform_;
+  job.transforms = &*transform_;
   job.content = BlockContent::Residual;
   job.has_albedo = true;
   job.fixed_sections = "reflection parameters and block table";

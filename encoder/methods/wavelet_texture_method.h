@@ -26,7 +26,7 @@ class WaveletTextureMethod final : public Method {
   explicit WaveletTextureMethod(const EncodeOptions& options) : options_(options) {}
 
   EncodeOptions options_;
-  std::optional<BlockTransform> transform_;
+  std::optional<PatchTransforms> transform_;
   std::optional<ParameterCoder> coder_;
 };
 

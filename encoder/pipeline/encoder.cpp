@@ -33,6 +33,14 @@ EncodeReport sampling_report(const SampledSession& in, const EncodeOptions& o) {
 }
 
 Status check_patch_size(const SampledSession& in, const EncodeOptions& o) {
+  const bool sampled_auto = in.geometry.atlas.mixed() || in.density == TexelDensity::Auto;
+  if (o.sampling.texel_density == TexelDensity::Auto) {
+    if (in.density == TexelDensity::Auto) return ok_status();
+    return make_error(ErrorCode::InvalidArgument, "the session was sampled with one patch side, not --texel-density auto");
+  }
+  if (sampled_auto)
+    return make_error(ErrorCode::InvalidArgument, "the session was sampled with --texel-density auto, not -m " +
+                                                      std::to_string(o.sampling.patch_size));
   if (in.geometry.atlas.patch_size == o.sampling.patch_size) return ok_status();
   return make_error(ErrorCode::InvalidArgument, "the session was sampled with patch size " +
                                                     std::to_string(in.geometry.atlas.patch_size) + ", not " +

@@ -26,7 +26,8 @@ struct BlockScene {
   SamplerSetup setup;
   SampleCache cache;
   ResidualContext residual;
-  BlockTransform transform;
+  PatchTransforms transforms;
+  BlockTransform transform;  // the one side's
   PassContext ctx;
 
   // `missing_every` > 0 leaves out every such grid point of every texel
@@ -55,10 +56,11 @@ struct BlockScene {
           }
     residual.setup = &setup;
     residual.content = BlockContent::Input;
-    transform = make_block_transform(m, grid, TransformOptions{}).value();
+    transforms = PatchTransforms::make(geometry.atlas, grid, TransformOptions{}).value();
+    transform = transforms.section();
     ctx.residual = &residual;
     ctx.samples = &cache;
-    ctx.transform = &transform;
+    ctx.transforms = &transforms;
     ctx.threads = 1;
   }
 

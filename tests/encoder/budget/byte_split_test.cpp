@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 struct Sphere {
   std::unique_ptr<SampledSession> session;
   FittedModel model;
-  BlockTransform transform;
+  PatchTransforms transform;
   EncodeOptions options;
 };
 
@@ -27,7 +27,7 @@ const Sphere& sphere() {
     wtex_test::FittedSphere fitted = wtex_test::simulate_fitted_sphere(
         "wtex_byte_split_test", wtex_test::SphereSceneSize{.pixels = 96, .views = 8, .step_deg = 45}, 8);
     Sphere out{std::move(fitted.session), std::move(fitted.model), {}, fitted.options};
-    out.transform = make_block_transform(8, out.session->grid, out.options.transform).value();
+    out.transform = PatchTransforms::make(out.session->geometry.atlas, out.session->grid, out.options.transform).value();
     return out;
   }();
   return s;
@@ -43,7 +43,7 @@ struct Split {
   ByteSplitProblem problem;
 
   Split(const Sphere& s, double ratio, std::vector<float> steps)
-      : coder(*s.session, s.options, true, &s.transform) {
+      : coder(*s.session, s.options, true, &s.transform.section()) {
     ContainerParts first = coder.code(s.model, 0.0f).value();
     albedo = first.decoded_albedo;
     residual.setup = &s.session->setup;
@@ -51,7 +51,7 @@ struct Split {
     residual.lobe = first.decoded_lobe;
     passes.residual = &residual;
     passes.samples = &s.session->samples();
-    passes.transform = &s.transform;
+    passes.transforms = &s.transform;
     passes.threads = 2;
     histogram = histogram_pass(passes).value();
     problem.passes = &passes;

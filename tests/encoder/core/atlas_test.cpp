@@ -84,3 +84,54 @@ TEST(TexelGeometry, ZeroAreaFaceAndCancellingNormalsAreFlaggedNotNaN) {
     EXPECT_TRUE(std::isfinite(g.normal[i].x) && std::isfinite(g.normal[i].y) && std::isfinite(g.normal[i].z));
   }
 }
+
+TEST(Atlas, EqualSidesGiveTheLayoutOfOneSide) {
+  auto a = make_atlas_layout(std::vector<uint32_t>(300, 8));
+  ASSERT_TRUE(a.ok());
+  EXPECT_FALSE(a->mixed());
+  EXPECT_EQ(a->patch_size, 8);
+  EXPECT_EQ(a->width(), make_atlas_layout(300, 8)->width());
+  EXPECT_EQ(a->first_texel(299), 299u * 64);
+}
+
+TEST(Atlas, MixedSidesEachOwnTheirTexelsAndPatch) {
+  const std::vector<uint32_t> sides{2, 16, 4, 8, 2, 32, 4};
+  auto a = make_atlas_layout(sides);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(a->mixed());
+  EXPECT_EQ(a->patch_size, 32);
+  size_t first = 0;
+  std::set<std::pair<int, int>> taken;  // every atlas texel at most once
+  for (size_t f = 0; f < sides.size(); ++f) {
+    const int m = a->side(f);
+    EXPECT_EQ(m, static_cast<int>(sides[f]));
+    EXPECT_EQ(a->first_texel(f), first) << "face " << f;
+    first += sides[f] * sides[f];
+    const glm::ivec2 o = a->patch_origin(f);
+    ASSERT_LE(o.x + m, a->width());
+    ASSERT_LE(o.y + m, a->height());
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) ASSERT_TRUE(taken.insert({o.x + x, o.y + y}).second) << "face " << f;
+  }
+  EXPECT_EQ(a->texel_count(), first);
+  EXPECT_FALSE(make_atlas_layout(std::vector<uint32_t>{2, 3}).ok());  // not a power of two
+}
+
+TEST(Atlas, MixedGeometryPlacesEachFacesTexelsAtItsOwnBarycentres) {
+  wtex::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  auto a = make_atlas_layout(std::vector<uint32_t>{4, 2});
+  ASSERT_TRUE(a.ok());
+  const TexelGeometry g = compute_texel_geometry(mesh, a.value());
+  ASSERT_EQ(g.position.size(), 16u + 4u);
+  // Face 1 (v0, v2, v3), side 2: texel (1, 0) at s = 3/4 along v0 -> v2.
+  const glm::vec3 p = g.position[g.index(1, 1, 0)];
+  EXPECT_NEAR(p.y, 0.75f, 1e-6f);
+  EXPECT_NEAR(p.z, 0.25f, 1e-6f);
+  EXPECT_TRUE(g.flags[g.index(1, 1, 0)] & kTexelUsed);
+  EXPECT_FALSE(g.flags[g.index(1, 1, 1)] & kTexelUsed);  // x + y > m - 1
+  // Face 0, side 4: texel (3, 0) at s = 7/8.
+  EXPECT_NEAR(g.position[g.index(0, 3, 0)].x, 0.875f, 1e-6f);
+}

@@ -171,7 +171,7 @@ TEST(TexelStability, NeverVisibleTexelsGetNoSamplesAndAFiniteFill) {
   EXPECT_EQ(counters.valid_samples.load(), 0u);
   EXPECT_EQ(counters.saturated_samples.load(), 0u);
   // Nothing measured: the Lambert fill leaves finite zeros.
-  std::vector<LambertTexel> texels(scene.geometry.atlas.texels_per_patch());
+  std::vector<LambertTexel> texels(scene.geometry.atlas.patch_texels(0));
   std::vector<bool> usable(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) usable[i] = scene.geometry.usable(i);
   fill_unmeasured_texels(texels, usable, 8);
