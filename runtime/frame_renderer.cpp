@@ -25,6 +25,7 @@ constexpr BindingSpec kBindings[] = {
     {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},  // patch origins, per face
     {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},  // patch sides, per face (mixed atlases)
 };
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 }  // namespace
@@ -40,10 +41,6 @@ const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
                                                              uint32_t width, uint32_t height,
                                                              const FrameRendererOptions& options) {
-  if (gpu.mixed_patch_sides)
-    return make_error(ErrorCode::Unsupported, "the container's faces have patches of different sides; the renderer "
-                                              "draws atlases of one patch side (the residual decode and the CPU "
-                                              "reference render handle mixed sides)");
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
   r->options_ = options;
   r->color_format_ =
@@ -177,6 +174,10 @@ Status FrameRenderer::create_descriptors() {
   write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.indices.buffer);
   write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.corner_uvs.buffer);
   write_buffer(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  // One side for all faces: mesh.vert reads no side buffer (MIXED_SIDES
+  // off), and the origins stand in for it so the binding is valid.
+  write_buffer(ctx_, set_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+               gpu_.mixed_patch_sides ? gpu_.sides.buffer : gpu_.origins.buffer);
   // The linear sampler where the device filters both float formats
   // (shade.frag HW_FILTER); texelFetch ignores the sampler otherwise.
   VkSampler sampler = gpu_.linear_filter ? VkSampler(gpu_.linear) : VkSampler(gpu_.nearest);
@@ -238,11 +239,16 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
                                     {4, offsetof(Spec, light_count), sizeof(uint32_t)},
                                     {5, offsetof(Spec, packed_residual), sizeof(VkBool32)}};
   VkSpecializationInfo si{6, me, sizeof(spec), &spec};
+  // mesh.vert MIXED_SIDES: each face's side from its own buffer.
+  const VkBool32 mixed = gpu_.mixed_patch_sides ? VK_TRUE : VK_FALSE;
+  const VkSpecializationMapEntry vme{0, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo vsi{1, &vme, sizeof(mixed), &mixed};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertex_shader_;
   stages[0].pName = "main";
+  stages[0].pSpecializationInfo = &vsi;
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment_shader_;

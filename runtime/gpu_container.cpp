@@ -152,7 +152,11 @@ Status upload_mesh(const Context& ctx, const container::ContainerView& c, const 
     origins.push_back(o.x);
     origins.push_back(o.y);
   }
-  return upload_storage(ctx, g.origins, as_bytes(origins), name, "patch origins");
+  WTEX_TRY(upload_storage(ctx, g.origins, as_bytes(origins), name, "patch origins"));
+  if (!g.mixed_patch_sides) return ok_status();
+  std::vector<uint32_t> sides(g.face_count);
+  for (uint32_t f = 0; f < g.face_count; ++f) sides[f] = c.atlas.side(f);
+  return upload_storage(ctx, g.sides, as_bytes(sides), name, "patch sides");
 }
 
 Status upload_albedo(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {

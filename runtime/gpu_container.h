@@ -16,6 +16,9 @@ namespace wtex::runtime {
 
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;
+  // Each face's patch side (one uint per face) where the sides are mixed;
+  // empty otherwise (the draw then uses the atlas's one side).
+  Buffer sides;
   Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
   // The raw entries fit one storage binding and are in `entries`. Above
   // it `entries` is a 16-byte placeholder: the grouped separable decode
@@ -27,9 +30,9 @@ struct GpuContainer {
   // grouped separable decode binds its own copy of each chunk's records,
   // and the other paths refuse the container.
   bool block_table_bound = true;
-  // Faces of different patch sides (docs/container.md §2.3): the separable
-  // decode handles them; the draw (mesh.vert, shade.frag) clamps lookups to
-  // one frame-wide side, so FrameRenderer refuses such a container.
+  // Faces of different patch sides (docs/container.md §2.3.1): the
+  // separable decode runs a pass per side, and the draw (mesh.vert
+  // MIXED_SIDES) clamps each face's lookups to its own side from `sides`.
   bool mixed_patch_sides = false;
   // Whether the raw entries and block table were uploaded at all
   // (UploadOptions::raw_coefficients); when not, both are placeholders.

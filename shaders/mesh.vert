@@ -11,14 +11,21 @@ layout(std430, set = 0, binding = 3) readonly buffer Indices { uint indices[]; }
 layout(std430, set = 0, binding = 4) readonly buffer CornerUvs { float corner_uvs[]; };
 // Patch origin (x, y) per face.
 layout(std430, set = 0, binding = 5) readonly buffer Origins { uint origins[]; };
+// Atlases of mixed patch sides (docs/container.md §2.3.1): each face's own
+// side m, one uint per face. Off (one side for all), the binding is a
+// placeholder never read and the side is frame.patch_size, so the uniform
+// case runs the code it ran before the mixed case existed.
+layout(constant_id = 0) const bool MIXED_SIDES = false;
+layout(std430, set = 0, binding = 8) readonly buffer Sides { uint sides[]; };
 
 layout(location = 0) out vec3 v_position;  // object space
 layout(location = 1) out vec3 v_normal;    // object space, not normalized
 layout(location = 2) out vec2 v_uv;        // atlas UV of the fragment
 layout(location = 3) flat out uint v_face;
-// The face's patch: origin in texels (xy) and, in atlas UV, the square of
-// texel centres a clamped bilinear lookup may sample (shade.frag).
-layout(location = 4) flat out vec2 v_origin;
+// The face's patch: origin in texels (xy) and its side m (z), and, in atlas
+// UV, the square of texel centres a clamped bilinear lookup may sample
+// (shade.frag).
+layout(location = 4) flat out vec3 v_origin;
 layout(location = 5) flat out vec4 v_patch_uv;
 
 void main() {
@@ -32,7 +39,8 @@ void main() {
   // Per face, not per fragment: the fragment shader then reads no buffer.
   vec2 origin = vec2(origins[2u * face], origins[2u * face + 1u]);
   vec2 atlas = vec2(frame.atlas_width, frame.atlas_height);  // >= 1 (the reader checks the atlas)
-  v_origin = origin;
-  v_patch_uv = vec4((origin + 0.5) / atlas, (origin + float(frame.patch_size) - 0.5) / atlas);
+  float m = float(MIXED_SIDES ? sides[face] : frame.patch_size);
+  v_origin = vec3(origin, m);
+  v_patch_uv = vec4((origin + 0.5) / atlas, (origin + m - 0.5) / atlas);
   gl_Position = frame.view_proj * vec4(p, 1.0);
 }

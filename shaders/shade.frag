@@ -41,7 +41,7 @@ layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 3) flat in uint v_face;
-layout(location = 4) flat in vec2 v_origin;    // patch origin, texels
+layout(location = 4) flat in vec3 v_origin;    // patch origin, texels (xy), and the face's side m (z)
 layout(location = 5) flat in vec4 v_patch_uv;  // first and last texel centre of the patch, atlas UV
 layout(location = 0) out vec4 out_color;
 
@@ -53,13 +53,15 @@ void main() {
   // the neighbour's patch. With f = clamp(local - 1/2, 0, m - 1) that is
   // the linear filter sampled at (origin + f + 1/2) / size, i.e. the UV
   // clamped to [first, last texel centre]: at the last centre the filter's
-  // second tap (the neighbour) gets weight 0. m >= 2 (the atlas refuses less).
+  // second tap (the neighbour) gets weight 0. m >= 2 (the atlas refuses
+  // less) is the face's own side (mesh.vert), so a face of a mixed atlas
+  // never reads past its smaller patch.
   vec2 uvc = clamp(v_uv, v_patch_uv.xy, v_patch_uv.zw);
   vec4 w = vec4(0.0);
   ivec2 t00 = ivec2(0), t10 = ivec2(0), t01 = ivec2(0), t11 = ivec2(0);
   if (!HW_FILTER) {
-    int m = int(frame.patch_size);
-    ivec2 origin = ivec2(v_origin);
+    int m = int(v_origin.z);
+    ivec2 origin = ivec2(v_origin.xy);
     vec2 local = v_uv * vec2(frame.atlas_width, frame.atlas_height) - vec2(origin);
     vec2 f = clamp(local - 0.5, vec2(0.0), vec2(float(m - 1)));
     ivec2 i0 = min(ivec2(f), ivec2(m - 2));

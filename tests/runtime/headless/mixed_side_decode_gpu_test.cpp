@@ -1,7 +1,7 @@
 // The separable GPU decode of an atlas whose faces have different patch
 // sides (docs/container.md §2.3.1): one pipeline per side, and the
-// residual atlas agrees with the CPU reference decode within 1e-4; the
-// draw refuses such a container.
+// residual atlas agrees with the CPU reference decode within 1e-4 (the
+// draw of such an atlas: mixed_side_render_test.cpp).
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -14,7 +14,6 @@
 #include "runtime/cpu_reference_renderer.h"
 #include "runtime/gpu_container.h"
 #include "runtime/residual_decoder.h"
-#include "runtime/frame_renderer.h"
 #include "runtime/vk_resources.h"
 #include "runtime_test_util.h"
 
@@ -161,17 +160,5 @@ TEST_P(MixedSideGpuDecode, AgreesWithTheCpuDecode) {
 
 INSTANTIATE_TEST_SUITE_P(Entries, MixedSideGpuDecode, ::testing::Values(true, false),
                          [](const auto& info) { return info.param ? "grouped" : "raw"; });
-
-TEST(MixedSideGpuDecode, TheDrawRefusesMixedSides) {
-  auto ctx = runtime_test::test_context();
-  auto file = wc::read_container(mixed_container_file());
-  ASSERT_TRUE(file.ok()) << file.error().message();
-  auto gpu = upload_container(*ctx, file->view(), "mixed_sides.wtex");
-  ASSERT_TRUE(gpu.ok()) << gpu.error().message();
-  auto r = FrameRenderer::create(*ctx, *gpu, 16, 16, FrameRendererOptions{});
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code(), wtex::ErrorCode::Unsupported);
-  EXPECT_NE(r.error().message().find("different sides"), std::string::npos) << r.error().message();
-}
 
 }  // namespace
