@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/container/container_reader.h"
+#include "runtime/view_setup.h"
 
 namespace wtex::runtime {
 
@@ -28,8 +29,16 @@ class PatchCulling {
   // only when it is back-facing by a clear margin, so the rasterizer, which
   // decides with its own rounding, culls at least those faces.
   std::vector<uint32_t> visible_blocks(const std::array<double, 3>& eye) const;
+  // The same, less the faces wholly outside the view's frustum (its four
+  // side planes through the image borders, and the near plane): a zoomed
+  // or panned view decodes only what can reach the image. Conservative
+  // too: a face goes only when its bounding sphere lies beyond a plane by
+  // a margin. With `frustum` false, visible_blocks(view.camera_position).
+  std::vector<uint32_t> visible_blocks(const ViewSetup& view, bool frustum = true) const;
 
  private:
+  bool front_facing(size_t f, const std::array<double, 3>& eye) const;
+  std::vector<std::array<float, 4>> bounds_;   // per face: centroid (xyz) and the radius around it (w)
   std::vector<uint8_t> flipped_;
   std::vector<std::array<double, 3>> normal_;  // outward geometric normal (unnormalised)
   std::vector<std::array<double, 3>> corner_;  // vertex 0 of each face

@@ -138,7 +138,7 @@ Result<double> Viewer::submit_decode_timed() {
 }
 
 std::vector<uint32_t> Viewer::visible_blocks(const ViewSetup& view) const {
-  if (culling_) return culling_->visible_blocks(view.camera_position);
+  if (culling_) return culling_->visible_blocks(view, bench_.frustum_culling);
   std::vector<uint32_t> all(gpu_->block_count);
   std::iota(all.begin(), all.end(), 0u);
   return all;

@@ -44,6 +44,10 @@ struct ViewerBenchOptions {
   // frame's): the rest of the target keeps its background. Off: the whole
   // target every frame; bench_runtime and the tests compare the two.
   bool clear_object_rect = true;
+  // With back-face culling on, the decode also skips the faces wholly
+  // outside the view's frustum (PatchCulling::visible_blocks). Off: only
+  // back faces; the tests check the frames are the same.
+  bool frustum_culling = true;
   // A variant of shaders/shade.frag as SPIR-V (FrameRendererOptions); empty:
   // the built-in shader. bench_draw_variants times the variants.
   std::vector<uint32_t> fragment_spirv;
