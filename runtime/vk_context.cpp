@@ -298,4 +298,11 @@ Context::~Context() {
   if (instance_) vkDestroyInstance(instance_, nullptr);
 }
 
+void Context::count_device_memory(int64_t delta) const {
+  const uint64_t now = memory_live_.fetch_add(uint64_t(delta)) + uint64_t(delta);  // wraps back for a free
+  uint64_t peak = memory_peak_.load();
+  while (now > peak && !memory_peak_.compare_exchange_weak(peak, now)) {
+  }
+}
+
 }  // namespace wtex::runtime

@@ -83,6 +83,13 @@ class Context {
   // Nanoseconds per timestamp tick; 0 when the queue has no timestamps.
   double timestamp_period_ns() const { return timestamp_ns_; }
 
+  // Device memory the runtime holds (vkAllocateMemory less vkFreeMemory,
+  // staging buffers included while they live) and the most it held at
+  // once: the benchmarks' device-memory figures. allocate() counts.
+  uint64_t device_memory_bytes() const { return memory_live_.load(); }
+  uint64_t peak_device_memory_bytes() const { return memory_peak_.load(); }
+  void count_device_memory(int64_t delta) const;
+
   // Records with `record`, submits, waits for the queue to finish.
   Status submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
 
@@ -103,6 +110,7 @@ class Context {
   Status create_command_pool();
 
   std::unique_ptr<MessageCounter> counter_ = std::make_unique<MessageCounter>();
+  mutable std::atomic<uint64_t> memory_live_{0}, memory_peak_{0};
   bool validation_ = false;
   bool owns_device_ = true;  // false: adopted, the application's instance and device
   VkInstance instance_ = VK_NULL_HANDLE;

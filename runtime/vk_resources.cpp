@@ -83,7 +83,15 @@ Result<VkOwner<VkDeviceMemory>> allocate(const Context& ctx, const VkMemoryRequi
   ai.memoryTypeIndex = type.value();
   VkDeviceMemory mem;
   WTEX_VK(vkAllocateMemory(ctx.device(), &ai, nullptr, &mem), "vkAllocateMemory");
-  return own(ctx, mem, name + " memory");
+  name_object(ctx, VK_OBJECT_TYPE_DEVICE_MEMORY, mem, name + " memory");
+  // Counted while it lives (Context::device_memory_bytes).
+  const int64_t bytes = int64_t(req.size);
+  ctx.count_device_memory(bytes);
+  const Context* c = &ctx;
+  return VkOwner<VkDeviceMemory>(mem, [c, bytes](VkDeviceMemory m) {
+    vkFreeMemory(c->device(), m, nullptr);
+    c->count_device_memory(-bytes);
+  });
 }
 
 // The buffer object alone; the callers bind memory to it.

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   std::string input, device, precision = "fp32";
   uint32_t width = 1280, height = 720, views = 12;
   double budget = 1.0;
-  bool validation = false, no_cull = false;
+  bool validation = false, no_cull = false, no_variants = false, no_full_decode = false;
   int check_view = -1;
   uint64_t coefficient_binding_bytes = 0;
   double orbit_step = 2.5;
@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
                  "maxStorageBufferRange), to time the split decode");
   app.add_option("--orbit-step", orbit_step, "degrees of azimuth between the frames of the smooth orbit");
   app.add_option("--orbit-frames", orbit_frames, "frames of the smooth orbit (0: none)");
+  // A 1M-face container holds GBs per viewer on lavapipe, and its full
+  // decodes take minutes: these keep a run to the one viewer's figures.
+  app.add_flag("--no-variants", no_variants, "skip the float-target and whole-clear viewers (one viewer in memory)");
+  app.add_flag("--no-full-decode", no_full_decode, "skip the GPU and CPU full decodes of every grid sample");
   CLI11_PARSE(app, argc, argv);
 
   ViewerOptions o;
@@ -70,7 +74,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_runtime: %s\n", ctx.error().message().c_str());
     return 1;
   }
+  const auto open0 = std::chrono::steady_clock::now();
   auto vr = Viewer::open(*ctx.value(), input, o, bench);
+  const double open_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - open0).count();
   if (!vr) {
     std::fprintf(stderr, "bench_runtime: %s\n", vr.error().message().c_str());
     return 1;
@@ -83,6 +89,7 @@ int main(int argc, char** argv) {
               c.coefficients ? c.coefficients->block_count() : size_t(0),
               static_cast<unsigned long long>(c.coefficients ? c.coefficients->entry_count() : 0),
               c.coefficients ? wtex::container::block_decomposition_name(c.coefficients->decomposition()) : "no");
+  std::printf("open              %.2f s wall (read, upload, entries grouped by sample, pipelines)\n", open_s);
   std::printf("decode path       %s\n", v.decode_path().c_str());
   std::printf("draw lookup       %s\n", v.draw_lookup().c_str());
   std::printf("atlas writes      %s\n", v.atlas_writes().c_str());
@@ -90,6 +97,22 @@ int main(int argc, char** argv) {
     std::printf("fp16 clamped      %llu coefficients beyond the half range, clamped to +-65504\n",
                 static_cast<unsigned long long>(v.fp16_clamped()));
   std::printf("culling           %s\n", no_cull ? "off" : "back-facing patches skipped (decode) and culled (draw)");
+  // The viewer's device memory once it has drawn a view (its decode lists
+  // and staging grown), before the other viewers below add theirs.
+  {
+    ViewRequest first;
+    first.width = width;
+    first.height = height;
+    auto view = setup_view(c, first);
+    if (!view || !v.render(view.value())) {
+      std::fprintf(stderr, "bench_runtime: %s: the first view failed\n", input.c_str());
+      return 1;
+    }
+    const double mib = 1024.0 * 1024.0;
+    std::printf("device memory     %.1f MiB held by the viewer after its first frame (peak %.1f MiB, staging "
+                "included)\n",
+                double(ctx.value()->device_memory_bytes()) / mib, double(ctx.value()->peak_device_memory_bytes()) / mib);
+  }
 
   // What two draw choices cost: a viewer per variant draws every view right
   // after the main one, so the draws of a view are seconds apart at most.
@@ -101,7 +124,7 @@ int main(int argc, char** argv) {
   DrawVariant variants[2] = {{"float target    ", nullptr, {}, {}}, {"whole clear     ", nullptr, {}, {}}};
   const char* variant_notes[2] = {"--frame-format float (RGBA32F target)",
                                   "the whole target cleared and rendered every frame (clear_object_rect off)"};
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 2 && !no_variants; ++k) {
     ViewerOptions vo = o;
     ViewerBenchOptions vb = bench;
     if (k == 0) vo.frame_format = FrameFormat::Float;
@@ -142,6 +165,7 @@ int main(int argc, char** argv) {
     const double redraw = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
     // Each variant: its own decode, then a redraw timed against ours.
     for (DrawVariant& dv : variants) {
+      if (!dv.viewer) continue;  // --no-variants
       if (!dv.viewer->render(view.value()).ok()) return 1;
       auto vr = dv.viewer->render(view.value());
       if (!vr) return 1;
@@ -170,7 +194,7 @@ int main(int argc, char** argv) {
   std::printf("  render area     %.0f %% of the frame (median) for a new view: its mesh's screen rectangle with the "
               "last view's\n",
               100.0 * median(area_share));
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < 2 && !no_variants; ++k)
     std::printf("  %s%.2f ms GPU median redraw with %s; median ratio to the default's redraw of the same view %.3f\n",
                 variants[k].label, median(variants[k].draw_ms), variant_notes[k], median(variants[k].ratio));
   std::printf("frame (decode+draw) %.2f ms GPU median\n", median(frame_ms));
@@ -223,7 +247,7 @@ int main(int argc, char** argv) {
                 median(blend_all), median(blend_decode));
   }
 
-  if (c.coefficients) {
+  if (c.coefficients && !no_full_decode) {
     auto full = v.decode_all_samples();
     if (!full) {
       std::fprintf(stderr, "bench_runtime: %s\n", full.error().message().c_str());
