@@ -228,21 +228,22 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
     uint32_t residual_slots;
     uint32_t light_count;
     VkBool32 packed_residual;
+    VkBool32 mixed_sides;
   } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE, slots,
-         lights, gpu_.residual_aliased ? VK_TRUE : VK_FALSE};
+         lights, gpu_.residual_aliased ? VK_TRUE : VK_FALSE, gpu_.mixed_patch_sides ? VK_TRUE : VK_FALSE};
   if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
   if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
-  VkSpecializationMapEntry me[6] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+  VkSpecializationMapEntry me[7] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
                                     {1, offsetof(Spec, has_residual), sizeof(VkBool32)},
                                     {2, offsetof(Spec, hw_filter), sizeof(VkBool32)},
                                     {3, offsetof(Spec, residual_slots), sizeof(uint32_t)},
                                     {4, offsetof(Spec, light_count), sizeof(uint32_t)},
-                                    {5, offsetof(Spec, packed_residual), sizeof(VkBool32)}};
-  VkSpecializationInfo si{6, me, sizeof(spec), &spec};
-  // mesh.vert MIXED_SIDES: each face's side from its own buffer.
-  const VkBool32 mixed = gpu_.mixed_patch_sides ? VK_TRUE : VK_FALSE;
-  const VkSpecializationMapEntry vme{0, 0, sizeof(VkBool32)};
-  const VkSpecializationInfo vsi{1, &vme, sizeof(mixed), &mixed};
+                                    {5, offsetof(Spec, packed_residual), sizeof(VkBool32)},
+                                    {6, offsetof(Spec, mixed_sides), sizeof(VkBool32)}};
+  VkSpecializationInfo si{7, me, sizeof(spec), &spec};
+  // mesh.vert MIXED_SIDES (its constant 0): each face's side from its own buffer.
+  const VkSpecializationMapEntry vme{0, offsetof(Spec, mixed_sides), sizeof(VkBool32)};
+  const VkSpecializationInfo vsi{1, &vme, sizeof(spec), &spec};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;

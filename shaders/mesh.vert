@@ -22,10 +22,10 @@ layout(location = 0) out vec3 v_position;  // object space
 layout(location = 1) out vec3 v_normal;    // object space, not normalized
 layout(location = 2) out vec2 v_uv;        // atlas UV of the fragment
 layout(location = 3) flat out uint v_face;
-// The face's patch: origin in texels (xy) and its side m (z), and, in atlas
-// UV, the square of texel centres a clamped bilinear lookup may sample
-// (shade.frag).
-layout(location = 4) flat out vec3 v_origin;
+// The face's patch: origin in texels (xy) and, in atlas UV, the square of
+// texel centres a clamped bilinear lookup may sample (shade.frag), with
+// the face's own side m in a mixed atlas.
+layout(location = 4) flat out vec2 v_origin;
 layout(location = 5) flat out vec4 v_patch_uv;
 
 void main() {
@@ -40,7 +40,7 @@ void main() {
   vec2 origin = vec2(origins[2u * face], origins[2u * face + 1u]);
   vec2 atlas = vec2(frame.atlas_width, frame.atlas_height);  // >= 1 (the reader checks the atlas)
   float m = float(MIXED_SIDES ? sides[face] : frame.patch_size);
-  v_origin = vec3(origin, m);
+  v_origin = origin;
   v_patch_uv = vec4((origin + 0.5) / atlas, (origin + m - 0.5) / atlas);
   gl_Position = frame.view_proj * vec4(p, 1.0);
 }

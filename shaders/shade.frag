@@ -32,6 +32,10 @@ layout(constant_id = 4) const uint LIGHT_COUNT = 1u;
 // device: each fetch runs the sampler's addressing and filtering once);
 // docs/performance.md, "One fetch per residual slot", has the figures.
 layout(constant_id = 5) const bool PACKED_RESIDUAL = false;
+// Faces of mixed patch sides (docs/container.md §2.3.1): the shader-side
+// bilinear takes the face's side from its patch square (mesh.vert);
+// otherwise the frame-wide side, so a uniform atlas runs the same code.
+layout(constant_id = 6) const bool MIXED_SIDES = false;
 
 layout(std140, set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 6) uniform sampler2D albedo;          // RGBA32F
@@ -41,7 +45,7 @@ layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 3) flat in uint v_face;
-layout(location = 4) flat in vec3 v_origin;    // patch origin, texels (xy), and the face's side m (z)
+layout(location = 4) flat in vec2 v_origin;    // patch origin, texels
 layout(location = 5) flat in vec4 v_patch_uv;  // first and last texel centre of the patch, atlas UV
 layout(location = 0) out vec4 out_color;
 
@@ -54,14 +58,17 @@ void main() {
   // the linear filter sampled at (origin + f + 1/2) / size, i.e. the UV
   // clamped to [first, last texel centre]: at the last centre the filter's
   // second tap (the neighbour) gets weight 0. m >= 2 (the atlas refuses
-  // less) is the face's own side (mesh.vert), so a face of a mixed atlas
-  // never reads past its smaller patch.
+  // less) is the face's own side (mesh.vert sized v_patch_uv with it), so
+  // a face of a mixed atlas never reads past its smaller patch.
   vec2 uvc = clamp(v_uv, v_patch_uv.xy, v_patch_uv.zw);
   vec4 w = vec4(0.0);
   ivec2 t00 = ivec2(0), t10 = ivec2(0), t01 = ivec2(0), t11 = ivec2(0);
   if (!HW_FILTER) {
-    int m = int(v_origin.z);
-    ivec2 origin = ivec2(v_origin.xy);
+    // Last minus first texel centre is m - 1 texels; rounded, as the UVs
+    // carry float rounding (exact far below atlases of 2^20 texels).
+    int m = MIXED_SIDES ? int(round((v_patch_uv.z - v_patch_uv.x) * float(frame.atlas_width))) + 1
+                        : int(frame.patch_size);
+    ivec2 origin = ivec2(v_origin);
     vec2 local = v_uv * vec2(frame.atlas_width, frame.atlas_height) - vec2(origin);
     vec2 f = clamp(local - 0.5, vec2(0.0), vec2(float(m - 1)));
     ivec2 i0 = min(ivec2(f), ivec2(m - 2));
