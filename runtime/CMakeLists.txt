@@ -58,6 +58,7 @@ add_library(wtex_runtime_cpu STATIC
   synthesis_table.cpp
   sample_synthesis.cpp
   patch_culling.cpp
+  mesh_chunks.cpp
   entry_chunks.cpp
   screen_rect.cpp
   atlas_slots.cpp

@@ -164,26 +164,36 @@ Status FrameRenderer::create_descriptors() {
   auto sl = create_set_layout(ctx_, kBindings, "draw set layout");
   if (!sl) return sl.error();
   set_layout_ = std::move(sl.value());
-  auto set = allocate_set(ctx_, set_layout_, kBindings, "draw descriptors");
+  if (gpu_.mesh_chunks.empty())
+    return add_mesh_set({gpu_.positions.buffer, gpu_.normals.buffer, gpu_.indices.buffer, gpu_.corner_uvs.buffer,
+                         gpu_.origins.buffer, gpu_.sides.buffer, gpu_.face_count});
+  for (const GpuMeshChunk& c : gpu_.mesh_chunks)
+    WTEX_TRY(add_mesh_set({c.positions.buffer, c.normals.buffer, c.indices.buffer, c.corner_uvs.buffer,
+                           c.origins.buffer, c.sides.buffer, c.face_count}));
+  return ok_status();
+}
+
+Status FrameRenderer::add_mesh_set(const MeshBindings& m) {
+  auto set = allocate_set(ctx_, set_layout_, kBindings,
+                          "draw descriptors (mesh part " + std::to_string(sets_.size()) + ")");
   if (!set) return set.error();
-  pool_ = std::move(set->pool);
-  set_ = set->set;
-  write_buffer(ctx_, set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.buffer);
-  write_buffer(ctx_, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.positions.buffer);
-  write_buffer(ctx_, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.normals.buffer);
-  write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.indices.buffer);
-  write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.corner_uvs.buffer);
-  write_buffer(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  const VkDescriptorSet s = set->set;
+  sets_.push_back({std::move(set->pool), s, m.face_count});
+  write_buffer(ctx_, s, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.buffer);
+  write_buffer(ctx_, s, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.positions);
+  write_buffer(ctx_, s, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.normals);
+  write_buffer(ctx_, s, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.indices);
+  write_buffer(ctx_, s, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.corner_uvs);
+  write_buffer(ctx_, s, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.origins);
   // One side for all faces: mesh.vert reads no side buffer (MIXED_SIDES
   // off), and the origins stand in for it so the binding is valid.
-  write_buffer(ctx_, set_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-               gpu_.mixed_patch_sides ? gpu_.sides.buffer : gpu_.origins.buffer);
+  write_buffer(ctx_, s, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.mixed_patch_sides ? m.sides : m.origins);
   // The linear sampler where the device filters both float formats
   // (shade.frag HW_FILTER); texelFetch ignores the sampler otherwise.
   VkSampler sampler = gpu_.linear_filter ? VkSampler(gpu_.linear) : VkSampler(gpu_.nearest);
-  write_image(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, sampler,
+  write_image(ctx_, s, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, sampler,
               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  write_image(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, sampler,
+  write_image(ctx_, s, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, sampler,
               VK_IMAGE_LAYOUT_GENERAL);
   return ok_status();
 }
@@ -353,11 +363,14 @@ void FrameRenderer::record(VkCommandBuffer cb) {
   bi.pClearValues = clear;
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1][light_count_]);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdSetScissor(cb, 0, 1, &rect);
   const VkViewport vp{0, 0, float(scaled_w_), float(scaled_h_), 0, 1};
   vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
+  // One set per mesh part (GpuContainer::mesh_chunks), in face order.
+  for (const MeshSet& m : sets_) {
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &m.set, 0, nullptr);
+    vkCmdDraw(cb, 3 * m.face_count, 1, 0, 0);
+  }
   vkCmdEndRenderPass(cb);
   last_drawn_ = drawn_;
 }

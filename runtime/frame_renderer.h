@@ -59,6 +59,8 @@ class FrameRenderer {
   // was drawn (after the frame finished), at the target's full size (a
   // scaled frame upscaled bilinearly).
   Result<ImageF> read_color(bool with_coverage = false) const;
+  // Draw calls per frame: 1, or the mesh chunks (GpuContainer::mesh_chunks).
+  size_t mesh_parts() const { return sets_.size(); }
   // The colour target itself (GENERAL layout once a frame has finished).
   const Image& color_target() const { return color_; }
 
@@ -69,6 +71,13 @@ class FrameRenderer {
   Status create_framebuffer();  // over the targets, with their first layouts
   Status create_pipeline();
   Status create_descriptors();
+  // The buffers mesh.vert reads for one mesh part (the whole mesh, or a
+  // chunk of it: GpuContainer::mesh_chunks).
+  struct MeshBindings {
+    VkBuffer positions, normals, indices, corner_uvs, origins, sides;
+    uint32_t face_count;
+  };
+  Status add_mesh_set(const MeshBindings& m);
   // Builds the pipeline for `slots` residual slots and `lights` lights
   // unless it exists (shade.frag RESIDUAL_SLOTS, LIGHT_COUNT).
   Status ensure_pipeline(uint32_t slots, uint32_t lights);
@@ -91,8 +100,13 @@ class FrameRenderer {
   VkOwner<VkPipeline> pipelines_[kResidualSlots][WTEX_MAX_LIGHTS + 1];
   uint32_t residual_slots_ = 1;  // set by set_uniforms
   uint32_t light_count_ = 1;     // set by set_uniforms
-  VkOwner<VkDescriptorPool> pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  // One descriptor set (and its pool) and draw call per mesh part.
+  struct MeshSet {
+    VkOwner<VkDescriptorPool> pool;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    uint32_t face_count = 0;
+  };
+  std::vector<MeshSet> sets_;
 };
 
 }  // namespace wtex::runtime

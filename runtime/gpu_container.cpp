@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "runtime/mesh_chunks.h"
 #include "runtime/patch_culling.h"
 #include "runtime/vk_object.h"
 
@@ -119,11 +120,60 @@ Status upload_storage(const Context& ctx, Buffer& dst, std::span<const uint8_t> 
   return ok_status();
 }
 
-Status upload_mesh(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {
+// The draw's arrays with every face wound outward (to the side of its
+// vertex normals), so the draw can cull back faces exactly where the
+// decode skips patches (patch_culling.h). Corners 1 and 2 swap together
+// with their atlas UVs, which leaves the interpolated attributes of every
+// fragment unchanged.
+MeshArrays outward_mesh(const container::ContainerView& c) {
+  const container::MeshData& mesh = c.mesh;
+  MeshArrays m{mesh.positions, mesh.normals, mesh.corner_uvs, mesh.indices, {}, {}};
+  const PatchCulling culling(c);
+  for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+    if (!culling.flipped(f)) continue;
+    std::swap(m.indices[3 * f + 1], m.indices[3 * f + 2]);
+    std::swap(m.corner_uvs[6 * f + 2], m.corner_uvs[6 * f + 4]);
+    std::swap(m.corner_uvs[6 * f + 3], m.corner_uvs[6 * f + 5]);
+  }
+  for (const container::PatchOrigin& o : c.atlas.origins) {
+    m.origins.push_back(o.x);
+    m.origins.push_back(o.y);
+  }
+  if (c.atlas.mixed_sizes())
+    for (uint32_t f = 0; f < c.atlas.face_count(); ++f) m.sides.push_back(c.atlas.side(f));
+  return m;
+}
+
+// Each mesh.vert array of one chunk (or of the whole mesh) in its buffer.
+Status upload_draw_arrays(const Context& ctx, const MeshArrays& m, const std::string& name, Buffer& positions,
+                          Buffer& normals, Buffer& indices, Buffer& corner_uvs, Buffer& sides) {
+  WTEX_TRY(upload_storage(ctx, positions, as_bytes(m.positions), name, "positions"));
+  WTEX_TRY(upload_storage(ctx, normals, as_bytes(m.normals), name, "normals"));
+  WTEX_TRY(upload_storage(ctx, indices, as_bytes(m.indices), name, "indices"));
+  WTEX_TRY(upload_storage(ctx, corner_uvs, as_bytes(m.corner_uvs), name, "corner UVs"));
+  if (m.sides.empty()) return ok_status();
+  return upload_storage(ctx, sides, as_bytes(m.sides), name, "patch sides");
+}
+
+// Above one binding, the draw's arrays in chunks; the whole-mesh buffers
+// are placeholders, but for the origins the decode reads.
+Status upload_mesh_chunks(const Context& ctx, const MeshArrays& m, const std::string& name, uint64_t limit,
+                          GpuContainer& g) {
+  for (const MeshChunk& c : split_mesh(m, limit)) {
+    GpuMeshChunk& gc = g.mesh_chunks.emplace_back();
+    gc.first_face = c.first_face;
+    gc.face_count = c.face_count;
+    WTEX_TRY(upload_draw_arrays(ctx, c.arrays, name, gc.positions, gc.normals, gc.indices, gc.corner_uvs, gc.sides));
+    WTEX_TRY(upload_storage(ctx, gc.origins, as_bytes(c.arrays.origins), name, "patch origins (mesh chunk)"));
+  }
+  return upload_draw_arrays(ctx, MeshArrays{}, name, g.positions, g.normals, g.indices, g.corner_uvs, g.sides);
+}
+
+Status upload_mesh(const Context& ctx, const container::ContainerView& c, const std::string& name, uint64_t limit,
+                   GpuContainer& g) {
   const container::MeshData& mesh = c.mesh;
   g.face_count = mesh.face_count();
   g.mixed_patch_sides = c.atlas.mixed_sizes();
-  WTEX_TRY(upload_storage(ctx, g.positions, as_bytes(mesh.positions), name, "positions"));
   // The reader checks that positions are finite.
   if (mesh.positions.size() >= 3) g.bounds_lo = g.bounds_hi = {mesh.positions[0], mesh.positions[1], mesh.positions[2]};
   for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
@@ -131,32 +181,10 @@ Status upload_mesh(const Context& ctx, const container::ContainerView& c, const 
       g.bounds_lo[k] = std::min(g.bounds_lo[k], mesh.positions[i + k]);
       g.bounds_hi[k] = std::max(g.bounds_hi[k], mesh.positions[i + k]);
     }
-  WTEX_TRY(upload_storage(ctx, g.normals, as_bytes(mesh.normals), name, "normals"));
-  // Every face wound outward (to the side of its vertex normals), so the
-  // draw can cull back faces exactly where the decode skips patches
-  // (patch_culling.h). Corners 1 and 2 swap together with their atlas UVs,
-  // which leaves the interpolated attributes of every fragment unchanged.
-  const PatchCulling culling(c);
-  std::vector<uint32_t> indices = mesh.indices;
-  std::vector<float> corner_uvs = mesh.corner_uvs;
-  for (uint32_t f = 0; f < g.face_count; ++f) {
-    if (!culling.flipped(f)) continue;
-    std::swap(indices[3 * f + 1], indices[3 * f + 2]);
-    std::swap(corner_uvs[6 * f + 2], corner_uvs[6 * f + 4]);
-    std::swap(corner_uvs[6 * f + 3], corner_uvs[6 * f + 5]);
-  }
-  WTEX_TRY(upload_storage(ctx, g.indices, as_bytes(indices), name, "indices"));
-  WTEX_TRY(upload_storage(ctx, g.corner_uvs, as_bytes(corner_uvs), name, "corner UVs"));
-  std::vector<uint32_t> origins;
-  for (const container::PatchOrigin& o : c.atlas.origins) {
-    origins.push_back(o.x);
-    origins.push_back(o.y);
-  }
-  WTEX_TRY(upload_storage(ctx, g.origins, as_bytes(origins), name, "patch origins"));
-  if (!g.mixed_patch_sides) return ok_status();
-  std::vector<uint32_t> sides(g.face_count);
-  for (uint32_t f = 0; f < g.face_count; ++f) sides[f] = c.atlas.side(f);
-  return upload_storage(ctx, g.sides, as_bytes(sides), name, "patch sides");
+  const MeshArrays m = outward_mesh(c);
+  WTEX_TRY(upload_storage(ctx, g.origins, as_bytes(m.origins), name, "patch origins"));
+  if (!mesh_fits_one_binding(m, limit)) return upload_mesh_chunks(ctx, m, name, limit, g);
+  return upload_draw_arrays(ctx, m, name, g.positions, g.normals, g.indices, g.corner_uvs, g.sides);
 }
 
 Status upload_albedo(const Context& ctx, const container::ContainerView& c, const std::string& name, GpuContainer& g) {
@@ -246,7 +274,7 @@ Result<GpuContainer> upload_container(const Context& ctx, const container::Conta
   };
   WTEX_TRY(check_drawable(c, name));
   GpuContainer g;
-  WTEX_TRY(upload_mesh(ctx, c, name, g));
+  WTEX_TRY(upload_mesh(ctx, c, name, binding_limit(options.mesh_binding_bytes), g));
   WTEX_TRY(upload_albedo(ctx, c, name, g));
   if (c.specular) g.lobe = decode::decode_lobe(*c.specular);
   if (c.coefficients)

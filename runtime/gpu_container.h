@@ -13,12 +13,24 @@
 
 namespace wtex::runtime {
 
+// The draw's mesh arrays of faces first_face .. first_face + face_count - 1
+// with their own vertices (runtime/mesh_chunks.h), each within one binding.
+struct GpuMeshChunk {
+  uint32_t first_face = 0, face_count = 0;
+  Buffer positions, normals, indices, corner_uvs, origins, sides;  // sides: mixed atlases only
+};
 
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;
   // Each face's patch side (one uint per face) where the sides are mixed;
   // empty otherwise (the draw then uses the atlas's one side).
   Buffer sides;
+  // Empty when every mesh array fits one storage binding: the draw reads
+  // the buffers above. Otherwise the draw reads these chunks, one
+  // descriptor set and draw call each, and positions, normals, indices,
+  // corner_uvs and sides are 16-byte placeholders; `origins` stays whole
+  // for the decode (8 bytes a face: refused above about 16.7 million faces).
+  std::vector<GpuMeshChunk> mesh_chunks;
   Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
   // The raw entries fit one storage binding and are in `entries`. Above
   // it `entries` is a 16-byte placeholder: the grouped separable decode
@@ -82,6 +94,9 @@ struct UploadOptions {
   // hold (0: the device's maxStorageBufferRange; smaller in tests), above
   // which they are not uploaded (raw_entries_bound, block_table_bound false).
   uint64_t coefficient_binding_bytes = 0;
+  // The same for each mesh array the draw reads, above which the mesh is
+  // cut into chunks (GpuContainer::mesh_chunks).
+  uint64_t mesh_binding_bytes = 0;
   // The same for one slot of the packed residual atlas, above which the
   // atlas is the tiled one.
   uint64_t atlas_binding_bytes = 0;
@@ -95,8 +110,8 @@ struct UploadOptions {
 };
 
 // Unsupported / InvalidData / LimitExceeded with the container's name when
-// something cannot be drawn (no normals, more than 3 residual channels, a
-// mesh above one storage binding, entries past 2^31).
+// something cannot be drawn (no normals, more than 3 residual channels,
+// patch origins above one storage binding, entries past 2^31).
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
                                       const UploadOptions& options = {});
 

@@ -67,6 +67,7 @@ Status Viewer::upload(const std::filesystem::path& path) {
   up.alias_residual = bench_.alias_residual_atlas;
   up.coefficient_binding_bytes = bench_.coefficient_binding_bytes;
   up.atlas_binding_bytes = bench_.atlas_binding_bytes;
+  up.mesh_binding_bytes = bench_.mesh_binding_bytes;
   const auto& coefficients = container_.view().coefficients;
   up.raw_coefficients =
       coefficients && ResidualDecoder::reads_raw_coefficients(*coefficients, bench_.group_entries_by_sample);

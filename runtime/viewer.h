@@ -73,6 +73,9 @@ class Viewer {
   // How the draw reads the albedo and residual patches: "sampler bilinear"
   // (one filtered fetch per image) or "shader bilinear" (four texelFetch).
   std::string draw_lookup() const;
+  // The draw calls a frame makes: 1, or the chunks of a mesh whose arrays
+  // exceed one storage binding (GpuContainer::mesh_chunks).
+  size_t mesh_parts() const { return gpu_ && !gpu_->mesh_chunks.empty() ? gpu_->mesh_chunks.size() : 1; }
   // How the decode writes the residual atlas: "buffer stores (packed
   // linear atlas)" (CPU device, GpuContainer::residual_aliased),
   // "imageStore" (the tiled atlas), or "none" without a residual.

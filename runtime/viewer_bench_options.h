@@ -27,6 +27,10 @@ struct ViewerBenchOptions {
   // window at a time, so the atlas may exceed it; a slot above it gets the
   // tiled atlas (GpuContainer::residual). Tests set it low.
   uint64_t atlas_binding_bytes = 0;
+  // The most bytes of each mesh array the draw reads one binding may hold
+  // (0: maxStorageBufferRange); above it the mesh is drawn in chunks
+  // (GpuContainer::mesh_chunks). Tests set it low.
+  uint64_t mesh_binding_bytes = 0;
   // Separable containers: decode each grid sample a view blends into its
   // own atlas slot and blend them in the draw (runtime/atlas_slots.h). Off:
   // every view's blend is decoded into slot 0 whenever the weights change

@@ -13,6 +13,7 @@ wtex_add_test(test_runtime_vulkan
           debug_names_test.cpp point_decode_test.cpp relight_test.cpp
           axis_cli_test.cpp texel_view_test.cpp mixed_side_decode_gpu_test.cpp
           mixed_side_render_test.cpp frustum_culling_test.cpp
+          mesh_split_test.cpp
   LIBS wtex_runtime)
 # The tests make their container with the real tools and drive the real binary.
 add_dependencies(test_runtime_vulkan wtex-view wtex-simulate wtex-encode wtex-eval)

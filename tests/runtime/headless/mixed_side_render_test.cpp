@@ -169,6 +169,28 @@ TEST_P(MixedSideRender, AgreesWithTheCpuReferenceAndUsesEachFacesSide) {
 INSTANTIATE_TEST_SUITE_P(Lookup, MixedSideRender, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "shader_bilinear" : "sampler"; });
 
+// Drawn in chunks (a mesh above one binding, forced small here), each
+// chunk binds its own faces' sides: the frame equals the whole mesh's.
+TEST(MixedSideRender, ChunkedDrawKeepsEachFacesSide) {
+  auto ctx = runtime_test::test_context();
+  wtex::ImageF frames[2];
+  for (int k = 0; k < 2; ++k) {
+    ViewerOptions o = runtime_test::test_options();
+    o.frame_format = FrameFormat::Float;
+    ViewerBenchOptions b;
+    if (k == 1) b.mesh_binding_bytes = 4096;
+    auto v = Viewer::open(*ctx, mixed_sphere(false), o, b);
+    ASSERT_TRUE(v.ok()) << v.error().message();
+    EXPECT_EQ(v.value()->mesh_parts(), k == 1 ? 4u : 1u);
+    auto s = setup_view(v.value()->container(), ViewRequest{std::nullopt, 47.0, 10.0, 3.0, 200, 150});
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    ASSERT_TRUE(v.value()->render(s.value()).ok());
+    frames[k] = v.value()->read_frame(true).value();
+    EXPECT_EQ(v.value()->context().validation_faults(), 0u);
+  }
+  ASSERT_EQ(frames[0].data, frames[1].data);
+}
+
 // wtex-view --headless draws the mixed container and writes its frame.
 TEST(MixedSideRender, WtexViewHeadlessDrawsIt) {
   runtime_test::select_lavapipe();
