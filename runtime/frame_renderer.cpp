@@ -25,6 +25,7 @@ constexpr BindingSpec kBindings[] = {
     {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},  // patch origins, per face
     {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},  // patch sides, per face (mixed atlases)
 };
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 }  // namespace
@@ -40,10 +41,6 @@ const char* frame_format_name(FrameFormat f) { return f == FrameFormat::Half ? "
 Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(const Context& ctx, const GpuContainer& gpu,
                                                              uint32_t width, uint32_t height,
                                                              const FrameRendererOptions& options) {
-  if (gpu.mixed_patch_sides)
-    return make_error(ErrorCode::Unsupported, "the container's faces have patches of different sides; the renderer "
-                                              "draws atlases of one patch side (the residual decode and the CPU "
-                                              "reference render handle mixed sides)");
   std::unique_ptr<FrameRenderer> r(new FrameRenderer(ctx, gpu));
   r->options_ = options;
   r->color_format_ =
@@ -167,22 +164,36 @@ Status FrameRenderer::create_descriptors() {
   auto sl = create_set_layout(ctx_, kBindings, "draw set layout");
   if (!sl) return sl.error();
   set_layout_ = std::move(sl.value());
-  auto set = allocate_set(ctx_, set_layout_, kBindings, "draw descriptors");
+  if (gpu_.mesh_chunks.empty())
+    return add_mesh_set({gpu_.positions.buffer, gpu_.normals.buffer, gpu_.indices.buffer, gpu_.corner_uvs.buffer,
+                         gpu_.origins.buffer, gpu_.sides.buffer, gpu_.face_count});
+  for (const GpuMeshChunk& c : gpu_.mesh_chunks)
+    WTEX_TRY(add_mesh_set({c.positions.buffer, c.normals.buffer, c.indices.buffer, c.corner_uvs.buffer,
+                           c.origins.buffer, c.sides.buffer, c.face_count}));
+  return ok_status();
+}
+
+Status FrameRenderer::add_mesh_set(const MeshBindings& m) {
+  auto set = allocate_set(ctx_, set_layout_, kBindings,
+                          "draw descriptors (mesh part " + std::to_string(sets_.size()) + ")");
   if (!set) return set.error();
-  pool_ = std::move(set->pool);
-  set_ = set->set;
-  write_buffer(ctx_, set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.buffer);
-  write_buffer(ctx_, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.positions.buffer);
-  write_buffer(ctx_, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.normals.buffer);
-  write_buffer(ctx_, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.indices.buffer);
-  write_buffer(ctx_, set_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.corner_uvs.buffer);
-  write_buffer(ctx_, set_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.origins.buffer);
+  const VkDescriptorSet s = set->set;
+  sets_.push_back({std::move(set->pool), s, m.face_count});
+  write_buffer(ctx_, s, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.buffer);
+  write_buffer(ctx_, s, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.positions);
+  write_buffer(ctx_, s, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.normals);
+  write_buffer(ctx_, s, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.indices);
+  write_buffer(ctx_, s, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.corner_uvs);
+  write_buffer(ctx_, s, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, m.origins);
+  // One side for all faces: mesh.vert reads no side buffer (MIXED_SIDES
+  // off), and the origins stand in for it so the binding is valid.
+  write_buffer(ctx_, s, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu_.mixed_patch_sides ? m.sides : m.origins);
   // The linear sampler where the device filters both float formats
   // (shade.frag HW_FILTER); texelFetch ignores the sampler otherwise.
   VkSampler sampler = gpu_.linear_filter ? VkSampler(gpu_.linear) : VkSampler(gpu_.nearest);
-  write_image(ctx_, set_, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, sampler,
+  write_image(ctx_, s, 6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.albedo.view, sampler,
               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  write_image(ctx_, set_, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, sampler,
+  write_image(ctx_, s, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu_.residual.view, sampler,
               VK_IMAGE_LAYOUT_GENERAL);
   return ok_status();
 }
@@ -227,22 +238,28 @@ Status FrameRenderer::ensure_pipeline(uint32_t slots, uint32_t lights) {
     uint32_t residual_slots;
     uint32_t light_count;
     VkBool32 packed_residual;
+    VkBool32 mixed_sides;
   } spec{WTEX_LOBE_NONE, gpu_.has_residual ? VK_TRUE : VK_FALSE, gpu_.linear_filter ? VK_TRUE : VK_FALSE, slots,
-         lights, gpu_.residual_aliased ? VK_TRUE : VK_FALSE};
+         lights, gpu_.residual_aliased ? VK_TRUE : VK_FALSE, gpu_.mixed_patch_sides ? VK_TRUE : VK_FALSE};
   if (gpu_.lobe.model == container::SpecularModel::SimplifiedTorranceSparrow) spec.lobe = WTEX_LOBE_SIMPLE;
   if (gpu_.lobe.model == container::SpecularModel::TorranceSparrow) spec.lobe = WTEX_LOBE_FULL;
-  VkSpecializationMapEntry me[6] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
+  VkSpecializationMapEntry me[7] = {{0, offsetof(Spec, lobe), sizeof(uint32_t)},
                                     {1, offsetof(Spec, has_residual), sizeof(VkBool32)},
                                     {2, offsetof(Spec, hw_filter), sizeof(VkBool32)},
                                     {3, offsetof(Spec, residual_slots), sizeof(uint32_t)},
                                     {4, offsetof(Spec, light_count), sizeof(uint32_t)},
-                                    {5, offsetof(Spec, packed_residual), sizeof(VkBool32)}};
-  VkSpecializationInfo si{6, me, sizeof(spec), &spec};
+                                    {5, offsetof(Spec, packed_residual), sizeof(VkBool32)},
+                                    {6, offsetof(Spec, mixed_sides), sizeof(VkBool32)}};
+  VkSpecializationInfo si{7, me, sizeof(spec), &spec};
+  // mesh.vert MIXED_SIDES (its constant 0): each face's side from its own buffer.
+  const VkSpecializationMapEntry vme{0, offsetof(Spec, mixed_sides), sizeof(VkBool32)};
+  const VkSpecializationInfo vsi{1, &vme, sizeof(spec), &spec};
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertex_shader_;
   stages[0].pName = "main";
+  stages[0].pSpecializationInfo = &vsi;
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment_shader_;
@@ -346,11 +363,14 @@ void FrameRenderer::record(VkCommandBuffer cb) {
   bi.pClearValues = clear;
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[slots - 1][light_count_]);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdSetScissor(cb, 0, 1, &rect);
   const VkViewport vp{0, 0, float(scaled_w_), float(scaled_h_), 0, 1};
   vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdDraw(cb, 3 * gpu_.face_count, 1, 0, 0);
+  // One set per mesh part (GpuContainer::mesh_chunks), in face order.
+  for (const MeshSet& m : sets_) {
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &m.set, 0, nullptr);
+    vkCmdDraw(cb, 3 * m.face_count, 1, 0, 0);
+  }
   vkCmdEndRenderPass(cb);
   last_drawn_ = drawn_;
 }

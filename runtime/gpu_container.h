@@ -13,9 +13,24 @@
 
 namespace wtex::runtime {
 
+// The draw's mesh arrays of faces first_face .. first_face + face_count - 1
+// with their own vertices (runtime/mesh_chunks.h), each within one binding.
+struct GpuMeshChunk {
+  uint32_t first_face = 0, face_count = 0;
+  Buffer positions, normals, indices, corner_uvs, origins, sides;  // sides: mixed atlases only
+};
 
 struct GpuContainer {
   Buffer positions, normals, indices, corner_uvs, origins;
+  // Each face's patch side (one uint per face) where the sides are mixed;
+  // empty otherwise (the draw then uses the atlas's one side).
+  Buffer sides;
+  // Empty when every mesh array fits one storage binding: the draw reads
+  // the buffers above. Otherwise the draw reads these chunks, one
+  // descriptor set and draw call each, and positions, normals, indices,
+  // corner_uvs and sides are 16-byte placeholders; `origins` stays whole
+  // for the decode (8 bytes a face: refused above about 16.7 million faces).
+  std::vector<GpuMeshChunk> mesh_chunks;
   Buffer blocks, entries;  // raw BlockRecord / EntryRecord bytes
   // The raw entries fit one storage binding and are in `entries`. Above
   // it `entries` is a 16-byte placeholder: the grouped separable decode
@@ -27,9 +42,9 @@ struct GpuContainer {
   // grouped separable decode binds its own copy of each chunk's records,
   // and the other paths refuse the container.
   bool block_table_bound = true;
-  // Faces of different patch sides (docs/container.md §2.3): the separable
-  // decode handles them; the draw (mesh.vert, shade.frag) clamps lookups to
-  // one frame-wide side, so FrameRenderer refuses such a container.
+  // Faces of different patch sides (docs/container.md §2.3.1): the
+  // separable decode runs a pass per side, and the draw (mesh.vert
+  // MIXED_SIDES) clamps each face's lookups to its own side from `sides`.
   bool mixed_patch_sides = false;
   // Whether the raw entries and block table were uploaded at all
   // (UploadOptions::raw_coefficients); when not, both are placeholders.
@@ -79,6 +94,9 @@ struct UploadOptions {
   // hold (0: the device's maxStorageBufferRange; smaller in tests), above
   // which they are not uploaded (raw_entries_bound, block_table_bound false).
   uint64_t coefficient_binding_bytes = 0;
+  // The same for each mesh array the draw reads, above which the mesh is
+  // cut into chunks (GpuContainer::mesh_chunks).
+  uint64_t mesh_binding_bytes = 0;
   // The same for one slot of the packed residual atlas, above which the
   // atlas is the tiled one.
   uint64_t atlas_binding_bytes = 0;
@@ -92,8 +110,8 @@ struct UploadOptions {
 };
 
 // Unsupported / InvalidData / LimitExceeded with the container's name when
-// something cannot be drawn (no normals, more than 3 residual channels, a
-// mesh above one storage binding, entries past 2^31).
+// something cannot be drawn (no normals, more than 3 residual channels,
+// patch origins above one storage binding, entries past 2^31).
 Result<GpuContainer> upload_container(const Context& ctx, const container::ContainerView& c, const std::string& name,
                                       const UploadOptions& options = {});
 

@@ -27,6 +27,10 @@ struct ViewerBenchOptions {
   // window at a time, so the atlas may exceed it; a slot above it gets the
   // tiled atlas (GpuContainer::residual). Tests set it low.
   uint64_t atlas_binding_bytes = 0;
+  // The most bytes of each mesh array the draw reads one binding may hold
+  // (0: maxStorageBufferRange); above it the mesh is drawn in chunks
+  // (GpuContainer::mesh_chunks). Tests set it low.
+  uint64_t mesh_binding_bytes = 0;
   // Separable containers: decode each grid sample a view blends into its
   // own atlas slot and blend them in the draw (runtime/atlas_slots.h). Off:
   // every view's blend is decoded into slot 0 whenever the weights change
@@ -44,6 +48,10 @@ struct ViewerBenchOptions {
   // frame's): the rest of the target keeps its background. Off: the whole
   // target every frame; bench_runtime and the tests compare the two.
   bool clear_object_rect = true;
+  // With back-face culling on, the decode also skips the faces wholly
+  // outside the view's frustum (PatchCulling::visible_blocks). Off: only
+  // back faces; the tests check the frames are the same.
+  bool frustum_culling = true;
   // A variant of shaders/shade.frag as SPIR-V (FrameRendererOptions); empty:
   // the built-in shader. bench_draw_variants times the variants.
   std::vector<uint32_t> fragment_spirv;
