@@ -7,6 +7,8 @@
 #include "common/container/byte_io.h"
 #include "common/container/format.h"
 #include "common/container/limits.h"
+#include "common/container/varint.h"
+#include "common/container/zstd_frame.h"
 
 namespace wtex::container {
 
@@ -79,6 +81,93 @@ Status validate(const AtlasLayout& a, const std::string& where, ErrorCode code) 
   return ok_status();
 }
 
+
+// The coded arrays: origins as zigzag deltas (row-major and Morton packings
+// repeat a few deltas, which zstd then codes in a few bits), flags as
+// varints, then the size classes as bytes.
+std::vector<uint8_t> coded_stream(const AtlasLayout& a) {
+  std::vector<uint8_t> s;
+  s.reserve(a.origins.size() * 3);
+  int64_t px = 0, py = 0;
+  for (const PatchOrigin& o : a.origins) {
+    put_varint(s, zigzag(int64_t{o.x} - px));
+    put_varint(s, zigzag(int64_t{o.y} - py));
+    px = o.x;
+    py = o.y;
+  }
+  for (uint32_t f : a.face_flags) put_varint(s, f);
+  s.insert(s.end(), a.size_classes.begin(), a.size_classes.end());
+  return s;
+}
+
+// The most bytes a face's varints take: two 64-bit deltas (10 bytes each), a
+// 32-bit flag word (5) and a size class (1).
+constexpr uint64_t kMaxCodedBytesPerFace = 26;
+
+Status read_coded_stream(std::span<const uint8_t> raw, AtlasLayout& a, bool has_classes, const std::string& where) {
+  VarintReader r(raw);
+  int64_t x = 0, y = 0;
+  for (PatchOrigin& o : a.origins) {
+    uint64_t dx = 0, dy = 0;
+    if (!r.read(dx) || !r.read(dy)) return bad(ErrorCode::InvalidData, where, "coded atlas: origins are cut short");
+    x += unzigzag(dx);
+    y += unzigzag(dy);
+    // Origins are u32: anything else cannot be a patch inside the atlas.
+    if (x < 0 || y < 0 || x > UINT32_MAX || y > UINT32_MAX)
+      return bad(ErrorCode::OutOfBounds, where, "coded atlas: an origin leaves the u32 range");
+    o = {static_cast<uint32_t>(x), static_cast<uint32_t>(y)};
+  }
+  for (uint32_t& f : a.face_flags) {
+    uint64_t v = 0;
+    if (!r.read(v) || v > UINT32_MAX) return bad(ErrorCode::InvalidData, where, "coded atlas: bad face flags");
+    f = static_cast<uint32_t>(v);
+  }
+  if (has_classes) {
+    a.size_classes.resize(a.origins.size());
+    if (!r.read_bytes(a.size_classes.data(), a.size_classes.size()))
+      return bad(ErrorCode::InvalidData, where, "coded atlas: size classes are cut short");
+  }
+  if (r.remaining() != 0) return bad(ErrorCode::InvalidData, where, "coded atlas: bytes after the arrays");
+  return ok_status();
+}
+
+Result<std::vector<uint8_t>> serialize_coded(const AtlasLayout& a, AtlasHeader h) {
+  const std::vector<uint8_t> raw = coded_stream(a);
+  auto frame = zstd_compress(raw, 19);  // a few MB at most, once per file
+  if (!frame.ok()) return frame.error();
+  h.reserved0 = a.mixed_sizes() ? kAtlasCodedHasSizeClasses : 0u;
+  PayloadBuilder b(sizeof(AtlasHeader));
+  h.origins_offset = b.append_array(frame.value());
+  h.face_flags_offset = frame->size();
+  h.size_classes_offset = raw.size();
+  b.set_header(h);
+  return b.take();
+}
+
+Result<AtlasLayout> parse_coded(std::span<const uint8_t> payload, const AtlasHeader& h, const std::string& where) {
+  if ((h.reserved0 & ~kAtlasCodedHasSizeClasses) != 0)
+    return bad(ErrorCode::Unsupported, where, "coded atlas: unknown stream flags " + std::to_string(h.reserved0));
+  const uint64_t frame_bytes = h.face_flags_offset, raw_bytes = h.size_classes_offset;
+  WTEX_TRY(check_array(payload, h.header_bytes, h.origins_offset, frame_bytes, 1, where, "coded atlas frame"));
+  // At least 3 bytes per face (two deltas and a flag), at most 26: checked
+  // before anything is allocated.
+  if (raw_bytes < uint64_t{h.face_count} * 3 || raw_bytes > uint64_t{h.face_count} * kMaxCodedBytesPerFace)
+    return bad(ErrorCode::InvalidData, where, "coded atlas: " + std::to_string(raw_bytes) + " bytes cannot hold " +
+                                                  std::to_string(h.face_count) + " faces");
+  auto raw = zstd_decompress(payload.subspan(h.origins_offset, frame_bytes), raw_bytes, where + ": coded atlas");
+  if (!raw.ok()) return raw.error();
+  AtlasLayout a;
+  a.patch_size = h.patch_size;
+  a.width = h.width;
+  a.height = h.height;
+  a.coded = true;
+  a.origins.resize(h.face_count);
+  a.face_flags.resize(h.face_count);
+  WTEX_TRY(read_coded_stream(raw.value(), a, (h.reserved0 & kAtlasCodedHasSizeClasses) != 0, where));
+  WTEX_TRY(validate(a, where, ErrorCode::InvalidData));
+  return a;
+}
+
 }  // namespace
 
 Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& a) {
@@ -89,6 +178,7 @@ Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& a) {
   h.patch_size = a.patch_size;
   h.width = a.width;
   h.height = a.height;
+  if (a.coded) return serialize_coded(a, h);
   PayloadBuilder b(sizeof(AtlasHeader));
   h.origins_offset = b.append_array(a.origins);
   h.face_flags_offset = b.append_array(a.face_flags);
@@ -98,6 +188,7 @@ Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& a) {
 }
 
 uint16_t atlas_payload_major(const AtlasLayout& a) {
+  if (a.coded) return kAtlasCodedPayloadMajor;
   return a.mixed_sizes() ? kAtlasMixedPayloadMajor : kAtlasPayloadMajor;
 }
 
@@ -134,6 +225,7 @@ Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::str
   if (!hr) return hr.error();
   const AtlasHeader& h = *hr;
   WTEX_TRY(check_dimensions(h.patch_size, h.width, h.height, h.face_count, where, ErrorCode::InvalidData));
+  if (payload_major == kAtlasCodedPayloadMajor) return parse_coded(payload, h, where);
   WTEX_TRY(check_array(payload, h.header_bytes, h.origins_offset, h.face_count, 8, where, "patch origins"));
   WTEX_TRY(check_array(payload, h.header_bytes, h.face_flags_offset, h.face_count, 4, where, "face flags"));
   AtlasLayout a;

@@ -30,6 +30,7 @@ struct AtlasLayout {
   std::vector<PatchOrigin> origins;  // one per face
   std::vector<uint32_t> face_flags;  // one per face: kFaceUnobserved, kFaceSquarePatch, others 0
   std::vector<uint8_t> size_classes;  // empty, or one per face with at least two distinct values
+  bool coded = false;  // written as payload major 3 (zstd-coded arrays); else major 1 or 2
   uint32_t face_count() const { return static_cast<uint32_t>(origins.size()); }
   bool mixed_sizes() const { return !size_classes.empty(); }
   // The side of face f's patch; f < face_count().
@@ -38,7 +39,7 @@ struct AtlasLayout {
 };
 
 Result<std::vector<uint8_t>> serialize_atlas(const AtlasLayout& atlas);
-// payload_major is the section record's: 1 (uniform) or 2 (mixed sizes).
+// payload_major is the section record's: 1 (uniform), 2 (mixed sizes) or 3 (coded).
 Result<AtlasLayout> parse_atlas(std::span<const uint8_t> payload, const std::string& where,
                                 uint16_t payload_major = 1);
 // The payload major serialize_atlas's bytes need.

@@ -54,8 +54,10 @@ Result<Located> locate(const ContainerLayout& layout, const std::string& name, S
     return l;
   }
   const uint16_t major = l.info->record.payload_major;
-  const bool mixed_atlas = type == SectionType::AtlasLayout && major == kAtlasMixedPayloadMajor;
-  if (major != expected_payload_major(type) && !mixed_atlas)
+  const bool mixed_atlas =
+      type == SectionType::AtlasLayout && (major == kAtlasMixedPayloadMajor || major == kAtlasCodedPayloadMajor);
+  const bool coded_metadata = type == SectionType::Metadata && major == kMetadataCodedPayloadMajor;
+  if (major != expected_payload_major(type) && !mixed_atlas && !coded_metadata)
     return fail(ErrorCode::UnsupportedVersion, l.where,
                 "payload version " + std::to_string(l.info->record.payload_major) + "." +
                     std::to_string(l.info->record.payload_minor) + " is not readable (major " +
@@ -178,6 +180,16 @@ Status parse_atlas_into(const ContainerLayout& layout, const std::string& name, 
   return ok_status();
 }
 
+// The metadata parser too: 2 is the coded text.
+Status parse_metadata_into(const ContainerLayout& layout, const std::string& name, Metadata& out) {
+  auto loc = locate(layout, name, SectionType::Metadata, true);
+  if (!loc) return loc.error();
+  auto r = parse_metadata(loc->info->payload, loc->where, loc->info->record.payload_major);
+  if (!r) return r.error();
+  out = std::move(r).value();
+  return ok_status();
+}
+
 }  // namespace
 
 void Container::AlignedFree::operator()(uint8_t* p) const {
@@ -190,7 +202,7 @@ Result<ContainerView> parse_container(std::span<const uint8_t> bytes, const std:
   if (!layout) return layout.error();
   ContainerView c;
   c.layout = std::move(layout).value();
-  WTEX_TRY(parse_into(c.layout, name, SectionType::Metadata, true, parse_metadata, c.metadata));
+  WTEX_TRY(parse_metadata_into(c.layout, name, c.metadata));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Mesh, true, parse_mesh, c.mesh));
   WTEX_TRY(parse_atlas_into(c.layout, name, c.atlas));
   WTEX_TRY(parse_into(c.layout, name, SectionType::Diffuse, false, parse_diffuse, c.diffuse));

@@ -25,7 +25,7 @@ Status add_typed(std::vector<RawSection>& sections, SectionType type, uint16_t m
 }  // namespace
 
 Status ContainerWriter::add_metadata(const Metadata& m) {
-  return add_typed(sections_, SectionType::Metadata, 1, m, serialize_metadata);
+  return add_typed(sections_, SectionType::Metadata, metadata_payload_major(m), m, serialize_metadata);
 }
 Status ContainerWriter::add_mesh(const MeshData& m) {
   return add_typed(sections_, SectionType::Mesh, kMeshPayloadMajor, m, serialize_mesh);

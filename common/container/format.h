@@ -120,6 +120,14 @@ inline constexpr uint16_t kAtlasPayloadMajor = 1;
 // uniform files stay major 1 byte for byte, and a major-1 reader refuses a
 // mixed file (UnsupportedVersion) instead of misreading its patches.
 inline constexpr uint16_t kAtlasMixedPayloadMajor = 2;
+// Atlas payload major 3: the per-face arrays coded (compact storage): one zstd
+// frame of varints, the origins as zigzag deltas from the previous face's.
+// The header fields change meaning: origins_offset locates the frame,
+// face_flags_offset is its size in bytes, size_classes_offset the size it
+// decompresses to, and reserved0 bit 0 says whether the stream ends with one
+// u8 size class per face (mixed sides).
+inline constexpr uint16_t kAtlasCodedPayloadMajor = 3;
+inline constexpr uint32_t kAtlasCodedHasSizeClasses = 1u;
 // Per-face flag: the encoder saw no valid sample of this face and filled its
 // patch from neighbours.
 inline constexpr uint32_t kFaceUnobserved = 1u;

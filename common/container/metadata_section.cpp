@@ -1,8 +1,10 @@
 #include "common/container/metadata_section.h"
 
 #include <cmath>
+#include <cstring>
 
 #include "common/container/limits.h"
+#include "common/container/zstd_frame.h"
 
 namespace wtex::container {
 
@@ -123,10 +125,35 @@ Result<std::vector<uint8_t>> serialize_metadata(const Metadata& m) {
     return bad(ErrorCode::LimitExceeded, "metadata",
                "JSON is " + std::to_string(text.size()) + " bytes, above the limit of " +
                    std::to_string(limits::kMaxMetadataBytes));
-  return std::vector<uint8_t>(text.begin(), text.end());
+  if (!m.coded) return std::vector<uint8_t>(text.begin(), text.end());
+  const std::span<const uint8_t> raw(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  auto frame = zstd_compress(raw, 19);  // tens of kB, once per file
+  if (!frame.ok()) return frame.error();
+  std::vector<uint8_t> out(8);
+  const uint64_t n = text.size();
+  std::memcpy(out.data(), &n, 8);  // little-endian, as every container integer
+  out.insert(out.end(), frame->begin(), frame->end());
+  return out;
 }
 
-Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::string& where) {
+uint16_t metadata_payload_major(const Metadata& m) { return m.coded ? kMetadataCodedPayloadMajor : 1; }
+
+Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::string& where, uint16_t payload_major) {
+  if (payload_major == kMetadataCodedPayloadMajor) {
+    uint64_t n = 0;
+    if (payload.size() < 8) return bad(ErrorCode::Truncated, where, "coded metadata: no text size");
+    std::memcpy(&n, payload.data(), 8);
+    // Capped before anything is allocated.
+    if (n > limits::kMaxMetadataBytes)
+      return bad(ErrorCode::LimitExceeded, where,
+                 "JSON is " + std::to_string(n) + " bytes, above the limit of " +
+                     std::to_string(limits::kMaxMetadataBytes));
+    auto text = zstd_decompress(payload.subspan(8), n, where + ": coded metadata");
+    if (!text.ok()) return text.error();
+    auto m = parse_metadata(text.value(), where, 1);
+    if (m.ok()) m->coded = true;
+    return m;
+  }
   if (payload.size() > limits::kMaxMetadataBytes)
     return bad(ErrorCode::LimitExceeded, where,
                "JSON is " + std::to_string(payload.size()) + " bytes, above the limit of " +

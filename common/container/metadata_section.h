@@ -40,14 +40,23 @@ struct Metadata {
   nlohmann::json encoder = nlohmann::json::object();     // encoder settings
   nlohmann::json provenance = nlohmann::json::object();  // tool versions, inputs, dates
   nlohmann::json extra = nlohmann::json::object();       // unknown top-level keys, kept as is
+  // Written as payload major 2: a u64 text size, then the JSON text as one
+  // zstd frame (compact storage; 17 kB of JSON on fish become about 3 kB).
+  bool coded = false;
   bool operator==(const Metadata&) const = default;
 };
 
-// JSON text of the payload (validated first: InvalidArgument on bad values).
+inline constexpr uint16_t kMetadataCodedPayloadMajor = 2;
+
+// JSON text of the payload, or its coded form (validated first:
+// InvalidArgument on bad values).
 Result<std::vector<uint8_t>> serialize_metadata(const Metadata& metadata);
+// The payload major serialize_metadata's bytes need: 1, or 2 when coded.
+uint16_t metadata_payload_major(const Metadata& metadata);
 
 // Parses and validates the payload; `where` ("file: section metadata") starts
 // every message. Size and nesting depth are capped before parsing.
-Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::string& where);
+Result<Metadata> parse_metadata(std::span<const uint8_t> payload, const std::string& where,
+                                uint16_t payload_major = 1);
 
 }  // namespace wtex::container

@@ -196,6 +196,12 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
                                         CompactFit fit, const SizeSearch& search, int& iterations,
                                         SizeSearchCalibration& calibration, BuiltContainer& file) {
   const double target_bytes = search.target_bytes;
+  // The file level's bytes over the search level's, as measured on each
+  // miss. One build's factor is noisy (fish at 320x240, Mallat: 0.94 and
+  // 0.98 on two neighbouring fits, so correcting by the last one alone
+  // oscillated around the target); their mean damps it.
+  double factor_sum = calibration.file_over_search;
+  int factors = 1;
   for (int attempt = 0;; ++attempt) {
     if (!fit.parts.contents.coefficients)
       return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");
@@ -219,14 +225,15 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
       file = std::move(built.value());
       return fit;
     }
-    if (attempt == 3)
+    if (attempt == 5)
       return make_error(ErrorCode::LimitExceeded, "could not bring the container within " +
                                                       std::to_string(search.size_tolerance * 100) + "% of " +
                                                       std::to_string(static_cast<uint64_t>(target_bytes)) +
                                                       " bytes at zstd level " + std::to_string(calibration.file_level) +
                                                       " (last " + std::to_string(bytes) + ")");
-    // The level factor differs at this size: take the one just measured.
-    calibration.file_over_search = static_cast<double>(bytes) / std::max<double>(1.0, static_cast<double>(search_bytes));
+    // The level factor differs at this size: the mean of the ones measured.
+    factor_sum += static_cast<double>(bytes) / std::max<double>(1.0, static_cast<double>(search_bytes));
+    calibration.file_over_search = factor_sum / ++factors;
     auto again = fit_to_size(ctx, hist, std::move(fit.parts), search, iterations, nullptr, &calibration);
     if (!again.ok()) return again.error();
     fit = std::move(again.value());

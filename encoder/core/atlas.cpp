@@ -35,8 +35,8 @@ Result<AtlasLayout> make_atlas_layout(const std::vector<uint32_t>& sides) {
   if (sides.empty()) return make_error(ErrorCode::InvalidArgument, "atlas for a mesh with no faces");
   const bool one_side = std::all_of(sides.begin(), sides.end(), [&](uint32_t s) { return s == sides.front(); });
   auto base = make_atlas_layout(sides.size(), static_cast<int>(std::min<uint32_t>(sides.front(), 257)));
-  if (!base.ok() || one_side) return base;
-  auto packed = pack_mixed_atlas(sides);
+  if (!base.ok() || (one_side && sides.front() >= static_cast<uint32_t>(kMinPackingCell))) return base;
+  auto packed = pack_mixed_atlas(sides, kMinPackingCell);
   if (!packed.ok()) return packed.error();
   AtlasLayout a = std::move(base.value());
   a.patch_size = static_cast<int>(packed->largest);
@@ -44,6 +44,7 @@ Result<AtlasLayout> make_atlas_layout(const std::vector<uint32_t>& sides) {
     return make_error(ErrorCode::InvalidArgument, "patch size m = " + std::to_string(a.patch_size) + " is outside 2..256");
   a.mixed_width = static_cast<int>(packed->width);
   a.mixed_height = static_cast<int>(packed->height);
+  a.packing_cell = static_cast<int>(packed->cell);
   a.sides.reserve(sides.size());
   a.origins.reserve(sides.size());
   a.first_texels.reserve(sides.size() + 1);

@@ -24,16 +24,20 @@ struct AtlasLayout {
   int columns = 0;  // patches per atlas row (one side)
   int rows = 0;
   bool square_patches = false;  // texel sessions: the whole m×m patch is used
-  // Mixed sides (`--texel-density auto`, docs/container.md §2.3.1): per face
-  // its side, its patch's origin, and where its m² texels start in the
-  // per-texel arrays (faces + 1 entries). All empty when every face has
-  // patch_size.
+  // Per-face layout (`--texel-density auto`, docs/container.md §2.3.1): per
+  // face its side, its patch's origin, and where its m² texels start in the
+  // per-texel arrays (faces + 1 entries); patches lie inside squares of
+  // packing_cell texels. All empty for the row-major layout of one side.
+  // The sides may all be equal (then the container's atlas is uniform).
   std::vector<uint16_t> sides;
   std::vector<glm::ivec2> origins;
   std::vector<size_t> first_texels;
-  int mixed_width = 0, mixed_height = 0;
+  int mixed_width = 0, mixed_height = 0, packing_cell = 0;
 
   bool mixed() const { return !sides.empty(); }
+  // The side of the squares the compact albedo coder transforms: each holds
+  // whole patches.
+  int albedo_tile() const { return mixed() ? packing_cell : patch_size; }
   int side(size_t face) const { return mixed() ? sides[face] : patch_size; }
   int width() const { return mixed() ? mixed_width : columns * patch_size; }
   int height() const { return mixed() ? mixed_height : rows * patch_size; }
@@ -56,8 +60,15 @@ struct AtlasLayout {
 
 // A near-square grid of patches. InvalidArgument for m < 2 or no faces.
 Result<AtlasLayout> make_atlas_layout(size_t faces, int patch_size);
-// One side per face, each a power of two in 2..256: the layout of one side
-// when they are all equal, else a mixed one packed by pack_mixed_atlas.
+// The smallest packing cell of a per-face layout. The compact albedo coder
+// transforms squares of this side, so patches smaller than it share one
+// transform with their neighbours in face order (with one square per
+// side-2 patch it could not transform at all).
+inline constexpr int kMinPackingCell = 16;
+
+// One side per face, each a power of two in 2..256: the row-major layout of
+// one side when they are all equal and at least kMinPackingCell, else a
+// per-face one packed by pack_mixed_atlas in cells of at least kMinPackingCell.
 Result<AtlasLayout> make_atlas_layout(const std::vector<uint32_t>& sides);
 
 // True for texels in the triangle's half of the patch.

@@ -68,9 +68,8 @@ Status code_albedo_compact(const TexelGeometry& geometry, float albedo_step, con
                            container::DiffuseParams& d, ContainerParts& parts) {
   const AtlasLayout& atlas = geometry.atlas;
   decode::AlbedoCodingOptions co;
-  // The largest side: with mixed sides a tile holds whole smaller patches
-  // (pack_mixed_atlas aligns every patch inside cells of that side).
-  co.tile = static_cast<uint32_t>(atlas.patch_size);
+  // One patch, or with per-face sides one packing cell of whole patches.
+  co.tile = static_cast<uint32_t>(atlas.albedo_tile());
   co.step = albedo_step > 0 ? albedo_step : kDefaultAlbedoStep;
   auto coded = decode::encode_albedo(albedo_atlas_rgb(geometry, albedo), d.width, d.height, co);
   if (!coded.ok()) return coded.error();
@@ -245,6 +244,11 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   auto atlas = atlas_section(session_.geometry.atlas, session_.samples());
   if (!atlas.ok()) return atlas.error();
   c.atlas = std::move(atlas.value());
+  // Compact storage codes the per-face arrays (12-13 B per face raw: 50 kB
+  // on fish, 14 MB at a million faces) and the metadata's JSON (17 kB on
+  // fish); paper storage keeps both as they were.
+  c.atlas.coded = options_.storage == Storage::Compact;
+  c.metadata.coded = options_.storage == Storage::Compact;
 
   // Compact coding writes every texel of the decoded albedo itself.
   const bool compact_albedo = with_model_ && options_.storage == Storage::Compact;

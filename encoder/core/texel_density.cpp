@@ -88,8 +88,10 @@ std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px)
   return sides;
 }
 
-Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides) {
+Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides, uint32_t min_cell) {
   if (sides.empty()) return make_error(ErrorCode::InvalidArgument, "atlas for a mesh with no faces");
+  if (min_cell != 0 && !std::has_single_bit(min_cell))
+    return make_error(ErrorCode::InvalidArgument, "atlas cell " + std::to_string(min_cell) + " is not a power of two");
   MixedAtlas a;
   uint64_t area = 0;
   for (uint32_t s : sides) {
@@ -98,14 +100,15 @@ Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides) {
     a.largest = std::max(a.largest, s);
     area += uint64_t{s} * s;
   }
-  const uint64_t cell = uint64_t{a.largest} * a.largest;
-  // cell >= 4; the sides are powers of two, so the patches tile whole cells
-  // except the last one.
+  a.cell = std::max(a.largest, min_cell);
+  const uint64_t cell = uint64_t{a.cell} * a.cell;
+  // cell >= 4; the sides and the cell are powers of two, so the patches tile
+  // whole cells except the last one.
   const uint64_t cells = (area + cell - 1) / cell;
   const uint64_t columns = static_cast<uint64_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
   const uint64_t rows = (cells + columns - 1) / columns;  // columns >= 1
-  a.width = static_cast<uint32_t>(columns * a.largest);
-  a.height = static_cast<uint32_t>(rows * a.largest);
+  a.width = static_cast<uint32_t>(columns * a.cell);
+  a.height = static_cast<uint32_t>(rows * a.cell);
   std::vector<size_t> order(sides.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return sides[x] > sides[y]; });
@@ -122,7 +125,7 @@ Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides) {
       x |= static_cast<uint32_t>((inside >> (2 * bit)) & 1u) << bit;
       y |= static_cast<uint32_t>((inside >> (2 * bit + 1)) & 1u) << bit;
     }
-    a.origins[f] = {static_cast<uint32_t>((c % columns) * a.largest) + x, static_cast<uint32_t>((c / columns) * a.largest) + y};
+    a.origins[f] = {static_cast<uint32_t>((c % columns) * a.cell) + x, static_cast<uint32_t>((c / columns) * a.cell) + y};
     used += uint64_t{sides[f]} * sides[f];
   }
   return a;

@@ -34,17 +34,19 @@ int auto_patch_side(double pixels);
 std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px);
 
 // A mixed-size atlas: patches of power-of-two sides packed without overlap.
-// Cells of the largest side M form a near-square grid; a cell is split into
-// four quarters as often as smaller patches need (faces placed largest
-// first, so every cell fills completely before the next starts). Width and
-// height are multiples of M.
+// Cells of side C = max(M, min_cell) (M the largest side) form a near-square
+// grid; a cell is split into four quarters as often as smaller patches need
+// (faces placed largest first, each side's faces in face order, so every cell
+// fills completely before the next starts). Width and height are multiples of C.
 struct MixedAtlas {
   uint32_t largest = 0;  // M
+  uint32_t cell = 0;     // C
   uint32_t width = 0, height = 0;
   std::vector<glm::uvec2> origins;  // per face
 };
-// InvalidArgument for no faces or a side that is not a power of two >= 2.
-Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides);
+// InvalidArgument for no faces, a side that is not a power of two >= 2, or
+// a min_cell that is not 0 or a power of two.
+Result<MixedAtlas> pack_mixed_atlas(const std::vector<uint32_t>& sides, uint32_t min_cell = 0);
 
 // Texel samples (faces × used texels) of a layout: the work and the storage
 // the residual tensor scales with.

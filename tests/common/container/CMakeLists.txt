@@ -8,6 +8,7 @@ wtex_add_test(test_container
     writer_test.cpp
     compact_test.cpp
     mixed_sizes_test.cpp
+    coded_sections_test.cpp
   LIBS wtex_container)
 # The inspect tests run the real binary.
 add_dependencies(test_container wtex-inspect)

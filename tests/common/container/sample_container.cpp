@@ -149,7 +149,9 @@ std::vector<uint8_t> build_with_patched_payload(const wc::ContainerContents& c, 
                             wc::SectionType::Diffuse, wc::SectionType::Specular, wc::SectionType::Coefficients}) {
     std::vector<uint8_t> payload = section_payload(c, t);
     if (t == type) patch(payload);
-    const uint16_t major = t == wc::SectionType::AtlasLayout ? wc::atlas_payload_major(c.atlas) : 1;
+    const uint16_t major = t == wc::SectionType::AtlasLayout ? wc::atlas_payload_major(c.atlas)
+                           : t == wc::SectionType::Metadata  ? wc::metadata_payload_major(c.metadata)
+                                                             : 1;
     w.add_raw(wc::RawSection{static_cast<uint32_t>(t), major, 0, 0, std::move(payload)});
   }
   auto bytes = w.build();

@@ -86,12 +86,30 @@ TEST(TexelGeometry, ZeroAreaFaceAndCancellingNormalsAreFlaggedNotNaN) {
 }
 
 TEST(Atlas, EqualSidesGiveTheLayoutOfOneSide) {
-  auto a = make_atlas_layout(std::vector<uint32_t>(300, 8));
+  auto a = make_atlas_layout(std::vector<uint32_t>(300, 16));
   ASSERT_TRUE(a.ok());
   EXPECT_FALSE(a->mixed());
-  EXPECT_EQ(a->patch_size, 8);
-  EXPECT_EQ(a->width(), make_atlas_layout(300, 8)->width());
-  EXPECT_EQ(a->first_texel(299), 299u * 64);
+  EXPECT_EQ(a->patch_size, 16);
+  EXPECT_EQ(a->albedo_tile(), 16);
+  EXPECT_EQ(a->width(), make_atlas_layout(300, 16)->width());
+  EXPECT_EQ(a->first_texel(299), 299u * 256);
+}
+
+TEST(Atlas, EqualSmallSidesShareAlbedoSquaresInFaceOrder) {
+  // 300 faces of side 2: 64 per 16 x 16 cell, consecutive faces side by side.
+  auto a = make_atlas_layout(std::vector<uint32_t>(300, 2));
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(a->mixed());
+  EXPECT_EQ(a->patch_size, 2);
+  EXPECT_EQ(a->albedo_tile(), kMinPackingCell);
+  EXPECT_EQ(a->width() % kMinPackingCell, 0);
+  EXPECT_EQ(a->height() % kMinPackingCell, 0);
+  EXPECT_EQ(a->first_texel(299), 299u * 4);
+  // Face 1 is face 0's Morton neighbour, inside the same cell.
+  EXPECT_EQ(a->patch_origin(0), glm::ivec2(0, 0));
+  EXPECT_EQ(a->patch_origin(1), glm::ivec2(2, 0));
+  EXPECT_EQ(a->patch_origin(2), glm::ivec2(0, 2));
+  EXPECT_EQ(a->patch_origin(64), glm::ivec2(16, 0));
 }
 
 TEST(Atlas, MixedSidesEachOwnTheirTexelsAndPatch) {

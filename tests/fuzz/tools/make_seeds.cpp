@@ -167,6 +167,12 @@ int main(int argc, char** argv) {
   // An atlas of mixed patch sides (atlas payload major 2).
   const auto mixed = wtex_test::build_bytes(wtex_test::make_mixed_sample_contents());
   put(root / "container" / "seed-sample-mixed.wtex", std::string(mixed.begin(), mixed.end()));
+  // Compact storage's coded atlas (payload major 3) and coded metadata (major 2).
+  wtex::container::ContainerContents coded = wtex_test::make_mixed_sample_contents();
+  coded.atlas.coded = true;
+  coded.metadata.coded = true;
+  const auto coded_bytes = wtex_test::build_bytes(coded);
+  put(root / "container" / "seed-sample-coded.wtex", std::string(coded_bytes.begin(), coded_bytes.end()));
 
   // npy: both dtypes, ranks 0..3, an empty extent, a version 2.0 header.
   const fs::path tmp = fs::temp_directory_path() / ("wtex_make_seeds_" + std::to_string(::getpid()));
