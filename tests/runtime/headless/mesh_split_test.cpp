@@ -57,14 +57,8 @@ TEST(MeshSplit, ChunkedDrawEqualsTheWholeMeshDraw) {
   EXPECT_EQ(viewers[1]->mesh_parts(), 4u);
   for (const ViewRequest& req : {ViewRequest{5u, {}, {}, {}, 0, 0}, ViewRequest{std::nullopt, 47.0, 10.0, 3.0, 200, 150}}) {
     wtex::ImageF frames[2];
-    for (int k = 0; k < 2; ++k) {
-      auto s = setup_view(viewers[k]->container(), req);
-      ASSERT_TRUE(s.ok()) << s.error().message();
-      ASSERT_TRUE(viewers[k]->render(s.value()).ok());
-      auto f = viewers[k]->read_frame(true);
-      ASSERT_TRUE(f.ok());
-      frames[k] = std::move(f.value());
-    }
+    runtime_test::render_each(viewers, req, frames);
+    ASSERT_FALSE(HasFatalFailure());
     size_t covered = 0;
     for (size_t i = 0; i < frames[0].pixel_count(); ++i) covered += frames[0].data[4 * i + 3] > 0.5f;
     EXPECT_GT(covered, 3000u);

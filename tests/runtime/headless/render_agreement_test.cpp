@@ -218,14 +218,8 @@ TEST(RenderAgreement, ObjectRectClearEqualsWholeTargetClear) {
     ViewRequest req{std::nullopt, st.azimuth, 5.0, st.distance, 128, 96};
     req.target_offset = {st.pan_x, 0.0, 0.0};
     wtex::ImageF img[2];
-    for (int k = 0; k < 2; ++k) {
-      auto s = setup_view(viewers[k]->container(), req);
-      ASSERT_TRUE(s.ok()) << s.error().message();
-      ASSERT_TRUE(viewers[k]->render(s.value()).ok());
-      auto f = viewers[k]->read_frame(true);
-      ASSERT_TRUE(f.ok());
-      img[k] = std::move(f.value());
-    }
+    runtime_test::render_each(viewers, req, img);
+    ASSERT_FALSE(HasFatalFailure());
     ASSERT_EQ(img[0].data, img[1].data) << "azimuth " << st.azimuth;
     EXPECT_EQ(viewers[1]->last_render_area().area(), frame_pixels);
     if (st.partial) {

@@ -1,5 +1,9 @@
 #include "runtime_test_util.h"
 
+#include <gtest/gtest.h>
+
+#include "runtime/view_setup.h"
+
 #include "tests/support/program_runner.h"
 #include "tests/support/sphere_scene.h"
 
@@ -170,6 +174,18 @@ std::unique_ptr<wtex::runtime::Context> test_context() {
   auto ctx = wtex::runtime::Context::create(test_context_options());
   if (!ctx) throw std::runtime_error("no Vulkan context for the test: " + ctx.error().message());
   return std::move(ctx.value());
+}
+
+void render_each(std::unique_ptr<wtex::runtime::Viewer> (&viewers)[2], const wtex::runtime::ViewRequest& request,
+                 wtex::ImageF (&frames)[2]) {
+  for (int k = 0; k < 2; ++k) {
+    auto s = wtex::runtime::setup_view(viewers[k]->container(), request);
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    ASSERT_TRUE(viewers[k]->render(s.value()).ok());
+    auto f = viewers[k]->read_frame(true);
+    ASSERT_TRUE(f.ok());
+    frames[k] = std::move(f.value());
+  }
 }
 
 }  // namespace runtime_test

@@ -61,4 +61,9 @@ void write_with_coefficients(const wtex::container::ContainerView& c, wtex::cont
 // (scale 1), in the same order.
 wtex::container::CoefficientSet dequantized_coefficients(const wtex::container::CoefficientsView& cv);
 
+// Renders `request` with each of two viewers and reads back both frames
+// (a failure fails the calling test: check HasFatalFailure after it).
+void render_each(std::unique_ptr<wtex::runtime::Viewer> (&viewers)[2], const wtex::runtime::ViewRequest& request,
+                 wtex::ImageF (&frames)[2]);
+
 }  // namespace runtime_test
