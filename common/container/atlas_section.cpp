@@ -133,7 +133,7 @@ Status read_coded_stream(std::span<const uint8_t> raw, AtlasLayout& a, bool has_
 
 Result<std::vector<uint8_t>> serialize_coded(const AtlasLayout& a, AtlasHeader h) {
   const std::vector<uint8_t> raw = coded_stream(a);
-  auto frame = zstd_compress(raw, 19);  // a few MB at most, once per file
+  auto frame = zstd_compress(raw, 9);  // level 19 is 1-2 s per build at a million faces
   if (!frame.ok()) return frame.error();
   h.reserved0 = a.mixed_sizes() ? kAtlasCodedHasSizeClasses : 0u;
   PayloadBuilder b(sizeof(AtlasHeader));

@@ -127,7 +127,7 @@ Result<std::vector<uint8_t>> serialize_metadata(const Metadata& m) {
                    std::to_string(limits::kMaxMetadataBytes));
   if (!m.coded) return std::vector<uint8_t>(text.begin(), text.end());
   const std::span<const uint8_t> raw(reinterpret_cast<const uint8_t*>(text.data()), text.size());
-  auto frame = zstd_compress(raw, 19);  // tens of kB, once per file
+  auto frame = zstd_compress(raw, 9);
   if (!frame.ok()) return frame.error();
   std::vector<uint8_t> out(8);
   const uint64_t n = text.size();
