@@ -234,7 +234,12 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
     // The level factor differs at this size: the mean of the ones measured.
     factor_sum += static_cast<double>(bytes) / std::max<double>(1.0, static_cast<double>(search_bytes));
     calibration.file_over_search = factor_sum / ++factors;
-    auto again = fit_to_size(ctx, hist, std::move(fit.parts), search, iterations, nullptr, &calibration);
+    // Aimed tighter than the band: a re-fit that the search's own tolerance
+    // let land at +2.4% came out at +3.3% at the file's level (a 48-pixel
+    // sphere at 10:1), five times in a row.
+    SizeSearch tighter = search;
+    tighter.size_tolerance = search.size_tolerance / 3;
+    auto again = fit_to_size(ctx, hist, std::move(fit.parts), tighter, iterations, nullptr, &calibration);
     if (!again.ok()) return again.error();
     fit = std::move(again.value());
   }
