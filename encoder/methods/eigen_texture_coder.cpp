@@ -372,7 +372,12 @@ Result<StepResult> EigenTextureCoder::run_to_size(double step, double mean_facto
     const double comp = bytes - fixed;
     // Real bytes per estimated byte, measured; with nothing kept yet, double.
     double next = comp > 0 ? budget * (target_bytes - fixed) / comp : std::max(budget * 2, 64.0);
-    if (!(next > under && next < over)) next = std::isfinite(over) ? 0.5 * (under + over) : std::max(budget * 2, 64.0);
+    // Once bracketed, bisect: the proportional step alone hopped between the
+    // bracket's two ends (fish at 20:1, 32/255: -4.1% and +4.7% for all 12
+    // tries), so a step that fits was never found and the walk settled on a
+    // worse one.
+    if (under > 0 && std::isfinite(over)) next = 0.5 * (under + over);
+    else if (!(next > under && next < over)) next = std::isfinite(over) ? 0.5 * (under + over) : std::max(budget * 2, 64.0);
     if (!(std::fabs(next - budget) > 0.5)) break;  // one estimated byte apart: the selection cannot change
     budget = next;
   }
