@@ -1,10 +1,10 @@
 #include "encoder/core/atlas.h"
 
-#include "encoder/core/texel_density.h"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "encoder/core/texel_density.h"
 
 namespace wtex::encoder {
 
@@ -63,10 +63,6 @@ bool AtlasLayout::texel_used(int x, int y, int m) const { return square_patches 
 
 glm::ivec2 AtlasLayout::source_texel(int x, int y, int m) const {
   return square_patches ? glm::ivec2(x, y) : mirror_texel(x, y, m);
-}
-
-size_t AtlasLayout::used_texels(int m) const {
-  return square_patches ? static_cast<size_t>(m) * m : used_texels_per_patch(m);
 }
 
 }  // namespace wtex::encoder

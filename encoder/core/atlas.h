@@ -54,8 +54,6 @@ struct AtlasLayout {
   bool texel_used(int x, int y, int m) const;
   // The used texel that (x, y) takes its value from (itself when used).
   glm::ivec2 source_texel(int x, int y, int m) const;
-  // Used texels of one patch of side m.
-  size_t used_texels(int m) const;
 };
 
 // A near-square grid of patches. InvalidArgument for m < 2 or no faces.

@@ -34,7 +34,7 @@ Result<BlockTransform> make_block_transform(int m, const CaptureGrid& grid, cons
 // largest side's describes the coefficients section; a face of a smaller
 // side m transforms its own m × m × samples block, with the spatial levels
 // min(levels, log2 m) that make_block_transform gives it, and its entries
-// keep the section's index layout (x, y < m).
+// keep the section's index layout (x, y < m). The atlas must outlive it.
 class PatchTransforms {
  public:
   static Result<PatchTransforms> make(const AtlasLayout& atlas, const CaptureGrid& grid,

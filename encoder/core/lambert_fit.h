@@ -6,12 +6,12 @@
 // normal and calibration errors.
 #pragma once
 
-#include "encoder/core/atlas.h"
-
 #include <cstddef>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "encoder/core/atlas.h"
 
 namespace wtex::encoder {
 
