@@ -16,6 +16,8 @@ add_library(wtex_container STATIC
   coefficients_section.cpp
   float16.cpp
   compact_coefficients.cpp
+  binary_range_coder.cpp
+  coefficient_tree_codec.cpp
   entry_order.cpp
   eigen_texture_section.cpp
   jpeg2000_section.cpp

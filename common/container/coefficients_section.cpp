@@ -6,8 +6,10 @@
 #include <bit>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "common/container/byte_io.h"
+#include "common/container/coefficient_tree_codec.h"
 #include "common/container/compact_coefficients.h"
 #include "common/container/zstd_frame.h"
 #include "common/container/format.h"
@@ -79,6 +81,7 @@ const char* entry_encoding_name(EntryEncoding encoding) {
     case EntryEncoding::Float32: return "float32";
     case EntryEncoding::QuantizedInt32: return "int32-quantized";
     case EntryEncoding::Compact: return "compact-zstd";
+    case EntryEncoding::ContextCoded: return "context-coded";
   }
   return "unknown";
 }
@@ -178,7 +181,7 @@ namespace {
 
 // The header's counts and codes, before anything is allocated for them.
 Status check_coefficients_header(const CoefficientsHeader& h, const std::string& where) {
-  if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::Compact))
+  if (h.entry_encoding > static_cast<uint32_t>(EntryEncoding::ContextCoded))
     return bad(ErrorCode::Unsupported, where, "unknown entry encoding " + std::to_string(h.entry_encoding));
   if (h.channels == 0 || h.channels > limits::kMaxChannels)
     return bad(ErrorCode::InvalidData, where, "channel count " + std::to_string(h.channels) + " is not in 1..4");
@@ -227,6 +230,32 @@ Result<CoefficientArrays> compact_arrays(std::span<const uint8_t> payload, const
   auto raw = zstd_decompress(payload.subspan(h.block_table_offset, h.compact_frame_bytes), h.compact_raw_bytes, where);
   if (!raw) return raw.error();
   auto ex = expand_compact_stream(*raw, h.block_count, h.entry_count, where);
+  if (!ex) return ex.error();
+  CoefficientArrays a;
+  a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
+  const std::span<const uint8_t> all(*a.expanded);
+  a.blocks = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
+  a.entries = all.subspan(ex->entries_offset, h.entry_count * sizeof(EntryRecord));
+  a.stored_bytes = h.compact_frame_bytes;
+  return a;
+}
+
+// The context-coded stream (§2.6.2) has no declared decompressed size: the
+// header's counts bound what it may expand to, and the decoder stops as soon
+// as the stream describes more than they say.
+Result<CoefficientArrays> context_coded_arrays(std::span<const uint8_t> payload, const CoefficientsHeader& h,
+                                               const CoefficientsView& v, const std::string& where) {
+  const uint64_t expanded = uint64_t{h.block_count} * sizeof(BlockRecord) + h.entry_count * sizeof(EntryRecord);
+  if (expanded > limits::kMaxCompactExpandedBytes)
+    return bad(ErrorCode::LimitExceeded, where, "context-coded coefficients expand to " + std::to_string(expanded) +
+                                                    " bytes, above the limit of " +
+                                                    std::to_string(limits::kMaxCompactExpandedBytes));
+  if (h.entries_offset != 0 || h.compact_raw_bytes != 0)
+    return bad(ErrorCode::InvalidData, where, "context-coded coefficients declare an entries array or a raw size");
+  WTEX_TRY(check_array(payload, h.header_bytes, h.block_table_offset, h.compact_frame_bytes, 1, where,
+                       "context-coded stream"));
+  auto ex = expand_tree_stream(payload.subspan(h.block_table_offset, h.compact_frame_bytes), v.axes(),
+                               v.index_layout(), h.channels, h.block_count, h.entry_count, where);
   if (!ex) return ex.error();
   CoefficientArrays a;
   a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
@@ -331,7 +360,9 @@ Result<CoefficientsView> parse_coefficients(std::span<const uint8_t> payload, co
   v.layout_ = *layout;
   v.block_count_ = h.block_count;
   v.entry_count_ = h.entry_count;
-  auto arrays = v.encoding_ == EntryEncoding::Compact ? compact_arrays(payload, h, where) : payload_arrays(payload, h, where);
+  auto arrays = v.encoding_ == EntryEncoding::Compact        ? compact_arrays(payload, h, where)
+                : v.encoding_ == EntryEncoding::ContextCoded ? context_coded_arrays(payload, h, v, where)
+                                                             : payload_arrays(payload, h, where);
   if (!arrays) return arrays.error();
   v.blocks_ = arrays->blocks;
   v.entries_ = arrays->entries;
@@ -391,6 +422,27 @@ bool append_compact_block(const CoefficientBlock& b, const BlockRecord& record, 
   return true;
 }
 
+// A context-coded block onto its face's tree. The tree codes positions, not
+// entries, so a position may appear once and a value must be nonzero; and
+// the magnitude of INT32_MIN has no int32 to come back as.
+Status append_tree_block(const CoefficientBlock& b, const BlockRecord& record, uint32_t channels,
+                         std::vector<EntryRecord>& scratch, TreeStreamWriter& tree, const std::string& where) {
+  const std::string at = "block of face " + std::to_string(b.face) + " channel " + std::to_string(b.channel);
+  if (b.channel >= channels)
+    return bad(ErrorCode::InvalidArgument, where, at + " is not below the channel count " + std::to_string(channels));
+  scratch.clear();
+  for (size_t i = 0; i < b.indices.size(); ++i) {
+    if (b.quantized[i] == 0 || b.quantized[i] == INT32_MIN)
+      return bad(ErrorCode::InvalidArgument, where, at + " has a value the context coder cannot hold (0 or INT32_MIN)");
+    scratch.push_back(EntryRecord{b.indices[i], std::bit_cast<uint32_t>(b.quantized[i])});
+  }
+  if (!strictly_ascending_index(scratch)) order_by_index(scratch);
+  for (size_t i = 1; i < scratch.size(); ++i)
+    if (scratch[i].index == scratch[i - 1].index) return bad(ErrorCode::InvalidArgument, where, at + " repeats a position");
+  tree.add_block(record, scratch);
+  return ok_status();
+}
+
 }  // namespace
 
 Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
@@ -399,8 +451,18 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
     return bad(ErrorCode::InvalidArgument, where, "rank " + std::to_string(set.axes.size()) + " is not in 2..8");
   const bool f32 = set.encoding == EntryEncoding::Float32;
   const bool compact = set.encoding == EntryEncoding::Compact;
-  if (!f32 && !compact && set.encoding != EntryEncoding::QuantizedInt32)
+  const bool context = set.encoding == EntryEncoding::ContextCoded;
+  if (!f32 && !compact && !context && set.encoding != EntryEncoding::QuantizedInt32)
     return bad(ErrorCode::InvalidArgument, where, "unknown entry encoding");
+  std::optional<TreeStreamWriter> tree;
+  if (context) {
+    if (set.channels == 0 || set.channels > limits::kMaxChannels)
+      return bad(ErrorCode::InvalidArgument, where, "channel count " + std::to_string(set.channels) + " is not in 1..4");
+    WTEX_TRY(validate_axes(set.axes, where));
+    auto layout = make_index_layout(set.axes);
+    if (!layout) return bad(layout.error().code(), where, layout.error().detail());
+    tree.emplace(set.axes, *layout, set.channels);
+  }
 
   std::vector<size_t> order(set.blocks.size());
   std::iota(order.begin(), order.end(), size_t{0});
@@ -431,6 +493,14 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
                                                             " has a value that is not finite");
     records.push_back(BlockRecord{b.face, b.channel, entry_count, static_cast<uint32_t>(n), b.scale, 0});
     entry_count += n;
+    if (context) {
+      if (!records.empty() && records.size() > 1 && records[records.size() - 2].face == b.face &&
+          records[records.size() - 2].channel == b.channel)
+        return bad(ErrorCode::InvalidArgument, where, "two blocks of face " + std::to_string(b.face) + " channel " +
+                                                          std::to_string(b.channel));
+      WTEX_TRY(append_tree_block(b, records.back(), set.channels, block_scratch, *tree, where));
+      continue;
+    }
     const bool unique = f32       ? append_float_entries(b, entries)
                         : compact ? append_compact_block(b, records.back(), block_scratch, stream)
                                   : append_int_entries(b, entries);
@@ -458,7 +528,13 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
                                       static_cast<uint8_t>(a.padding), 0};
   }
   PayloadBuilder builder(sizeof(CoefficientsHeader));
-  if (compact) {
+  if (context) {
+    const std::vector<uint8_t> coded = tree->finish();
+    h.block_table_offset = builder.append_array(coded);
+    h.entries_offset = 0;
+    h.compact_frame_bytes = coded.size();
+    h.compact_raw_bytes = 0;
+  } else if (compact) {
     const std::vector<uint8_t> raw = stream.finish();
     auto frame = zstd_compress(raw, set.zstd_level);
     if (!frame) return bad(frame.error().code(), where, frame.error().detail());

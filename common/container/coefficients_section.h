@@ -31,6 +31,9 @@ enum class EntryEncoding : uint32_t {
   // Block table and int32 entries as one zstd-coded varint stream
   // (compact_coefficients.h); the reader expands it to the QuantizedInt32 layout.
   Compact = 2,
+  // Block table and int32 entries as one significance tree per face, coded by
+  // an adaptive binary range coder (coefficient_tree_codec.h); expanded alike.
+  ContextCoded = 3,
 };
 const char* entry_encoding_name(EntryEncoding encoding);
 
@@ -88,7 +91,7 @@ struct CoefficientBlock {
   float scale = 1.f;               // coefficient = stored value * scale
   std::vector<uint32_t> indices;   // packed
   std::vector<float> values;       // EntryEncoding::Float32
-  std::vector<int32_t> quantized;  // EntryEncoding::QuantizedInt32 and Compact
+  std::vector<int32_t> quantized;  // QuantizedInt32, Compact and ContextCoded (nonzero)
 };
 
 struct CoefficientSet {

@@ -254,7 +254,7 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   const bool compact_albedo = with_model_ && options_.storage == Storage::Compact;
   if (!compact_albedo) parts.decoded_albedo = model.albedo;
   parts.decoded_lobe = model.lobe;
-  parts.entry_encoding = options_.storage == Storage::Compact ? container::EntryEncoding::Compact
+  parts.entry_encoding = options_.storage == Storage::Compact ? container::EntryEncoding::ContextCoded
                                                               : container::EntryEncoding::QuantizedInt32;
   if (with_model_) WTEX_TRY(code_reflection_parameters(session_.geometry, options_, albedo_step, model, parts));
   WTEX_TRY(measure_fixed_bytes(parts));

@@ -7,6 +7,7 @@ wtex_add_test(test_container
     inspect_test.cpp
     writer_test.cpp
     compact_test.cpp
+    context_coded_test.cpp
     mixed_sizes_test.cpp
     coded_sections_test.cpp
   LIBS wtex_container)

@@ -116,7 +116,7 @@ TEST(CompactEncode, CoefficientCountIsKept) {
   auto file = wtex::container::read_container(s.parent_path() / "compact_count.wtex");
   ASSERT_TRUE(file.ok()) << file.error().message();
   ASSERT_TRUE((*file)->coefficients.has_value());
-  EXPECT_EQ((*file)->coefficients->encoding(), wtex::container::EntryEncoding::Compact);
+  EXPECT_EQ((*file)->coefficients->encoding(), wtex::container::EntryEncoding::ContextCoded);
   EXPECT_EQ((*file)->coefficients->entry_count(), 700u);
   ASSERT_TRUE((*file)->diffuse.has_value());
   EXPECT_EQ((*file)->diffuse->codec, wtex::container::DiffuseCodec::Coded);

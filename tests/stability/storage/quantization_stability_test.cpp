@@ -61,7 +61,7 @@ void check_quantized(Quantization q, double step, double rel_tol) {
   }
   // What the container reader will accept: serialize and parse it back.
   container::CoefficientSet set;
-  set.encoding = q == Quantization::Compact ? container::EntryEncoding::Compact : container::EntryEncoding::QuantizedInt32;
+  set.encoding = q == Quantization::Compact ? container::EntryEncoding::ContextCoded : container::EntryEncoding::QuantizedInt32;
   set.axes = scene.transform.axes;
   set.blocks = applied->blocks;
   auto bytes = container::serialize_coefficients(set);
