@@ -14,17 +14,19 @@ constexpr uint32_t kMinP = 31, kMaxP = kOne - 31;
 }  // namespace
 
 uint32_t AdaptiveBit::p0() const {
-  const uint32_t p = (uint32_t{fast_} + slow_) >> 1;
+  const uint32_t p = (uint32_t{fast_} + mid_ + slow_) / 3;
   return p < kMinP ? kMinP : p > kMaxP ? kMaxP : p;
 }
 
 void AdaptiveBit::update(int bit) {
   if (bit) {
-    fast_ = static_cast<uint16_t>(fast_ - (fast_ >> 4));
-    slow_ = static_cast<uint16_t>(slow_ - (slow_ >> 7));
+    fast_ = static_cast<uint16_t>(fast_ - (fast_ >> 1));
+    mid_ = static_cast<uint16_t>(mid_ - (mid_ >> 4));
+    slow_ = static_cast<uint16_t>(slow_ - (slow_ >> 6));
   } else {
-    fast_ = static_cast<uint16_t>(fast_ + ((kOne - fast_) >> 4));
-    slow_ = static_cast<uint16_t>(slow_ + ((kOne - slow_) >> 7));
+    fast_ = static_cast<uint16_t>(fast_ + ((kOne - fast_) >> 1));
+    mid_ = static_cast<uint16_t>(mid_ + ((kOne - mid_) >> 4));
+    slow_ = static_cast<uint16_t>(slow_ + ((kOne - slow_) >> 6));
   }
 }
 

@@ -10,15 +10,18 @@
 
 namespace wtex::container {
 
-// P(bit = 0) in 1/32768, as the mean of two estimates that adapt at 1/16
-// and 1/128 per decision: the fast one follows a block, the slow one the file.
+// P(bit = 0) in 1/32768, as the mean of three estimates that move 1/2, 1/16
+// and 1/64 of the way to each outcome: the fast ones follow the decisions
+// just made (a face's coefficients cluster), the slow one the context's
+// average. On fish this codes the coefficients in 8-12% fewer bytes than one
+// pair at 1/16 and 1/128 (docs/results.md, "Context-coded coefficients").
 class AdaptiveBit {
  public:
   uint32_t p0() const;
   void update(int bit);
 
  private:
-  uint16_t fast_ = 1u << 14, slow_ = 1u << 14;
+  uint16_t fast_ = 1u << 14, mid_ = 1u << 14, slow_ = 1u << 14;
 };
 
 class RangeEncoder {

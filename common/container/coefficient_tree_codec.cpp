@@ -53,7 +53,7 @@ struct TreeModel {
     has_entries.resize(channels);
     face_exponent.resize(kFaceExponents);
     scale_same.resize(1);
-    magnitude.resize(size_t{channels} * 7 * 7 * 4 * kUnaryMagnitudes);
+    magnitude.resize(size_t{channels} * 7 * 7 * 6 * 4 * kUnaryMagnitudes);
     escape.resize(size_t{channels} * kEscapeExponents);
     sign.resize(size_t{channels} * 3);
   }
@@ -87,8 +87,8 @@ struct TreeModel {
     i = ((i * 8 + spatial) * 8 + sampling) * 2 + second;
     return node[i];
   }
-  AdaptiveBit* magnitude_bits(uint32_t c, int spatial, int sampling, int previous) {
-    return &magnitude[(((size_t{c} * 7 + spatial) * 7 + sampling) * 4 + previous) * kUnaryMagnitudes];
+  AdaptiveBit* magnitude_bits(uint32_t c, int spatial, int sampling, int previous, int others) {
+    return &magnitude[((((size_t{c} * 7 + spatial) * 7 + sampling) * 6 + previous) * 4 + others) * kUnaryMagnitudes];
   }
   uint32_t packed_index(const Box& b) const {
     uint64_t sample = 0;
@@ -176,14 +176,19 @@ uint64_t code_gamma(Side& side, AdaptiveBit* exponent_bits, int max_exponent, ui
   return (uint64_t{1} << e) | low;
 }
 
+// 0 (none), 1, 2, 3-4, 5-8, 9 and above.
+int magnitude_class(uint64_t magnitude) {
+  return magnitude <= 2 ? static_cast<int>(magnitude) : magnitude <= 4 ? 3 : magnitude <= 8 ? 4 : 5;
+}
+
 // One nonzero value: magnitude in unary up to 14, a gamma-coded escape
 // above, then the sign; contexts from the previous channel at this place.
 // Returns the magnitude (the reader checks it fits) and sets `negative`.
 template <class Side>
 uint64_t code_value(Side& side, TreeModel& m, uint32_t c, int spatial, int sampling, uint64_t previous_magnitude,
-                    int previous_sign, int32_t truth, bool& negative) {
+                    int previous_sign, int others, int32_t truth, bool& negative) {
   const uint64_t truth_magnitude = truth < 0 ? uint64_t{0} - static_cast<uint64_t>(int64_t{truth}) : uint64_t(truth);
-  AdaptiveBit* unary = m.magnitude_bits(c, spatial, sampling, static_cast<int>(std::min<uint64_t>(previous_magnitude, 3)));
+  AdaptiveBit* unary = m.magnitude_bits(c, spatial, sampling, magnitude_class(previous_magnitude), others);
   uint64_t magnitude = 1;
   while (magnitude <= kUnaryMagnitudes && side.bit(unary[magnitude - 1], truth_magnitude > magnitude)) ++magnitude;
   if (magnitude > kUnaryMagnitudes)  // every unary step said "larger": >= 15
@@ -243,7 +248,7 @@ class TreeWalk {
       if (!(active >> c & 1u)) continue;
       bool negative = false;
       const uint64_t magnitude = code_value(side_, m_, c, spatial, sampling, previous_magnitude, previous_sign,
-                                            side_.value_at(r, c), negative);
+                                            std::min(3, std::popcount(active) - 1), side_.value_at(r, c), negative);
       if (magnitude > static_cast<uint64_t>(INT32_MAX)) {
         fail("a value does not fit 32 bits");
         return;

@@ -53,6 +53,12 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   // With a calibration the search builds at kSearchZstdLevel and aims at the
   // file target divided by the measured level factor.
   const double file_target = target_bytes;
+  // Only compact-zstd coefficients depend on the zstd level: for the
+  // context-coded ones both levels give the same bytes, so there is no
+  // factor to measure.
+  if (calibration && !(calibration->file_over_search > 0) &&
+      parts.entry_encoding != container::EntryEncoding::Compact)
+    calibration->file_over_search = 1.0;
   auto search_target = [&]() {
     return calibration && calibration->file_over_search > 0 ? file_target / calibration->file_over_search : file_target;
   };

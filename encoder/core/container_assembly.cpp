@@ -254,8 +254,9 @@ Result<ContainerParts> ParameterCoder::code(const FittedModel& model, float albe
   const bool compact_albedo = with_model_ && options_.storage == Storage::Compact;
   if (!compact_albedo) parts.decoded_albedo = model.albedo;
   parts.decoded_lobe = model.lobe;
-  parts.entry_encoding = options_.storage == Storage::Compact ? container::EntryEncoding::ContextCoded
-                                                              : container::EntryEncoding::QuantizedInt32;
+  parts.entry_encoding = options_.storage != Storage::Compact   ? container::EntryEncoding::QuantizedInt32
+                         : options_.search.zstd_coefficients ? container::EntryEncoding::Compact
+                                                             : container::EntryEncoding::ContextCoded;
   if (with_model_) WTEX_TRY(code_reflection_parameters(session_.geometry, options_, albedo_step, model, parts));
   WTEX_TRY(measure_fixed_bytes(parts));
   return parts;

@@ -80,6 +80,11 @@ struct BudgetSearchOptions {
   // step": +0.3 dB on fish at 20:1 against 1.0 at matched bytes).
   float albedo_step = 0.0f;
   double compact_step_factor = 1.5;
+  // Compact storage: the coefficients' entropy coder. Context (entry
+  // encoding 3) is the default; zstd (entry encoding 2, the earlier one) is
+  // kept for comparisons at matched bytes (docs/results.md,
+  // "Context-coded coefficients").
+  bool zstd_coefficients = false;
 };
 
 struct EncodeOptions {

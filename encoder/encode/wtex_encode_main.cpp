@@ -140,7 +140,7 @@ static int run_tool(int argc, char** argv) {
                  "wavelet-texture | model-only | image-based | eigen-texture (per-triangle PCA baseline; --ratio or "
                  "--coefficients = eigen-vectors) | jpeg2000 (OpenJPEG per view baseline; --ratio)")->capture_default_str();
   app.add_option("--storage", storage,
-                 "compact (lossy db2-coded albedo, zstd-coded quantized coefficients; with --ratio the bytes are split "
+                 "compact (lossy db2-coded albedo, quantized coefficients context-coded by a range coder; with --ratio the bytes are split "
                  "between albedo and residual for the best PSNR) | paper (1-byte albedo, 1-byte K_s, 4-byte sigma, "
                  "4-byte coefficients)")
       ->capture_default_str();
@@ -154,6 +154,14 @@ static int run_tool(int argc, char** argv) {
                  "compact: residual quantization step as a multiple of the selection threshold, in (0, 2] "
                  "(docs/results.md, \"Quantization step\")")
       ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--coefficient-coder",
+         [&o](const std::string& coder) { o.search.zstd_coefficients = coder == "zstd"; },
+         "compact: entropy coder of the residual coefficients: context (a range coder with subband and "
+         "cross-channel contexts, docs/container.md 2.6.2) | zstd (varints in one zstd frame, 2.6.1; for "
+         "comparisons)")
+      ->check(CLI::IsMember({"context", "zstd"}))
+      ->default_str("context");
   auto* patch_size = app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m (--texel-density fixed)")
                 ->capture_default_str();
   app.add_option("--texel-density", texel_density,

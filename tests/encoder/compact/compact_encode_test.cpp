@@ -3,6 +3,7 @@
 // independent decoder in wtex-eval scores the file as the encoder did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 
@@ -120,4 +121,25 @@ TEST(CompactEncode, CoefficientCountIsKept) {
   EXPECT_EQ((*file)->coefficients->entry_count(), 700u);
   ASSERT_TRUE((*file)->diffuse.has_value());
   EXPECT_EQ((*file)->diffuse->codec, wtex::container::DiffuseCodec::Coded);
+}
+
+// --coefficient-coder zstd keeps the earlier entropy coder for comparisons:
+// the same coefficients, read back alike, in more bytes than the default.
+TEST(CompactEncode, CoefficientCoderZstdWritesTheSameCoefficientsInMoreBytes) {
+  const fs::path s = simulated_session("sphere", sphere_scene());
+  EncodeRun context = encode(s, "coder_context", "--coefficients 700", true);
+  EncodeRun zstd = encode(s, "coder_zstd", "--coefficients 700 --coefficient-coder zstd", true);
+  ASSERT_EQ(context.rc, 0) << context.log;
+  ASSERT_EQ(zstd.rc, 0) << zstd.log;
+  auto a = wtex::container::read_container(s.parent_path() / "coder_context.wtex");
+  auto b = wtex::container::read_container(s.parent_path() / "coder_zstd.wtex");
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ((*b)->coefficients->encoding(), wtex::container::EntryEncoding::Compact);
+  EXPECT_EQ((*a)->coefficients->entry_bytes().size(), (*b)->coefficients->entry_bytes().size());
+  EXPECT_TRUE(std::ranges::equal((*a)->coefficients->entry_bytes(), (*b)->coefficients->entry_bytes()));
+  EXPECT_LT((*a)->coefficients->stored_bytes(), (*b)->coefficients->stored_bytes());
+  EXPECT_NEAR(context.eval["psnr_db"].get<double>(), zstd.eval["psnr_db"].get<double>(), 1e-9);
+  EncodeRun bad = encode(s, "coder_bad", "--coefficients 700 --coefficient-coder lzma", false);
+  EXPECT_NE(bad.rc, 0);
+  EXPECT_NE(bad.log.find("--coefficient-coder"), std::string::npos) << bad.log;
 }

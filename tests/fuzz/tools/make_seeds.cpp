@@ -173,6 +173,11 @@ int main(int argc, char** argv) {
   coded.metadata.coded = true;
   const auto coded_bytes = wtex_test::build_bytes(coded);
   put(root / "container" / "seed-sample-coded.wtex", std::string(coded_bytes.begin(), coded_bytes.end()));
+  // Compact storage's context-coded coefficients (entry encoding 3).
+  wtex::container::ContainerContents context = wtex_test::make_sample_contents(wtex_test::Storage::Paper);
+  context.coefficients->encoding = wtex::container::EntryEncoding::ContextCoded;
+  const auto context_bytes = wtex_test::build_bytes(context);
+  put(root / "container" / "seed-sample-context-coded.wtex", std::string(context_bytes.begin(), context_bytes.end()));
 
   // npy: both dtypes, ranks 0..3, an empty extent, a version 2.0 header.
   const fs::path tmp = fs::temp_directory_path() / ("wtex_make_seeds_" + std::to_string(::getpid()));
