@@ -26,8 +26,11 @@ namespace {
 
 // A container build, reported as one progress step.
 Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch& search) {
-  const int level = parts.contents.coefficients ? parts.contents.coefficients->zstd_level : 0;
-  const std::string stage = "container build (zstd " + std::to_string(level) + ")";
+  // The zstd level matters only to compact-zstd coefficients.
+  const auto& coefficients = parts.contents.coefficients;
+  const std::string stage = coefficients && coefficients->encoding == container::EntryEncoding::Compact
+                                ? "container build (zstd " + std::to_string(coefficients->zstd_level) + ")"
+                                : std::string("container build");
   if (search.progress) search.progress(stage, 0, 1);
   auto built = build_container_bytes(parts);
   if (search.progress) search.progress(stage, 1, 1);
