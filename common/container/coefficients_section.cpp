@@ -206,6 +206,18 @@ struct CoefficientArrays {
   uint64_t stored_bytes = 0;
 };
 
+// Arrays expanded from a coded stream, which the view then owns; the file
+// holds compact_frame_bytes of them.
+CoefficientArrays owned_arrays(ExpandedCoefficients ex, const CoefficientsHeader& h) {
+  CoefficientArrays a;
+  a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex.bytes));
+  const std::span<const uint8_t> all(*a.expanded);
+  a.blocks = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
+  a.entries = all.subspan(ex.entries_offset, h.entry_count * sizeof(EntryRecord));
+  a.stored_bytes = h.compact_frame_bytes;
+  return a;
+}
+
 Result<CoefficientArrays> compact_arrays(std::span<const uint8_t> payload, const CoefficientsHeader& h,
                                          const std::string& where) {
   // Caps first: nothing is allocated for a size the header has not
@@ -231,13 +243,7 @@ Result<CoefficientArrays> compact_arrays(std::span<const uint8_t> payload, const
   if (!raw) return raw.error();
   auto ex = expand_compact_stream(*raw, h.block_count, h.entry_count, where);
   if (!ex) return ex.error();
-  CoefficientArrays a;
-  a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
-  const std::span<const uint8_t> all(*a.expanded);
-  a.blocks = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
-  a.entries = all.subspan(ex->entries_offset, h.entry_count * sizeof(EntryRecord));
-  a.stored_bytes = h.compact_frame_bytes;
-  return a;
+  return owned_arrays(std::move(ex.value()), h);
 }
 
 // The context-coded stream (§2.6.2) has no declared decompressed size: the
@@ -257,13 +263,7 @@ Result<CoefficientArrays> context_coded_arrays(std::span<const uint8_t> payload,
   auto ex = expand_tree_stream(payload.subspan(h.block_table_offset, h.compact_frame_bytes), v.axes(),
                                v.index_layout(), h.channels, h.block_count, h.entry_count, where);
   if (!ex) return ex.error();
-  CoefficientArrays a;
-  a.expanded = std::make_shared<const std::vector<uint8_t>>(std::move(ex->bytes));
-  const std::span<const uint8_t> all(*a.expanded);
-  a.blocks = all.subspan(0, uint64_t{h.block_count} * sizeof(BlockRecord));
-  a.entries = all.subspan(ex->entries_offset, h.entry_count * sizeof(EntryRecord));
-  a.stored_bytes = h.compact_frame_bytes;
-  return a;
+  return owned_arrays(std::move(ex.value()), h);
 }
 
 Result<CoefficientArrays> payload_arrays(std::span<const uint8_t> payload, const CoefficientsHeader& h,
