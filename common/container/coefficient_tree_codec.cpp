@@ -395,8 +395,8 @@ Result<ExpandedCoefficients> expand_tree_stream(std::span<const uint8_t> stream,
       std::memcpy(&scale, &h.scale_bits[c], 4);
       blocks.push_back(BlockRecord{static_cast<uint32_t>(h.face), c, entries.size(), static_cast<uint32_t>(mine.size()),
                                    scale, 0});
-      // Stored order: descending |value|, ties by ascending index.
-      order_by_index(mine);
+      // Stored order: descending |value|, ties by ascending index (it sorts
+      // the tree's order itself).
       order_by_magnitude(mine);
       entries.insert(entries.end(), mine.begin(), mine.end());
       mine.clear();
