@@ -13,9 +13,9 @@ namespace wtex::container {
 
 // One coefficient of the face being written: its position per tensor axis.
 struct TreeItem {
-  uint32_t coord[kMaxRank];
-  uint32_t channel;
+  uint16_t coord[kMaxRank];  // axis lengths are at most 2^16
   int32_t value;
+  uint8_t channel;
 };
 
 namespace {
@@ -46,7 +46,10 @@ struct TreeModel {
   TreeModel(const std::vector<CoefficientAxis>& axes, const IndexLayout& l, uint32_t c) : layout(l) {
     rank = static_cast<uint32_t>(axes.size());
     channels = c;
-    for (uint32_t d = 0; d < rank; ++d) lengths[d] = axes[d].length, levels[d] = axes[d].levels;
+    for (uint32_t d = 0; d < rank; ++d) {
+      lengths[d] = axes[d].length, levels[d] = axes[d].levels;
+      bands[d] = band_table(lengths[d], levels[d]);
+    }
     mask_values = 1u << (channels - 1);
     node.resize(size_t{channels} * mask_values * mask_values * kVolumeClasses * 8 * 8 * 2);
     root.resize(size_t{channels} * mask_values);
@@ -59,13 +62,22 @@ struct TreeModel {
   }
 
   // Band of coordinate p on axis d in the wavelet's in-place layout:
-  // 0 for the approximation, then one per detail level, coarse first.
-  int band(int d, uint32_t p) const {
-    const uint32_t approx = lengths[d] >> levels[d];  // >= 1: lengths are multiples of 2^levels
-    if (p < approx) return 0;
-    int b = 1;
-    while (b < kBandCap && p >= (uint64_t{approx} << b)) ++b;
-    return b;
+  // 0 for the approximation, then one per detail level, coarse first
+  // (capped at kBandCap). A table per axis: the walk asks for it at every node.
+  std::vector<uint8_t> bands[kMaxRank];
+  int band(int d, uint32_t p) const { return bands[d][p]; }
+  static std::vector<uint8_t> band_table(uint32_t length, int levels) {
+    std::vector<uint8_t> t(length);
+    const uint32_t approx = length >> levels;  // >= 1: lengths are multiples of 2^levels
+    for (uint32_t p = 0; p < length; ++p) {
+      int b = 0;
+      if (p >= approx) {
+        b = 1;
+        while (b < kBandCap && p >= (uint64_t{approx} << b)) ++b;
+      }
+      t[p] = static_cast<uint8_t>(b);
+    }
+    return t;
   }
   int range_band(int d, uint32_t lo, uint32_t hi) const {
     const int b = band(d, lo);
@@ -105,6 +117,13 @@ uint64_t box_volume(const TreeModel& m, const Box& b) {
   return v;
 }
 
+// A node's two halves, and (for the writer) the channels present in each.
+template <class Range>
+struct Split {
+  Range halves[2];
+  uint32_t masks[2] = {0, 0};
+};
+
 // The writer's side of a coding step: the true symbol is known and coded.
 struct EncodeSide {
   RangeEncoder& coder;
@@ -120,18 +139,24 @@ struct EncodeSide {
     if (count > 0) coder.encode_direct(static_cast<uint32_t>(truth), count);
     return truth;
   }
-  uint32_t mask(Range r) const {
-    uint32_t m = 0;
-    for (size_t i = r.begin; i < r.end; ++i) m |= 1u << items[i].channel;
-    return m;
-  }
-  // Splits r by axis d at mid: the items below mid first.
-  std::pair<Range, Range> split(Range r, uint32_t d, uint32_t mid) {
-    auto first = items.begin() + static_cast<std::ptrdiff_t>(r.begin);
-    auto last = items.begin() + static_cast<std::ptrdiff_t>(r.end);
-    const size_t cut = static_cast<size_t>(
-        std::partition(first, last, [&](const TreeItem& t) { return t.coord[d] < mid; }) - items.begin());
-    return {Range{r.begin, cut}, Range{cut, r.end}};
+  // Splits r by axis d at mid, the items below mid first, and gives the
+  // channels present in each half: one pass over the node's items.
+  Split<Range> split(Range r, uint32_t d, uint32_t mid) {
+    Split<Range> out;
+    size_t lo = r.begin, hi = r.end;
+    while (lo < hi) {
+      if (items[lo].coord[d] < mid) {
+        out.masks[0] |= 1u << items[lo].channel;
+        ++lo;
+      } else {
+        --hi;
+        out.masks[1] |= 1u << items[lo].channel;
+        std::swap(items[lo], items[hi]);
+      }
+    }
+    out.halves[0] = Range{r.begin, lo};
+    out.halves[1] = Range{lo, r.end};
+    return out;
   }
   int32_t value_at(Range r, uint32_t c) const {
     for (size_t i = r.begin; i < r.end; ++i)
@@ -151,8 +176,7 @@ struct DecodeSide {
   std::string error;
   int bit(AdaptiveBit& context, int) { return coder.decode(context); }
   uint64_t direct(uint64_t, int count) { return count > 0 ? coder.decode_direct(count) : 0; }
-  uint32_t mask(Range) const { return 0; }
-  std::pair<Range, Range> split(Range, uint32_t, uint32_t) { return {}; }
+  Split<Range> split(Range, uint32_t, uint32_t) { return {}; }
   int32_t value_at(Range, uint32_t) const { return 0; }
   void emit(uint32_t c, const TreeModel& m, const Box& b, int32_t v) {
     if (entries_left == 0) {
@@ -214,11 +238,13 @@ class TreeWalk {
     Box half[2] = {box, box};
     half[0].hi[d] = mid;
     half[1].lo[d] = mid;
-    const auto [left, right] = side_.split(r, d, mid);
-    const uint32_t truth[2] = {side_.mask(left), side_.mask(right)};
+    const auto split = side_.split(r, d, mid);
+    const uint32_t* truth = split.masks;
     uint32_t flags[2] = {0, 0};
     for (int h = 0; h < 2; ++h) {
-      const int volume_class = static_cast<int>(std::bit_width(box_volume(m_, half[h]) - 1));
+      // The half's volume: the node's, with axis d's extent replaced (extents are >= 1).
+      const uint64_t half_volume = volume / (box.hi[d] - box.lo[d]) * (half[h].hi[d] - half[h].lo[d]);
+      const int volume_class = static_cast<int>(std::bit_width(half_volume - 1));
       int spatial = 0, sampling = 0;
       m_.box_bands(half[h], spatial, sampling);
       for (uint32_t c = 0; c < m_.channels; ++c) {
@@ -233,8 +259,8 @@ class TreeWalk {
         flags[h] |= static_cast<uint32_t>(side_.bit(bit, static_cast<int>(truth[h] >> c & 1u))) << c;
       }
     }
-    if (flags[0]) node(left, half[0], flags[0]);
-    if (flags[1]) node(right, half[1], flags[1]);
+    if (flags[0]) node(split.halves[0], half[0], flags[0]);
+    if (flags[1]) node(split.halves[1], half[1], flags[1]);
   }
 
  private:
@@ -326,10 +352,11 @@ void TreeStreamWriter::add_block(const BlockRecord& b, std::span<const EntryReco
   for (const EntryRecord& e : entries) {
     TreeItem t{};
     const UnpackedIndex u = unpack_index(m.layout, e.index);
-    t.coord[0] = u.x, t.coord[1] = u.y;
+    t.coord[0] = static_cast<uint16_t>(u.x), t.coord[1] = static_cast<uint16_t>(u.y);
     uint32_t sample = u.sample;
-    for (uint32_t d = m.rank; d-- > 2;) t.coord[d] = sample % m.lengths[d], sample /= m.lengths[d];
-    t.channel = b.channel;
+    for (uint32_t d = m.rank; d-- > 2;)
+      t.coord[d] = static_cast<uint16_t>(sample % m.lengths[d]), sample /= m.lengths[d];
+    t.channel = static_cast<uint8_t>(b.channel);  // < channels <= 4: the writer checked
     t.value = std::bit_cast<int32_t>(e.value_bits);
     items_.push_back(t);
   }
