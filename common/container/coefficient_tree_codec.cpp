@@ -438,8 +438,13 @@ Result<ExpandedCoefficients> expand_tree_stream(std::span<const uint8_t> stream,
   ExpandedCoefficients out;
   out.entries_offset = align_up(uint64_t{block_count} * sizeof(BlockRecord), kArrayAlignment);
   out.bytes.assign(out.entries_offset + entry_count * sizeof(EntryRecord), 0);
-  std::memcpy(out.bytes.data(), blocks.data(), blocks.size() * sizeof(BlockRecord));
-  std::memcpy(out.bytes.data() + out.entries_offset, entries.data(), entries.size() * sizeof(EntryRecord));
+  // std::copy, not memcpy: an empty vector's data() may be null, which
+  // memcpy must not be given even for 0 bytes.
+  std::copy(reinterpret_cast<const uint8_t*>(blocks.data()),
+            reinterpret_cast<const uint8_t*>(blocks.data() + blocks.size()), out.bytes.begin());
+  std::copy(reinterpret_cast<const uint8_t*>(entries.data()),
+            reinterpret_cast<const uint8_t*>(entries.data() + entries.size()),
+            out.bytes.begin() + static_cast<std::ptrdiff_t>(out.entries_offset));
   return out;
 }
 

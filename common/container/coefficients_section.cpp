@@ -494,7 +494,7 @@ Result<std::vector<uint8_t>> serialize_coefficients(const CoefficientSet& set) {
     records.push_back(BlockRecord{b.face, b.channel, entry_count, static_cast<uint32_t>(n), b.scale, 0});
     entry_count += n;
     if (context) {
-      if (!records.empty() && records.size() > 1 && records[records.size() - 2].face == b.face &&
+      if (records.size() > 1 && records[records.size() - 2].face == b.face &&
           records[records.size() - 2].channel == b.channel)
         return bad(ErrorCode::InvalidArgument, where, "two blocks of face " + std::to_string(b.face) + " channel " +
                                                           std::to_string(b.channel));
