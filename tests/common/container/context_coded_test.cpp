@@ -217,6 +217,26 @@ TEST(ContextCoded, WaveletLikeBlocksAreSmallerThanCompactZstd) {
   expect_same_coefficients(set, *a);
 }
 
+// What the size search builds to measure the fixed bytes: every block
+// empty, so the section holds no entries at all (its arrays' data() may be
+// null; the sanitizer build checks that nothing copies from it).
+TEST(ContextCoded, OnlyEmptyBlocksRoundTrip) {
+  wc::CoefficientSet set = random_set(shapes()[1], 6);
+  for (wc::CoefficientBlock& b : set.blocks) b.indices.clear(), b.quantized.clear();
+  auto bytes = wc::serialize_coefficients(set);
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  auto view = wc::parse_coefficients(*bytes, "empty");
+  ASSERT_TRUE(view.ok()) << view.error().message();
+  EXPECT_EQ(view->entry_count(), 0u);
+  expect_same_coefficients(set, *view);
+  set.blocks.clear();  // and no blocks
+  auto none = wc::serialize_coefficients(set);
+  ASSERT_TRUE(none.ok()) << none.error().message();
+  auto no_view = wc::parse_coefficients(*none, "none");
+  ASSERT_TRUE(no_view.ok()) << no_view.error().message();
+  EXPECT_EQ(no_view->block_count(), 0u);
+}
+
 TEST(ContextCoded, WriterRefusesWhatTheTreeCannotHold) {
   const auto refuse = [](auto mutate, const char* what) {
     wc::CoefficientSet set = random_set(shapes()[1], 2);
