@@ -13,8 +13,9 @@ namespace wtex::container {
 // P(bit = 0) in 1/32768, as the mean of three estimates that move 1/2, 1/16
 // and 1/64 of the way to each outcome: the fast ones follow the decisions
 // just made (a face's coefficients cluster), the slow one the context's
-// average. On fish this codes the coefficients in 8-12% fewer bytes than one
-// pair at 1/16 and 1/128 (docs/results.md, "Context-coded coefficients").
+// average. On fish this codes the coefficients in 2.5% (20:1) to 8.5%
+// (200:1) fewer bytes than one pair at 1/16 and 1/128 (docs/results.md,
+// "Context-coded coefficients").
 class AdaptiveBit {
  public:
   uint32_t p0() const;
