@@ -124,19 +124,26 @@ void SelectionStats::merge(const SelectionStats& o) {
 }
 
 template <typename T>
-SelectionStats apply_threshold(std::span<T> coeffs, double threshold) {
+SelectionStats apply_threshold(std::span<T> coeffs, double threshold, std::vector<size_t>* kept_positions) {
   SelectionStats s;
-  for (T& c : coeffs) {
+  if (kept_positions) kept_positions->clear();
+  // The dropped energy in four interleaved sums: one running sum is a chain
+  // of dependent additions over every coefficient, which set this loop's speed.
+  double dropped[4] = {0, 0, 0, 0};
+  for (size_t i = 0; i < coeffs.size(); ++i) {
+    T& c = coeffs[i];
     const double v = static_cast<double>(c);
     if (v != 0 && std::fabs(v) >= threshold) {
       s.kept += 1;
       s.kept_energy += v * v;
+      if (kept_positions) kept_positions->push_back(i);
     } else {
-      s.dropped += 1;
-      s.dropped_energy += v * v;
+      dropped[i & 3] += v * v;
       c = T(0);
     }
   }
+  s.dropped = coeffs.size() - s.kept;
+  s.dropped_energy = (dropped[0] + dropped[1]) + (dropped[2] + dropped[3]);
   return s;
 }
 
@@ -193,8 +200,8 @@ template Status MagnitudeHistogram::add<float>(std::span<const float>);
 template Status MagnitudeHistogram::add<double>(std::span<const double>);
 template void collect_bin<float>(std::span<const float>, int, std::vector<double>&);
 template void collect_bin<double>(std::span<const double>, int, std::vector<double>&);
-template SelectionStats apply_threshold<float>(std::span<float>, double);
-template SelectionStats apply_threshold<double>(std::span<double>, double);
+template SelectionStats apply_threshold<float>(std::span<float>, double, std::vector<size_t>*);
+template SelectionStats apply_threshold<double>(std::span<double>, double, std::vector<size_t>*);
 template Result<Selection> keep_largest<float>(std::span<const std::span<float>>, uint64_t);
 template Result<Selection> keep_largest<double>(std::span<const std::span<double>>, uint64_t);
 template Result<Selection> keep_within_error<float>(std::span<const std::span<float>>, double);

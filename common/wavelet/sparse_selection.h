@@ -82,9 +82,10 @@ struct SelectionStats {
   void merge(const SelectionStats& o);
 };
 
-// Step 3: zeroes every coefficient that the rule drops.
+// Step 3: zeroes every coefficient that the rule drops. `kept_positions`,
+// when given, receives the indices of the kept ones in ascending order.
 template <typename T>
-SelectionStats apply_threshold(std::span<T> coeffs, double threshold);
+SelectionStats apply_threshold(std::span<T> coeffs, double threshold, std::vector<size_t>* kept_positions = nullptr);
 
 // All three steps in one process over a list of blocks (each block a shard).
 struct Selection {

@@ -192,24 +192,23 @@ float block_scale(Quantization q, double step, float max_abs) {
   return 1.0f;
 }
 
-// Turns the kept coefficients of `t` into the block's entries, and leaves in
-// `t` exactly what the decoder will see (quantized; entries that round to 0
-// dropped).
-void store_entries(Tensor<float>& t, Quantization q, double step, const container::IndexLayout& layout,
-                   const Shape& padded, container::CoefficientBlock& b) {
+// Turns the kept coefficients of `t` (at `kept`, ascending) into the block's
+// entries, and leaves in `t` exactly what the decoder will see (quantized;
+// entries that round to 0 dropped).
+void store_entries(Tensor<float>& t, const std::vector<size_t>& kept, Quantization q, double step,
+                   const container::IndexLayout& layout, const Shape& padded, container::CoefficientBlock& b) {
   const size_t sample_elems = element_count(padded) / (padded[0] * padded[1]);  // padded[0,1] = m > 0
-  float max_abs = 0;
-  for (size_t i = 0; i < t.size(); ++i) max_abs = std::max(max_abs, std::fabs(t[i]));
+  float max_abs = 0;  // over the kept ones: the others are zero
+  for (size_t i : kept) max_abs = std::max(max_abs, std::fabs(t[i]));
   b.scale = block_scale(q, step, max_abs);
   // Sized once: grown by doubling, the entry vectors of millions of blocks
   // held up to twice their entries (GBs at a million faces).
-  const size_t nonzero = static_cast<size_t>(std::count_if(t.data(), t.data() + t.size(), [](float v) { return v != 0.0f; }));
-  b.indices.reserve(nonzero);
-  if (q == Quantization::Float32) b.values.reserve(nonzero);
-  else b.quantized.reserve(nonzero);
-  for (size_t i = 0; i < t.size(); ++i) {
-    if (t[i] == 0.0f) continue;
-    if (q == Quantization::Compact && std::lround(t[i] / b.scale) == 0) {  // scale > 0 (block_scale)
+  b.indices.reserve(kept.size());
+  if (q == Quantization::Float32) b.values.reserve(kept.size());
+  else b.quantized.reserve(kept.size());
+  for (size_t i : kept) {
+    const long rounded = q == Quantization::Float32 ? 1 : std::lround(t[i] / b.scale);  // scale > 0 (block_scale)
+    if (q == Quantization::Compact && rounded == 0) {
       t[i] = 0.0f;  // rounds to nothing: storing it would cost bytes for no change
       continue;
     }
@@ -220,13 +219,33 @@ void store_entries(Tensor<float>& t, Quantization q, double step, const containe
     b.indices.push_back(container::pack_index(layout, static_cast<uint32_t>(x), static_cast<uint32_t>(y),
                                               static_cast<uint32_t>(s)));
     if (q != Quantization::Float32) {
-      const int32_t qv = static_cast<int32_t>(std::lround(t[i] / b.scale));  // scale > 0 when any c != 0
+      const int32_t qv = static_cast<int32_t>(rounded);
       b.quantized.push_back(qv);
       t[i] = static_cast<float>(qv) * b.scale;  // what the decoder will see
     } else {
       b.values.push_back(t[i]);
     }
   }
+}
+
+// Σ (r − x)² and Σ x² over the measured samples, each in four interleaved
+// sums: a single running sum is a chain of dependent additions, which set
+// the speed of this loop over every sample of every pass.
+void add_measured_error(const Tensor<float>& r, const std::vector<float>& block, const std::vector<uint8_t>& present,
+                        FaceErrors& fe) {
+  double err[4] = {0, 0, 0, 0}, energy[4] = {0, 0, 0, 0};
+  uint64_t values = 0;
+  for (size_t i = 0; i < present.size(); ++i) {
+    // A select, not a product: an unmeasured position's value is not read.
+    const double d = present[i] ? static_cast<double>(r[i]) - block[i] : 0.0;
+    const double x = present[i] ? static_cast<double>(block[i]) : 0.0;
+    err[i & 3] += d * d;
+    energy[i & 3] += x * x;
+    values += present[i] ? 1 : 0;
+  }
+  fe.squared_error += (err[0] + err[1]) + (err[2] + err[3]);
+  fe.energy += (energy[0] + energy[1]) + (energy[2] + energy[3]);
+  fe.values += values;
 }
 
 }  // namespace
@@ -250,12 +269,13 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
     // coefficients' change, the energy theirs.
     const bool parseval = present.empty();
     const Tensor<float> original = parseval ? t : Tensor<float>();
-    fe.stats.merge(wavelet::apply_threshold(std::span<float>(t.data(), t.size()), threshold));
+    thread_local std::vector<size_t> kept;
+    fe.stats.merge(wavelet::apply_threshold(std::span<float>(t.data(), t.size()), threshold, &kept));
     container::CoefficientBlock& b = out.blocks[f * 3 + c];
     b.face = static_cast<uint32_t>(f);
     b.channel = c;
     const BlockTransform& transform = ctx.transforms->for_face(f);
-    store_entries(t, q, step, layout.value(), transform.padded, b);
+    store_entries(t, kept, q, step, layout.value(), transform.padded, b);
     if (parseval) {
       for (size_t i = 0; i < t.size(); ++i) {
         const double d = static_cast<double>(original[i]) - t[i];
@@ -268,14 +288,7 @@ Result<ApplyResult> apply_pass(const PassContext& ctx, double threshold, Quantiz
     // The exact error at the measured samples, after quantization.
     auto rec = inverse_block(transform, std::move(t), ctx.samples->streams() ? ctx.threads : 1);
     if (!rec.ok()) return rec.error();
-    const Tensor<float>& r = rec.value();
-    for (size_t i = 0; i < present.size(); ++i) {
-      if (!present[i]) continue;
-      const double d = static_cast<double>(r[i]) - block[i];
-      fe.squared_error += d * d;
-      fe.energy += static_cast<double>(block[i]) * block[i];
-      ++fe.values;
-    }
+    add_measured_error(rec.value(), block, present, fe);
     return ok_status();
   }, true);
   if (!st.ok()) return st.error();
