@@ -1,5 +1,6 @@
 #include "encoder/budget/byte_split.h"
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -8,19 +9,28 @@ namespace wtex::encoder {
 
 namespace {
 
-// The walk's state: the PSNR measured at each step tried (−inf when the step
-// cannot meet the size), the best fit so far and why the others failed.
+// Where one albedo step's search landed: its measured PSNR at its bytes, or
+// (outranked, or no fit: −inf) a PSNR already at the target's bytes.
+struct Landing {
+  double psnr_db = 0;
+  double coef_bytes = 0;  // 0: psnr_db is already at the target's bytes
+  double room = 0;        // the target's bytes less this step's fixed part
+};
+
+// The walk's state: where each step tried landed, the best fit so far and
+// why the others failed. Steps are compared by their PSNR moved along one
+// measured slope to the target's bytes (psnr_at_target).
 class StepWalk {
  public:
   StepWalk(const ByteSplitProblem& p, int& iterations)
-      : p_(p), iterations_(iterations), psnr_(p.albedo_steps.size()) {}
+      : p_(p), iterations_(iterations), landed_(p.albedo_steps.size()) {}
 
   Status try_step(size_t i) {
-    if (psnr_[i]) return ok_status();
+    if (landed_[i]) return ok_status();
     auto cand = p_.code_parameters(p_.albedo_steps[i]);
     if (!cand.ok()) return cand.error();
     if (static_cast<double>(cand->fixed_bytes_without_entries) >= p_.size.target_bytes) {
-      psnr_[i] = -std::numeric_limits<double>::infinity();
+      landed_[i] = Landing{-std::numeric_limits<double>::infinity()};
       why_none_ = std::string(p_.has_albedo ? "the coded albedo" : "the fixed sections") + " alone takes " +
                   std::to_string(cand->fixed_bytes_without_entries) + " bytes";
       return ok_status();
@@ -29,44 +39,62 @@ class StepWalk {
     *p_.residual_albedo = cand->decoded_albedo;
     // The histogram of the first albedo step only seeds the size search,
     // which measures and corrects: no new pass per step.
-    // A step after the first has the best fit so far to beat: when it is
-    // clearly estimated to lose, its search stops after one build.
+    // A step after the first has the best fit so far to beat, at the
+    // target's bytes: when it is clearly estimated to lose, its search
+    // stops after one build.
     std::optional<SizeRival> rival;
-    if (best_.applied && best_.psnr_per_log_bytes > 0)
-      rival = SizeRival{best_.psnr_db, static_cast<double>(best_.container_bytes), best_.psnr_per_log_bytes};
+    if (best_.applied && slope_ > 0) rival = SizeRival{score(*best_landing_), p_.size.target_bytes, slope_};
     auto f = fit_to_size(*p_.passes, *p_.histogram, std::move(cand.value()), p_.size, iterations_,
                          &bytes_per_coefficient_, &calibration_, rival ? &*rival : nullptr);
     if (!f.ok()) {
       // A step that cannot meet the size is just not a candidate.
       if (f.error().code() != ErrorCode::LimitExceeded) return f.error();
-      psnr_[i] = -std::numeric_limits<double>::infinity();
+      landed_[i] = Landing{-std::numeric_limits<double>::infinity()};
       why_none_ = f.error().message();
       return ok_status();
     }
-    psnr_[i] = f->psnr_db;  // an outranked step's is the estimate, below the best
-    if (!f->outranked && (!best_.applied || f->psnr_db > best_.psnr_db)) best_ = std::move(f.value());
+    // One slope for the whole walk, the first measured: the scores of steps
+    // already tried stay comparable with the next ones.
+    if (!(slope_ > 0) && f->psnr_per_log_bytes > 0) slope_ = f->psnr_per_log_bytes;
+    if (f->outranked) {
+      landed_[i] = Landing{f->psnr_db};  // the estimate at the rival's (the target's) bytes
+      return ok_status();
+    }
+    const double fixed = static_cast<double>(f->parts.fixed_bytes_without_entries);
+    landed_[i] = Landing{f->psnr_db, static_cast<double>(f->container_bytes) - fixed, p_.size.target_bytes - fixed};
+    if (!best_.applied || score(*landed_[i]) > score(*best_landing_)) {
+      best_ = std::move(f.value());
+      best_landing_ = landed_[i];
+    }
     return ok_status();
   }
+
+  double score(const Landing& l) const {
+    if (!(l.coef_bytes > 0)) return l.psnr_db;
+    return psnr_at_target(l.psnr_db, l.coef_bytes, l.room, slope_);
+  }
+  double score(size_t i) const { return score(*landed_[i]); }
 
   // Steps from `at` towards the better neighbour while the PSNR improves;
   // when going up improved, going down is not tried.
   Status walk_from(size_t at) {
     WTEX_TRY(try_step(at));
-    const size_t n = psnr_.size();
+    const size_t n = landed_.size();
     for (int dir : {+1, -1}) {
       size_t i = at;
       while (dir > 0 ? i + 1 < n : i > 0) {
         const size_t next = dir > 0 ? i + 1 : i - 1;
         WTEX_TRY(try_step(next));
-        if (!(*psnr_[next] > *psnr_[i])) break;
+        if (!(score(next) > score(i))) break;
         i = next;
       }
-      if (dir > 0 && at + 1 < n && *psnr_[at + 1] > *psnr_[at]) break;
+      if (dir > 0 && at + 1 < n && score(at + 1) > score(at)) break;
     }
     return ok_status();
   }
 
   bool found() const { return best_.applied.has_value(); }
+  double slope() const { return slope_; }
   CompactFit take_best() { return std::move(best_); }
   const std::string& why_none() const { return why_none_; }
   SizeSearchCalibration& calibration() { return calibration_; }
@@ -74,8 +102,10 @@ class StepWalk {
  private:
   const ByteSplitProblem& p_;
   int& iterations_;
-  std::vector<std::optional<double>> psnr_;
+  std::vector<std::optional<Landing>> landed_;
   CompactFit best_;
+  std::optional<Landing> best_landing_;
+  double slope_ = 0;  // the first measured dPSNR / d ln(coefficient bytes); 0 until one
   std::string why_none_;
   double bytes_per_coefficient_ = 0;   // measured by one albedo step, seeds the next
   SizeSearchCalibration calibration_;  // fast-level size search (size_fit.h)
@@ -113,6 +143,7 @@ Result<ByteSplit> solve_byte_split(const ByteSplitProblem& p, int& iterations) {
                       "impossible budget: ratio " + std::to_string(p.ratio) + ":1 allows " +
                           std::to_string(static_cast<uint64_t>(p.size.target_bytes)) + " bytes, and no " +
                           (p.has_albedo ? "albedo step" : "coefficient count") + " fits (" + walk.why_none() + ")");
+  const double slope = walk.slope();
   CompactFit best = walk.take_best();
   // The winner at the file's zstd level; its bytes are what gets written. A
   // re-search there needs the winner's residual.
@@ -122,8 +153,14 @@ Result<ByteSplit> solve_byte_split(const ByteSplitProblem& p, int& iterations) {
                                    split.file);
   if (!done.ok()) return done.error();
   split.fit = std::move(done.value());
+  split.psnr_per_log_bytes = slope;
   *p.residual_albedo = split.fit.parts.decoded_albedo;
   return split;
+}
+
+double psnr_at_target(double psnr_db, double coef_bytes, double room, double psnr_per_log_bytes) {
+  if (!(psnr_per_log_bytes > 0) || !(room > 0) || !(coef_bytes > 0)) return psnr_db;  // nothing to move along
+  return psnr_db + psnr_per_log_bytes * std::log(room / coef_bytes);                  // both > 0
 }
 
 std::vector<float> albedo_step_candidates(float fixed_step) {

@@ -1,11 +1,13 @@
 // Compact storage under --ratio R: the split of raw / R between the coded
-// albedo and the residual coefficients that gives the best measured PSNR
-// (docs/encoder.md, "Budgets"). For each albedo step tried, the residual
-// threshold that fills the rest of the budget is found on the serialized
-// file (size_fit.h); PSNR over the steps is taken as unimodal, so the walk
-// goes from the middle candidate towards the better neighbour until it
-// stops improving. A step after the first searches against the best fit so
-// far (SizeRival) and stops after one build when estimated to lose.
+// albedo and the residual coefficients that gives the best PSNR at those
+// bytes (docs/encoder.md, "Budgets"). For each albedo step tried, the
+// residual threshold that fills the rest of the budget is found on the
+// serialized file (size_fit.h). The steps are compared by their PSNR moved
+// to the target's bytes (psnr_at_target), taken as unimodal over the steps,
+// so the walk goes from the middle candidate towards the better neighbour
+// until it stops improving. A step after the first searches against the
+// best fit so far (SizeRival) and stops after one build when estimated to
+// lose.
 #pragma once
 
 #include <functional>
@@ -38,7 +40,17 @@ struct ByteSplitProblem {
 struct ByteSplit {
   CompactFit fit;        // the winner, coefficients attached
   BuiltContainer file;   // its bytes at the file's zstd level
+  double psnr_per_log_bytes = 0;  // the slope the walk compared steps with (psnr_at_target); 0: none measured
 };
+
+// A PSNR measured at `coef_bytes` of coefficients, moved along
+// `psnr_per_log_bytes` (dPSNR / d ln bytes) to `room`, the coefficient bytes
+// the target leaves. The walk compares albedo steps there: a search lands
+// anywhere inside the size tolerance, and ±1.5% of the bytes is about
+// ±0.05 dB on fish, as much as neighbouring steps differ. Compared as
+// measured, the walk followed where each search happened to land. The
+// measured PSNR when the slope is unknown (0).
+double psnr_at_target(double psnr_db, double coef_bytes, double room, double psnr_per_log_bytes);
 
 // "impossible budget" (InvalidArgument) when no albedo step fits.
 Result<ByteSplit> solve_byte_split(const ByteSplitProblem& problem, int& iterations);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/container/container_reader.h"
+
 namespace wtex::encoder {
 
 double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_t keep) {
@@ -22,6 +24,13 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
   return lo * std::pow(hi / lo, 1.0 - kept_share);
 }
 
+double typical_bytes_per_coefficient(container::EntryEncoding encoding) {
+  // Measured on fish and the hard suite between 10:1 and 200:1
+  // (docs/results.md, "Context-coded coefficients"): 3.5-4.2 bits each
+  // context-coded, 4.9-5.9 bits through zstd.
+  return encoding == container::EntryEncoding::ContextCoded ? 0.5 : 0.7;
+}
+
 namespace {
 
 // A container build, reported as one progress step.
@@ -35,6 +44,30 @@ Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch
   auto built = build_container_bytes(parts);
   if (search.progress) search.progress(stage, 1, 1);
   return built;
+}
+
+// Whether the trial's bytes change with the zstd level: only compact-zstd
+// coefficients do.
+bool level_dependent(const ContainerParts& trial) {
+  return trial.contents.coefficients && trial.contents.coefficients->encoding == container::EntryEncoding::Compact;
+}
+
+// A winner whose search build is already the file's bytes. Trial builds skip
+// the writer's read-back, so these bytes are read back here, whole, as the
+// viewer will read them: the writer never emits what the reader refuses.
+Result<CompactFit> keep_search_build(CompactFit fit, const SizeSearch& search, BuiltContainer& file) {
+  auto check = container::parse_container(fit.built->file, "the encoded container");
+  if (!check.ok()) return check.error();
+  if (search.trace) {
+    char line[96];
+    std::snprintf(line, sizeof line, "size fit: search build kept as the file: bytes %llu (%+.2f%%)",
+                  static_cast<unsigned long long>(fit.container_bytes),
+                  (static_cast<double>(fit.container_bytes) / search.target_bytes - 1.0) * 100);  // target > 0 (caller)
+    search.trace(line);
+  }
+  file = std::move(*fit.built);
+  fit.built.reset();
+  return fit;
 }
 
 // The PSNR a build at `coef_bytes` would have at the rival's container bytes
@@ -71,9 +104,11 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     return make_error(ErrorCode::LimitExceeded, "the fixed parts (" + std::to_string(parts.fixed_bytes_without_entries) +
                                                     " bytes) leave no room for coefficients");
   const uint64_t total = hist.total_count();
-  // A first guess of 1 byte per compact coefficient unless the caller
-  // measured one; the loop corrects it.
-  const double seed = bytes_per_coefficient && *bytes_per_coefficient > 0 ? *bytes_per_coefficient : 1.0;
+  // A first guess of the cost per kept coefficient unless the caller
+  // measured one; the loop corrects it, and a closer guess saves a pass.
+  const double seed = bytes_per_coefficient && *bytes_per_coefficient > 0
+                          ? *bytes_per_coefficient
+                          : typical_bytes_per_coefficient(parts.entry_encoding);
   double request = std::min(room / seed, static_cast<double>(total));
   // Two latest (request, coefficient bytes) points for a log-log secant.
   double prev_request = 0, prev_bytes = 0;
@@ -103,6 +138,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
     // The trial's size at the search's level; the first build of an encode
     // measures it while calibrating, and is not built a second time.
     uint64_t bytes = 0;
+    std::optional<BuiltContainer> this_build;
     if (calibration && !(calibration->file_over_search > 0)) {
       // First build of the encode: measure the level factor on it.
       auto at_file = build_shown(trial, search);
@@ -120,6 +156,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       auto built = build_shown(trial, search);
       if (!built.ok()) return built.error();
       bytes = built->file.size() - built->mesh_bytes;
+      if (!level_dependent(trial)) this_build = std::move(built.value());
     }
     room = target_bytes - fixed;
     const double coef_bytes = static_cast<double>(bytes) - fixed;
@@ -142,6 +179,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       best.applied = std::move(ap.value());
       best.psnr_db = psnr;
       best.container_bytes = bytes;
+      best.built = std::move(this_build);
     }
     if (last_coef_bytes > 0 && coef_bytes > 0 && coef_bytes != last_coef_bytes) {
       const double s = (psnr - last_psnr) / std::log(coef_bytes / last_coef_bytes);  // ratio > 0, != 1
@@ -211,6 +249,7 @@ Result<CompactFit> finish_at_file_level(const PassContext& ctx, const wavelet::M
   // oscillated around the target); their mean damps it.
   double factor_sum = calibration.file_over_search;
   int factors = 1;
+  if (fit.built) return keep_search_build(std::move(fit), search, file);
   for (int attempt = 0;; ++attempt) {
     if (!fit.parts.contents.coefficients)
       return make_error(ErrorCode::InvalidArgument, "finish_at_file_level: the fit has no coefficients");

@@ -27,6 +27,10 @@ struct CompactFit {
   // The search stopped early because a rival (SizeRival) was estimated to be
   // better: no fit, `psnr_db` is the estimate at the rival's bytes.
   bool outranked = false;
+  // The winning build's bytes, kept when they are already the file's: a
+  // context-coded section does not depend on the zstd level, so the file
+  // level would build the same bytes again (finish_at_file_level).
+  std::optional<BuiltContainer> built;
 };
 
 // A fit already made at another albedo step, which a new search has to beat.
@@ -55,6 +59,10 @@ struct SizeSearchCalibration {
   double file_over_search = 0;  // file-level bytes / search-level bytes of the coefficient section; 0 = not measured
   int file_level = 15;
 };
+
+// The size search's first guess of a kept coefficient's bytes in a section
+// of `encoding`, before any build has measured one.
+double typical_bytes_per_coefficient(container::EntryEncoding encoding);
 
 // Threshold that keeps about `keep` coefficients according to the histogram,
 // interpolated inside the boundary bin (no pass over the data).

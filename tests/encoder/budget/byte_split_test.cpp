@@ -3,7 +3,10 @@
 // a budget below the coded albedo is an impossible budget.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+
+#include "common/container/container_reader.h"
 
 #include "encoder/budget/byte_split.h"
 #include "encoder/core/model_fit.h"
@@ -83,7 +86,25 @@ TEST(ByteSplit, TheFileLandsOnTheBudgetAndTheWalkOnlyImproves) {
   int start_iterations = 0;
   auto alone = solve_byte_split(start.problem, start_iterations);
   ASSERT_TRUE(alone.ok()) << alone.error().message();
-  EXPECT_GE(split->fit.psnr_db, alone->fit.psnr_db);
+  // Compared where the walk compares them: at the target's bytes, along the
+  // walk's slope (each search lands somewhere inside the tolerance).
+  auto at_target = [&](const CompactFit& f) {
+    const double fixed = static_cast<double>(f.parts.fixed_bytes_without_entries);
+    return psnr_at_target(f.psnr_db, static_cast<double>(f.container_bytes) - fixed, target - fixed,
+                          split->psnr_per_log_bytes);
+  };
+  EXPECT_GT(split->psnr_per_log_bytes, 0.0);
+  EXPECT_GE(at_target(split->fit), at_target(alone->fit));
+}
+
+TEST(ByteSplit, PsnrAtTargetMovesAlongTheSlopeAndNeedsOne) {
+  // 3 dB per factor e of bytes: 1% below the target gains about 0.03 dB.
+  EXPECT_NEAR(psnr_at_target(30.0, 990.0, 1000.0, 3.0), 30.0 + 3.0 * std::log(1000.0 / 990.0), 1e-12);
+  EXPECT_LT(psnr_at_target(30.0, 1010.0, 1000.0, 3.0), 30.0);
+  // No slope, or nothing to scale: the PSNR as measured.
+  EXPECT_EQ(psnr_at_target(30.0, 990.0, 1000.0, 0.0), 30.0);
+  EXPECT_EQ(psnr_at_target(30.0, 0.0, 1000.0, 3.0), 30.0);
+  EXPECT_EQ(psnr_at_target(30.0, 990.0, 0.0, 3.0), 30.0);
 }
 
 TEST(ByteSplit, ABudgetBelowTheCodedAlbedoIsAnImpossibleBudget) {
@@ -127,6 +148,40 @@ TEST(SizeFit, ARivalEstimatedBetterEndsTheSearchAfterOneBuild) {
   EXPECT_NEAR(static_cast<double>(landed->container_bytes), search.target_bytes,
               search.size_tolerance * search.target_bytes);
   EXPECT_GT(landed->psnr_per_log_bytes, 0.0);  // PSNR grew with the bytes between its builds
+}
+
+// A context-coded section has the same bytes at every zstd level: the
+// winning search build is kept as the file and read back whole, with no
+// further build. A compact-zstd one is built again at the file's level.
+TEST(SizeFit, AContextCodedWinnerKeepsItsSearchBuildAsTheFile) {
+  const Sphere& s = sphere();
+  Split split(s, 4.0, {16.0f / 255.0f});
+  ContainerParts parts = split.problem.code_parameters(16.0f / 255.0f).value();
+  ASSERT_EQ(parts.entry_encoding, container::EntryEncoding::ContextCoded);
+  int iterations = 0;
+  SizeSearchCalibration calibration;
+  auto fit = fit_to_size(split.passes, split.histogram, std::move(parts), split.problem.size, iterations, nullptr,
+                         &calibration);
+  ASSERT_TRUE(fit.ok()) << fit.error().message();
+  ASSERT_TRUE(fit->built.has_value());
+  const std::vector<uint8_t> searched = fit->built->file;
+  const int searched_iterations = iterations;
+  BuiltContainer file;
+  auto done = finish_at_file_level(split.passes, split.histogram, std::move(fit.value()), split.problem.size,
+                                   iterations, calibration, file);
+  ASSERT_TRUE(done.ok()) << done.error().message();
+  EXPECT_EQ(file.file, searched);
+  EXPECT_EQ(iterations, searched_iterations);
+  EXPECT_FALSE(done->built.has_value());
+  EXPECT_TRUE(container::parse_container(file.file, "kept").ok());
+
+  ContainerParts zstd_parts = split.problem.code_parameters(16.0f / 255.0f).value();
+  zstd_parts.entry_encoding = container::EntryEncoding::Compact;
+  SizeSearchCalibration zstd_calibration;
+  auto zstd_fit = fit_to_size(split.passes, split.histogram, std::move(zstd_parts), split.problem.size, iterations,
+                              nullptr, &zstd_calibration);
+  ASSERT_TRUE(zstd_fit.ok()) << zstd_fit.error().message();
+  EXPECT_FALSE(zstd_fit->built.has_value());
 }
 
 }  // namespace
