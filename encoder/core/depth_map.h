@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "common/mesh/mesh.h"
 #include "common/session/session.h"
 
 namespace wtex::encoder {
@@ -30,8 +31,21 @@ struct RayHitInfo {
 // First hit along a unit ray.
 using RayTrace = std::function<RayHitInfo(const glm::vec3& origin, const glm::vec3& dir)>;
 
-// One depth map per pose, in parallel over rows.
+// The pixels of a view whose rays can reach `bounds` (object space): the
+// rectangle around the projections of its eight corners, widened by two
+// pixels. A perspective projection keeps a box in front of the camera inside
+// the hull of its projected corners, so every ray outside misses the box and
+// what it holds. The whole image when a corner is not in front of the camera.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) × [y0, y1)
+};
+PixelRect pixels_reaching(const Intrinsics& k, const glm::dmat4& pose, const Bounds& bounds);
+
+// One depth map per pose, in parallel over rows. With `bounds` (the mesh's),
+// only the pixels that can reach them cast rays (pixels_reaching); the
+// others miss by construction. `rays_cast`, when given, receives the count.
 std::vector<DepthMap> render_depth_maps(const Intrinsics& k, const std::vector<glm::dmat4>& poses,
-                                        const RayTrace& trace, int threads);
+                                        const RayTrace& trace, int threads, const Bounds* bounds = nullptr,
+                                        uint64_t* rays_cast = nullptr);
 
 }  // namespace wtex::encoder

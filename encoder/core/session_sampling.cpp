@@ -255,7 +255,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
                                 else info.t = std::numeric_limits<float>::infinity();
                                 return info;
                               },
-                              threads);
+                              threads, &bb, &s.stats.depth_rays);
   s.setup.depth = &s.depth;
   if (o.shadow_test) {
     s.shadow_masks = std::make_unique<ShadowMasks>(render_shadow_masks(s.setup, s.grid, s.depth, threads));
@@ -264,8 +264,6 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   }
   s.setup.depth_tolerance_px = o.depth_tolerance_px;
   s.setup.min_cos_view = o.min_cos_view;
-  const Intrinsics& k = s.session.camera->intrinsics;
-  s.stats.depth_rays = static_cast<uint64_t>(s.depth.size()) * static_cast<uint64_t>(k.width) * static_cast<uint64_t>(k.height);
   s.stats.depth_seconds = seconds_since(t0);
   if (progress) progress("depth+shadow maps", 1, 1);
 
