@@ -17,6 +17,7 @@
 #include "common/core/progress_bar.h"
 #include "encoder/pipeline/encoder.h"
 #ifdef WTEX_HAVE_MPI
+#include "encoder/encode/allocator_tuning.h"
 #include "encoder/encode/mpi_cluster.h"
 #endif
 
@@ -101,6 +102,8 @@ static wtex::Result<std::unique_ptr<wtex::encoder::Cluster>> start_cluster(int* 
 }
 
 static int run_tool(int argc, char** argv) {
+  // Before the first large allocation; a refusal only costs page faults.
+  (void)wtex::encoder::keep_freed_memory_for_reuse();
   auto started = start_cluster(&argc, &argv);
   if (!started.ok()) return wtex::cli::fail("wtex-encode", started.error().message());
   const std::unique_ptr<wtex::encoder::Cluster> cluster = std::move(started.value());
