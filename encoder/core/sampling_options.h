@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "encoder/core/holdout.h"
+#include "encoder/core/texel_density.h"
 
 namespace wtex::encoder {
 
@@ -27,6 +28,7 @@ constexpr uint64_t kSampleMemoryLimit = uint64_t{2} << 30;
 struct SamplingOptions {
   int patch_size = 16;             // m: texels per patch side (TexelDensity::Fixed)
   TexelDensity texel_density = TexelDensity::Fixed;
+  double texels_per_pixel = kDefaultTexelsPerPixel;  // TexelDensity::Auto (texel_density.h)
   // When set, each face's side as given (wtex-eval: the container's atlas),
   // whatever patch_size and texel_density say.
   std::vector<uint32_t> patch_sides;

@@ -77,7 +77,7 @@ Result<AtlasLayout> session_atlas(const SampledSession& s, const SamplingOptions
   if (o.texel_density == TexelDensity::Fixed) return make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
   const std::vector<double> footprints =
       face_footprints_px(s.mesh, s.session.camera->intrinsics, all_view_poses(*s.session.camera));
-  return make_atlas_layout(auto_patch_sides(footprints));
+  return make_atlas_layout(auto_patch_sides(footprints, o.texels_per_pixel));
 }
 
 // Creates the disk store when it is the one to use: before the images load,

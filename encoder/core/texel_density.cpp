@@ -69,22 +69,23 @@ std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& k, co
   return best;
 }
 
-int auto_patch_side(double pixels) {
-  if (!(pixels > 0)) return kMinAutoSide;
+int auto_patch_side(double pixels, double texels_per_pixel) {
+  const double texels = pixels * texels_per_pixel;
+  if (!(texels > 0) || !std::isfinite(texels)) return kMinAutoSide;
   int best = kMinAutoSide;
   double best_gap = INFINITY;
   for (int m = kMinAutoSide; m <= kMaxAutoSide; m *= 2) {
-    // pixels > 0 and m(m+1)/2 >= 3, so the log is finite.
-    const double gap = std::fabs(std::log(pixels / (0.5 * m * (m + 1))));
+    // texels > 0 and finite, and m(m+1)/2 >= 3, so the log is finite.
+    const double gap = std::fabs(std::log(texels / (0.5 * m * (m + 1))));
     if (gap < best_gap) best_gap = gap, best = m;
   }
   return best;
 }
 
-std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px) {
+std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px, double texels_per_pixel) {
   std::vector<uint32_t> sides;
   sides.reserve(footprints_px.size());
-  for (double p : footprints_px) sides.push_back(static_cast<uint32_t>(auto_patch_side(p)));
+  for (double p : footprints_px) sides.push_back(static_cast<uint32_t>(auto_patch_side(p, texels_per_pixel)));
   return sides;
 }
 

@@ -1,7 +1,7 @@
 // Texel density that follows the images (`--texel-density auto`, issue 22):
 // each face's patch side is chosen from the largest footprint, in pixels,
 // that the face has in any view, so that its used texels (m(m+1)/2, the
-// triangle's half of the patch) are about the pixels of its best view.
+// triangle's half of the patch) follow the pixels of its best view.
 #pragma once
 
 #include <cstdint>
@@ -26,12 +26,24 @@ inline constexpr int kMaxAutoSide = 32;
 std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& intrinsics,
                                        const std::vector<glm::dmat4>& poses);
 
-// The power of two m in [kMinAutoSide, kMaxAutoSide] whose used texels
-// m(m+1)/2 are nearest to `pixels` on a log scale; a face no view sees
-// (pixels <= 0) gets the minimum.
-int auto_patch_side(double pixels);
+// Used texels per best-view pixel that `auto` aims at (--texels-per-pixel).
+// One texel per pixel re-renders a face's best view by resampling its
+// texels at their own spacing, and blurs it: on fish at m = 16's bytes auto
+// lost 0.46 dB of image PSNR to m = 16 at 1, 0.03 dB at 2 (about m = 16's
+// texel count, moved to the faces seen large), and gained 0.07 dB at 4 in
+// 1.5x the encode time (docs/performance.md, "Texel density from the views").
+// A million-face scan, about a pixel per face, keeps the minimum side at 2.
+inline constexpr double kDefaultTexelsPerPixel = 2.0;
+// The range --texels-per-pixel accepts.
+inline constexpr double kMinTexelsPerPixel = 0.125, kMaxTexelsPerPixel = 16.0;
 
-std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px);
+// The power of two m in [kMinAutoSide, kMaxAutoSide] whose used texels
+// m(m+1)/2 are nearest to `pixels` × `texels_per_pixel` on a log scale; a
+// face no view sees (pixels <= 0) gets the minimum.
+int auto_patch_side(double pixels, double texels_per_pixel = kDefaultTexelsPerPixel);
+
+std::vector<uint32_t> auto_patch_sides(const std::vector<double>& footprints_px,
+                                       double texels_per_pixel = kDefaultTexelsPerPixel);
 
 // A mixed-size atlas: patches of power-of-two sides packed without overlap.
 // Cells of side C = max(M, min_cell) (M the largest side) form a near-square

@@ -15,6 +15,7 @@
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
+#include "encoder/core/texel_density.h"
 #include "encoder/pipeline/encoder.h"
 #ifdef WTEX_HAVE_MPI
 #include "encoder/encode/allocator_tuning.h"
@@ -167,12 +168,18 @@ static int run_tool(int argc, char** argv) {
       ->default_str("context");
   auto* patch_size = app.add_option("--patch-size,-m", o.sampling.patch_size, "texels per patch side m (--texel-density fixed)")
                 ->capture_default_str();
-  app.add_option("--texel-density", texel_density,
+  auto* density = app.add_option("--texel-density", texel_density,
                  "fixed (every face an m x m patch, -m) | auto (each face's side a power of two in 2..32 from the "
-                 "pixels it covers in its best view: about one used texel per pixel; wavelet-texture, image-based "
+                 "pixels it covers in its best view, --texels-per-pixel; wavelet-texture, image-based "
                  "and model-only)")
       ->capture_default_str()
       ->excludes(patch_size);
+  auto* texels_per_pixel =
+      app.add_option("--texels-per-pixel", o.sampling.texels_per_pixel,
+                     "--texel-density auto: used texels per pixel of a face's best view")
+          ->check(CLI::Range(wtex::encoder::kMinTexelsPerPixel, wtex::encoder::kMaxTexelsPerPixel))
+          ->capture_default_str()
+          ->needs(density);
   app.add_option("--wavelet", wavelet, "db1 | db2 | db4")->capture_default_str();
   app.add_option("--levels", o.transform.levels, "decomposition levels per axis (capped by what each axis allows)")->capture_default_str();
   app.add_option("--padding", padding, "padding of non-periodic sampling axes: zero | smooth")->capture_default_str();
@@ -225,6 +232,8 @@ static int run_tool(int argc, char** argv) {
   auto td = wtex::encoder::parse_texel_density(texel_density);
   if (!td.ok()) return fail(td.error().message());
   o.sampling.texel_density = td.value();
+  if (*texels_per_pixel && td.value() != wtex::encoder::TexelDensity::Auto)
+    return fail("--texels-per-pixel applies to --texel-density auto only");
   auto ss = wtex::encoder::parse_sample_storage(sample_store);
   if (!ss.ok()) return fail(ss.error().message());
   o.sampling.sample_store = ss.value();

@@ -45,12 +45,23 @@ TEST(TexelDensity, UnseenFacesHaveNoFootprint) {
   EXPECT_EQ(face_footprints_px(one_triangle(0.4f), kCamera, {aside})[0], 0.0);
 }
 
-TEST(TexelDensity, SideGivesAboutOneUsedTexelPerPixel) {
-  EXPECT_EQ(auto_patch_side(0.0), 2);       // seen by no view: the minimum
-  EXPECT_EQ(auto_patch_side(1.0), 2);       // below the minimum's 3 texels
-  EXPECT_EQ(auto_patch_side(136.0), 16);    // exactly m(m+1)/2 for m = 16
-  EXPECT_EQ(auto_patch_side(40.0), 8);      // 36 texels is nearer than 136 on a log scale
-  EXPECT_EQ(auto_patch_side(1e7), 32);      // capped
+TEST(TexelDensity, SideGivesTheAskedUsedTexelsPerPixel) {
+  // One texel per pixel.
+  EXPECT_EQ(auto_patch_side(0.0, 1.0), 2);       // seen by no view: the minimum
+  EXPECT_EQ(auto_patch_side(1.0, 1.0), 2);       // below the minimum's 3 texels
+  EXPECT_EQ(auto_patch_side(136.0, 1.0), 16);    // exactly m(m+1)/2 for m = 16
+  EXPECT_EQ(auto_patch_side(40.0, 1.0), 8);      // 36 texels is nearer than 136 on a log scale
+  EXPECT_EQ(auto_patch_side(1e7, 1.0), 32);      // capped
+  // The default, two: half the pixels for the same side.
+  EXPECT_EQ(kDefaultTexelsPerPixel, 2.0);
+  EXPECT_EQ(auto_patch_side(68.0), 16);
+  EXPECT_EQ(auto_patch_side(40.0), 16);          // 80 texels: 136 is nearer than 36 on a log scale
+  EXPECT_EQ(auto_patch_side(1.0), 2);            // a million-face scan's pixel a face keeps the minimum
+  EXPECT_EQ(auto_patch_side(0.0), 2);
+  // Four: a quarter.
+  EXPECT_EQ(auto_patch_side(34.0, 4.0), 16);
+  const std::vector<uint32_t> sides = auto_patch_sides({1.0, 40.0, 1e7}, 1.0);
+  EXPECT_EQ(sides, (std::vector<uint32_t>{2, 8, 32}));
 }
 
 TEST(TexelDensity, MixedAtlasPacksWithoutOverlapInsideTheAtlas) {

@@ -99,6 +99,12 @@ TEST(TexelDensityEncode, AutoFollowsThePixelsNotTheFaceCount) {
   // follow the pixels each face covers.
   EXPECT_LT(fixed_ratio, 1.5);
   EXPECT_GT(auto_ratio, 3.0);
+  // Four used texels per pixel against one: about four times the samples
+  // (each side a power of two, so not exactly).
+  const double density_ratio = samples(fine, "auto-4", "--texel-density auto --texels-per-pixel 4") /
+                               samples(fine, "auto-1", "--texel-density auto --texels-per-pixel 1");
+  EXPECT_GT(density_ratio, 2.0);
+  EXPECT_LT(density_ratio, 8.0);
 }
 
 TEST(TexelDensityEncode, BaselinesOfOneSideAndConflictingOptionsAreRefusedByName) {
@@ -112,6 +118,14 @@ TEST(TexelDensityEncode, BaselinesOfOneSideAndConflictingOptionsAreRefusedByName
   const Encoded both = encode(s, "both", "--texel-density auto -m 8");
   EXPECT_NE(both.rc, 0);
   EXPECT_NE(both.log.find("--patch-size"), std::string::npos) << both.log;
+  const Encoded fixed_density = encode(s, "fixed-density", "--texel-density fixed --texels-per-pixel 2");
+  EXPECT_NE(fixed_density.rc, 0);
+  EXPECT_NE(fixed_density.log.find("--texels-per-pixel applies to --texel-density auto"), std::string::npos)
+      << fixed_density.log;
+  EXPECT_FALSE(fs::exists(fixed_density.file));
+  const Encoded outside = encode(s, "outside", "--texel-density auto --texels-per-pixel 0");
+  EXPECT_NE(outside.rc, 0);
+  EXPECT_NE(outside.log.find("--texels-per-pixel"), std::string::npos) << outside.log;
   const Encoded unknown = encode(s, "unknown", "--texel-density dense");
   EXPECT_NE(unknown.rc, 0);
   EXPECT_NE(unknown.log.find("dense"), std::string::npos) << unknown.log;
