@@ -6,6 +6,7 @@ add_library(wtex_core STATIC
   core/guarded_main.cpp
   core/progress_bar.cpp
   core/base64.cpp
+  core/allocator_tuning.cpp
 )
 target_link_libraries(wtex_core PUBLIC Threads::Threads)
 # Project-rooted includes (#include "common/core/result.h") for everything

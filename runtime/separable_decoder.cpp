@@ -251,9 +251,15 @@ std::string SeparableDecoder::describe() const {
 }
 
 Status SeparableDecoder::set_budget(double fraction) {
+  // The viewer sets its budget after create() set the full one: at the same
+  // fraction, regrouping a million-face container's entries again took
+  // a fifth of its open.
+  if (budget_ && *budget_ == fraction) return ok_status();
+  budget_.reset();
   auto limits = upload_budget_limits(ctx_, *view_, gpu_.block_count, fraction, limits_);
   if (!limits) return limits.error();
   if (grouped_ && !limits->empty()) WTEX_TRY(group_entries(limits.value()));
+  budget_ = fraction;
   return ok_status();
 }
 

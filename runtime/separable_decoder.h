@@ -12,6 +12,8 @@
 // exists) and one pass of dispatches per side over that side's blocks.
 #pragma once
 
+#include <optional>
+
 #include "runtime/residual_decoder.h"
 #include "runtime/entry_chunks.h"
 #include "runtime/pipeline_util.h"
@@ -62,6 +64,7 @@ class SeparableDecoder : public ResidualDecoder {
   DecodePrecision precision_ = DecodePrecision::Fp32;
   uint64_t binding_bytes_ = 0;
   uint64_t fp16_clamped_ = 0;
+  std::optional<double> budget_;  // the fraction the limits and grouped entries hold; empty until set
   std::optional<SampleSynthesis> row_;
   // Grouped: per chunk of blocks (chunk_plan_[k]) its blocks' records (a
   // slice of the block table, from block first_block), its per-sample

@@ -113,8 +113,10 @@ Result<Buffer> staging_with(const Context& ctx, std::span<const uint8_t> data, c
   if (!s) return s.error();
   void* p = nullptr;
   WTEX_VK(vkMapMemory(ctx.device(), s->memory, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
-  std::memset(p, 0, s->size);
+  // Only the rounding tail is zeroed: the data overwrites the rest (a second
+  // pass over a million-face container's 4 GB of uploads).
   if (!data.empty()) std::memcpy(p, data.data(), data.size());
+  std::memset(static_cast<uint8_t*>(p) + data.size(), 0, s->size - data.size());  // s->size >= data.size()
   vkUnmapMemory(ctx.device(), s->memory);
   return s;
 }

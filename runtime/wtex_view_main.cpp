@@ -15,6 +15,7 @@
 
 #include "common/cli/cli.h"
 #include "common/cli/json_stamp.h"
+#include "common/core/allocator_tuning.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/median.h"
@@ -320,6 +321,8 @@ int run_view(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before the first large allocation; a refusal only costs page faults.
+  (void)wtex::keep_freed_memory_for_reuse();
   // A valid but large request can still exhaust host memory (the frame
   // read-back, its conversion): an error like any other, and the unwinding
   // removes the staged frames.

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/allocator_tuning.h"
 #include "common/core/median.h"
 #include "common/core/parallel.h"
 #include "common/decode/block_decoder.h"
@@ -23,6 +24,8 @@ using wtex::median;
 
 int main(int argc, char** argv) {
   using namespace wtex::runtime;
+  // As wtex-view does: the open's figures are the viewer's.
+  (void)wtex::keep_freed_memory_for_reuse();
   CLI::App app{"wtex-view runtime benchmark"};
   std::string input, device, precision = "fp32";
   uint32_t width = 1280, height = 720, views = 12;

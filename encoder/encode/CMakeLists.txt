@@ -1,4 +1,4 @@
-add_executable(wtex-encode wtex_encode_main.cpp allocator_tuning.cpp)
+add_executable(wtex-encode wtex_encode_main.cpp)
 target_link_libraries(wtex-encode PRIVATE wtex_encoder wtex_cli)
 
 # With MPI (Debian: libopenmpi-dev), wtex-encode also runs as the processes

@@ -12,13 +12,13 @@
 #include "common/cli/cli.h"
 #include "common/cli/interrupt_cleanup.h"
 #include "common/cli/json_stamp.h"
+#include "common/core/allocator_tuning.h"
 #include "common/core/atomic_file.h"
 #include "common/core/guarded_main.h"
 #include "common/core/progress_bar.h"
 #include "encoder/core/texel_density.h"
 #include "encoder/pipeline/encoder.h"
 #ifdef WTEX_HAVE_MPI
-#include "encoder/encode/allocator_tuning.h"
 #include "encoder/encode/mpi_cluster.h"
 #endif
 
@@ -104,7 +104,7 @@ static wtex::Result<std::unique_ptr<wtex::encoder::Cluster>> start_cluster(int* 
 
 static int run_tool(int argc, char** argv) {
   // Before the first large allocation; a refusal only costs page faults.
-  (void)wtex::encoder::keep_freed_memory_for_reuse();
+  (void)wtex::keep_freed_memory_for_reuse();
   auto started = start_cluster(&argc, &argv);
   if (!started.ok()) return wtex::cli::fail("wtex-encode", started.error().message());
   const std::unique_ptr<wtex::encoder::Cluster> cluster = std::move(started.value());

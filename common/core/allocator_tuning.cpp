@@ -1,8 +1,8 @@
-#include "encoder/encode/allocator_tuning.h"
+#include "common/core/allocator_tuning.h"
 
 #include <malloc.h>
 
-namespace wtex::encoder {
+namespace wtex {
 
 bool keep_freed_memory_for_reuse() {
   constexpr int kHeapLimit = 256 << 20;
@@ -12,4 +12,4 @@ bool keep_freed_memory_for_reuse() {
   return mmap_set && trim_set;
 }
 
-}  // namespace wtex::encoder
+}  // namespace wtex
