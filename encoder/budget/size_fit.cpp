@@ -25,9 +25,9 @@ double threshold_from_histogram(const wavelet::MagnitudeHistogram& hist, uint64_
 }
 
 double typical_bytes_per_coefficient(container::EntryEncoding encoding) {
-  // Measured on fish and the hard suite between 10:1 and 200:1
-  // (docs/results.md, "Context-coded coefficients"): 3.5-4.2 bits each
-  // context-coded, 4.9-5.9 bits through zstd.
+  // Measured on fish between 20:1 and 200:1 (docs/results.md,
+  // "Context-coded coefficients"): 3.5-4.2 bits each context-coded, 4.9-5.9
+  // through zstd; with --texel-density auto about 5 bits context-coded.
   return encoding == container::EntryEncoding::ContextCoded ? 0.5 : 0.7;
 }
 
