@@ -66,7 +66,7 @@ bool samples_on_disk(size_t texels, size_t grid_points, const SamplingOptions& o
 
 // One side for every face, or (auto) each face's from its largest footprint
 // in the session's views.
-Result<AtlasLayout> session_atlas(const SampledSession& s, const SamplingOptions& o) {
+Result<AtlasLayout> session_atlas(const SampledSession& s, const SamplingOptions& o, int threads) {
   if (!o.patch_sides.empty()) {
     if (o.patch_sides.size() != s.mesh.triangle_count())
       return make_error(ErrorCode::InvalidData, s.session.dir.string() + ": the mesh has " +
@@ -76,7 +76,7 @@ Result<AtlasLayout> session_atlas(const SampledSession& s, const SamplingOptions
   }
   if (o.texel_density == TexelDensity::Fixed) return make_atlas_layout(s.mesh.triangle_count(), o.patch_size);
   const std::vector<double> footprints =
-      face_footprints_px(s.mesh, s.session.camera->intrinsics, all_view_poses(*s.session.camera));
+      face_footprints_px(s.mesh, s.session.camera->intrinsics, all_view_poses(*s.session.camera), threads);
   return make_atlas_layout(auto_patch_sides(footprints, o.texels_per_pixel));
 }
 
@@ -222,7 +222,7 @@ Result<std::unique_ptr<SampledSession>> sample_session(const fs::path& dir, cons
   auto grid = build_capture_grid(s.session, json_path);
   if (!grid.ok()) return grid.error();
   s.grid = std::move(grid.value());
-  auto atlas = session_atlas(s, o);
+  auto atlas = session_atlas(s, o, threads);
   if (!atlas.ok()) return atlas.error();
   s.geometry = compute_texel_geometry(s.mesh, atlas.value());
   s.density = s.geometry.atlas.mixed() ? TexelDensity::Auto : o.texel_density;

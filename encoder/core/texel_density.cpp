@@ -7,49 +7,67 @@
 #include <numeric>
 #include <string>
 
+#include "common/core/parallel.h"
+
 namespace wtex::encoder {
 
 namespace {
 
+// A convex polygon of at most 7 vertices: a triangle clipped by the four
+// sides of the image gains at most one vertex per side. Held in place: the
+// loop runs faces × views times (36 M at a million faces).
+struct SmallPolygon {
+  std::array<glm::dvec2, 8> v;
+  size_t n = 0;
+};
+
 // Twice the signed area of the 2-D polygon (shoelace).
-double polygon_area2(const std::vector<glm::dvec2>& p) {
+double polygon_area2(const SmallPolygon& p) {
   double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const glm::dvec2& u = p[i];
-    const glm::dvec2& v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
+  for (size_t i = 0; i < p.n; ++i) {
+    const glm::dvec2& u = p.v[i];
+    const glm::dvec2& w = p.v[(i + 1) % p.n];
+    a += u.x * w.y - w.x * u.y;
   }
   return a;
 }
 
 // Sutherland–Hodgman clip of a polygon to one half plane n·p <= d.
-std::vector<glm::dvec2> clip_half_plane(const std::vector<glm::dvec2>& in, glm::dvec2 n, double d) {
-  std::vector<glm::dvec2> out;
-  for (size_t i = 0; i < in.size(); ++i) {
-    const glm::dvec2& a = in[i];
-    const glm::dvec2& b = in[(i + 1) % in.size()];
+SmallPolygon clip_half_plane(const SmallPolygon& in, glm::dvec2 n, double d) {
+  SmallPolygon out;
+  for (size_t i = 0; i < in.n; ++i) {
+    const glm::dvec2& a = in.v[i];
+    const glm::dvec2& b = in.v[(i + 1) % in.n];
     const double da = glm::dot(n, a) - d, db = glm::dot(n, b) - d;
-    if (da <= 0) out.push_back(a);
+    if (da <= 0) out.v[out.n++] = a;
     // da and db have opposite signs here, so da − db is not zero.
-    if ((da <= 0) != (db <= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+    if ((da <= 0) != (db <= 0)) out.v[out.n++] = a + (b - a) * (da / (da - db));
   }
   return out;
 }
 
-// Area in pixels of a projected triangle inside the w × h image.
-double clipped_area_px(std::vector<glm::dvec2> tri, double w, double h) {
-  tri = clip_half_plane(tri, {-1, 0}, 0);
-  tri = clip_half_plane(tri, {1, 0}, w);
-  tri = clip_half_plane(tri, {0, -1}, 0);
-  tri = clip_half_plane(tri, {0, 1}, h);
-  return tri.size() < 3 ? 0.0 : 0.5 * std::fabs(polygon_area2(tri));
+// Area in pixels of a projected triangle inside the w × h image. A triangle
+// inside the image clips to itself, so its area is taken directly (the same
+// vertices in the same order: the same value).
+double clipped_area_px(const std::array<glm::dvec2, 3>& px, double w, double h) {
+  SmallPolygon tri;
+  for (const glm::dvec2& p : px) tri.v[tri.n++] = p;
+  const bool inside = std::all_of(px.begin(), px.end(),
+                                  [&](const glm::dvec2& p) { return p.x >= 0 && p.x <= w && p.y >= 0 && p.y <= h; });
+  if (!inside) {
+    tri = clip_half_plane(tri, {-1, 0}, 0);
+    tri = clip_half_plane(tri, {1, 0}, w);
+    tri = clip_half_plane(tri, {0, -1}, 0);
+    tri = clip_half_plane(tri, {0, 1}, h);
+  }
+  return tri.n < 3 ? 0.0 : 0.5 * std::fabs(polygon_area2(tri));
 }
 
 // The face's area in pixels in one view, 0 when it is behind the camera or
 // turned away (camera looks down +z; counter-clockwise triangles are front).
 double view_footprint(const Mesh& mesh, size_t f, const Intrinsics& k, const glm::dmat4& pose) {
   std::array<glm::dvec3, 3> c;
-  std::vector<glm::dvec2> px(3);
+  std::array<glm::dvec2, 3> px;
   for (int i = 0; i < 3; ++i) {
     c[i] = glm::dvec3(pose * glm::dvec4(glm::dvec3(mesh.positions[mesh.indices[3 * f + i]]), 1.0));
     if (!(c[i].z > 1e-9)) return 0.0;  // behind the camera: the projection below would divide by ~0
@@ -62,10 +80,17 @@ double view_footprint(const Mesh& mesh, size_t f, const Intrinsics& k, const glm
 
 }  // namespace
 
-std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& k, const std::vector<glm::dmat4>& poses) {
+std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& k, const std::vector<glm::dmat4>& poses,
+                                       int threads) {
   std::vector<double> best(mesh.triangle_count(), 0.0);
-  for (const glm::dmat4& pose : poses)
-    for (size_t f = 0; f < best.size(); ++f) best[f] = std::max(best[f], view_footprint(mesh, f, k, pose));
+  // Each face's maximum over the views is its own: faces run in parallel.
+  wtex::parallel_for(
+      best.size(),
+      [&](size_t b, size_t e) {
+        for (size_t f = b; f < e; ++f)
+          for (const glm::dmat4& pose : poses) best[f] = std::max(best[f], view_footprint(mesh, f, k, pose));
+      },
+      threads);
   return best;
 }
 

@@ -22,9 +22,10 @@ inline constexpr int kMaxAutoSide = 32;
 // Per face, the largest area in pixels of its projection over the views
 // (object → camera poses) where it lies in front of the camera and faces it,
 // clipped to the image rectangle. 0 for a face that no view sees. Occlusion
-// is not tested: a hidden face keeps the footprint it would have.
+// is not tested: a hidden face keeps the footprint it would have. Faces
+// run on `threads` (<= 0: all cores).
 std::vector<double> face_footprints_px(const Mesh& mesh, const Intrinsics& intrinsics,
-                                       const std::vector<glm::dmat4>& poses);
+                                       const std::vector<glm::dmat4>& poses, int threads = 0);
 
 // Used texels per best-view pixel that `auto` aims at (--texels-per-pixel).
 // One texel per pixel re-renders a face's best view by resampling its

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 using namespace wtex;
@@ -32,6 +33,33 @@ TEST(TexelDensity, FootprintIsTheProjectedAreaOfTheBestView) {
   ASSERT_EQ(fp.size(), 1u);
   EXPECT_NEAR(fp[0], 200.0, 1e-4);  // 0.4f is not exact
   EXPECT_NEAR(face_footprints_px(mesh, kCamera, {far_pose})[0], 50.0, 1e-4);
+}
+
+TEST(TexelDensity, FootprintIsClippedToTheImage) {
+  // Legs of 400 px from the principal point (320, 240): the image keeps
+  // x' <= 320 and y' <= 240 of the triangle x' + y' <= 400, which is
+  // 80,000 - 3,200 - 12,800 px².
+  EXPECT_NEAR(face_footprints_px(one_triangle(8.0f), kCamera, {glm::dmat4(1.0)})[0], 64000.0, 1e-6);
+}
+
+TEST(TexelDensity, FootprintsDoNotDependOnTheThreadCount) {
+  Mesh m;
+  for (int i = 0; i < 3000; ++i) {
+    // Triangles of many sizes across (and beyond) the image.
+    const float x = -1.0f + 0.37f * static_cast<float>(i % 11), y = -0.8f + 0.29f * static_cast<float>(i % 7);
+    const float s = 0.05f + 0.4f * static_cast<float>(i % 13);
+    const uint32_t b = static_cast<uint32_t>(m.positions.size());
+    m.positions.insert(m.positions.end(), {{x, y, 2}, {x + s, y, 2}, {x, y + s, 2}});
+    m.indices.insert(m.indices.end(), {b, b + 2, b + 1});
+  }
+  m.normals.assign(m.positions.size(), glm::vec3(0, 0, -1));
+  glm::dmat4 farther(1.0);
+  farther[3] = glm::dvec4(0.3, 0, 1.5, 1);
+  const std::vector<glm::dmat4> poses = {glm::dmat4(1.0), farther};
+  const std::vector<double> one = face_footprints_px(m, kCamera, poses, 1);
+  const std::vector<double> two = face_footprints_px(m, kCamera, poses, 2);
+  EXPECT_EQ(one, two);
+  EXPECT_GT(std::count_if(one.begin(), one.end(), [](double a) { return a > 0; }), 1000);
 }
 
 TEST(TexelDensity, UnseenFacesHaveNoFootprint) {
