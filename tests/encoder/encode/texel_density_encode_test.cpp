@@ -66,7 +66,9 @@ TEST(TexelDensityEncode, AutoWritesMixedSidesThatTheIndependentDecodeScoresAsMea
       {"auto-model-only", "--method model-only"},
   };
   for (const Case& c : cases) {
-    const Encoded e = encode(s, c.name, "--texel-density auto " + c.flags);
+    // One texel per pixel: the sides stay mixed at half the default's
+    // samples, which keeps these five encodes' time under the sanitizers.
+    const Encoded e = encode(s, c.name, "--texel-density auto --texels-per-pixel 1 " + c.flags);
     ASSERT_EQ(e.rc, 0) << c.name << ": " << e.log;
     // The sphere's faces near the silhouette cover fewer pixels than those
     // facing a camera: more than one side.
