@@ -43,7 +43,7 @@ class StepWalk {
     // target's bytes: when it is clearly estimated to lose, its search
     // stops after one build.
     std::optional<SizeRival> rival;
-    if (best_.applied && slope_ > 0) rival = SizeRival{score(*best_landing_), p_.size.target_bytes, slope_};
+    if (best_step_ && slope_ > 0) rival = SizeRival{score(*best_step_), p_.size.target_bytes, slope_};
     auto f = fit_to_size(*p_.passes, *p_.histogram, std::move(cand.value()), p_.size, iterations_,
                          &bytes_per_coefficient_, &calibration_, rival ? &*rival : nullptr);
     if (!f.ok()) {
@@ -62,9 +62,9 @@ class StepWalk {
     }
     const double fixed = static_cast<double>(f->parts.fixed_bytes_without_entries);
     landed_[i] = Landing{f->psnr_db, static_cast<double>(f->container_bytes) - fixed, p_.size.target_bytes - fixed};
-    if (!best_.applied || score(*landed_[i]) > score(*best_landing_)) {
+    if (!best_step_ || score(i) > score(*best_step_)) {
       best_ = std::move(f.value());
-      best_landing_ = landed_[i];
+      best_step_ = i;
     }
     return ok_status();
   }
@@ -104,7 +104,7 @@ class StepWalk {
   int& iterations_;
   std::vector<std::optional<Landing>> landed_;
   CompactFit best_;
-  std::optional<Landing> best_landing_;
+  std::optional<size_t> best_step_;  // where best_ landed: landed_[*best_step_]
   double slope_ = 0;  // the first measured dPSNR / d ln(coefficient bytes); 0 until one
   std::string why_none_;
   double bytes_per_coefficient_ = 0;   // measured by one albedo step, seeds the next

@@ -46,11 +46,9 @@ Result<BuiltContainer> build_shown(const ContainerParts& parts, const SizeSearch
   return built;
 }
 
-// Whether the trial's bytes change with the zstd level: only compact-zstd
+// Whether a section's bytes change with the zstd level: only compact-zstd
 // coefficients do.
-bool level_dependent(const ContainerParts& trial) {
-  return trial.contents.coefficients && trial.contents.coefficients->encoding == container::EntryEncoding::Compact;
-}
+bool level_dependent(container::EntryEncoding encoding) { return encoding == container::EntryEncoding::Compact; }
 
 // A winner whose search build is already the file's bytes. Trial builds skip
 // the writer's read-back, so these bytes are read back here, whole, as the
@@ -89,11 +87,9 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
   // With a calibration the search builds at kSearchZstdLevel and aims at the
   // file target divided by the measured level factor.
   const double file_target = target_bytes;
-  // Only compact-zstd coefficients depend on the zstd level: for the
-  // context-coded ones both levels give the same bytes, so there is no
-  // factor to measure.
-  if (calibration && !(calibration->file_over_search > 0) &&
-      parts.entry_encoding != container::EntryEncoding::Compact)
+  // For coefficients whose bytes do not depend on the zstd level there is
+  // no factor to measure.
+  if (calibration && !(calibration->file_over_search > 0) && !level_dependent(parts.entry_encoding))
     calibration->file_over_search = 1.0;
   auto search_target = [&]() {
     return calibration && calibration->file_over_search > 0 ? file_target / calibration->file_over_search : file_target;
@@ -156,7 +152,7 @@ Result<CompactFit> fit_to_size(const PassContext& ctx, const wavelet::MagnitudeH
       auto built = build_shown(trial, search);
       if (!built.ok()) return built.error();
       bytes = built->file.size() - built->mesh_bytes;
-      if (!level_dependent(trial)) this_build = std::move(built.value());
+      if (!level_dependent(parts.entry_encoding)) this_build = std::move(built.value());
     }
     room = target_bytes - fixed;
     const double coef_bytes = static_cast<double>(bytes) - fixed;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "common/container/container_reader.h"
 
@@ -166,13 +168,19 @@ TEST(SizeFit, AContextCodedWinnerKeepsItsSearchBuildAsTheFile) {
   ASSERT_TRUE(fit->built.has_value());
   const std::vector<uint8_t> searched = fit->built->file;
   const int searched_iterations = iterations;
+  // What the finish does, from its trace: a kept build, no file-level build.
+  std::vector<std::string> lines;
+  SizeSearch traced = split.problem.size;
+  traced.trace = [&lines](const std::string& line) { lines.push_back(line); };
   BuiltContainer file;
-  auto done = finish_at_file_level(split.passes, split.histogram, std::move(fit.value()), split.problem.size,
-                                   iterations, calibration, file);
+  auto done = finish_at_file_level(split.passes, split.histogram, std::move(fit.value()), traced, iterations,
+                                   calibration, file);
   ASSERT_TRUE(done.ok()) << done.error().message();
   EXPECT_EQ(file.file, searched);
   EXPECT_EQ(iterations, searched_iterations);
   EXPECT_FALSE(done->built.has_value());
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("search build kept as the file"), std::string::npos) << lines[0];
   EXPECT_TRUE(container::parse_container(file.file, "kept").ok());
 
   ContainerParts zstd_parts = split.problem.code_parameters(16.0f / 255.0f).value();
